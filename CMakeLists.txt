@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(fieldguide VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Guess-free trajectory optimization and kriging feedback synthesis")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FIELDGUIDE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FIELDGUIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# ---------------------------------------------------------------- library
+file(GLOB_RECURSE FIELDGUIDE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/numerics/*.cpp src/transcribe/*.cpp)
+file(GLOB FIELDGUIDE_PROBLEM_SOURCES CONFIGURE_DEPENDS problems/*.cpp)
+add_library(fieldguide ${FIELDGUIDE_SOURCES} ${FIELDGUIDE_PROBLEM_SOURCES})
+add_library(fieldguide::fieldguide ALIAS fieldguide)
+target_include_directories(fieldguide PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_options(fieldguide PRIVATE -Wall -Wextra -Wpedantic)
+
+# ---------------------------------------------------------------- CLI
+file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+add_library(fieldguide_app STATIC ${FIELDGUIDE_APP_SOURCES})
+target_link_libraries(fieldguide_app PUBLIC fieldguide CLI11::CLI11)
+target_compile_options(fieldguide_app PRIVATE -Wall -Wextra)
+add_executable(fieldguide_cli apps/main.cpp)
+set_target_properties(fieldguide_cli PROPERTIES OUTPUT_NAME fieldguide)
+target_link_libraries(fieldguide_cli PRIVATE fieldguide_app)
+
+# ---------------------------------------------------------------- tests & bench
+if(FIELDGUIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FIELDGUIDE_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# ---------------------------------------------------------------- install
+install(TARGETS fieldguide EXPORT fieldguideTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS fieldguide_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/fieldguide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY problems DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/fieldguideConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fieldguide)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(EXPORT fieldguideTargets NAMESPACE fieldguide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fieldguide)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fieldguide)

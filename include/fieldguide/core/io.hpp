@@ -1,0 +1,41 @@
+// File input and output shared by every command: atomic writes, CSV tables,
+// trajectory CSV/JSON.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fieldguide/core/trajectory.hpp"
+
+namespace fieldguide {
+
+/// Writes the whole content or nothing: a temporary file next to `path` is
+/// written, flushed and renamed over it. Throws Error (naming the path and the
+/// OS reason) when the directory is missing or unwritable or the disk is full.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+/// A numeric CSV table: one header row of column names, then rows of numbers.
+struct CsvTable {
+  std::string source;  ///< file name, for messages
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  /// Index of a column by name, or -1.
+  int column(const std::string& name) const;
+};
+
+/// Parses CSV text. Errors name the source, line and column of the first bad
+/// cell ("controls.csv:7: column 'u1': 'abc' is not a number").
+CsvTable parse_csv(const std::string& text, const std::string& source);
+CsvTable read_csv(const std::filesystem::path& path);
+
+std::string trajectory_to_csv(const Trajectory& traj);
+nlohmann::json trajectory_to_json(const Trajectory& traj);
+
+/// A control history read from a CSV with columns t, optional phase, and one
+/// column per control name. States are not read (zero width).
+Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::string>& control_names);
+
+}  // namespace fieldguide

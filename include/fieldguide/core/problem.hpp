@@ -1,0 +1,286 @@
+// The problem concept and its type-erased value.
+//
+// A user states a problem as ONE struct (Ceres-style templated functor):
+//
+//   struct MyProblem {
+//     static constexpr int kStates = 2, kControls = 1;   // sizes known at compile time
+//     // ... or: int num_states() const;  int num_controls() const;  (runtime sizes)
+//     fieldguide::ProblemInfo info() const;               // names, bounds, x0, phases
+//     template <class T>
+//     void dynamics(int phase, const T& t, std::span<const T> x, std::span<const T> u,
+//                   std::span<const T> p, std::span<T> dx) const;
+//     // optional members (absent = zero / none):
+//     template <class T> T lagrange(int phase, const T& t, std::span<const T> x,
+//                                   std::span<const T> u, std::span<const T> p) const;
+//     template <class T> T mayer(const T& tf, std::span<const T> xf, std::span<const T> p) const;
+//     template <class T> void terminal(const T& tf, std::span<const T> xf,
+//                                      std::span<const T> p, std::span<T> psi) const;  // Ψ = 0
+//     template <class T> void terminal_inequality(..same.., std::span<T> g) const;     // g ≤ 0
+//     template <class T> void path(int phase, const T& t, std::span<const T> x,
+//                                  std::span<const T> u, std::span<const T> p,
+//                                  std::span<T> c) const;                              // C ≤ 0
+//     // initial state from a point of the uncertainty box (when the box is not
+//     // simply over the states, e.g. a de-orbit impulse that sets the entry state):
+//     std::vector<double> initial_state_from(std::span<const double> sample) const;
+//   };
+//
+// with sizes kParameters, kTerminal, kTerminalInequality, kPath (or the
+// num_* functions) for the optional parts. `fieldguide::Problem p{MyProblem{}};`
+// wraps it; the wrapper instantiates the templates with double and with dual
+// numbers, so every later solver gets exact first and second derivatives of
+// the very code the user wrote.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <type_traits>
+
+#include "fieldguide/core/dual.hpp"
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/core/problem_info.hpp"
+
+namespace fieldguide {
+
+template <typename T>
+using In = std::span<const T>;
+template <typename T>
+using Out = std::span<T>;
+
+struct ProblemSizes {
+  int states = 0;
+  int controls = 0;
+  int parameters = 0;
+  int terminal = 0;             ///< equality constraints Ψ = 0 at t_f
+  int terminal_inequality = 0;  ///< g ≤ 0 at t_f
+  int path = 0;                 ///< C ≤ 0 along the trajectory
+};
+
+/// Functions evaluated at one node: argument z = [t, x, u, p].
+enum class NodeFunction { Dynamics, Lagrange, Path };
+/// Functions evaluated at the end point: argument z = [t_f, x_f, p].
+enum class EndpointFunction { Mayer, Terminal, TerminalInequality };
+
+namespace detail {
+
+// Size lookup: `static constexpr int kStates` or `int num_states() const`.
+#define FIELDGUIDE_SIZE_TRAIT(fn, constant)                      \
+  template <typename P>                                          \
+  int fn(const P& p) {                                           \
+    if constexpr (requires { P::constant; }) {                   \
+      return static_cast<int>(P::constant);                      \
+    } else if constexpr (requires { p.fn(); }) {                 \
+      return static_cast<int>(p.fn());                           \
+    } else {                                                     \
+      return 0;                                                  \
+    }                                                            \
+  }
+FIELDGUIDE_SIZE_TRAIT(num_states, kStates)
+FIELDGUIDE_SIZE_TRAIT(num_controls, kControls)
+FIELDGUIDE_SIZE_TRAIT(num_parameters, kParameters)
+FIELDGUIDE_SIZE_TRAIT(num_terminal, kTerminal)
+FIELDGUIDE_SIZE_TRAIT(num_terminal_inequality, kTerminalInequality)
+FIELDGUIDE_SIZE_TRAIT(num_path, kPath)
+#undef FIELDGUIDE_SIZE_TRAIT
+
+/// The virtual interface for one scalar type.
+template <typename T>
+class ProblemFunctions {
+ public:
+  virtual ~ProblemFunctions() = default;
+  virtual void dynamics(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> dx) const = 0;
+  virtual T lagrange(int phase, const T& t, In<T> x, In<T> u, In<T> p) const = 0;
+  virtual T mayer(const T& tf, In<T> xf, In<T> p) const = 0;
+  virtual void terminal(const T& tf, In<T> xf, In<T> p, Out<T> psi) const = 0;
+  virtual void terminal_inequality(const T& tf, In<T> xf, In<T> p, Out<T> g) const = 0;
+  virtual void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const = 0;
+};
+
+class ProblemConcept : public ProblemFunctions<double>,
+                       public ProblemFunctions<Dual1>,
+                       public ProblemFunctions<Dual2> {
+ public:
+  virtual ProblemInfo info() const = 0;
+  virtual ProblemSizes sizes() const = 0;
+  virtual bool has_lagrange() const = 0;
+  virtual bool has_mayer() const = 0;
+  virtual bool has_initial_state_map() const = 0;
+  virtual std::vector<double> initial_state_from(std::span<const double> sample) const = 0;
+};
+
+template <typename P>
+class ProblemModel final : public ProblemConcept {
+ public:
+  explicit ProblemModel(P p) : p_(std::move(p)) {}
+  ProblemInfo info() const override { return p_.info(); }
+  ProblemSizes sizes() const override {
+    return {num_states(p_),   num_controls(p_), num_parameters(p_),
+            num_terminal(p_), num_terminal_inequality(p_), num_path(p_)};
+  }
+  bool has_lagrange() const override {
+    return requires(const P& q, In<double> v) { q.lagrange(0, 0.0, v, v, v); };
+  }
+  bool has_mayer() const override {
+    return requires(const P& q, In<double> v) { q.mayer(0.0, v, v); };
+  }
+  bool has_initial_state_map() const override {
+    return requires(const P& q, In<double> v) { q.initial_state_from(v); };
+  }
+  std::vector<double> initial_state_from(std::span<const double> sample) const override {
+    if constexpr (requires { p_.initial_state_from(sample); }) {
+      return p_.initial_state_from(sample);
+    } else {
+      return {sample.begin(), sample.end()};
+    }
+  }
+
+#define FIELDGUIDE_FORWARD(T)                                                                 \
+  void dynamics(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> dx) const override { \
+    if constexpr (requires { p_.dynamics(phase, t, x, u, p, dx); }) {                         \
+      p_.dynamics(phase, t, x, u, p, dx);                                                     \
+    }                                                                                         \
+  }                                                                                           \
+  T lagrange(int phase, const T& t, In<T> x, In<T> u, In<T> p) const override {               \
+    if constexpr (requires { p_.lagrange(phase, t, x, u, p); }) {                             \
+      return p_.lagrange(phase, t, x, u, p);                                                  \
+    } else {                                                                                  \
+      return T(0.0);                                                                          \
+    }                                                                                         \
+  }                                                                                           \
+  T mayer(const T& tf, In<T> xf, In<T> p) const override {                                    \
+    if constexpr (requires { p_.mayer(tf, xf, p); }) {                                        \
+      return p_.mayer(tf, xf, p);                                                             \
+    } else {                                                                                  \
+      return T(0.0);                                                                          \
+    }                                                                                         \
+  }                                                                                           \
+  void terminal(const T& tf, In<T> xf, In<T> p, Out<T> psi) const override {                  \
+    if constexpr (requires { p_.terminal(tf, xf, p, psi); }) p_.terminal(tf, xf, p, psi);     \
+  }                                                                                           \
+  void terminal_inequality(const T& tf, In<T> xf, In<T> p, Out<T> g) const override {         \
+    if constexpr (requires { p_.terminal_inequality(tf, xf, p, g); })                         \
+      p_.terminal_inequality(tf, xf, p, g);                                                   \
+  }                                                                                           \
+  void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const override {      \
+    if constexpr (requires { p_.path(phase, t, x, u, p, c); }) p_.path(phase, t, x, u, p, c); \
+  }
+  FIELDGUIDE_FORWARD(double)
+  FIELDGUIDE_FORWARD(Dual1)
+  FIELDGUIDE_FORWARD(Dual2)
+#undef FIELDGUIDE_FORWARD
+
+ private:
+  P p_;
+};
+
+}  // namespace detail
+
+/// What a problem struct must provide to be wrapped: info() and, when it has
+/// states, dynamics templated on the scalar.
+template <typename P>
+concept ProblemDefinition = std::is_copy_constructible_v<P> && requires(const P& p) {
+  { p.info() } -> std::convertible_to<ProblemInfo>;
+};
+
+/// Type-erased, immutable, cheap-to-copy problem value (pagmo's `problem` is
+/// the model). Safe to share between threads as long as the user's functions
+/// are pure (they are const members).
+class Problem {
+ public:
+  /// Wraps a user definition; validates the info against the sizes and throws
+  /// fieldguide::Error naming the inconsistent field.
+  template <ProblemDefinition P>
+  explicit Problem(P definition)
+      : impl_(std::make_shared<detail::ProblemModel<P>>(std::move(definition))) {
+    finish();
+  }
+
+  const ProblemInfo& info() const { return info_; }
+  const ProblemSizes& sizes() const { return sizes_; }
+  const std::string& id() const { return info_.id; }
+  bool has_lagrange() const { return has_lagrange_; }
+  bool has_mayer() const { return has_mayer_; }
+  bool is_static() const { return sizes_.states == 0; }
+
+  /// Initial state for a point of the uncertainty box info().field.box
+  /// (the identity when the box is over the states). Throws Error on a size mismatch.
+  std::vector<double> initial_state_from(std::span<const double> sample) const;
+
+  /// A copy with changed data (initial state, bounds, settings); validated like a new problem.
+  Problem with_info(ProblemInfo info) const;
+
+  template <typename T>
+  void dynamics(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> dx) const {
+    fns<T>().dynamics(phase, t, x, u, p, dx);
+  }
+  template <typename T>
+  T lagrange(int phase, const T& t, In<T> x, In<T> u, In<T> p) const {
+    return fns<T>().lagrange(phase, t, x, u, p);
+  }
+  template <typename T>
+  T mayer(const T& tf, In<T> xf, In<T> p) const {
+    return fns<T>().mayer(tf, xf, p);
+  }
+  template <typename T>
+  void terminal(const T& tf, In<T> xf, In<T> p, Out<T> psi) const {
+    fns<T>().terminal(tf, xf, p, psi);
+  }
+  template <typename T>
+  void terminal_inequality(const T& tf, In<T> xf, In<T> p, Out<T> g) const {
+    fns<T>().terminal_inequality(tf, xf, p, g);
+  }
+  template <typename T>
+  void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const {
+    fns<T>().path(phase, t, x, u, p, c);
+  }
+
+  /// Length of z for a node function: 1 + n_x + n_u + n_p.
+  int node_arguments() const { return 1 + sizes_.states + sizes_.controls + sizes_.parameters; }
+  /// Length of z for an end-point function: 1 + n_x + n_p.
+  int endpoint_arguments() const { return 1 + sizes_.states + sizes_.parameters; }
+  int outputs(NodeFunction f) const;
+  int outputs(EndpointFunction f) const;
+
+  /// Generic node evaluation with z = [t, x, u, p] (the form derivatives use).
+  template <typename T>
+  void evaluate(NodeFunction f, int phase, In<T> z, Out<T> out) const {
+    const int nx = sizes_.states, nu = sizes_.controls, np = sizes_.parameters;
+    const T& t = z[0];
+    In<T> x = z.subspan(1, nx), u = z.subspan(1 + nx, nu), p = z.subspan(1 + nx + nu, np);
+    switch (f) {
+      case NodeFunction::Dynamics: dynamics(phase, t, x, u, p, out); break;
+      case NodeFunction::Lagrange: out[0] = lagrange(phase, t, x, u, p); break;
+      case NodeFunction::Path: path(phase, t, x, u, p, out); break;
+    }
+  }
+  /// Generic end-point evaluation with z = [t_f, x_f, p].
+  template <typename T>
+  void evaluate(EndpointFunction f, In<T> z, Out<T> out) const {
+    const int nx = sizes_.states, np = sizes_.parameters;
+    const T& tf = z[0];
+    In<T> xf = z.subspan(1, nx), p = z.subspan(1 + nx, np);
+    switch (f) {
+      case EndpointFunction::Mayer: out[0] = mayer(tf, xf, p); break;
+      case EndpointFunction::Terminal: terminal(tf, xf, p, out); break;
+      case EndpointFunction::TerminalInequality: terminal_inequality(tf, xf, p, out); break;
+    }
+  }
+
+ private:
+  template <typename T>
+  const detail::ProblemFunctions<T>& fns() const {
+    return static_cast<const detail::ProblemFunctions<T>&>(*impl_);
+  }
+  void finish();  // reads info and sizes once, validates, fills default names
+
+  std::shared_ptr<const detail::ProblemConcept> impl_;
+  ProblemInfo info_;
+  ProblemSizes sizes_;
+  bool has_lagrange_ = false;
+  bool has_mayer_ = false;
+};
+
+/// Throws Error if info is inconsistent with sizes (the message names the field).
+void validate(const ProblemInfo& info, const ProblemSizes& sizes);
+
+}  // namespace fieldguide

@@ -1,0 +1,141 @@
+// Everything about an optimal control problem that is data rather than a
+// function: names, bounds, phases, the initial state and its uncertainty box,
+// and the settings the seed dissertation used for it (so solvers read their
+// defaults from the problem instead of hard-coding them).
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/interval.hpp"
+
+namespace fieldguide {
+
+/// One phase of a (possibly multi-phase) problem. Phases follow each other in
+/// time; states are continuous across phase boundaries (linkage x⁻ = x⁺).
+struct PhaseInfo {
+  std::string name;                      ///< e.g. "burn 1", "coast 1"
+  Interval duration = Interval::free();  ///< bounds on t_end - t_start (fixed if lower == upper)
+  std::vector<Interval> control_bounds;  ///< one per control; empty = unbounded
+  std::vector<Interval> state_bounds;    ///< one per state; empty = unbounded
+};
+
+/// PSO inertia weight law (algorithms.md §1.4).
+enum class InertiaKind { Random, Linear };
+
+/// How the swarm parameterizes the controls (algorithms.md §2).
+enum class ControlKind {
+  None,      ///< static optimization (no dynamics): the decision is the parameter vector
+  BSpline,   ///< B-spline per control and phase, degree chosen by a categorical gene
+  BangBang,  ///< start level and switch count genes plus switching times
+  BurnCoast  ///< multi-phase burn/coast structure with a burn-count gene
+};
+
+/// The seed's direct-shooting / swarm setup for this problem (chapter 3 tables).
+/// Zero or empty means "not given by the seed".
+struct ShootingDefaults {
+  ControlKind control = ControlKind::None;
+  int dimension = 0;     ///< D as reported by the seed
+  int swarm_size = 0;    ///< N
+  int iterations = 0;    ///< n_iter
+  InertiaKind inertia = InertiaKind::Random;
+  double w_up = 0.8, w_low = 0.1;  ///< linear inertia limits (Eq. 2.6)
+  std::optional<std::array<double, 4>> penalty_stages;  ///< υ1..υ4; nullopt = not given
+  int coefficients_per_control = 0;                     ///< P (per control, per burn)
+  std::vector<Interval> coefficient_bounds;             ///< search range, one per control
+  Interval degree_gene = {-2.0, 1.0};                   ///< range of m (Eq. 2.44)
+  /// Full clamped knot vectors the seed printed, by spline degree; a degree
+  /// without an entry uses equally spaced breakpoints with L = P − p.
+  std::map<int, std::vector<double>> knots;
+  int fixed_degree = 0;  ///< > 0: degree fixed (no degree gene), as for the AOTV
+  Interval time_search = Interval::free();              ///< search range for free times (t_f, switches)
+  int max_switches = 0;                                 ///< bang-bang: most switches per control
+  /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
+  /// categorical genes, times); empty if not printed or not reproducible.
+  std::vector<double> published_decision;
+};
+
+/// Field of extremals (chapter 4–6 settings).
+struct FieldDefaults {
+  int extremals = 0;  ///< number of maximin-LHS samples (0 = not stated)
+  /// The uncertainty box UH (Eq. 4.48) in absolute values of the sampled
+  /// variables; empty = no box. Unless the problem defines
+  /// initial_state_from(sample), the sampled variables are the states
+  /// themselves (one interval per state; a degenerate interval holds a state fixed).
+  std::vector<Interval> box;
+  std::vector<std::string> box_names;  ///< names of the sampled variables
+  std::string method;  ///< how the seed generated the extremals ("gpm", "indirect", ...)
+  int nodes_per_extremal = 0;
+};
+
+/// Kriging feedback-law settings (Tables 5.3, 5.5, 5.8, 5.10, 5.12, 6.5).
+struct KrigingDefaults {
+  int regression = 0;       ///< polynomial degree d
+  std::string correlation;  ///< "spline", "linear", "gaussian", "exponential"
+  std::vector<std::string> inputs;     ///< state names (and "t") the law reads
+  std::vector<std::string> responses;  ///< controls (and "t_go")
+  std::vector<double> theta_seed;      ///< θ̂ the seed reports
+  int p = 0;                           ///< number of observation sites the seed used
+};
+
+/// A reference figure from the seed, for tests and the reproduction report.
+struct Reference {
+  std::string key;    ///< e.g. "J_pso"
+  double value = 0;   ///< as printed
+  std::string where;  ///< e.g. "Table 3.2"
+};
+
+struct ProblemInfo {
+  std::string id;           ///< CLI id, e.g. "max-energy-orbit"
+  std::string title;        ///< one line for `fieldguide list`
+  std::string source;       ///< where in the seed, e.g. "dissertation §3.2"
+  std::vector<std::string> state_names;
+  std::vector<std::string> control_names;
+  std::vector<std::string> parameter_names;
+  std::vector<std::string> terminal_names;             ///< Ψ = 0 components
+  std::vector<std::string> terminal_inequality_names;  ///< g ≤ 0 components
+  std::vector<std::string> path_names;                 ///< C ≤ 0 components
+
+  std::vector<PhaseInfo> phases;  ///< at least one for dynamic problems; empty for static ones
+  double initial_time = 0.0;
+  std::vector<double> initial_state;      ///< nominal x(t0)
+  std::vector<Interval> parameter_bounds;  ///< one per static parameter
+  bool autonomous = true;                  ///< false if f depends on t explicitly
+
+  /// Games: which player owns each control / state (0 = pursuer P, minimizes;
+  /// 1 = evader E, maximizes). Empty for ordinary optimal control problems.
+  std::vector<int> control_player;
+  std::vector<int> state_player;
+
+  ShootingDefaults shooting;
+  FieldDefaults field;
+  KrigingDefaults kriging;
+  int collocation_nodes = 0;  ///< LG nodes per phase the seed used (0 = not stated)
+  std::vector<Reference> references;
+  std::vector<std::string> notes;  ///< the spec's [A]/[R] caveats that apply
+  /// The objective as the seed prints it = scale × (the minimized J); −1 for
+  /// problems the seed states as maximizations of a positive-looking quantity.
+  double reported_objective_scale = 1.0;
+
+  /// Value of a reference figure by key, or nullopt.
+  std::optional<double> reference(const std::string& key) const {
+    for (const auto& r : references)
+      if (r.key == key) return r.value;
+    return std::nullopt;
+  }
+  /// Total final-time bounds implied by the phase durations.
+  Interval final_time() const {
+    Interval t{initial_time, initial_time};
+    for (const auto& ph : phases) {
+      t.lower += ph.duration.lower;
+      t.upper += ph.duration.upper;
+    }
+    return t;
+  }
+  bool is_game() const { return !control_player.empty(); }
+};
+
+}  // namespace fieldguide

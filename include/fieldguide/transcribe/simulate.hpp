@@ -1,0 +1,56 @@
+// Forward simulation of a problem under a given control law: the explicit
+// propagation at the heart of direct shooting, also used to check published
+// solutions and to fly feedback laws.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/core/trajectory.hpp"
+#include "fieldguide/numerics/ode.hpp"
+
+namespace fieldguide {
+
+/// u = control(phase, t, x) written into u. Open-loop laws ignore x.
+using ControlLaw =
+    std::function<void(int phase, double t, std::span<const double> x, std::span<double> u)>;
+
+struct SimulationOptions {
+  OdeOptions ode;
+  /// Spacing of recorded samples; 0 records every accepted integrator step.
+  double output_step = 0.0;
+  /// Record the trajectory (off for cost-only evaluations).
+  bool record = true;
+};
+
+struct SimulationResult {
+  OdeStatus status = OdeStatus::Success;
+  std::string message;          ///< empty on success
+  double final_time = 0.0;
+  std::vector<double> final_state;
+  double objective = 0.0;       ///< Mayer + Lagrange integral (the minimized J)
+  double lagrange = 0.0;        ///< the integral part alone
+  std::vector<double> terminal;             ///< Ψ at the end
+  std::vector<double> terminal_inequality;  ///< g at the end
+  std::vector<double> path_max;             ///< largest C_i over the recorded samples
+  OdeStats stats;
+  Trajectory trajectory;
+  bool ok() const { return status == OdeStatus::Success; }
+};
+
+/// Integrates the problem's dynamics from x0 through its phases; phase k
+/// ends at phase_end[k] (absolute times, non-decreasing, starting after
+/// info().initial_time). Phases of zero length are skipped. Parameters p are
+/// the static parameters (empty if the problem has none).
+SimulationResult simulate(const Problem& problem, const ControlLaw& control,
+                          std::span<const double> phase_end, std::span<const double> x0,
+                          std::span<const double> p = {}, const SimulationOptions& options = {});
+
+/// Open-loop law from a sampled control history (linear within a phase,
+/// jumps where two samples share a time).
+ControlLaw control_from_trajectory(Trajectory controls);
+
+}  // namespace fieldguide

@@ -1,0 +1,46 @@
+// Control structures the swarm searches over and their categorical genes
+// (algorithms.md §2): the interval rules that map a continuous coordinate to
+// a spline degree, a burn count, a bang-bang start level or a switch count,
+// and the decoding of a decision vector [α | m | s] into an open-loop law.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/numerics/bspline.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
+
+namespace fieldguide {
+
+/// Eq. (2.44): [−2, −1) → 1, [−1, 0) → 2, [0, 1] → 3 (the last interval closed,
+/// since the swarm clamps particles onto the bound); values outside clamp.
+int spline_degree_from_gene(double m);
+/// Eq. (3.30): [−1, 0) → 2 burns, [0, 1] → 3 burns.
+int burn_count_from_gene(double nb);
+/// Eq. (3.45): [−1, 0) → −1, [0, 1] → +1.
+int bang_start_from_gene(double s);
+/// Eq. (3.46): [−1, 0) → 1, [0, 1) → 2, [1, 2] → 3 switches.
+int switch_count_from_gene(double ns);
+
+/// The B-spline basis of a given degree with P coefficients for a problem:
+/// the seed's printed knot vector for that degree if it has one, otherwise
+/// equally spaced breakpoints (L = P − p) on [0, 1].
+BSplineBasis spline_basis_for(const ShootingDefaults& shooting, int degree);
+
+/// An open-loop control program: law, phase end times, and the structure in words.
+struct OpenLoopProgram {
+  ControlLaw law;
+  std::vector<double> phase_end;
+  std::string structure;  ///< e.g. "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear"
+};
+
+/// Decodes a decision vector for the problem's ControlKind (BSpline, BurnCoast,
+/// BangBang) with the layout documented in docs/cli.md. Throws Error on a
+/// length mismatch or a problem without a control parameterization.
+OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double>& decision);
+
+/// Name of a spline degree: "linear", "quadratic", "cubic", or "degree p".
+std::string degree_name(int p);
+
+}  // namespace fieldguide

@@ -1,0 +1,161 @@
+// 6 Aero-assisted orbital transfer vehicle (AOTV): the unpowered aeroglide of
+// a LEO-to-LEO plane change, steered by lift coefficient and bank angle,
+// maximizing the exit speed under a stagnation-point heat-rate limit.
+// Non-dimensional form of problems.md §6: l̄ = h0 = 111.3 km, t̄ = 14.1832 s.
+#include <cmath>
+#include <numbers>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Table 6.1 (SI units).
+constexpr double kEarthRadius = 6378.4e3;
+constexpr double kMu = 3.986e14;
+constexpr double kArea = 11.69;
+constexpr double kCd0 = 0.032;
+constexpr double kInducedDrag = 1.4;
+constexpr double kRho0 = 1.225;
+constexpr double kScaleHeight = 7357.5;
+constexpr double kMass = 4837.9;
+// Table 6.2.
+constexpr double kClMax = 0.4;
+constexpr double kEntryAltitude = 111.3e3;
+constexpr double kCircularAltitude = 185.2e3;  // 100 nm
+constexpr double kEntrySpeed = 7847.291;
+constexpr double kEntryGamma = -0.55 * kPi / 180.0;
+constexpr double kFinalInclination = 5.0 * kPi / 180.0;
+constexpr double kHeatRateLimit = 280.0;  // BTU/ft²/s
+constexpr double kNominalDeorbit = 38.4256;  // ΔV1, m/s
+// Scales (6.16)–(6.17).
+constexpr double kLength = kEntryAltitude;
+constexpr double kTime = 14.1832;
+constexpr double kSpeed = kLength / kTime;
+const double kR = kEarthRadius / kLength;
+const double kMuS = kMu * kTime * kTime / (kLength * kLength * kLength);
+const double kAero = kRho0 * kArea * kLength / (2.0 * kMass);
+const double kHs = kLength / kScaleHeight;
+const double kHeatSpeed = kSpeed * std::sqrt(kEarthRadius / kMu);
+
+struct Aotv {
+  AotvOptions options;
+  static constexpr int kStates = 6;
+  static constexpr int kControls = 2;
+  static constexpr int kTerminal = 2;
+  int num_path() const { return options.heat_rate_limit ? 1 : 0; }
+
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i;
+    i.id = "aotv";
+    i.title = "AOTV aeroglide plane change under a heat-rate limit (chapter 6)";
+    i.source = "dissertation chapter 6";
+    i.state_names = {"h", "phi", "v", "gamma", "psi", "theta"};
+    i.control_names = {"c_l", "sigma"};
+    i.terminal_names = {"h - h0", "cos(phi)cos(psi) - cos(i_f)"};
+    if (options.heat_rate_limit) i.path_names = {"Qdot - Qdot_max"};
+    i.phases = {{"aeroglide", {0.0, 150.0}, {{0.0, kClMax}, {0.0, 2.0 * kPi}}, {}}};
+    i.initial_state = {1.0, 0.0, kEntrySpeed / kSpeed, kEntryGamma, 0.0, 0.0};
+    auto& s = i.shooting;
+    s.control = fieldguide::ControlKind::BSpline;
+    s.dimension = 15;
+    s.swarm_size = 300;
+    s.iterations = 100;
+    s.coefficients_per_control = 7;
+    s.coefficient_bounds = {{0.0, kClMax}, {0.0, 2.0 * kPi}};
+    s.fixed_degree = 3;  // cubic for both controls, no degree genes (D = 15)
+    s.time_search = {50.0, 120.0};
+    // Table 6.3 (c_l α1..α7, σ α1..α7) and τ_f; knot vector not given [A].
+    s.published_decision = {0.12766, 0.126922, 0.164337, 0.0608648, 0.289999, 0.324826, 0.132565,
+                            2.17851, 2.24912,  2.28148,  1.66691,   0.192458, 0.40649,  1.66062,
+                            78.7483};
+    i.field.extremals = 26;
+    i.field.box = {{0.9 * kNominalDeorbit, 1.1 * kNominalDeorbit}, {0.0, kPi / 180.0}};
+    i.field.box_names = {"delta_v1 (m/s)", "psi0 (rad)"};
+    i.field.method = "gpm";
+    i.field.nodes_per_extremal = 56;
+    i.kriging.regression = 1;
+    i.kriging.correlation = "exponential";
+    i.kriging.inputs = {"h", "phi", "v", "gamma", "psi"};
+    i.kriging.responses = {"c_l", "sigma", "t_go"};
+    i.kriging.theta_seed = {0.5124, 3.31e-2, 1.43e-2, 2, 1.8858};
+    i.kriging.p = 1456;
+    i.references = {{"tauf_pso", 78.7483, "Table 6.4"},   {"tauf_gpm", 78.5611, "Table 6.4"},
+                    {"vf_pso", 0.94999, "Table 6.4"},     {"vf_gpm", 0.950618, "Table 6.4"},
+                    {"psi1_pso", 0.0547962, "Table 6.4"}, {"psi2_pso", 0.0004767, "Table 6.4"},
+                    {"Qdot_max", kHeatRateLimit, "Table 6.2"},
+                    {"p", 1456, "Table 6.5"},            {"M_kB", 35.09, "Table 6.5"}};
+    i.notes = {"[A] swarm knot vector, penalty stages, inertia and bounds not given",
+               "[A] D = 15 leaves no room for degree genes: cubic splines fixed",
+               "[A] Table 6.2 entry and nominal delta-V1 differ slightly from (6.18)-(6.19)"};
+    if (!options.heat_rate_limit) i.notes.push_back("heat-rate limit removed (§6a)");
+    i.reported_objective_scale = -1.0;  // the seed reports v_s(τ_f) = −J
+    return i;
+  }
+
+  /// Entry state for a sampled (ΔV1, ψ0), per the chosen EntryMode.
+  std::vector<double> initial_state_from(std::span<const double> sample) const {
+    const EntryState e = aotv_entry_from_deorbit(sample[0]);
+    double v = e.speed, g = e.gamma;
+    if (options.entry == EntryMode::Increment) {
+      const EntryState nom = aotv_entry_from_deorbit(kNominalDeorbit);
+      v = kEntrySpeed + (e.speed - nom.speed);
+      g = kEntryGamma + (e.gamma - nom.gamma);
+    }
+    return {1.0, 0.0, v / kSpeed, g, sample[1], 0.0};
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    const T &h = x[0], &phi = x[1], &v = x[2], &gam = x[3], &psi = x[4];
+    const T &cl = u[0], &sigma = u[1];
+    const T rho = exp(-h * kHs);
+    const T r = kR + h;
+    const T lift = kAero * rho * cl * v * v;
+    const T drag = kAero * rho * (kCd0 + kInducedDrag * cl * cl) * v * v;
+    const T cg = cos(gam);
+    dx[0] = v * sin(gam);
+    dx[1] = v * cg * sin(psi) / r;
+    dx[2] = -drag - kMuS * sin(gam) / (r * r);
+    dx[3] = lift * cos(sigma) / v + (v / r - kMuS / (v * r * r)) * cg;
+    dx[4] = lift * sin(sigma) / (v * cg) - v * cg * cos(psi) * tan(phi) / r;
+    dx[5] = v * cg * cos(psi) / (r * cos(phi));
+  }
+  template <typename T>
+  T mayer(const T&, std::span<const T> xf, std::span<const T>) const {
+    return -xf[2];
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    using namespace fieldguide::math;
+    psi[0] = xf[0] - 1.0;
+    psi[1] = cos(xf[1]) * cos(xf[4]) - std::cos(kFinalInclination);
+  }
+  /// Stagnation-point heat rate Q̇ = 17600 √(ρ/ρ0) (v/√(μ/R⊕))^3.15 in BTU/ft²/s.
+  template <typename T>
+  void path(int, const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
+            std::span<T> c) const {
+    using namespace fieldguide::math;
+    if (!options.heat_rate_limit) return;
+    c[0] = 17600.0 * exp(-0.5 * kHs * x[0]) * pow(kHeatSpeed * x[2], 3.15) - kHeatRateLimit;
+  }
+};
+
+}  // namespace
+
+EntryState aotv_entry_from_deorbit(double delta_v1) {
+  const double rc = kEarthRadius + kCircularAltitude;
+  const double r0 = kEarthRadius + kEntryAltitude;
+  const double vc = std::sqrt(kMu / rc);
+  const double va = vc - delta_v1;  // speed after the de-orbit impulse at apogee
+  const double v0 = std::sqrt(va * va - 2.0 * kMu / rc + 2.0 * kMu / r0);
+  const double cos_g = std::min(1.0, rc * va / (r0 * v0));
+  return {v0, -std::acos(cos_g)};
+}
+
+fieldguide::Problem make_aotv(AotvOptions options) { return fieldguide::Problem{Aotv{options}}; }
+
+}  // namespace seed

@@ -1,0 +1,94 @@
+// 3.4 B-727 maximum-altitude climbing turn (Bryson): 90° heading change in
+// t_f = 2.4 (≈ 24 s), ending a little above stall speed. Forces are in units
+// of the weight; V in √(g l), lengths in l = 3253 ft, time in √(l/g).
+#include <cmath>
+#include <numbers>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kThrustAngle = 2.0 * kPi / 180.0;  // ε: thrust axis vs zero-lift axis
+constexpr double kAlphaBreak = 12.0 * kPi / 180.0;  // lift curve break
+constexpr double kFinalTime = 2.4;
+
+struct B727Climb {
+  LiftLaw lift = LiftLaw::Linear;
+  static constexpr int kStates = 6;
+  static constexpr int kControls = 2;
+  static constexpr int kTerminal = 2;
+
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i;
+    i.id = "b727-climb";
+    i.title = "B-727 maximum-altitude climbing turn (§3.4)";
+    i.source = "dissertation §3.4";
+    i.state_names = {"V", "gamma", "psi", "h", "x", "y"};
+    i.control_names = {"alpha", "sigma"};
+    i.terminal_names = {"V - 0.6", "psi - pi/2"};
+    i.phases = {{"climb", fieldguide::Interval::fixed(kFinalTime),
+                 {{-kPi / 2, kPi / 2}, {0.0, kPi}}, {}}};
+    i.initial_state = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    auto& s = i.shooting;
+    s.control = fieldguide::ControlKind::BSpline;
+    s.dimension = 14;
+    s.swarm_size = 200;
+    s.iterations = 100;
+    s.inertia = fieldguide::InertiaKind::Random;
+    s.penalty_stages = std::array<double, 4>{10, 20, 100, 300};
+    s.coefficients_per_control = 6;
+    s.coefficient_bounds = {{-kPi / 2, kPi / 2}, {0.0, kPi}};
+    s.degree_gene = {-2.0, 1.0};
+    s.knots[3] = {0, 0, 0, 0, 0.25, 0.5, 1, 1, 1, 1};
+    i.collocation_nodes = 40;
+    i.references = {{"J_pso", -0.5128, "Table 3.6"},   {"J_snopt", -0.5131, "Table 3.6"},
+                    {"psi1_pso", 0.0029, "Table 3.6"}, {"psi2_pso", 0.0003, "Table 3.6"}};
+    i.notes = {
+        "[A][R] lift above 12 deg printed linear in (alpha - 12 deg); Bryson's code uses the square",
+        "Table 3.5 is garbled and does not reproduce the reported terminal state"};
+    if (lift == LiftLaw::Quadratic) i.notes.push_back("lift law: quadratic (option)");
+    return i;
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    const T &V = x[0], &gam = x[1], &psi = x[2];
+    const T &alpha = u[0], &sigma = u[1];
+    const T thrust = 0.2476 - 0.04312 * V + 0.008392 * V * V;
+    const T drag = (0.07351 - 0.08617 * alpha + 1.996 * alpha * alpha) * V * V;
+    T cl = 0.1667 + 6.231 * alpha;
+    if (alpha > kAlphaBreak) {
+      const T excess = alpha - kAlphaBreak;
+      cl = cl - 21.65 * (lift == LiftLaw::Linear ? excess : excess * excess);
+    }
+    const T liftf = cl * V * V;
+    const T normal = thrust * sin(alpha + kThrustAngle) + liftf;
+    dx[0] = thrust * cos(alpha + kThrustAngle) - drag - sin(gam);
+    dx[1] = (normal * cos(sigma) - cos(gam)) / V;
+    dx[2] = normal * sin(sigma) / (V * cos(gam));
+    dx[3] = V * sin(gam);
+    dx[4] = V * cos(gam) * cos(psi);
+    dx[5] = V * cos(gam) * sin(psi);
+  }
+  template <typename T>
+  T mayer(const T&, std::span<const T> xf, std::span<const T>) const {
+    return -xf[3];
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 0.6;
+    psi[1] = xf[2] - kPi / 2;
+  }
+};
+
+}  // namespace
+
+fieldguide::Problem make_b727_climb(B727Options options) {
+  return fieldguide::Problem{B727Climb{options.lift}};
+}
+
+}  // namespace seed

@@ -1,0 +1,99 @@
+// 5.4 Hypersonic cruise vehicle with two no-fly zones (Jorris & Cobb): level
+// flight at constant altitude on a flat Earth, constant deceleration, bank
+// limited to 20°. x, y are longitude and latitude in radians ([R] problems.md).
+#include <cmath>
+#include <numbers>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kDeceleration = -0.01029;  // α (scaled)
+constexpr double kControlWeight = 0.8;      // ε in J = τ_f + ε ∫ w²
+const double kTanBankMax = std::tan(20.0 * std::numbers::pi / 180.0);
+
+struct Zone {
+  double x, y, radius;
+};
+
+struct HcvNoFly {
+  static constexpr int kStates = 4;
+  static constexpr int kControls = 1;
+  static constexpr int kTerminal = 2;
+  static constexpr int kPath = 2;
+
+  double xf = dms(29, 34), yf = dms(33, 46);
+  Zone zone1{-dms(40, 6.6), dms(34, 22.8), 0.1};
+  Zone zone2{dms(11, 3), dms(22, 39), 0.25};
+
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i;
+    i.id = "hcv-no-fly";
+    i.title = "Hypersonic cruise vehicle around two no-fly zones (§5.4)";
+    i.source = "dissertation §5.4";
+    i.state_names = {"x", "y", "v", "psi"};
+    i.control_names = {"w"};
+    i.terminal_names = {"x - x_f", "y - y_f"};
+    i.path_names = {"C1 (no-fly zone 1)", "C2 (no-fly zone 2)"};
+    i.phases = {{"cruise", {0.0, 20.0}, {{-1.0, 1.0}}, {}}};
+    const double x0 = -dms(80, 38), y0 = dms(28, 34), v0 = 0.292;
+    i.initial_state = {x0, y0, v0, 0.0};
+    i.field.box = {{x0 - dms(4), x0 + dms(4)},
+                   {y0 - dms(1.4), y0 + dms(1.4)},
+                   {0.95 * v0, 1.05 * v0},
+                   {-dms(2), dms(2)}};
+    i.field.box_names = {"x", "y", "v", "psi"};
+    i.field.method = "gpm";
+    i.kriging.regression = 0;
+    i.kriging.correlation = "gaussian";
+    i.kriging.inputs = {"x", "y", "v", "psi"};
+    i.kriging.responses = {"w", "t_go"};
+    i.kriging.theta_seed = {0.0569, 0.0502, 0.0025, 0.0025};
+    i.kriging.p = 1386;
+    i.references = {{"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"},
+                    {"M_kB", 22.19, "Table 5.8"}};
+    i.notes = {"[R] x, y = longitude, latitude in radians",
+               "[A] the speed floor V_min is never active and not imposed"};
+    return i;
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    dx[0] = x[2] * cos(x[3]);
+    dx[1] = x[2] * sin(x[3]);
+    dx[2] = T(kDeceleration);
+    dx[3] = kTanBankMax * u[0] / x[2];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return kControlWeight * u[0] * u[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf_, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf_[0] - xf;
+    psi[1] = xf_[1] - yf;
+  }
+  /// C_i = r_i² − (x − x_ci)² − (y − y_ci)² ≤ 0: outside the cylinder.
+  template <typename T>
+  void path(int, const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
+            std::span<T> c) const {
+    const Zone* zones[2] = {&zone1, &zone2};
+    for (int k = 0; k < 2; ++k) {
+      const T dx = x[0] - zones[k]->x, dy = x[1] - zones[k]->y;
+      c[k] = zones[k]->radius * zones[k]->radius - dx * dx - dy * dy;
+    }
+  }
+};
+
+}  // namespace
+
+fieldguide::Problem make_hcv_no_fly() { return fieldguide::Problem{HcvNoFly{}}; }
+
+}  // namespace seed

@@ -1,0 +1,73 @@
+// 5.2 Minimum-time orbit-insertion guidance (Bryson & Ho): flat Earth,
+// constant gravity and thrust acceleration; reach altitude Y_f with
+// horizontal speed U_f and no vertical speed.
+#include <cmath>
+#include <numbers>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kThrust = 2.0;  // a
+constexpr double kGravity = 1.0;
+constexpr double kTargetAltitude = 0.4;
+constexpr double kTargetSpeed = 2.0;
+
+struct OrbitInsertion {
+  static constexpr int kStates = 4;
+  static constexpr int kControls = 1;
+  static constexpr int kTerminal = 3;
+
+  fieldguide::ProblemInfo info() const {
+    using std::numbers::pi;
+    fieldguide::ProblemInfo i;
+    i.id = "orbit-insertion";
+    i.title = "Minimum-time orbit insertion, flat Earth, feedback by kriging (§5.2)";
+    i.source = "dissertation §5.2";
+    i.state_names = {"X", "Y", "U", "V"};
+    i.control_names = {"beta"};
+    i.terminal_names = {"Y - Y_f", "U - U_f", "V"};
+    i.phases = {{"ascent", {0.0, 10.0}, {{-pi, pi}}, {}}};
+    i.initial_state = {0.0, 0.0, 0.0, 0.0};
+    i.field.extremals = 21;
+    i.field.box = {{0.0, 0.2}, {0.0, 0.1}, {0.0, 0.0}, {0.0, 0.0}};
+    i.field.box_names = {"X", "Y", "U", "V"};
+    i.field.method = "chebyshev-pseudospectral";
+    i.field.nodes_per_extremal = 30;
+    i.kriging.regression = 2;
+    i.kriging.correlation = "spline";
+    i.kriging.inputs = {"Y", "U", "V"};
+    i.kriging.responses = {"beta", "t_go"};
+    i.kriging.theta_seed = {3.85e-4, 0.0303, 0.0081};
+    i.kriging.p = 630;
+    i.references = {{"p", 630, "Table 5.3"}, {"M_kB", 9.92, "Table 5.3"}};
+    return i;
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    dx[0] = x[2];
+    dx[1] = x[3];
+    dx[2] = kThrust * cos(u[0]);
+    dx[3] = kThrust * sin(u[0]) - kGravity;
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[1] - kTargetAltitude;
+    psi[1] = xf[2] - kTargetSpeed;
+    psi[2] = xf[3];
+  }
+};
+
+}  // namespace
+
+fieldguide::Problem make_orbit_insertion() { return fieldguide::Problem{OrbitInsertion{}}; }
+
+}  // namespace seed

@@ -1,0 +1,82 @@
+// 5.3 Minimum-time orbit-transfer guidance (Bryson & Ho): planar transfer
+// between circular orbits with constant thrust and mass flow (m0 = 1),
+// r_f = 1.5237 (Earth → Mars radius ratio). Non-autonomous: the mass depends on t.
+#include <cmath>
+#include <numbers>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kThrust = 0.1405;
+constexpr double kMassFlow = 0.07487;
+constexpr double kInitialMass = 1.0;  // [R] Bryson & Ho's normalization
+constexpr double kTargetRadius = 1.5237;
+
+struct OrbitTransfer {
+  static constexpr int kStates = 3;
+  static constexpr int kControls = 1;
+  static constexpr int kTerminal = 3;
+
+  fieldguide::ProblemInfo info() const {
+    using std::numbers::pi;
+    fieldguide::ProblemInfo i;
+    i.id = "orbit-transfer";
+    i.title = "Minimum-time low-thrust orbit transfer r 1 -> 1.5237, time-varying mass (§5.3)";
+    i.source = "dissertation §5.3";
+    i.state_names = {"r", "u", "v"};
+    i.control_names = {"alpha"};
+    i.terminal_names = {"r - r_f", "u", "v - sqrt(mu/r)"};
+    i.phases = {{"transfer", {0.0, 10.0}, {{-pi, pi}}, {}}};
+    i.initial_state = {1.0, 0.0, 1.0};
+    i.autonomous = false;
+    i.field.extremals = 21;
+    i.field.box = {{1.0, 1.1}};
+    i.field.box_names = {"r0"};
+    i.field.method = "indirect";
+    i.field.nodes_per_extremal = 52;
+    i.kriging.regression = 2;
+    i.kriging.correlation = "linear";
+    i.kriging.inputs = {"r", "u", "v", "t"};
+    i.kriging.responses = {"alpha", "t_go"};
+    i.kriging.theta_seed = {0.0168, 1.2986, 3.0844e-4, 2.394};
+    i.kriging.p = 1092;
+    i.references = {{"p", 1092, "Table 5.5"}, {"M_kB", 17.71, "Table 5.5"}};
+    i.notes = {"[R] m0 = 1 (not stated)", "[A] order of the theta components not stated"};
+    return i;
+  }
+
+  /// Circular start at the sampled radius: u0 = 0, v0 = √(μ/r0).
+  std::vector<double> initial_state_from(std::span<const double> sample) const {
+    return {sample[0], 0.0, std::sqrt(1.0 / sample[0])};
+  }
+
+  template <typename T>
+  void dynamics(int, const T& t, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    const T &r = x[0], &ur = x[1], &v = x[2];
+    const T accel = kThrust / (kInitialMass - kMassFlow * t);
+    dx[0] = ur;
+    dx[1] = v * v / r - 1.0 / (r * r) + accel * sin(u[0]);
+    dx[2] = -ur * v / r + accel * cos(u[0]);
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    using namespace fieldguide::math;
+    psi[0] = xf[0] - kTargetRadius;
+    psi[1] = xf[1];
+    psi[2] = xf[2] - sqrt(1.0 / xf[0]);
+  }
+};
+
+}  // namespace
+
+fieldguide::Problem make_orbit_transfer() { return fieldguide::Problem{OrbitTransfer{}}; }
+
+}  // namespace seed

@@ -1,0 +1,85 @@
+// 5.6 Orbital pursuit-evasion game (Horie & Conway): two constant-thrust
+// spacecraft in coplanar orbits; P (lower orbit, A_P = 0.05) minimizes the
+// capture time, E (A_E = 0.0025) maximizes it. Capture: equal radius and angle.
+#include <cmath>
+#include <numbers>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kPursuerThrust = 0.05;
+constexpr double kEvaderThrust = 0.0025;
+constexpr double kEvaderRadius = 1.08;
+
+struct OrbitalPursuit {
+  static constexpr int kStates = 8;
+  static constexpr int kControls = 2;
+  static constexpr int kTerminal = 2;
+
+  fieldguide::ProblemInfo info() const {
+    using std::numbers::pi;
+    fieldguide::ProblemInfo i;
+    i.id = "orbital-pursuit";
+    i.title = "Orbital pursuit-evasion game between two thrusting spacecraft (§5.6)";
+    i.source = "dissertation §5.6";
+    i.state_names = {"r_P", "u_P", "v_P", "theta_P", "r_E", "u_E", "v_E", "theta_E"};
+    i.control_names = {"alpha_P", "alpha_E"};
+    i.terminal_names = {"r_P - r_E", "theta_P - theta_E"};
+    i.phases = {{"engagement", {0.0, 20.0}, {{-pi, pi}, {-pi, pi}}, {}}};
+    i.initial_state = initial_state_from(std::vector<double>{1.0, dms(20)});
+    i.control_player = {0, 1};
+    i.state_player = {0, 0, 0, 0, 1, 1, 1, 1};
+    i.field.extremals = 21;
+    i.field.box = {{1.0, 1.02}, {dms(15), dms(25)}};
+    i.field.box_names = {"r_P0", "theta_E0"};
+    i.field.method = "indirect";
+    i.field.nodes_per_extremal = 61;
+    i.kriging.regression = 1;
+    i.kriging.correlation = "spline";
+    i.kriging.inputs = i.state_names;
+    i.kriging.responses = {"alpha_P", "alpha_E", "t_go"};
+    i.kriging.theta_seed = {0.1035, 0.0568, 0.0312, 2, 1.6673, 0.0052, 0.0031, 1.9445};
+    i.kriging.p = 1281;
+    i.references = {{"p", 1281, "Table 5.12"}, {"M_kB", 30.86, "Table 5.12"}};
+    i.notes = {"[R] box r_P0 in [1, 1.02], theta_E0 in [15, 25] deg, r_E0 = 1.08"};
+    return i;
+  }
+
+  /// Circular orbits at the sampled pursuer radius and evader angle.
+  std::vector<double> initial_state_from(std::span<const double> sample) const {
+    const double rp = sample[0];
+    return {rp, 0.0, std::sqrt(1.0 / rp), 0.0,
+            kEvaderRadius, 0.0, std::sqrt(1.0 / kEvaderRadius), sample[1]};
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    const double thrust[2] = {kPursuerThrust, kEvaderThrust};
+    for (int k = 0; k < 2; ++k) {
+      const T &r = x[4 * k], &ur = x[4 * k + 1], &v = x[4 * k + 2];
+      dx[4 * k] = ur;
+      dx[4 * k + 1] = v * v / r - 1.0 / (r * r) + thrust[k] * sin(u[k]);
+      dx[4 * k + 2] = -ur * v / r + thrust[k] * cos(u[k]);
+      dx[4 * k + 3] = v / r;
+    }
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - xf[4];
+    psi[1] = xf[3] - xf[7];
+  }
+};
+
+}  // namespace
+
+fieldguide::Problem make_orbital_pursuit() { return fieldguide::Problem{OrbitalPursuit{}}; }
+
+}  // namespace seed

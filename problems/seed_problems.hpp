@@ -1,0 +1,84 @@
+// The seed dissertation's test problems, each written in its own file against
+// the public API only — exactly as a user writes a problem of their own.
+//
+// Every factory returns a fieldguide::Problem carrying the seed's settings
+// (swarm sizes, knots, bounds, uncertainty box, kriging choices, reference
+// figures) in its info(), so solvers take their defaults from the problem.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+
+namespace seed {
+
+// ---- options for the spec's [A] choices (defaults = the spec's reading) ----
+
+/// 3.4 lift above 12°: the printed law is linear in (α − 12°); Bryson's own
+/// code uses the square.
+enum class LiftLaw { Linear, Quadratic };
+struct B727Options {
+  LiftLaw lift = LiftLaw::Linear;
+};
+
+/// 3.5 exhaust velocity: printed 0.15, which cannot reproduce the published
+/// solution; 1.5 does (problems.md §3.5).
+struct MultiburnOptions {
+  double exhaust_velocity = 1.5;
+};
+
+/// 6: how a sampled de-orbit impulse sets the entry state (problems.md §6b).
+enum class EntryMode {
+  Increment,  ///< Table 6.2 entry plus the change that (6.18)–(6.19) predict
+  Absolute    ///< entry state straight from (6.18)–(6.19)
+};
+struct AotvOptions {
+  bool heat_rate_limit = true;  ///< false: the unconstrained problem of §6a
+  EntryMode entry = EntryMode::Increment;
+};
+
+struct AckleyOptions {
+  int dimension = 2;
+};
+
+// ---- factories ----
+fieldguide::Problem make_ackley(AckleyOptions options = {});
+fieldguide::Problem make_ackley_constrained();
+fieldguide::Problem make_max_energy_orbit();
+fieldguide::Problem make_solar_sail();
+fieldguide::Problem make_b727_climb(B727Options options = {});
+fieldguide::Problem make_multiburn_transfer(MultiburnOptions options = {});
+fieldguide::Problem make_two_link_arm();
+fieldguide::Problem make_orbit_insertion();
+fieldguide::Problem make_orbit_transfer();
+fieldguide::Problem make_hcv_no_fly();
+fieldguide::Problem make_ballistic_pursuit();
+fieldguide::Problem make_orbital_pursuit();
+fieldguide::Problem make_aotv(AotvOptions options = {});
+
+/// AOTV entry state [h, φ, v (m/s), γ (rad)] for a de-orbit impulse ΔV1 (m/s)
+/// from energy and angular momentum conservation, Eqs. (6.18)–(6.19).
+struct EntryState {
+  double speed;   ///< m/s
+  double gamma;   ///< rad (negative: descending)
+};
+EntryState aotv_entry_from_deorbit(double delta_v1);
+
+struct Entry {
+  std::string id;
+  std::string title;
+  std::function<fieldguide::Problem()> make;
+};
+/// All seed problems in the order of the dissertation.
+std::vector<Entry> seed_problems();
+/// Looks an id up; throws fieldguide::Error listing the known ids.
+fieldguide::Problem make_seed_problem(const std::string& id);
+
+/// Degrees (and minutes) to radians: dms(80, 38) = 80°38′.
+inline double dms(double degrees, double minutes = 0.0) {
+  return (degrees + minutes / 60.0) * 3.14159265358979323846 / 180.0;
+}
+
+}  // namespace seed

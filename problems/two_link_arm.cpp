@@ -1,0 +1,83 @@
+// 3.6 Minimum-time control of a two-link robotic arm (Lee; Luus), tip mass
+// ratio χ = M/m = 1, normalized torques |u| ≤ 1, rest-to-rest manoeuvre.
+#include <cmath>
+
+#include "problems/seed_problems.hpp"
+
+namespace seed {
+namespace {
+
+constexpr double kChi = 1.0;
+
+struct TwoLinkArm {
+  static constexpr int kStates = 4;
+  static constexpr int kControls = 2;
+  static constexpr int kTerminal = 4;
+
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i;
+    i.id = "two-link-arm";
+    i.title = "Minimum-time two-link robotic arm, bang-bang structure chosen by the swarm (§3.6)";
+    i.source = "dissertation §3.6";
+    i.state_names = {"x1", "x2", "x3", "x4"};
+    i.control_names = {"u1", "u2"};
+    i.terminal_names = {"x1", "x2", "x3 - 0.5", "x4 - 0.522"};
+    i.phases = {{"move", {0.0, 10.0}, {{-1.0, 1.0}, {-1.0, 1.0}}, {}}};
+    i.initial_state = {0.0, 0.0, 0.5, 0.0};
+    auto& s = i.shooting;
+    s.control = fieldguide::ControlKind::BangBang;
+    s.dimension = 11;  // 2 × (s_val, n_s, 3 switching times) + t_f; the seed reports D = 8 used
+    s.swarm_size = 500;
+    s.iterations = 100;
+    s.inertia = fieldguide::InertiaKind::Random;
+    s.penalty_stages = std::array<double, 4>{100, 200, 400, 800};
+    s.max_switches = 3;
+    s.time_search = {0.0, 4.0};
+    // Table 3.9 ordered [| s_val1, n_s1, s_val2, n_s2 | u1 t_sw1..3, u2 t_sw1..3, t_f];
+    // unused switching times stored as 0.
+    s.published_decision = {0.08749, -0.9684, 0.1145, 0.6152, 1.490, 0.0,
+                            0.0,     0.9450,  2.637,  0.0,    2.993};
+    i.collocation_nodes = 50;
+    i.references = {{"tf_pso", 2.993, "Table 3.10"},
+                    {"tf_snopt", 2.982, "Table 3.10"},
+                    {"psi1_pso", 0.002697, "Table 3.10"},
+                    {"psi2_pso", 0.0009684, "Table 3.10"},
+                    {"psi3_pso", 0.00002178, "Table 3.10"},
+                    {"psi4_pso", 0.0006451, "Table 3.10"}};
+    i.notes = {"search bounds for switching times and t_f are not given (chosen here)"};
+    return i;
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    constexpr double a = kChi + 0.5, b = kChi + 1.0 / 3.0, c = kChi + 4.0 / 3.0;
+    const T s3 = sin(x[2]), c3 = cos(x[2]);
+    const T delta = 7.0 / 36.0 + 2.0 * kChi / 3.0 + a * a * s3 * s3;
+    const T du = u[0] - u[1];
+    dx[0] = (s3 * (c3 * a * a * x[0] * x[0] + b * a * x[1] * x[1]) + b * du - a * u[1] * c3) /
+            delta;
+    dx[1] = -(s3 * (c * a * x[0] * x[0] + c3 * a * a * x[1] * x[1]) + a * c3 * du - c * u[1]) /
+            delta;
+    dx[2] = x[1] - x[0];
+    dx[3] = x[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+    psi[1] = xf[1];
+    psi[2] = xf[2] - 0.5;
+    psi[3] = xf[3] - 0.522;
+  }
+};
+
+}  // namespace
+
+fieldguide::Problem make_two_link_arm() { return fieldguide::Problem{TwoLinkArm{}}; }
+
+}  // namespace seed

@@ -1,0 +1,17 @@
+// Internal: one function per subcommand, registered on the CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <ostream>
+
+namespace fieldguide::app {
+
+/// A subcommand's action, run after parsing; returns the exit code.
+using Action = std::function<int(std::ostream& out, std::ostream& err)>;
+
+void add_list_command(CLI::App& app, Action& action);
+void add_simulate_command(CLI::App& app, Action& action);
+void add_replay_command(CLI::App& app, Action& action);
+
+}  // namespace fieldguide::app

@@ -1,0 +1,38 @@
+#include "output.hpp"
+
+#include <cmath>
+
+namespace fieldguide::app {
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r) {
+  nlohmann::json j;
+  j["problem"] = problem.id();
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  j["final_time"] = r.final_time;
+  j["final_state"] = r.final_state;
+  j["state_names"] = problem.info().state_names;
+  j["objective"] = r.objective;
+  j["reported_objective"] = problem.info().reported_objective_scale * r.objective;
+  j["terminal_residual"] = r.terminal;
+  j["terminal_names"] = problem.info().terminal_names;
+  j["terminal_inequality"] = r.terminal_inequality;
+  j["path_max"] = r.path_max;
+  j["path_names"] = problem.info().path_names;
+  j["integrator"] = {{"steps", r.stats.steps},
+                     {"rejected", r.stats.rejected},
+                     {"evaluations", r.stats.evaluations}};
+  return j;
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  write_file_atomic(path, j.dump(2) + "\n");
+}
+
+}  // namespace fieldguide::app

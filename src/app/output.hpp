@@ -1,0 +1,21 @@
+// Internal: shared output helpers for the subcommands.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fieldguide/core/io.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
+
+namespace fieldguide::app {
+
+/// JSON object with the outcome of a simulation (keys documented in docs/cli.md).
+nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r);
+/// Writes pretty JSON atomically.
+void write_json(const std::string& path, const nlohmann::json& j);
+/// Max |Ψ_i|.
+double max_abs(const std::vector<double>& v);
+
+}  // namespace fieldguide::app

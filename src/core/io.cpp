@@ -1,0 +1,220 @@
+#include "fieldguide/core/io.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "fieldguide/core/error.hpp"
+
+namespace fieldguide {
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir))
+    throw Error("cannot write '" + path.string() + "': directory '" + dir.string() +
+                    "' does not exist",
+                "create the directory first or choose another output path");
+  std::string tmp_name = ".";
+  tmp_name += path.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = dir / tmp_name;
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f)
+    throw Error("cannot write '" + path.string() + "': " + std::strerror(errno),
+                "check that the directory is writable");
+  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
+                  std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
+  const int err = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw Error("cannot write '" + path.string() + "': " + std::strerror(err ? err : EIO),
+                "check free disk space and permissions; nothing was written");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error("cannot write '" + path.string() + "': " + ec.message());
+  }
+}
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+std::string trim(std::string_view s) {
+  std::size_t a = 0, b = s.size();
+  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r' || s[a] == '"')) ++a;
+  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r' || s[b - 1] == '"')) --b;
+  return std::string(s.substr(a, b - a));
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (;;) {
+    std::size_t comma = line.find(',', start);
+    cells.push_back(trim(std::string_view(line).substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+}  // namespace
+
+CsvTable parse_csv(const std::string& text, const std::string& source) {
+  CsvTable table;
+  table.source = source;
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> cells = split(line);
+    if (table.columns.empty()) {
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (cells[i].empty())
+          throw Error(source + ":" + std::to_string(lineno) + ": header column " +
+                      std::to_string(i + 1) + " has no name");
+      table.columns = std::move(cells);
+      continue;
+    }
+    if (cells.size() != table.columns.size())
+      throw Error(source + ":" + std::to_string(lineno) + ": " + std::to_string(cells.size()) +
+                  " cells, the header has " + std::to_string(table.columns.size()));
+    std::vector<double> row(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const std::string& c = cells[i];
+      const char* first = c.data();
+      const char* last = c.data() + c.size();
+      auto [ptr, ec] = std::from_chars(first, last, row[i]);
+      if (c.empty() || ec != std::errc() || ptr != last)
+        throw Error(source + ":" + std::to_string(lineno) + ": column '" + table.columns[i] +
+                    "': '" + c + "' is not a number");
+    }
+    table.rows.push_back(std::move(row));
+  }
+  if (table.columns.empty()) throw Error(source + ": empty file (no header row)");
+  return table;
+}
+
+CsvTable read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read '" + path.string() + "': " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_csv(ss.str(), path.string());
+}
+
+namespace {
+std::string fmt(double v) {
+  char buf[32];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, p);
+}
+}  // namespace
+
+std::string trajectory_to_csv(const Trajectory& traj) {
+  std::string out = "phase,t";
+  auto cell = [&out](const std::string& s) {
+    out += ',';
+    out += s;
+  };
+  for (const auto& n : traj.state_names()) cell(n);
+  for (const auto& n : traj.control_names()) cell(n);
+  if (traj.has_costates())
+    for (const auto& n : traj.state_names()) {
+      out += ",lambda_";
+      out += n;
+    }
+  out += '\n';
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    out += std::to_string(traj.phase(i));
+    cell(fmt(traj.time(i)));
+    for (double v : traj.state(i)) cell(fmt(v));
+    for (double v : traj.control(i)) cell(fmt(v));
+    for (double v : traj.costate(i)) cell(fmt(v));
+    out += '\n';
+  }
+  return out;
+}
+
+nlohmann::json trajectory_to_json(const Trajectory& traj) {
+  nlohmann::json j;
+  j["state_names"] = traj.state_names();
+  j["control_names"] = traj.control_names();
+  j["t"] = traj.times();
+  std::vector<int> phases(traj.size());
+  nlohmann::json x = nlohmann::json::array(), u = nlohmann::json::array(),
+                 l = nlohmann::json::array();
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    phases[i] = traj.phase(i);
+    auto xs = traj.state(i);
+    auto us = traj.control(i);
+    x.push_back(std::vector<double>(xs.begin(), xs.end()));
+    u.push_back(std::vector<double>(us.begin(), us.end()));
+    if (traj.has_costates()) {
+      auto ls = traj.costate(i);
+      l.push_back(std::vector<double>(ls.begin(), ls.end()));
+    }
+  }
+  j["phase"] = phases;
+  j["states"] = x;
+  j["controls"] = u;
+  if (traj.has_costates()) j["costates"] = l;
+  return j;
+}
+
+Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::string>& control_names) {
+  const int it = table.column("t");
+  if (it < 0) throw Error(table.source + ": no column 't' (time) in the header");
+  const int iphase = table.column("phase");
+  std::vector<int> cols;
+  std::string missing;
+  for (const auto& n : control_names) {
+    int c = table.column(n);
+    if (c < 0) missing += (missing.empty() ? "" : ", ") + n;
+    cols.push_back(c);
+  }
+  if (!missing.empty()) {
+    std::string expected;
+    for (const auto& n : control_names) expected += "," + n;
+    throw Error(table.source + ": missing control column(s) " + missing,
+                "the header must be t" + expected + " (and optionally phase)");
+  }
+  if (table.rows.empty()) throw Error(table.source + ": no data rows");
+  Trajectory traj({}, control_names);
+  std::vector<double> u(control_names.size());
+  double prev_t = -std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    for (std::size_t k = 0; k < cols.size(); ++k) u[k] = row[cols[k]];
+    const int ph = iphase >= 0 ? static_cast<int>(row[iphase]) : 0;
+    if (row[it] < prev_t)
+      throw Error(table.source + ": data row " + std::to_string(r + 1) + ": t = " +
+                  std::to_string(row[it]) + " is before the previous row");
+    prev_t = row[it];
+    traj.append(ph, row[it], {}, u);
+  }
+  return traj;
+}
+
+}  // namespace fieldguide

@@ -1,0 +1,136 @@
+#include "fieldguide/core/problem.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace fieldguide {
+namespace {
+
+void check_names(std::vector<std::string>& names, int n, const char* field, const char* prefix,
+                 const std::string& id) {
+  if (names.empty()) {
+    for (int i = 0; i < n; ++i) names.push_back(prefix + std::to_string(i + 1));
+    return;
+  }
+  if (static_cast<int>(names.size()) != n) {
+    std::ostringstream os;
+    os << "problem '" << id << "': info()." << field << " has " << names.size()
+       << " entries but the problem declares " << n;
+    throw Error(os.str(), "make the names match the size constants (kStates, kControls, ...)");
+  }
+}
+
+void check_bounds(const std::vector<Interval>& b, int n, const std::string& where) {
+  if (!b.empty() && static_cast<int>(b.size()) != n)
+    throw Error(where + " has " + std::to_string(b.size()) + " entries, expected " +
+                std::to_string(n) + " (or none for unbounded)");
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (std::isnan(b[i].lower) || std::isnan(b[i].upper) || b[i].lower > b[i].upper)
+      throw Error(where + "[" + std::to_string(i) + "] is not an interval (lower > upper or NaN)");
+}
+
+void validate_impl(const ProblemInfo& info, const ProblemSizes& s) {
+  const std::string id = info.id.empty() ? std::string("<no id>") : info.id;
+  if (info.id.empty()) throw Error("problem info has an empty id", "set info().id");
+  if (s.states < 0 || s.controls < 0 || s.parameters < 0 || s.terminal < 0 ||
+      s.terminal_inequality < 0 || s.path < 0)
+    throw Error("problem '" + id + "': a size is negative");
+  if (s.states > 0) {
+    if (info.phases.empty())
+      throw Error("problem '" + id + "' has states but no phases",
+                  "add at least one PhaseInfo to info().phases");
+    if (static_cast<int>(info.initial_state.size()) != s.states)
+      throw Error("problem '" + id + "': initial_state has " +
+                  std::to_string(info.initial_state.size()) + " entries, expected " +
+                  std::to_string(s.states));
+    for (double v : info.initial_state)
+      if (!std::isfinite(v)) throw Error("problem '" + id + "': initial_state is not finite");
+  }
+  for (std::size_t k = 0; k < info.phases.size(); ++k) {
+    const auto& ph = info.phases[k];
+    const std::string where = "problem '" + id + "': phases[" + std::to_string(k) + "]";
+    check_bounds(ph.control_bounds, s.controls, where + ".control_bounds");
+    check_bounds(ph.state_bounds, s.states, where + ".state_bounds");
+    if (ph.duration.lower < 0 || ph.duration.lower > ph.duration.upper)
+      throw Error(where + ".duration must satisfy 0 <= lower <= upper");
+  }
+  check_bounds(info.parameter_bounds, s.parameters, "problem '" + id + "': parameter_bounds");
+  if (!info.field.box_names.empty() && info.field.box_names.size() != info.field.box.size())
+    throw Error("problem '" + id + "': field.box_names and field.box differ in length");
+  check_bounds(info.field.box, static_cast<int>(info.field.box.size()),
+               "problem '" + id + "': field.box");
+  if (!info.control_player.empty() && static_cast<int>(info.control_player.size()) != s.controls)
+    throw Error("problem '" + id + "': control_player needs one entry per control");
+  if (!info.state_player.empty() && static_cast<int>(info.state_player.size()) != s.states)
+    throw Error("problem '" + id + "': state_player needs one entry per state");
+}
+
+void fill_default_names(ProblemInfo& info, const ProblemSizes& s) {
+  const std::string& id = info.id;
+  check_names(info.state_names, s.states, "state_names", "x", id);
+  check_names(info.control_names, s.controls, "control_names", "u", id);
+  check_names(info.parameter_names, s.parameters, "parameter_names", "p", id);
+  check_names(info.terminal_names, s.terminal, "terminal_names", "psi", id);
+  check_names(info.terminal_inequality_names, s.terminal_inequality, "terminal_inequality_names",
+              "g", id);
+  check_names(info.path_names, s.path, "path_names", "c", id);
+}
+
+}  // namespace
+
+void validate(const ProblemInfo& info, const ProblemSizes& sizes) { validate_impl(info, sizes); }
+
+void Problem::finish() {
+  info_ = impl_->info();
+  sizes_ = impl_->sizes();
+  has_lagrange_ = impl_->has_lagrange();
+  has_mayer_ = impl_->has_mayer();
+  fill_default_names(info_, sizes_);
+  validate(info_, sizes_);
+  if (!impl_->has_initial_state_map() && !info_.field.box.empty() &&
+      static_cast<int>(info_.field.box.size()) != sizes_.states)
+    throw Error("problem '" + info_.id + "': field.box has " +
+                    std::to_string(info_.field.box.size()) + " intervals but there are " +
+                    std::to_string(sizes_.states) + " states",
+                "give one interval per state, or define initial_state_from(sample)");
+}
+
+Problem Problem::with_info(ProblemInfo info) const {
+  fill_default_names(info, sizes_);
+  validate(info, sizes_);
+  Problem copy = *this;
+  copy.info_ = std::move(info);
+  return copy;
+}
+
+std::vector<double> Problem::initial_state_from(std::span<const double> sample) const {
+  if (sample.size() != info_.field.box.size())
+    throw Error("problem '" + info_.id + "': a box sample needs " +
+                std::to_string(info_.field.box.size()) + " values, got " +
+                std::to_string(sample.size()));
+  std::vector<double> x0 = impl_->initial_state_from(sample);
+  if (static_cast<int>(x0.size()) != sizes_.states)
+    throw Error("problem '" + info_.id + "': initial_state_from returned " +
+                std::to_string(x0.size()) + " values, expected " + std::to_string(sizes_.states));
+  return x0;
+}
+
+int Problem::outputs(NodeFunction f) const {
+  switch (f) {
+    case NodeFunction::Dynamics: return sizes_.states;
+    case NodeFunction::Lagrange: return 1;
+    case NodeFunction::Path: return sizes_.path;
+  }
+  return 0;
+}
+
+int Problem::outputs(EndpointFunction f) const {
+  switch (f) {
+    case EndpointFunction::Mayer: return 1;
+    case EndpointFunction::Terminal: return sizes_.terminal;
+    case EndpointFunction::TerminalInequality: return sizes_.terminal_inequality;
+  }
+  return 0;
+}
+
+}  // namespace fieldguide

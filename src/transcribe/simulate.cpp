@@ -1,0 +1,114 @@
+#include "fieldguide/transcribe/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fieldguide {
+
+SimulationResult simulate(const Problem& problem, const ControlLaw& control,
+                          std::span<const double> phase_end, std::span<const double> x0,
+                          std::span<const double> p, const SimulationOptions& options) {
+  const ProblemSizes& sz = problem.sizes();
+  const ProblemInfo& info = problem.info();
+  const int nx = sz.states, nu = sz.controls;
+  if (static_cast<int>(x0.size()) != nx)
+    throw Error("simulate: initial state has " + std::to_string(x0.size()) + " entries, '" +
+                info.id + "' has " + std::to_string(nx) + " states");
+  if (static_cast<int>(p.size()) != sz.parameters)
+    throw Error("simulate: '" + info.id + "' needs " + std::to_string(sz.parameters) +
+                " parameters, got " + std::to_string(p.size()));
+  if (phase_end.empty() || phase_end.size() > info.phases.size())
+    throw Error("simulate: '" + info.id + "' has " + std::to_string(info.phases.size()) +
+                " phase(s); " + std::to_string(phase_end.size()) + " end times given");
+  double t_prev = info.initial_time;
+  for (double te : phase_end) {
+    if (!std::isfinite(te) || te < t_prev)
+      throw Error("simulate: phase end times must be finite and non-decreasing from t0 = " +
+                  std::to_string(info.initial_time));
+    t_prev = te;
+  }
+
+  SimulationResult res;
+  if (options.record) res.trajectory = Trajectory(info.state_names, info.control_names);
+  // Augmented state [x, ∫L]: the Lagrange term is integrated with the same error control.
+  std::vector<double> z(x0.begin(), x0.end());
+  z.push_back(0.0);
+  std::vector<double> u(nu), c(sz.path, 0.0);
+  res.path_max.assign(sz.path, -kInf);
+
+  auto record = [&](int phase, double t, std::span<const double> x) {
+    control(phase, t, x, u);
+    if (sz.path > 0) {
+      problem.path<double>(phase, t, x, u, p, c);
+      for (int i = 0; i < sz.path; ++i) res.path_max[i] = std::max(res.path_max[i], c[i]);
+    }
+    if (options.record) res.trajectory.append(phase, t, x, u);
+  };
+
+  double t = info.initial_time;
+  for (std::size_t k = 0; k < phase_end.size(); ++k) {
+    const int phase = static_cast<int>(k);
+    const double t1 = phase_end[k];
+    if (t1 == t) continue;
+    std::vector<double> uu(nu);
+    auto rhs = [&](double tt, std::span<const double> zz, std::span<double> dz) {
+      std::span<const double> x = zz.first(nx);
+      control(phase, tt, x, uu);
+      problem.dynamics<double>(phase, tt, x, uu, p, dz.first(nx));
+      dz[nx] = problem.lagrange<double>(phase, tt, x, uu, p);
+    };
+    record(phase, t, std::span<const double>(z).first(nx));
+    std::vector<double> xs(nx + 1);
+    double next_out = t + options.output_step;
+    auto observer = [&](const DenseStep<double>& step) {
+      if (options.output_step > 0.0) {
+        while (next_out < step.t1() - 1e-12 * std::abs(step.t1())) {
+          step.evaluate(next_out, xs);
+          record(phase, next_out, std::span<const double>(xs).first(nx));
+          next_out += options.output_step;
+        }
+      } else {
+        record(phase, step.t1(), step.x1.first(nx));
+      }
+    };
+    auto r = integrate_dopri5<double>(rhs, t, t1, std::span<const double>(z), options.ode,
+                                      observer);
+    res.stats.steps += r.stats.steps;
+    res.stats.rejected += r.stats.rejected;
+    res.stats.evaluations += r.stats.evaluations;
+    z = r.x;
+    if (!r.ok()) {
+      res.status = r.status;
+      res.message = "phase " + std::to_string(k) + " (" + info.phases[k].name + "): " + r.message;
+      res.final_time = r.t;
+      res.final_state.assign(z.begin(), z.begin() + nx);
+      return res;
+    }
+    if (options.output_step > 0.0) record(phase, t1, std::span<const double>(z).first(nx));
+    t = t1;
+  }
+
+  res.final_time = t;
+  res.final_state.assign(z.begin(), z.begin() + nx);
+  res.lagrange = z[nx];
+  res.objective = problem.mayer<double>(t, res.final_state, p) + res.lagrange;
+  res.terminal.assign(sz.terminal, 0.0);
+  res.terminal_inequality.assign(sz.terminal_inequality, 0.0);
+  problem.terminal<double>(t, res.final_state, p, res.terminal);
+  problem.terminal_inequality<double>(t, res.final_state, p, res.terminal_inequality);
+  if (!std::isfinite(res.objective)) {
+    res.status = OdeStatus::NonFinite;
+    res.message = "the objective is not finite at the final state";
+  }
+  return res;
+}
+
+ControlLaw control_from_trajectory(Trajectory controls) {
+  return [traj = std::move(controls)](int, double t, std::span<const double>,
+                                      std::span<double> u) {
+    const std::vector<double> v = traj.control_at(t);
+    std::copy(v.begin(), v.end(), u.begin());
+  };
+}
+
+}  // namespace fieldguide
