@@ -74,11 +74,12 @@ void add_simulate_command(CLI::App& app, Action& action) {
       out << "problem      " << problem.id() << "\n"
           << "status       " << to_string(r.status) << (r.message.empty() ? "" : ": ") << r.message
           << "\n"
-          << std::setprecision(10) << "final time   " << r.final_time << "\n"
-          << "objective    " << r.objective << "  (as the seed reports it: "
-          << info.reported_objective_scale * r.objective << ")\n"
-          << "max |Psi|    " << max_abs(r.terminal) << "\n"
-          << "steps        " << r.stats.steps << " accepted, " << r.stats.rejected
+          << std::setprecision(10) << "final time   " << r.final_time << "\n";
+      if (r.ok())
+        out << "objective    " << r.objective << "  (as the seed reports it: "
+            << info.reported_objective_scale * r.objective << ")\n"
+            << "max |Psi|    " << max_abs(r.terminal) << "\n";
+      out << "steps        " << r.stats.steps << " accepted, " << r.stats.rejected
           << " rejected, " << r.stats.evaluations << " evaluations\n";
       if (!a->csv.empty()) write_file_atomic(a->csv, trajectory_to_csv(r.trajectory));
       if (!a->json.empty()) write_json(a->json, simulation_json(problem, r));

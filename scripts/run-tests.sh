@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds the release preset and runs the default
+# test suite (everything not labelled 'slow'); exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake --preset release
+cmake --build --preset release
+ctest --preset release

@@ -1,0 +1,122 @@
+// The command-line tool driven in-process: exit codes, messages and outputs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "fieldguide/app/cli.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CliRun {
+  int code;
+  std::string out, err;
+};
+CliRun run(std::vector<std::string> args) {
+  args.insert(args.begin(), "fieldguide");
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fieldguide_cli_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+}  // namespace
+
+TEST(Cli, ListShowsEveryProblem) {
+  const CliRun r = run({"list"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* id : {"ackley", "max-energy-orbit", "aotv", "orbital-pursuit"})
+    EXPECT_NE(r.out.find(id), std::string::npos) << id;
+}
+
+TEST(Cli, HelpExplainsEveryOption) {
+  const CliRun r = run({"simulate", "--help"});
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--controls", "--final-time", "--initial-state", "--rtol", "--atol",
+                          "--output-step", "--csv", "--json"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(Cli, SimulateSolarSailWithConstantControl) {
+  const fs::path d = temp_dir("sim");
+  {
+    std::ofstream c(d / "u.csv");
+    c << "t,alpha\n0,0.6\n7.7413,0.6\n";
+  }
+  const CliRun r = run({"simulate", "solar-sail", "--controls", (d / "u.csv").string(), "--json",
+                     (d / "out.json").string(), "--csv", (d / "traj.csv").string(),
+                     "--output-step", "0.5"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(d / "out.json");
+  EXPECT_EQ(j["problem"], "solar-sail");
+  EXPECT_EQ(j["status"], "success");
+  EXPECT_NEAR(j["final_time"].get<double>(), 7.7413, 1e-12);
+  EXPECT_EQ(j["terminal_residual"].size(), 2u);
+  std::ifstream t(d / "traj.csv");
+  std::string header;
+  std::getline(t, header);
+  EXPECT_EQ(header, "phase,t,r,theta,v_r,v_t,alpha");
+}
+
+TEST(Cli, BadInputGivesOneClearLineAndExitCode2) {
+  const fs::path d = temp_dir("bad");
+  {
+    std::ofstream c(d / "u.csv");
+    c << "t,alpha\n0,0.6\n1,oops\n";
+  }
+  CliRun r = run({"simulate", "solar-sail", "--controls", (d / "u.csv").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("u.csv:3: column 'alpha': 'oops' is not a number"), std::string::npos)
+      << r.err;
+  r = run({"simulate", "no-such", "--controls", (d / "u.csv").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown problem id 'no-such'"), std::string::npos);
+  EXPECT_NE(r.err.find("hint: known ids"), std::string::npos);
+  r = run({"simulate", "solar-sail"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--controls"), std::string::npos);
+  r = run({"frobnicate"});
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Cli, NumericalFailureIsExitCode1WithAMessage) {
+  const fs::path d = temp_dir("fail");
+  {
+    // The orbit-transfer mass m0 − |ṁ| t reaches zero at t = 13.36: flying past
+    // it makes the thrust acceleration infinite.
+    std::ofstream c(d / "u.csv");
+    c << "t,alpha\n0,0\n20,0\n";
+  }
+  const CliRun r = run({"simulate", "orbit-transfer", "--controls", (d / "u.csv").string(),
+                        "--final-time", "20", "--json", (d / "out.json").string()});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("simulation failed"), std::string::npos) << r.err;
+  const std::string status = read_json(d / "out.json")["status"];
+  EXPECT_TRUE(status == "non_finite" || status == "step_underflow") << status;
+}
+
+TEST(Cli, ReplayReproducesThePublishedSolutions) {
+  const fs::path d = temp_dir("replay");
+  const CliRun r = run({"replay", "max-energy-orbit", "multiburn-transfer", "--json",
+                     (d / "replay.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(d / "replay.json");
+  ASSERT_EQ(j["runs"].size(), 2u);
+  for (const auto& run : j["runs"])
+    EXPECT_LT(run["check"]["relative_difference"].get<double>(), 1e-5) << run["problem"];
+  EXPECT_EQ(j["runs"][1]["structure"], "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear");
+}

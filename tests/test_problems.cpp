@@ -1,0 +1,315 @@
+// Every seed problem: dynamics and constraints at hand-computed states, the
+// registry, validation, and the seed's printed solutions replayed through
+// our dynamics (the spec's [V] checks).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fieldguide/transcribe/simulate.hpp"
+#include "fieldguide/transcribe/structure.hpp"
+#include "problems/seed_problems.hpp"
+
+using namespace fieldguide;
+using std::numbers::pi;
+
+namespace {
+std::vector<double> rhs(const Problem& p, std::vector<double> x, std::vector<double> u,
+                        double t = 0.0, int phase = 0) {
+  std::vector<double> dx(p.sizes().states);
+  p.dynamics<double>(phase, t, x, u, {}, dx);
+  return dx;
+}
+void expect_vec(const std::vector<double>& got, const std::vector<double>& want, double tol) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], want[i], tol) << "index " << i;
+}
+}  // namespace
+
+TEST(SeedProblems, RegistryHasEveryProblemOnce) {
+  const std::vector<std::string> ids = {
+      "ackley",         "ackley-constrained", "max-energy-orbit",  "solar-sail",
+      "b727-climb",     "multiburn-transfer", "two-link-arm",      "orbit-insertion",
+      "orbit-transfer", "hcv-no-fly",         "ballistic-pursuit", "orbital-pursuit",
+      "aotv"};
+  const auto entries = seed::seed_problems();
+  ASSERT_EQ(entries.size(), ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_EQ(entries[i].id, ids[i]);
+    EXPECT_FALSE(entries[i].title.empty());
+  }
+  EXPECT_THROW(seed::make_seed_problem("no-such-problem"), Error);
+}
+
+TEST(SeedProblems, Ackley) {
+  const Problem p = seed::make_ackley();
+  std::vector<double> r0{0.0, 0.0}, r1{1.0, 0.0};
+  EXPECT_NEAR(p.mayer<double>(0, {}, r0), 0.0, 1e-12);
+  // D = 2, r = (1, 0): both cosines are 1, so the e terms cancel: 20 (1 − e^{−0.2√0.5}).
+  EXPECT_NEAR(p.mayer<double>(0, {}, r1), 20.0 * (1.0 - std::exp(-0.2 * std::sqrt(0.5))), 1e-13);
+  const Problem c = seed::make_ackley_constrained();
+  std::vector<double> g(1), r{1.97445, 1.97445};
+  c.terminal_inequality<double>(0, {}, r, g);
+  EXPECT_NEAR(g[0], -1.162, 1e-3);  // problems.md: g1(r*) = −1.162
+  EXPECT_NEAR(c.mayer<double>(0, {}, r), 6.55965, 1e-5);
+}
+
+TEST(SeedProblems, MaxEnergyOrbit) {
+  const Problem p = seed::make_max_energy_orbit();
+  // r = 1, v_r = 0, v_t = 1, β = 0: [0, 1, 1 − 1 + 0, 0 + Γ]
+  expect_vec(rhs(p, {1, 0, 0, 1}, {0}), {0, 1, 0, 0.01}, 1e-15);
+  // β = π/2 at r = 2, v_r = 0.1, v_t = 0.5: v_r' = 0.125 − 0.25 + 0.01, v_t' = −0.025
+  expect_vec(rhs(p, {2, 0, 0.1, 0.5}, {pi / 2}), {0.1, 0.25, -0.115, -0.025}, 1e-15);
+  std::vector<double> xf{2, 0, 0.1, 0.5};
+  EXPECT_NEAR(p.mayer<double>(50, xf, {}), -(0.5 * 0.26 - 0.5), 1e-15);
+}
+
+TEST(SeedProblems, SolarSail) {
+  const Problem p = seed::make_solar_sail();
+  // α = 0: full radial radiation pressure a/r² = 0.13.
+  expect_vec(rhs(p, {1, 0, 0.1, 1}, {0}), {0.1, 1, 0.13, -0.1}, 1e-15);
+  // α = π/4: cos³ = √2/4, sin cos² = √2/4.
+  const double k = 0.13 * std::sqrt(2.0) / 4.0;
+  expect_vec(rhs(p, {1, 0, 0, 1}, {pi / 4}), {0, 1, k, k}, 1e-15);
+  std::vector<double> psi(2), xf{4, 0, 0.2, 0.5};
+  p.terminal<double>(0, xf, {}, psi);
+  expect_vec(psi, {0.0, 0.2}, 1e-15);
+}
+
+TEST(SeedProblems, B727Climb) {
+  const Problem p = seed::make_b727_climb();
+  // V = 1, α = σ = 0: T = 0.212872, D = 0.07351, L = 0.1667, ε = 2°.
+  const double eps = 2 * pi / 180, T = 0.212872;
+  expect_vec(rhs(p, {1, 0, 0, 0, 0, 0}, {0, 0}),
+             {T * std::cos(eps) - 0.07351, T * std::sin(eps) + 0.1667 - 1, 0, 0, 1, 0}, 1e-14);
+  // Above 12° the two lift laws differ by 21.65 (e − e²) in γ' (V = 1, σ = 0).
+  const Problem q = seed::make_b727_climb({seed::LiftLaw::Quadratic});
+  const double a = 14 * pi / 180, e = 2 * pi / 180;
+  const double dlin = rhs(p, {1, 0, 0, 0, 0, 0}, {a, 0})[1];
+  const double dquad = rhs(q, {1, 0, 0, 0, 0, 0}, {a, 0})[1];
+  EXPECT_NEAR(dquad - dlin, 21.65 * (e - e * e), 1e-13);
+  // Below 12° they agree.
+  EXPECT_EQ(rhs(p, {1, 0.1, 0, 0, 0, 0}, {0.1, 0.3}), rhs(q, {1, 0.1, 0, 0, 0, 0}, {0.1, 0.3}));
+}
+
+TEST(SeedProblems, MultiburnTransfer) {
+  const Problem p = seed::make_multiburn_transfer();
+  ASSERT_EQ(p.info().phases.size(), 5u);
+  // Burn (phase 0): Γ' = Γ²/c = 0.01/1.5.
+  expect_vec(rhs(p, {1, 0, 0, 1, 0.1}, {0}, 0, 0), {0, 1, 0, 0.1, 0.01 / 1.5}, 1e-15);
+  // Coast (phase 1): no thrust, Γ constant.
+  expect_vec(rhs(p, {1, 0, 0, 1, 0.1}, {0}, 0, 1), {0, 1, 0, 0, 0}, 1e-15);
+  std::vector<double> x{1, 0, 0, 1, 0.1}, u{0};
+  EXPECT_DOUBLE_EQ(p.lagrange<double>(0, 0.0, x, u, {}), 0.1);
+  EXPECT_DOUBLE_EQ(p.lagrange<double>(1, 0.0, x, u, {}), 0.0);
+  std::vector<double> psi(3), xf{3, 0, 0.01, 1 / std::sqrt(3.0), 0.2};
+  p.terminal<double>(0, xf, {}, psi);
+  expect_vec(psi, {0, 0, 0.01}, 1e-15);
+}
+
+TEST(SeedProblems, TwoLinkArm) {
+  const Problem p = seed::make_two_link_arm();
+  // x3 = 0, u = (1, 0): Δ = 31/36, x1' = (4/3)/Δ = 48/31, x2' = −(3/2)/Δ = −54/31.
+  expect_vec(rhs(p, {0, 0, 0, 0}, {1, 0}), {48.0 / 31, -54.0 / 31, 0, 0}, 1e-14);
+  // x3 = π/2, x1 = 1, u = 0: Δ = 112/36, x2' = −(7/2)/Δ = −1.125.
+  expect_vec(rhs(p, {1, 0, pi / 2, 0}, {0, 0}), {0, -1.125, -1, 1}, 1e-14);
+  // Luus's χ = 1 form at a generic state: denominators 31/36 + 9/4 sin², coefficients
+  // 9/4, 2, 4/3, 3/2, 7/2, 7/3.
+  const double x1 = 0.3, x2 = -0.2, x3 = 0.7, u1 = 0.4, u2 = -0.6;
+  const double s = std::sin(x3), c = std::cos(x3), d = 31.0 / 36 + 9.0 / 4 * s * s;
+  const double f1 = (s * (9.0 / 4 * c * x1 * x1 + 2 * x2 * x2) + 4.0 / 3 * (u1 - u2) - 1.5 * u2 * c) / d;
+  const double f2 = -(s * (7.0 / 2 * x1 * x1 + 9.0 / 4 * c * x2 * x2) + 1.5 * c * (u1 - u2) - 7.0 / 3 * u2) / d;
+  expect_vec(rhs(p, {x1, x2, x3, 0}, {u1, u2}), {f1, f2, x2 - x1, x1}, 1e-14);
+}
+
+TEST(SeedProblems, OrbitInsertion) {
+  const Problem p = seed::make_orbit_insertion();
+  expect_vec(rhs(p, {0, 0, 0.5, 0.2}, {0}), {0.5, 0.2, 2, -1}, 1e-15);
+  expect_vec(rhs(p, {0, 0, 0.5, 0.2}, {pi / 2}), {0.5, 0.2, 0, 1}, 1e-15);
+  std::vector<double> psi(3), xf{0.3, 0.4, 2, 0};
+  p.terminal<double>(1, xf, {}, psi);
+  expect_vec(psi, {0, 0, 0}, 1e-15);
+}
+
+TEST(SeedProblems, OrbitTransferIsTimeVarying) {
+  const Problem p = seed::make_orbit_transfer();
+  EXPECT_FALSE(p.info().autonomous);
+  // t = 2: thrust acceleration 0.1405 / (1 − 0.07487·2).
+  expect_vec(rhs(p, {1, 0, 1}, {0}, 2.0), {0, 0, 0.1405 / (1 - 2 * 0.07487)}, 1e-15);
+  const std::vector<double> box{1.05};
+  expect_vec(p.initial_state_from(box), {1.05, 0, 1 / std::sqrt(1.05)}, 1e-15);
+}
+
+TEST(SeedProblems, HcvNoFlyGeography) {
+  const Problem p = seed::make_hcv_no_fly();
+  // problems.md's radian values of Table 5.6.
+  expect_vec(p.info().initial_state, {-1.407317, 0.498582, 0.292, 0}, 1e-6);
+  std::vector<double> psi(2), zero{0, 0, 0.2, 0};
+  p.terminal<double>(0, zero, {}, psi);
+  expect_vec(psi, {-0.516036, -0.589340}, 1e-6);
+  std::vector<double> c(2), u{0};
+  p.path<double>(0, 0, zero, u, {}, c);
+  expect_vec(c, {0.01 - 0.700052 * 0.700052 - 0.600044 * 0.600044,
+                 0.0625 - 0.192859 * 0.192859 - 0.395317 * 0.395317},
+             2e-6);
+  // v = 0.2, ψ = 0, w = 1: ψ' = tan 20° / 0.2.
+  expect_vec(rhs(p, {0, 0, 0.2, 0}, {1}), {0.2, 0, -0.01029, std::tan(pi / 9) / 0.2}, 1e-14);
+  std::vector<double> x{0, 0, 0.2, 0}, w{0.5};
+  EXPECT_DOUBLE_EQ(p.lagrange<double>(0, 0.0, x, w, {}), 0.8 * 0.25);
+}
+
+TEST(SeedProblems, BallisticPursuit) {
+  const Problem p = seed::make_ballistic_pursuit();
+  EXPECT_TRUE(p.info().is_game());
+  // y_P = 1.5: speed √(4 − 3) = 1; y_E = 0: speed 1; w_E = π/2 flies straight up.
+  expect_vec(rhs(p, {0, 1.5, 1, 0}, {0, pi / 2}), {1, 0, std::cos(pi / 2), 1}, 1e-15);
+  expect_vec(rhs(p, {0, 0, 1, -0.5}, {pi / 2, 0}), {std::cos(pi / 2) * 2, 2, std::sqrt(2.0), 0},
+             1e-15);
+}
+
+TEST(SeedProblems, OrbitalPursuit) {
+  const Problem p = seed::make_orbital_pursuit();
+  const auto& x0 = p.info().initial_state;
+  expect_vec(x0, {1, 0, 1, 0, 1.08, 0, 1 / std::sqrt(1.08), 20 * pi / 180}, 1e-15);
+  // Circular orbits, tangential thrust: only v' = A.
+  expect_vec(rhs(p, {1, 0, 1, 0, 1, 0, 1, 0}, {0, 0}), {0, 0, 0.05, 1, 0, 0, 0.0025, 1}, 1e-15);
+  const std::vector<double> box{1.01, 0.3};
+  const auto xs = p.initial_state_from(box);
+  EXPECT_DOUBLE_EQ(xs[0], 1.01);
+  EXPECT_DOUBLE_EQ(xs[2], 1 / std::sqrt(1.01));
+  EXPECT_DOUBLE_EQ(xs[7], 0.3);
+}
+
+TEST(SeedProblems, AotvScaledConstantsAndHeating) {
+  const Problem p = seed::make_aotv();
+  // problems.md §6's derived constants: R̄ = 57.30818, μ̄ = 58.15677, K = 164.7248,
+  // l̄/β = 15.12742.
+  const double R = 57.30818, mu = 58.15677, K = 164.7248, hs = 15.12742;
+  const double rho = std::exp(-hs), r = R + 1.0;
+  const double L = K * rho * 0.2, D = K * rho * (0.032 + 1.4 * 0.04);
+  const auto d = rhs(p, {1, 0, 1, 0, 0, 0}, {0.2, 0});
+  expect_vec(d, {0, 0, -D, L + 1 / r - mu / (r * r), 0, 1 / r}, 2e-7);
+  // Heat rate ≈ 8.9 at entry and ≈ 280 near 59 km at 7.6 km/s (problems.md).
+  std::vector<double> c(1), u{0.1, 0};
+  p.path<double>(0, 0, p.info().initial_state, u, {}, c);
+  EXPECT_NEAR(c[0] + 280, 8.9, 0.1);
+  std::vector<double> deep{59.0 / 111.3, 0, 7600 / 7847.312, 0, 0, 0};
+  p.path<double>(0, 0, deep, u, {}, c);
+  EXPECT_NEAR(c[0] + 280, 280, 5);
+  // (6.18)–(6.19): ΔV1 = 38.4256 m/s → v0 = 7843.12 m/s, γ0 = −0.5568°.
+  const auto e = seed::aotv_entry_from_deorbit(38.4256);
+  EXPECT_NEAR(e.speed, 7843.12, 0.01);
+  EXPECT_NEAR(e.gamma * 180 / pi, -0.5568, 1e-4);
+  // Increment mode reproduces Table 6.2's entry at the nominal impulse.
+  const std::vector<double> nominal{38.4256, 0.0};
+  expect_vec(p.initial_state_from(nominal), p.info().initial_state, 1e-12);
+  const Problem absolute = seed::make_aotv({true, seed::EntryMode::Absolute});
+  EXPECT_NEAR(absolute.initial_state_from(nominal)[3] * 180 / pi, -0.5568, 1e-4);
+  EXPECT_EQ(seed::make_aotv({false}).sizes().path, 0);
+}
+
+namespace {
+struct Bad {
+  static constexpr int kStates = 2;
+  static constexpr int kControls = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "bad";
+    i.phases = {{"p", {0, 1}, {}, {}}};
+    i.initial_state = {1.0};  // two states declared
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, In<T>, In<T>, In<T>, Out<T>) const {}
+};
+}  // namespace
+
+TEST(ProblemValidation, InconsistentInfoIsRejectedWithTheField) {
+  try {
+    Problem p{Bad{}};
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("initial_state"), std::string::npos) << e.what();
+  }
+}
+
+// ---- the seed's printed optimal solutions through our dynamics ([V] in problems.md)
+
+namespace {
+SimulationResult replay(const Problem& p) {
+  const auto prog = decode_decision(p, p.info().shooting.published_decision);
+  SimulationOptions opt;
+  opt.ode.rtol = 1e-11;
+  opt.ode.atol = 1e-13;
+  opt.record = false;
+  return simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, opt);
+}
+}  // namespace
+
+TEST(PublishedSolutions, MaxEnergyOrbitGivesTheSeedsEnergy) {
+  const auto r = replay(seed::make_max_energy_orbit());
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(-r.objective, -0.095152, 1e-6);   // [V]
+  EXPECT_NEAR(-r.objective, -9.515e-2, 5e-6);   // Table 3.2, J¹_PSO
+}
+
+TEST(PublishedSolutions, SolarSailGivesTheSeedsRadiusAndResiduals) {
+  const auto r = replay(seed::make_solar_sail());
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r.final_state[0], 1.52673, 5e-6);
+  EXPECT_NEAR(r.terminal[0], 5.9e-6, 1e-6);
+  EXPECT_NEAR(r.terminal[1], 0.00601, 1e-5);
+}
+
+TEST(PublishedSolutions, MultiburnGivesTheSeedsDeltaVWithC15) {
+  const Problem p = seed::make_multiburn_transfer();
+  const auto prog = decode_decision(p, p.info().shooting.published_decision);
+  EXPECT_EQ(prog.structure, "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear");
+  const auto r = replay(p);
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r.objective, 0.39982, 1e-5);
+  expect_vec(r.terminal, {-1.8e-4, -1.2e-4, -1.2e-4}, 0.1e-4);
+  EXPECT_NEAR(r.final_state[4], 0.1305, 1e-4);
+  // With the printed c = 0.15, Γ = Γ0/(1 − Γ0 t/c) diverges after 1.5 TU of burning.
+  const auto bad = replay(seed::make_multiburn_transfer({0.15}));
+  EXPECT_FALSE(bad.ok() && std::abs(bad.objective - 0.3999) < 0.01);
+}
+
+TEST(PublishedSolutions, TwoLinkArmSwitchingStructure) {
+  const Problem p = seed::make_two_link_arm();
+  const auto prog = decode_decision(p, p.info().shooting.published_decision);
+  EXPECT_EQ(prog.structure, "u1 starts +1, 1 switch; u2 starts +1, 2 switches");
+  const auto r = replay(p);
+  ASSERT_TRUE(r.ok());
+  expect_vec(r.terminal, {-0.0042, 0.0008, 0.0014, 0.00004}, 1e-4);
+}
+
+TEST(Structure, CategoricalRulesIncludeTheUpperBound) {
+  EXPECT_EQ(spline_degree_from_gene(-2.0), 1);
+  EXPECT_EQ(spline_degree_from_gene(-1.0), 2);
+  EXPECT_EQ(spline_degree_from_gene(-0.2076), 2);
+  EXPECT_EQ(spline_degree_from_gene(1.0), 3);
+  EXPECT_EQ(burn_count_from_gene(-0.01), 2);
+  EXPECT_EQ(burn_count_from_gene(1.0), 3);
+  EXPECT_EQ(bang_start_from_gene(-1.0), -1);
+  EXPECT_EQ(bang_start_from_gene(0.0), 1);
+  EXPECT_EQ(switch_count_from_gene(-0.9684), 1);
+  EXPECT_EQ(switch_count_from_gene(0.6152), 2);
+  EXPECT_EQ(switch_count_from_gene(2.0), 3);
+}
+
+TEST(Structure, TwoBurnDecisionIgnoresTheMiddleBurnGenes) {
+  const Problem p = seed::make_multiburn_transfer();
+  std::vector<double> d = p.info().shooting.published_decision;
+  d[12] = -0.5;  // n_b → 2 burns
+  const auto r1 = simulate(p, decode_decision(p, d).law, decode_decision(p, d).phase_end,
+                           p.info().initial_state);
+  for (int i = 4; i < 8; ++i) d[i] += 0.3;  // middle-burn coefficients
+  d[14] = -1.5;                             // middle-burn degree gene
+  d[17] += 0.5;                             // t2, t3 are unused with two burns
+  d[18] += 0.5;
+  const auto prog = decode_decision(p, d);
+  EXPECT_EQ(prog.structure.substr(0, 7), "2 burns");
+  const auto r2 = simulate(p, prog.law, prog.phase_end, p.info().initial_state);
+  EXPECT_EQ(r1.objective, r2.objective);
+}
