@@ -20,7 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # ---------------------------------------------------------------- library
-file(GLOB_RECURSE FIELDGUIDE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/numerics/*.cpp src/transcribe/*.cpp)
+file(GLOB_RECURSE FIELDGUIDE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/numerics/*.cpp src/transcribe/*.cpp src/optimize/*.cpp)
 file(GLOB FIELDGUIDE_PROBLEM_SOURCES CONFIGURE_DEPENDS problems/*.cpp)
 add_library(fieldguide ${FIELDGUIDE_SOURCES} ${FIELDGUIDE_PROBLEM_SOURCES})
 add_library(fieldguide::fieldguide ALIAS fieldguide)

@@ -31,8 +31,8 @@ void BM_Dopri5_Kepler_fieldguide(benchmark::State& state) {
   const std::vector<double> x0{1 - kEcc, 0, 0, std::sqrt((1 + kEcc) / (1 - kEcc))};
   long evals = 0;
   for (auto _ : state) {
-    auto r = fieldguide::integrate_dopri5<double>(kepler, 0.0, kSpan,
-                                                  std::span<const double>(x0), {kTol, kTol});
+    auto r = fieldguide::integrate_dopri5<double>(kepler, 0.0, kSpan, std::span<const double>(x0),
+                                                  {kTol, kTol});
     evals = r.stats.evaluations;
     benchmark::DoNotOptimize(r.x);
   }
@@ -53,8 +53,8 @@ void BM_Dopri5_Kepler_boost_odeint(benchmark::State& state) {
     State x{1 - kEcc, 0, 0, std::sqrt((1 + kEcc) / (1 - kEcc))};
     evals = 0;
     odeint::integrate_adaptive(
-        odeint::make_controlled<odeint::runge_kutta_dopri5<State>>(kTol, kTol), sys, x, 0.0,
-        kSpan, 0.01);
+        odeint::make_controlled<odeint::runge_kutta_dopri5<State>>(kTol, kTol), sys, x, 0.0, kSpan,
+        0.01);
     last = evals;
     benchmark::DoNotOptimize(x);
   }

@@ -86,6 +86,8 @@ fieldguide::Problem make_ackley(AckleyOptions options) {
   if (options.dimension < 1) throw fieldguide::Error("ackley: dimension must be at least 1");
   return fieldguide::Problem{Ackley{options.dimension}};
 }
-fieldguide::Problem make_ackley_constrained() { return fieldguide::Problem{AckleyConstrained{}}; }
+fieldguide::Problem make_ackley_constrained() {
+  return fieldguide::Problem{AckleyConstrained{}};
+}
 
 }  // namespace seed

@@ -27,7 +27,7 @@ constexpr double kCircularAltitude = 185.2e3;  // 100 nm
 constexpr double kEntrySpeed = 7847.291;
 constexpr double kEntryGamma = -0.55 * kPi / 180.0;
 constexpr double kFinalInclination = 5.0 * kPi / 180.0;
-constexpr double kHeatRateLimit = 280.0;  // BTU/ft²/s
+constexpr double kHeatRateLimit = 280.0;     // BTU/ft²/s
 constexpr double kNominalDeorbit = 38.4256;  // ΔV1, m/s
 // Scales (6.16)–(6.17).
 constexpr double kLength = kEntryAltitude;
@@ -57,7 +57,7 @@ struct Aotv {
     if (options.heat_rate_limit) i.path_names = {"Qdot - Qdot_max"};
     i.phases = {{"aeroglide", {0.0, 150.0}, {{0.0, kClMax}, {0.0, 2.0 * kPi}}, {}}};
     i.initial_state = {1.0, 0.0, kEntrySpeed / kSpeed, kEntryGamma, 0.0, 0.0};
-    auto& s = i.shooting;
+    auto &s = i.shooting;
     s.control = fieldguide::ControlKind::BSpline;
     s.dimension = 15;
     s.swarm_size = 300;
@@ -67,9 +67,9 @@ struct Aotv {
     s.fixed_degree = 3;  // cubic for both controls, no degree genes (D = 15)
     s.time_search = {50.0, 120.0};
     // Table 6.3 (c_l α1..α7, σ α1..α7) and τ_f; knot vector not given [A].
-    s.published_decision = {0.12766, 0.126922, 0.164337, 0.0608648, 0.289999, 0.324826, 0.132565,
-                            2.17851, 2.24912,  2.28148,  1.66691,   0.192458, 0.40649,  1.66062,
-                            78.7483};
+    s.published_decision = {0.12766,  0.126922, 0.164337, 0.0608648, 0.289999,
+                            0.324826, 0.132565, 2.17851,  2.24912,   2.28148,
+                            1.66691,  0.192458, 0.40649,  1.66062,   78.7483};
     i.field.extremals = 26;
     i.field.box = {{0.9 * kNominalDeorbit, 1.1 * kNominalDeorbit}, {0.0, kPi / 180.0}};
     i.field.box_names = {"delta_v1 (m/s)", "psi0 (rad)"};
@@ -81,11 +81,15 @@ struct Aotv {
     i.kriging.responses = {"c_l", "sigma", "t_go"};
     i.kriging.theta_seed = {0.5124, 3.31e-2, 1.43e-2, 2, 1.8858};
     i.kriging.p = 1456;
-    i.references = {{"tauf_pso", 78.7483, "Table 6.4"},   {"tauf_gpm", 78.5611, "Table 6.4"},
-                    {"vf_pso", 0.94999, "Table 6.4"},     {"vf_gpm", 0.950618, "Table 6.4"},
-                    {"psi1_pso", 0.0547962, "Table 6.4"}, {"psi2_pso", 0.0004767, "Table 6.4"},
+    i.references = {{"tauf_pso", 78.7483, "Table 6.4"},
+                    {"tauf_gpm", 78.5611, "Table 6.4"},
+                    {"vf_pso", 0.94999, "Table 6.4"},
+                    {"vf_gpm", 0.950618, "Table 6.4"},
+                    {"psi1_pso", 0.0547962, "Table 6.4"},
+                    {"psi2_pso", 0.0004767, "Table 6.4"},
                     {"Qdot_max", kHeatRateLimit, "Table 6.2"},
-                    {"p", 1456, "Table 6.5"},            {"M_kB", 35.09, "Table 6.5"}};
+                    {"p", 1456, "Table 6.5"},
+                    {"M_kB", 35.09, "Table 6.5"}};
     i.notes = {"[A] swarm knot vector, penalty stages, inertia and bounds not given",
                "[A] D = 15 leaves no room for degree genes: cubic splines fixed",
                "[A] Table 6.2 entry and nominal delta-V1 differ slightly from (6.18)-(6.19)"};
@@ -107,7 +111,7 @@ struct Aotv {
   }
 
   template <typename T>
-  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+  void dynamics(int, const T &, std::span<const T> x, std::span<const T> u, std::span<const T>,
                 std::span<T> dx) const {
     using namespace fieldguide::math;
     const T &h = x[0], &phi = x[1], &v = x[2], &gam = x[3], &psi = x[4];
@@ -125,18 +129,18 @@ struct Aotv {
     dx[5] = v * cg * cos(psi) / (r * cos(phi));
   }
   template <typename T>
-  T mayer(const T&, std::span<const T> xf, std::span<const T>) const {
+  T mayer(const T &, std::span<const T> xf, std::span<const T>) const {
     return -xf[2];
   }
   template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+  void terminal(const T &, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
     using namespace fieldguide::math;
     psi[0] = xf[0] - 1.0;
     psi[1] = cos(xf[1]) * cos(xf[4]) - std::cos(kFinalInclination);
   }
   /// Stagnation-point heat rate Q̇ = 17600 √(ρ/ρ0) (v/√(μ/R⊕))^3.15 in BTU/ft²/s.
   template <typename T>
-  void path(int, const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
+  void path(int, const T &, std::span<const T> x, std::span<const T>, std::span<const T>,
             std::span<T> c) const {
     using namespace fieldguide::math;
     if (!options.heat_rate_limit) return;
@@ -156,6 +160,8 @@ EntryState aotv_entry_from_deorbit(double delta_v1) {
   return {v0, -std::acos(cos_g)};
 }
 
-fieldguide::Problem make_aotv(AotvOptions options) { return fieldguide::Problem{Aotv{options}}; }
+fieldguide::Problem make_aotv(AotvOptions options) {
+  return fieldguide::Problem{Aotv{options}};
+}
 
 }  // namespace seed

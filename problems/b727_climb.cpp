@@ -28,10 +28,10 @@ struct B727Climb {
     i.state_names = {"V", "gamma", "psi", "h", "x", "y"};
     i.control_names = {"alpha", "sigma"};
     i.terminal_names = {"V - 0.6", "psi - pi/2"};
-    i.phases = {{"climb", fieldguide::Interval::fixed(kFinalTime),
-                 {{-kPi / 2, kPi / 2}, {0.0, kPi}}, {}}};
+    i.phases = {
+        {"climb", fieldguide::Interval::fixed(kFinalTime), {{-kPi / 2, kPi / 2}, {0.0, kPi}}, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    auto& s = i.shooting;
+    auto &s = i.shooting;
     s.control = fieldguide::ControlKind::BSpline;
     s.dimension = 14;
     s.swarm_size = 200;
@@ -43,17 +43,20 @@ struct B727Climb {
     s.degree_gene = {-2.0, 1.0};
     s.knots[3] = {0, 0, 0, 0, 0.25, 0.5, 1, 1, 1, 1};
     i.collocation_nodes = 40;
-    i.references = {{"J_pso", -0.5128, "Table 3.6"},   {"J_snopt", -0.5131, "Table 3.6"},
-                    {"psi1_pso", 0.0029, "Table 3.6"}, {"psi2_pso", 0.0003, "Table 3.6"}};
+    i.references = {{"J_pso", -0.5128, "Table 3.6"},
+                    {"J_snopt", -0.5131, "Table 3.6"},
+                    {"psi1_pso", 0.0029, "Table 3.6"},
+                    {"psi2_pso", 0.0003, "Table 3.6"}};
     i.notes = {
-        "[A][R] lift above 12 deg printed linear in (alpha - 12 deg); Bryson's code uses the square",
+        "[A][R] lift above 12 deg printed linear in (alpha - 12 deg); Bryson's code uses the "
+        "square",
         "Table 3.5 is garbled and does not reproduce the reported terminal state"};
     if (lift == LiftLaw::Quadratic) i.notes.push_back("lift law: quadratic (option)");
     return i;
   }
 
   template <typename T>
-  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+  void dynamics(int, const T &, std::span<const T> x, std::span<const T> u, std::span<const T>,
                 std::span<T> dx) const {
     using namespace fieldguide::math;
     const T &V = x[0], &gam = x[1], &psi = x[2];
@@ -75,11 +78,11 @@ struct B727Climb {
     dx[5] = V * cos(gam) * sin(psi);
   }
   template <typename T>
-  T mayer(const T&, std::span<const T> xf, std::span<const T>) const {
+  T mayer(const T &, std::span<const T> xf, std::span<const T>) const {
     return -xf[3];
   }
   template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+  void terminal(const T &, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
     psi[0] = xf[0] - 0.6;
     psi[1] = xf[2] - kPi / 2;
   }

@@ -70,6 +70,8 @@ struct BallisticPursuit {
 
 }  // namespace
 
-fieldguide::Problem make_ballistic_pursuit() { return fieldguide::Problem{BallisticPursuit{}}; }
+fieldguide::Problem make_ballistic_pursuit() {
+  return fieldguide::Problem{BallisticPursuit{}};
+}
 
 }  // namespace seed

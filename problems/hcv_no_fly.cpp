@@ -51,8 +51,8 @@ struct HcvNoFly {
     i.kriging.responses = {"w", "t_go"};
     i.kriging.theta_seed = {0.0569, 0.0502, 0.0025, 0.0025};
     i.kriging.p = 1386;
-    i.references = {{"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"},
-                    {"M_kB", 22.19, "Table 5.8"}};
+    i.references = {
+        {"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"}, {"M_kB", 22.19, "Table 5.8"}};
     i.notes = {"[R] x, y = longitude, latitude in radians",
                "[A] the speed floor V_min is never active and not imposed"};
     return i;
@@ -94,6 +94,8 @@ struct HcvNoFly {
 
 }  // namespace
 
-fieldguide::Problem make_hcv_no_fly() { return fieldguide::Problem{HcvNoFly{}}; }
+fieldguide::Problem make_hcv_no_fly() {
+  return fieldguide::Problem{HcvNoFly{}};
+}
 
 }  // namespace seed

@@ -42,7 +42,7 @@ struct MaxEnergyOrbit {
     s.knots[2] = {0, 0, 0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1, 1};
     // Table 3.1: α1..α12 then m_{1,1}.
     s.published_decision = {0.003136, 0.06828, -0.02482, 0.08414, -0.08530, 0.1643, 0.01377,
-                            -0.05852, 0.02355, 0.1449,  0.2630,   0.2947,   -0.2076};
+                            -0.05852, 0.02355, 0.1449,   0.2630,  0.2947,   -0.2076};
     i.references = {{"J1_cov", -9.512e-2, "Table 3.2"},
                     {"J1_pso", -9.515e-2, "Table 3.2"},
                     {"J1_published_simulated", -0.095152, "problems.md §3.2 [V]"}};
@@ -68,6 +68,8 @@ struct MaxEnergyOrbit {
 
 }  // namespace
 
-fieldguide::Problem make_max_energy_orbit() { return fieldguide::Problem{MaxEnergyOrbit{}}; }
+fieldguide::Problem make_max_energy_orbit() {
+  return fieldguide::Problem{MaxEnergyOrbit{}};
+}
 
 }  // namespace seed

@@ -54,23 +54,27 @@ struct MultiburnTransfer {
     s.knots[3] = {0, 0, 0, 0, 1, 1, 1, 1};  // the p = 2 vector is not given (uniform, L = 2)
     s.time_search = {0.0, 25.0};
     // Table 3.7 ordered [α (4 per burn) | n_b, m_11, m_12, m_13 | t1, t2, t3, t4, t_f].
-    s.published_decision = {0.05805, 0.2618, 0.2588,   0.08594,  0.2618, -0.08727, -0.08042,
-                            0.2562,  0.2548, -0.06841, -0.02446, -0.05625, 0.0,     -1.598,
-                            0.7028,  -1.935, 0.9227,   8.000,    9.257,  17.04,    18.37};
+    s.published_decision = {0.05805, 0.2618, 0.2588,   0.08594,  0.2618,   -0.08727, -0.08042,
+                            0.2562,  0.2548, -0.06841, -0.02446, -0.05625, 0.0,      -1.598,
+                            0.7028,  -1.935, 0.9227,   8.000,    9.257,    17.04,    18.37};
     i.collocation_nodes = 20;
-    i.references = {{"J_pso", 0.3999, "Table 3.8"},          {"tf_pso", 18.37, "Table 3.8"},
-                    {"J_snopt", 0.3955, "Table 3.8"},        {"tf_snopt", 19.45, "Table 3.8"},
-                    {"J_hohmann", 0.3938, "§3.5"},           {"J_2burn_sqp", 0.3995, "§3.5"},
+    i.references = {{"J_pso", 0.3999, "Table 3.8"},
+                    {"tf_pso", 18.37, "Table 3.8"},
+                    {"J_snopt", 0.3955, "Table 3.8"},
+                    {"tf_snopt", 19.45, "Table 3.8"},
+                    {"J_hohmann", 0.3938, "§3.5"},
+                    {"J_2burn_sqp", 0.3995, "§3.5"},
                     {"J_published_simulated", 0.39982, "problems.md §3.5 [V]"}};
-    i.notes = {"[A][V] exhaust velocity printed 0.15; 1.5 reproduces the published solution",
-               "search bounds for coefficients, switching times and t_f are not given (chosen here)",
-               "published n_b is only known to be >= 0 (3 burns); 0.0 stored"};
+    i.notes = {
+        "[A][V] exhaust velocity printed 0.15; 1.5 reproduces the published solution",
+        "search bounds for coefficients, switching times and t_f are not given (chosen here)",
+        "published n_b is only known to be >= 0 (3 burns); 0.0 stored"};
     return i;
   }
 
   template <typename T>
-  void dynamics(int phase, const T&, std::span<const T> x, std::span<const T> u,
-                std::span<const T>, std::span<T> dx) const {
+  void dynamics(int phase, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
     using namespace fieldguide::math;
     const T &r = x[0], &vr = x[2], &vt = x[3], &G = x[4];
     const T thrust = thrusting(phase) ? G : T(0.0);

@@ -68,6 +68,8 @@ struct OrbitInsertion {
 
 }  // namespace
 
-fieldguide::Problem make_orbit_insertion() { return fieldguide::Problem{OrbitInsertion{}}; }
+fieldguide::Problem make_orbit_insertion() {
+  return fieldguide::Problem{OrbitInsertion{}};
+}
 
 }  // namespace seed

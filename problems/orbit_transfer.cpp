@@ -77,6 +77,8 @@ struct OrbitTransfer {
 
 }  // namespace
 
-fieldguide::Problem make_orbit_transfer() { return fieldguide::Problem{OrbitTransfer{}}; }
+fieldguide::Problem make_orbit_transfer() {
+  return fieldguide::Problem{OrbitTransfer{}};
+}
 
 }  // namespace seed

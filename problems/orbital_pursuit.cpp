@@ -50,8 +50,9 @@ struct OrbitalPursuit {
   /// Circular orbits at the sampled pursuer radius and evader angle.
   std::vector<double> initial_state_from(std::span<const double> sample) const {
     const double rp = sample[0];
-    return {rp, 0.0, std::sqrt(1.0 / rp), 0.0,
-            kEvaderRadius, 0.0, std::sqrt(1.0 / kEvaderRadius), sample[1]};
+    return {
+        rp,       0.0, std::sqrt(1.0 / rp), 0.0, kEvaderRadius, 0.0, std::sqrt(1.0 / kEvaderRadius),
+        sample[1]};
   }
 
   template <typename T>
@@ -80,6 +81,8 @@ struct OrbitalPursuit {
 
 }  // namespace
 
-fieldguide::Problem make_orbital_pursuit() { return fieldguide::Problem{OrbitalPursuit{}}; }
+fieldguide::Problem make_orbital_pursuit() {
+  return fieldguide::Problem{OrbitalPursuit{}};
+}
 
 }  // namespace seed

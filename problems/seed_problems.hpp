@@ -61,8 +61,8 @@ fieldguide::Problem make_aotv(AotvOptions options = {});
 /// AOTV entry state [h, φ, v (m/s), γ (rad)] for a de-orbit impulse ΔV1 (m/s)
 /// from energy and angular momentum conservation, Eqs. (6.18)–(6.19).
 struct EntryState {
-  double speed;   ///< m/s
-  double gamma;   ///< rad (negative: descending)
+  double speed;  ///< m/s
+  double gamma;  ///< rad (negative: descending)
 };
 EntryState aotv_entry_from_deorbit(double delta_v1);
 

@@ -41,8 +41,10 @@ struct SolarSail {
     s.knots[2] = {0, 0, 0, 0.1, 0.2, 0.3, 0.6, 1, 1, 1};
     s.published_decision = {0.4377, 0.3879, 0.1665, 1.096, 0.9228, 0.7494, 0.6798, -0.3364};
     i.collocation_nodes = 40;
-    i.references = {{"J_pso", -1.527, "Table 3.4"},       {"J_snopt", -1.525, "Table 3.4"},
-                    {"psi1_pso", 2.22e-8, "Table 3.4"},   {"psi2_pso", 0.006, "Table 3.4"},
+    i.references = {{"J_pso", -1.527, "Table 3.4"},
+                    {"J_snopt", -1.525, "Table 3.4"},
+                    {"psi1_pso", 2.22e-8, "Table 3.4"},
+                    {"psi2_pso", 0.006, "Table 3.4"},
                     {"rf_published_simulated", 1.52673, "problems.md §3.3 [V]"}};
     i.notes = {"[A] degree gene printed as [-1, 2]; [-2, 1] (Eq. 2.44) used"};
     return i;
@@ -73,6 +75,8 @@ struct SolarSail {
 
 }  // namespace
 
-fieldguide::Problem make_solar_sail() { return fieldguide::Problem{SolarSail{}}; }
+fieldguide::Problem make_solar_sail() {
+  return fieldguide::Problem{SolarSail{}};
+}
 
 }  // namespace seed

@@ -38,12 +38,9 @@ struct TwoLinkArm {
     s.published_decision = {0.08749, -0.9684, 0.1145, 0.6152, 1.490, 0.0,
                             0.0,     0.9450,  2.637,  0.0,    2.993};
     i.collocation_nodes = 50;
-    i.references = {{"tf_pso", 2.993, "Table 3.10"},
-                    {"tf_snopt", 2.982, "Table 3.10"},
-                    {"psi1_pso", 0.002697, "Table 3.10"},
-                    {"psi2_pso", 0.0009684, "Table 3.10"},
-                    {"psi3_pso", 0.00002178, "Table 3.10"},
-                    {"psi4_pso", 0.0006451, "Table 3.10"}};
+    i.references = {{"tf_pso", 2.993, "Table 3.10"},        {"tf_snopt", 2.982, "Table 3.10"},
+                    {"psi1_pso", 0.002697, "Table 3.10"},   {"psi2_pso", 0.0009684, "Table 3.10"},
+                    {"psi3_pso", 0.00002178, "Table 3.10"}, {"psi4_pso", 0.0006451, "Table 3.10"}};
     i.notes = {"search bounds for switching times and t_f are not given (chosen here)"};
     return i;
   }
@@ -56,10 +53,10 @@ struct TwoLinkArm {
     const T s3 = sin(x[2]), c3 = cos(x[2]);
     const T delta = 7.0 / 36.0 + 2.0 * kChi / 3.0 + a * a * s3 * s3;
     const T du = u[0] - u[1];
-    dx[0] = (s3 * (c3 * a * a * x[0] * x[0] + b * a * x[1] * x[1]) + b * du - a * u[1] * c3) /
-            delta;
-    dx[1] = -(s3 * (c * a * x[0] * x[0] + c3 * a * a * x[1] * x[1]) + a * c3 * du - c * u[1]) /
-            delta;
+    dx[0] =
+        (s3 * (c3 * a * a * x[0] * x[0] + b * a * x[1] * x[1]) + b * du - a * u[1] * c3) / delta;
+    dx[1] =
+        -(s3 * (c * a * x[0] * x[0] + c3 * a * a * x[1] * x[1]) + a * c3 * du - c * u[1]) / delta;
     dx[2] = x[1] - x[0];
     dx[3] = x[0];
   }
@@ -78,6 +75,8 @@ struct TwoLinkArm {
 
 }  // namespace
 
-fieldguide::Problem make_two_link_arm() { return fieldguide::Problem{TwoLinkArm{}}; }
+fieldguide::Problem make_two_link_arm() {
+  return fieldguide::Problem{TwoLinkArm{}};
+}
 
 }  // namespace seed

@@ -3,9 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "fieldguide/app/cli.hpp"
 
@@ -57,9 +56,9 @@ TEST(Cli, SimulateSolarSailWithConstantControl) {
     std::ofstream c(d / "u.csv");
     c << "t,alpha\n0,0.6\n7.7413,0.6\n";
   }
-  const CliRun r = run({"simulate", "solar-sail", "--controls", (d / "u.csv").string(), "--json",
-                     (d / "out.json").string(), "--csv", (d / "traj.csv").string(),
-                     "--output-step", "0.5"});
+  const CliRun r =
+      run({"simulate", "solar-sail", "--controls", (d / "u.csv").string(), "--json",
+           (d / "out.json").string(), "--csv", (d / "traj.csv").string(), "--output-step", "0.5"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = read_json(d / "out.json");
   EXPECT_EQ(j["problem"], "solar-sail");
@@ -111,8 +110,8 @@ TEST(Cli, NumericalFailureIsExitCode1WithAMessage) {
 
 TEST(Cli, ReplayReproducesThePublishedSolutions) {
   const fs::path d = temp_dir("replay");
-  const CliRun r = run({"replay", "max-energy-orbit", "multiburn-transfer", "--json",
-                     (d / "replay.json").string()});
+  const CliRun r = run(
+      {"replay", "max-energy-orbit", "multiburn-transfer", "--json", (d / "replay.json").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = read_json(d / "replay.json");
   ASSERT_EQ(j["runs"].size(), 2u);

@@ -17,8 +17,8 @@ std::vector<double> node_point(const Problem& p, int phase) {
   const auto& info = p.info();
   std::vector<double> z{0.37};
   for (int i = 0; i < p.sizes().states; ++i)
-    z.push_back(info.initial_state[i] + 0.05 * (i + 1) * (i % 2 ? -1 : 1) *
-                                            std::max(0.1, std::abs(info.initial_state[i])));
+    z.push_back(info.initial_state[i] +
+                0.05 * (i + 1) * (i % 2 ? -1 : 1) * std::max(0.1, std::abs(info.initial_state[i])));
   const auto& cb = info.phases.at(phase).control_bounds;
   for (int k = 0; k < p.sizes().controls; ++k) {
     const Interval b = cb.empty() ? Interval{-1, 1} : cb[k];

@@ -10,7 +10,9 @@ using fieldguide::Dual1;
 using fieldguide::Dual2;
 
 namespace {
-Dual1 var(double v) { return Dual1::variable(v, 0); }
+Dual1 var(double v) {
+  return Dual1::variable(v, 0);
+}
 }  // namespace
 
 TEST(Dual, ElementaryFunctionsMatchClosedFormDerivatives) {

@@ -47,7 +47,9 @@ TEST(Csv, ErrorsNameFileLineAndColumn) {
 
 TEST(Csv, ControlsNeedTimeAndEveryControlColumn) {
   const CsvTable t = parse_csv("t,alpha\n0,1\n", "c.csv");
-  EXPECT_NE(error_of([&] { controls_from_csv(t, {"alpha", "sigma"}); }).find("sigma"),
+  EXPECT_NE(error_of([&] {
+              controls_from_csv(t, {"alpha", "sigma"});
+            }).find("sigma"),
             std::string::npos);
   const CsvTable back = parse_csv("t,u\n1,0\n0,1\n", "b.csv");
   EXPECT_NE(error_of([&] { controls_from_csv(back, {"u"}); }).find("before the previous"),
@@ -61,22 +63,20 @@ TEST(AtomicWrite, WritesWholeFileAndReportsAMissingDirectory) {
   std::string s;
   std::getline(in, s);
   EXPECT_EQ(s, "hello");
-  EXPECT_NE(error_of([&] { write_file_atomic(d / "missing" / "a.txt", "x"); })
-                .find("does not exist"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { write_file_atomic(d / "missing" / "a.txt", "x"); }).find("does not exist"),
+      std::string::npos);
   // No temporary file is left behind.
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++files;
   EXPECT_EQ(files, 1);
 }
 
-TEST(AtomicWrite, UnwritableDirectoryGivesAnErrorAndLeavesTheOldFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
-  const fs::path d = temp_dir("ro");
-  write_file_atomic(d / "a.txt", "old");
-  fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
-  EXPECT_FALSE(error_of([&] { write_file_atomic(d / "a.txt", "new"); }).empty());
-  fs::permissions(d, fs::perms::owner_all);
+TEST(AtomicWrite, UnwritableDirectoryGivesAnError) {
+  // Nothing can be created in /proc, not even by root (CI runs as root, so a
+  // permission-bit test would not exercise the error path there).
+  const std::string msg = error_of([] { write_file_atomic("/proc/fieldguide_out.json", "x"); });
+  EXPECT_NE(msg.find("cannot write '/proc/fieldguide_out.json'"), std::string::npos) << msg;
 }
 
 TEST(Trajectory, InterpolatesWithinPhasesAndJumpsAtBoundaries) {
@@ -91,7 +91,7 @@ TEST(Trajectory, InterpolatesWithinPhasesAndJumpsAtBoundaries) {
   EXPECT_DOUBLE_EQ(tr.state_at(1.5)[0], 2.0);
   EXPECT_DOUBLE_EQ(tr.control_at(0.999)[0], 1.0);
   EXPECT_DOUBLE_EQ(tr.control_at(1.0)[0], -1.0);  // boundary takes the later phase
-  EXPECT_DOUBLE_EQ(tr.state_at(5.0)[0], 3.0);      // clamped
+  EXPECT_DOUBLE_EQ(tr.state_at(5.0)[0], 3.0);     // clamped
   EXPECT_EQ(tr.phase_boundaries(), (std::vector<double>{1.0}));
   EXPECT_THROW(tr.append(1, 0.5, x0, u0), Error);
   const std::string csv = trajectory_to_csv(tr);

@@ -25,20 +25,22 @@ auto kepler = [](double, std::span<const double> x, std::span<double> dx) {
 double energy(std::span<const double> x) {
   return 0.5 * (x[2] * x[2] + x[3] * x[3]) - 1.0 / std::hypot(x[0], x[1]);
 }
-double angular_momentum(std::span<const double> x) { return x[0] * x[3] - x[1] * x[2]; }
+double angular_momentum(std::span<const double> x) {
+  return x[0] * x[3] - x[1] * x[2];
+}
 }  // namespace
 
 TEST(Dopri5, HarmonicOscillatorMatchesClosedForm) {
   const std::vector<double> x0{1.0, 0.0};
   const double T = 7.3;
-  auto r = integrate_dopri5<double>(oscillator, 0.0, T, std::span<const double>(x0),
-                                    {1e-11, 1e-13});
+  auto r =
+      integrate_dopri5<double>(oscillator, 0.0, T, std::span<const double>(x0), {1e-11, 1e-13});
   ASSERT_EQ(r.status, OdeStatus::Success);
   EXPECT_NEAR(r.x[0], std::cos(T), 1e-9);
   EXPECT_NEAR(r.x[1], -std::sin(T), 1e-9);
   // Backwards in time returns to the start.
-  auto back = integrate_dopri5<double>(oscillator, T, 0.0, std::span<const double>(r.x),
-                                       {1e-11, 1e-13});
+  auto back =
+      integrate_dopri5<double>(oscillator, T, 0.0, std::span<const double>(r.x), {1e-11, 1e-13});
   EXPECT_NEAR(back.x[0], 1.0, 1e-9);
 }
 
@@ -47,8 +49,7 @@ TEST(Dopri5, KeplerOrbitTenRevolutionsConservesInvariants) {
   const double e = 0.5;
   const std::vector<double> x0{1.0 - e, 0.0, 0.0, std::sqrt((1.0 + e) / (1.0 - e))};
   const double T = 10 * 2 * std::numbers::pi;
-  auto r = integrate_dopri5<double>(kepler, 0.0, T, std::span<const double>(x0),
-                                    {1e-13, 1e-15});
+  auto r = integrate_dopri5<double>(kepler, 0.0, T, std::span<const double>(x0), {1e-13, 1e-15});
   ASSERT_EQ(r.status, OdeStatus::Success);
   EXPECT_NEAR(energy(r.x) / energy(x0), 1.0, 1e-9);
   EXPECT_NEAR(angular_momentum(r.x) / angular_momentum(x0), 1.0, 1e-9);
@@ -67,10 +68,10 @@ TEST(Dopri5, AgreesWithBoostOdeint) {
     kepler(t, std::span<const double>(s), std::span<double>(ds));
   };
   odeint::integrate_adaptive(
-      odeint::make_controlled<odeint::runge_kutta_dopri5<State>>(1e-13, 1e-13), sys, x, 0.0,
-      17.0, 0.01);
-  auto ours = integrate_dopri5<double>(kepler, 0.0, 17.0, std::span<const double>(x0),
-                                       {1e-13, 1e-13});
+      odeint::make_controlled<odeint::runge_kutta_dopri5<State>>(1e-13, 1e-13), sys, x, 0.0, 17.0,
+      0.01);
+  auto ours =
+      integrate_dopri5<double>(kepler, 0.0, 17.0, std::span<const double>(x0), {1e-13, 1e-13});
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(ours.x[i], x[i], 1e-9) << i;
 }
 

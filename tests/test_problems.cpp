@@ -27,11 +27,11 @@ void expect_vec(const std::vector<double>& got, const std::vector<double>& want,
 }  // namespace
 
 TEST(SeedProblems, RegistryHasEveryProblemOnce) {
-  const std::vector<std::string> ids = {
-      "ackley",         "ackley-constrained", "max-energy-orbit",  "solar-sail",
-      "b727-climb",     "multiburn-transfer", "two-link-arm",      "orbit-insertion",
-      "orbit-transfer", "hcv-no-fly",         "ballistic-pursuit", "orbital-pursuit",
-      "aotv"};
+  const std::vector<std::string> ids = {"ackley",       "ackley-constrained", "max-energy-orbit",
+                                        "solar-sail",   "b727-climb",         "multiburn-transfer",
+                                        "two-link-arm", "orbit-insertion",    "orbit-transfer",
+                                        "hcv-no-fly",   "ballistic-pursuit",  "orbital-pursuit",
+                                        "aotv"};
   const auto entries = seed::seed_problems();
   ASSERT_EQ(entries.size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -117,8 +117,10 @@ TEST(SeedProblems, TwoLinkArm) {
   // 9/4, 2, 4/3, 3/2, 7/2, 7/3.
   const double x1 = 0.3, x2 = -0.2, x3 = 0.7, u1 = 0.4, u2 = -0.6;
   const double s = std::sin(x3), c = std::cos(x3), d = 31.0 / 36 + 9.0 / 4 * s * s;
-  const double f1 = (s * (9.0 / 4 * c * x1 * x1 + 2 * x2 * x2) + 4.0 / 3 * (u1 - u2) - 1.5 * u2 * c) / d;
-  const double f2 = -(s * (7.0 / 2 * x1 * x1 + 9.0 / 4 * c * x2 * x2) + 1.5 * c * (u1 - u2) - 7.0 / 3 * u2) / d;
+  const double f1 =
+      (s * (9.0 / 4 * c * x1 * x1 + 2 * x2 * x2) + 4.0 / 3 * (u1 - u2) - 1.5 * u2 * c) / d;
+  const double f2 =
+      -(s * (7.0 / 2 * x1 * x1 + 9.0 / 4 * c * x2 * x2) + 1.5 * c * (u1 - u2) - 7.0 / 3 * u2) / d;
   expect_vec(rhs(p, {x1, x2, x3, 0}, {u1, u2}), {f1, f2, x2 - x1, x1}, 1e-14);
 }
 
@@ -149,8 +151,9 @@ TEST(SeedProblems, HcvNoFlyGeography) {
   expect_vec(psi, {-0.516036, -0.589340}, 1e-6);
   std::vector<double> c(2), u{0};
   p.path<double>(0, 0, zero, u, {}, c);
-  expect_vec(c, {0.01 - 0.700052 * 0.700052 - 0.600044 * 0.600044,
-                 0.0625 - 0.192859 * 0.192859 - 0.395317 * 0.395317},
+  expect_vec(c,
+             {0.01 - 0.700052 * 0.700052 - 0.600044 * 0.600044,
+              0.0625 - 0.192859 * 0.192859 - 0.395317 * 0.395317},
              2e-6);
   // v = 0.2, ψ = 0, w = 1: ψ' = tan 20° / 0.2.
   expect_vec(rhs(p, {0, 0, 0.2, 0}, {1}), {0.2, 0, -0.01029, std::tan(pi / 9) / 0.2}, 1e-14);
@@ -249,8 +252,8 @@ SimulationResult replay(const Problem& p) {
 TEST(PublishedSolutions, MaxEnergyOrbitGivesTheSeedsEnergy) {
   const auto r = replay(seed::make_max_energy_orbit());
   ASSERT_TRUE(r.ok()) << r.message;
-  EXPECT_NEAR(-r.objective, -0.095152, 1e-6);   // [V]
-  EXPECT_NEAR(-r.objective, -9.515e-2, 5e-6);   // Table 3.2, J¹_PSO
+  EXPECT_NEAR(-r.objective, -0.095152, 1e-6);  // [V]
+  EXPECT_NEAR(-r.objective, -9.515e-2, 5e-6);  // Table 3.2, J¹_PSO
 }
 
 TEST(PublishedSolutions, SolarSailGivesTheSeedsRadiusAndResiduals) {

@@ -1,10 +1,9 @@
 // Internal: shared output helpers for the subcommands.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/transcribe/simulate.hpp"

@@ -29,7 +29,10 @@ const Check kChecks[] = {
      [](const SimulationResult& r) { return r.final_state[0]; }},
     {"multiburn-transfer", "delta-V", "J_published_simulated",
      [](const SimulationResult& r) { return r.objective; }},
-    {"two-link-arm", "t_f", "tf_pso", [](const SimulationResult& r) { return r.final_time; }},
+    // t_f is an input of the bang-bang decision; the residual is the real check
+    // (the printed switching times are rounded to 4 digits, problems.md §3.6).
+    {"two-link-arm", "Psi1 = x1(t_f)", "psi1_pso",
+     [](const SimulationResult& r) { return r.terminal[0]; }},
     {"aotv", "v_s(tau_f)", "vf_pso", [](const SimulationResult& r) { return r.final_state[2]; }},
 };
 }  // namespace
@@ -76,8 +79,11 @@ void add_replay_command(CLI::App& app, Action& action) {
                         id.c_str(), c.what, seed_value, ours, rel, max_abs(r.terminal),
                         prog.structure.c_str());
           out << line;
-          j["check"] = {{"quantity", c.what}, {"reference", c.reference},
-                        {"seed", seed_value}, {"ours", ours}, {"relative_difference", rel}};
+          j["check"] = {{"quantity", c.what},
+                        {"reference", c.reference},
+                        {"seed", seed_value},
+                        {"ours", ours},
+                        {"relative_difference", rel}};
         }
         if (!r.ok()) out << "  " << id << ": " << r.message << "\n";
         if (!a->csv_dir.empty()) {
@@ -87,8 +93,11 @@ void add_replay_command(CLI::App& app, Action& action) {
         }
         runs.push_back(j);
       }
-      out << "(aotv: the seed does not print the swarm's knot vector, so its Table 6.3 cannot be\n"
-             " replayed faithfully; uniform breakpoints are used - see problems.md §6a.)\n";
+      out << "notes: two-link-arm - the printed switching times are rounded to 4 digits; the "
+             "spec's\n"
+             "  own re-simulation also gives Psi1 = -0.0042 (problems.md §3.6).\n"
+             "  aotv - the seed does not print the swarm's knot vector, so Table 6.3 cannot be\n"
+             "  replayed faithfully; uniform breakpoints are used (problems.md §6a).\n";
       if (!a->json.empty()) write_json(a->json, {{"command", "replay"}, {"runs", runs}});
       return 0;
     };

@@ -52,8 +52,8 @@ void add_simulate_command(CLI::App& app, Action& action) {
       for (std::size_t i = 0; i < controls.size(); ++i) {
         const int ph = controls.phase(i);
         if (ph < 0 || ph >= static_cast<int>(info.phases.size()))
-          throw Error(a->controls + ": phase " + std::to_string(ph) + " does not exist ('" +
-                      a->id + "' has " + std::to_string(info.phases.size()) + " phases)");
+          throw Error(a->controls + ": phase " + std::to_string(ph) + " does not exist ('" + a->id +
+                      "' has " + std::to_string(info.phases.size()) + " phases)");
         ends.resize(ph + 1, controls.time(i));
         ends[ph] = controls.time(i);
       }
@@ -64,7 +64,8 @@ void add_simulate_command(CLI::App& app, Action& action) {
         else if (info.phases[0].duration.is_fixed())
           ends[0] = info.initial_time + info.phases[0].duration.lower;
       }
-      const std::vector<double> x0 = a->initial_state.empty() ? info.initial_state : a->initial_state;
+      const std::vector<double> x0 =
+          a->initial_state.empty() ? info.initial_state : a->initial_state;
       SimulationOptions opt;
       opt.ode.rtol = a->rtol;
       opt.ode.atol = a->atol;
@@ -76,11 +77,11 @@ void add_simulate_command(CLI::App& app, Action& action) {
           << "\n"
           << std::setprecision(10) << "final time   " << r.final_time << "\n";
       if (r.ok())
-        out << "objective    " << r.objective << "  (as the seed reports it: "
-            << info.reported_objective_scale * r.objective << ")\n"
+        out << "objective    " << r.objective
+            << "  (as the seed reports it: " << info.reported_objective_scale * r.objective << ")\n"
             << "max |Psi|    " << max_abs(r.terminal) << "\n";
-      out << "steps        " << r.stats.steps << " accepted, " << r.stats.rejected
-          << " rejected, " << r.stats.evaluations << " evaluations\n";
+      out << "steps        " << r.stats.steps << " accepted, " << r.stats.rejected << " rejected, "
+          << r.stats.evaluations << " evaluations\n";
       if (!a->csv.empty()) write_file_atomic(a->csv, trajectory_to_csv(r.trajectory));
       if (!a->json.empty()) write_json(a->json, simulation_json(problem, r));
       if (!r.ok()) {

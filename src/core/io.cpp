@@ -19,9 +19,9 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
   namespace fs = std::filesystem;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   if (!fs::is_directory(dir))
-    throw Error("cannot write '" + path.string() + "': directory '" + dir.string() +
-                    "' does not exist",
-                "create the directory first or choose another output path");
+    throw Error(
+        "cannot write '" + path.string() + "': directory '" + dir.string() + "' does not exist",
+        "create the directory first or choose another output path");
   std::string tmp_name = ".";
   tmp_name += path.filename().string();
   tmp_name += ".tmp.";
@@ -209,8 +209,8 @@ Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::strin
     for (std::size_t k = 0; k < cols.size(); ++k) u[k] = row[cols[k]];
     const int ph = iphase >= 0 ? static_cast<int>(row[iphase]) : 0;
     if (row[it] < prev_t)
-      throw Error(table.source + ": data row " + std::to_string(r + 1) + ": t = " +
-                  std::to_string(row[it]) + " is before the previous row");
+      throw Error(table.source + ": data row " + std::to_string(r + 1) +
+                  ": t = " + std::to_string(row[it]) + " is before the previous row");
     prev_t = row[it];
     traj.append(ph, row[it], {}, u);
   }

@@ -78,7 +78,9 @@ void fill_default_names(ProblemInfo& info, const ProblemSizes& s) {
 
 }  // namespace
 
-void validate(const ProblemInfo& info, const ProblemSizes& sizes) { validate_impl(info, sizes); }
+void validate(const ProblemInfo& info, const ProblemSizes& sizes) {
+  validate_impl(info, sizes);
+}
 
 void Problem::finish() {
   info_ = impl_->info();

@@ -6,8 +6,8 @@
 
 namespace fieldguide {
 
-Trajectory::Trajectory(std::vector<std::string> state_names,
-                       std::vector<std::string> control_names, bool with_costates)
+Trajectory::Trajectory(std::vector<std::string> state_names, std::vector<std::string> control_names,
+                       bool with_costates)
     : state_names_(std::move(state_names)),
       control_names_(std::move(control_names)),
       with_costates_(with_costates) {}
@@ -60,7 +60,9 @@ std::vector<double> Trajectory::interpolate(const std::vector<double>& data, int
   return out;
 }
 
-std::vector<double> Trajectory::state_at(double t) const { return interpolate(x_, num_states(), t); }
+std::vector<double> Trajectory::state_at(double t) const {
+  return interpolate(x_, num_states(), t);
+}
 std::vector<double> Trajectory::control_at(double t) const {
   return interpolate(u_, num_controls(), t);
 }

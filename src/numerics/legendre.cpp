@@ -136,8 +136,8 @@ Eigen::MatrixXd differentiation_matrix(std::span<const double> nodes) {
     long double diag = 0;
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
-      const long double dij = (static_cast<long double>(w[j]) / w[i]) /
-                              (static_cast<long double>(nodes[i]) - nodes[j]);
+      const long double dij =
+          (static_cast<long double>(w[j]) / w[i]) / (static_cast<long double>(nodes[i]) - nodes[j]);
       D(i, j) = static_cast<double>(dij);
       diag -= dij;  // rows sum to zero: derivative of a constant
     }

@@ -71,8 +71,8 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
         record(phase, step.t1(), step.x1.first(nx));
       }
     };
-    auto r = integrate_dopri5<double>(rhs, t, t1, std::span<const double>(z), options.ode,
-                                      observer);
+    auto r =
+        integrate_dopri5<double>(rhs, t, t1, std::span<const double>(z), options.ode, observer);
     res.stats.steps += r.stats.steps;
     res.stats.rejected += r.stats.rejected;
     res.stats.evaluations += r.stats.evaluations;
@@ -104,8 +104,7 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
 }
 
 ControlLaw control_from_trajectory(Trajectory controls) {
-  return [traj = std::move(controls)](int, double t, std::span<const double>,
-                                      std::span<double> u) {
+  return [traj = std::move(controls)](int, double t, std::span<const double>, std::span<double> u) {
     const std::vector<double> v = traj.control_at(t);
     std::copy(v.begin(), v.end(), u.begin());
   };

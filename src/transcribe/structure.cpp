@@ -11,8 +11,12 @@ int spline_degree_from_gene(double m) {
   if (m < 0.0) return 2;
   return 3;
 }
-int burn_count_from_gene(double nb) { return nb < 0.0 ? 2 : 3; }
-int bang_start_from_gene(double s) { return s < 0.0 ? -1 : 1; }
+int burn_count_from_gene(double nb) {
+  return nb < 0.0 ? 2 : 3;
+}
+int bang_start_from_gene(double s) {
+  return s < 0.0 ? -1 : 1;
+}
 int switch_count_from_gene(double ns) {
   if (ns < 0.0) return 1;
   if (ns < 1.0) return 2;
@@ -119,7 +123,8 @@ OpenLoopProgram decode_burn_coast(const Problem& problem, const std::vector<doub
     const int burn = phase / 2;
     const double a = phase == 0 ? t0 : ends[phase - 1], b = ends[phase];
     const double sn = b > a ? (tt - a) / (b - a) : 0.0;
-    u[0] = (*bases)[burn].evaluate<double>(std::span<const double>(*coeffs).subspan(burn * P, P), sn);
+    u[0] =
+        (*bases)[burn].evaluate<double>(std::span<const double>(*coeffs).subspan(burn * P, P), sn);
   };
   return prog;
 }

@@ -47,8 +47,8 @@ struct Dual {
   constexpr Dual() = default;
   // Implicit from constants so that user code may write `T x = 2.0;`.
   template <typename S>
-    requires(std::is_arithmetic_v<S> || std::is_same_v<S, T>)
-  constexpr Dual(const S& value) : v(value) {}  // NOLINT(google-explicit-constructor)
+  requires(std::is_arithmetic_v<S> || std::is_same_v<S, T>) constexpr Dual(const S& value)
+      : v(value) {}  // NOLINT(google-explicit-constructor)
   /// A variable: value plus unit derivative in direction i.
   static constexpr Dual variable(const T& value, int i) {
     Dual r(value);
@@ -93,7 +93,9 @@ constexpr Dual<T, N> chain(const Dual<T, N>& x, const T& f, const T& df) {
 
 // ------------------------------------------------------------------ arithmetic
 template <typename T, int N>
-constexpr Dual<T, N> operator+(const Dual<T, N>& a) { return a; }
+constexpr Dual<T, N> operator+(const Dual<T, N>& a) {
+  return a;
+}
 template <typename T, int N>
 constexpr Dual<T, N> operator-(const Dual<T, N>& a) {
   Dual<T, N> r(-a.v);
@@ -101,13 +103,21 @@ constexpr Dual<T, N> operator-(const Dual<T, N>& a) {
   return r;
 }
 template <typename T, int N>
-constexpr Dual<T, N> operator+(Dual<T, N> a, const Dual<T, N>& b) { return a += b; }
+constexpr Dual<T, N> operator+(Dual<T, N> a, const Dual<T, N>& b) {
+  return a += b;
+}
 template <typename T, int N>
-constexpr Dual<T, N> operator-(Dual<T, N> a, const Dual<T, N>& b) { return a -= b; }
+constexpr Dual<T, N> operator-(Dual<T, N> a, const Dual<T, N>& b) {
+  return a -= b;
+}
 template <typename T, int N>
-constexpr Dual<T, N> operator*(Dual<T, N> a, const Dual<T, N>& b) { return a *= b; }
+constexpr Dual<T, N> operator*(Dual<T, N> a, const Dual<T, N>& b) {
+  return a *= b;
+}
 template <typename T, int N>
-constexpr Dual<T, N> operator/(Dual<T, N> a, const Dual<T, N>& b) { return a /= b; }
+constexpr Dual<T, N> operator/(Dual<T, N> a, const Dual<T, N>& b) {
+  return a /= b;
+}
 
 template <typename T, int N, DualOperand<T> S>
 constexpr Dual<T, N> operator+(Dual<T, N> a, const S& b) {
@@ -153,18 +163,18 @@ constexpr Dual<T, N> operator/(const S& b, const Dual<T, N>& a) {
 }
 
 // ------------------------------------------------------------------ comparison (by value)
-#define FIELDGUIDE_DUAL_COMPARE(op)                                                      \
-  template <typename T, int N>                                                           \
-  constexpr bool operator op(const Dual<T, N>& a, const Dual<T, N>& b) {                 \
-    return value_of(a) op value_of(b);                                                   \
-  }                                                                                      \
-  template <typename T, int N, DualOperand<T> S>                                         \
-  constexpr bool operator op(const Dual<T, N>& a, const S& b) {                          \
-    return value_of(a) op value_of(b);                                                   \
-  }                                                                                      \
-  template <typename T, int N, DualOperand<T> S>                                         \
-  constexpr bool operator op(const S& a, const Dual<T, N>& b) {                          \
-    return value_of(a) op value_of(b);                                                   \
+#define FIELDGUIDE_DUAL_COMPARE(op)                                      \
+  template <typename T, int N>                                           \
+  constexpr bool operator op(const Dual<T, N>& a, const Dual<T, N>& b) { \
+    return value_of(a) op value_of(b);                                   \
+  }                                                                      \
+  template <typename T, int N, DualOperand<T> S>                         \
+  constexpr bool operator op(const Dual<T, N>& a, const S& b) {          \
+    return value_of(a) op value_of(b);                                   \
+  }                                                                      \
+  template <typename T, int N, DualOperand<T> S>                         \
+  constexpr bool operator op(const S& a, const Dual<T, N>& b) {          \
+    return value_of(a) op value_of(b);                                   \
   }
 FIELDGUIDE_DUAL_COMPARE(<)
 FIELDGUIDE_DUAL_COMPARE(<=)
@@ -313,24 +323,6 @@ std::ostream& operator<<(std::ostream& os, const Dual<T, N>& x) {
 /// `using namespace fieldguide::math;` makes sin, cos, ... resolve for both
 /// double and dual scalars in user functors.
 namespace math {
-using std::abs;
-using std::acos;
-using std::asin;
-using std::atan;
-using std::atan2;
-using std::cbrt;
-using std::cos;
-using std::cosh;
-using std::exp;
-using std::fabs;
-using std::isfinite;
-using std::log;
-using std::pow;
-using std::sin;
-using std::sinh;
-using std::sqrt;
-using std::tan;
-using std::tanh;
 using fieldguide::abs;
 using fieldguide::acos;
 using fieldguide::asin;
@@ -350,6 +342,24 @@ using fieldguide::sqrt;
 using fieldguide::tan;
 using fieldguide::tanh;
 using fieldguide::value_of;
+using std::abs;
+using std::acos;
+using std::asin;
+using std::atan;
+using std::atan2;
+using std::cbrt;
+using std::cos;
+using std::cosh;
+using std::exp;
+using std::fabs;
+using std::isfinite;
+using std::log;
+using std::pow;
+using std::sin;
+using std::sinh;
+using std::sqrt;
+using std::tan;
+using std::tanh;
 }  // namespace math
 
 /// Number of directions carried per pass. Derivatives of larger functions are

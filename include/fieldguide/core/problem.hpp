@@ -64,16 +64,16 @@ enum class EndpointFunction { Mayer, Terminal, TerminalInequality };
 namespace detail {
 
 // Size lookup: `static constexpr int kStates` or `int num_states() const`.
-#define FIELDGUIDE_SIZE_TRAIT(fn, constant)                      \
-  template <typename P>                                          \
-  int fn(const P& p) {                                           \
-    if constexpr (requires { P::constant; }) {                   \
-      return static_cast<int>(P::constant);                      \
-    } else if constexpr (requires { p.fn(); }) {                 \
-      return static_cast<int>(p.fn());                           \
-    } else {                                                     \
-      return 0;                                                  \
-    }                                                            \
+#define FIELDGUIDE_SIZE_TRAIT(fn, constant)      \
+  template <typename P>                          \
+  int fn(const P& p) {                           \
+    if constexpr (requires { P::constant; }) {   \
+      return static_cast<int>(P::constant);      \
+    } else if constexpr (requires { p.fn(); }) { \
+      return static_cast<int>(p.fn());           \
+    } else {                                     \
+      return 0;                                  \
+    }                                            \
   }
 FIELDGUIDE_SIZE_TRAIT(num_states, kStates)
 FIELDGUIDE_SIZE_TRAIT(num_controls, kControls)
@@ -114,17 +114,27 @@ class ProblemModel final : public ProblemConcept {
   explicit ProblemModel(P p) : p_(std::move(p)) {}
   ProblemInfo info() const override { return p_.info(); }
   ProblemSizes sizes() const override {
-    return {num_states(p_),   num_controls(p_), num_parameters(p_),
-            num_terminal(p_), num_terminal_inequality(p_), num_path(p_)};
+    return {num_states(p_),
+            num_controls(p_),
+            num_parameters(p_),
+            num_terminal(p_),
+            num_terminal_inequality(p_),
+            num_path(p_)};
   }
   bool has_lagrange() const override {
-    return requires(const P& q, In<double> v) { q.lagrange(0, 0.0, v, v, v); };
+    return requires(const P& q, In<double> v) {
+      q.lagrange(0, 0.0, v, v, v);
+    };
   }
   bool has_mayer() const override {
-    return requires(const P& q, In<double> v) { q.mayer(0.0, v, v); };
+    return requires(const P& q, In<double> v) {
+      q.mayer(0.0, v, v);
+    };
   }
   bool has_initial_state_map() const override {
-    return requires(const P& q, In<double> v) { q.initial_state_from(v); };
+    return requires(const P& q, In<double> v) {
+      q.initial_state_from(v);
+    };
   }
   std::vector<double> initial_state_from(std::span<const double> sample) const override {
     if constexpr (requires { p_.initial_state_from(sample); }) {

@@ -38,11 +38,11 @@ enum class ControlKind {
 /// Zero or empty means "not given by the seed".
 struct ShootingDefaults {
   ControlKind control = ControlKind::None;
-  int dimension = 0;     ///< D as reported by the seed
-  int swarm_size = 0;    ///< N
-  int iterations = 0;    ///< n_iter
+  int dimension = 0;   ///< D as reported by the seed
+  int swarm_size = 0;  ///< N
+  int iterations = 0;  ///< n_iter
   InertiaKind inertia = InertiaKind::Random;
-  double w_up = 0.8, w_low = 0.1;  ///< linear inertia limits (Eq. 2.6)
+  double w_up = 0.8, w_low = 0.1;                       ///< linear inertia limits (Eq. 2.6)
   std::optional<std::array<double, 4>> penalty_stages;  ///< υ1..υ4; nullopt = not given
   int coefficients_per_control = 0;                     ///< P (per control, per burn)
   std::vector<Interval> coefficient_bounds;             ///< search range, one per control
@@ -50,9 +50,9 @@ struct ShootingDefaults {
   /// Full clamped knot vectors the seed printed, by spline degree; a degree
   /// without an entry uses equally spaced breakpoints with L = P − p.
   std::map<int, std::vector<double>> knots;
-  int fixed_degree = 0;  ///< > 0: degree fixed (no degree gene), as for the AOTV
-  Interval time_search = Interval::free();              ///< search range for free times (t_f, switches)
-  int max_switches = 0;                                 ///< bang-bang: most switches per control
+  int fixed_degree = 0;                     ///< > 0: degree fixed (no degree gene), as for the AOTV
+  Interval time_search = Interval::free();  ///< search range for free times (t_f, switches)
+  int max_switches = 0;                     ///< bang-bang: most switches per control
   /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
   /// categorical genes, times); empty if not printed or not reproducible.
   std::vector<double> published_decision;
@@ -73,8 +73,8 @@ struct FieldDefaults {
 
 /// Kriging feedback-law settings (Tables 5.3, 5.5, 5.8, 5.10, 5.12, 6.5).
 struct KrigingDefaults {
-  int regression = 0;       ///< polynomial degree d
-  std::string correlation;  ///< "spline", "linear", "gaussian", "exponential"
+  int regression = 0;                  ///< polynomial degree d
+  std::string correlation;             ///< "spline", "linear", "gaussian", "exponential"
   std::vector<std::string> inputs;     ///< state names (and "t") the law reads
   std::vector<std::string> responses;  ///< controls (and "t_go")
   std::vector<double> theta_seed;      ///< θ̂ the seed reports
@@ -89,9 +89,9 @@ struct Reference {
 };
 
 struct ProblemInfo {
-  std::string id;           ///< CLI id, e.g. "max-energy-orbit"
-  std::string title;        ///< one line for `fieldguide list`
-  std::string source;       ///< where in the seed, e.g. "dissertation §3.2"
+  std::string id;      ///< CLI id, e.g. "max-energy-orbit"
+  std::string title;   ///< one line for `fieldguide list`
+  std::string source;  ///< where in the seed, e.g. "dissertation §3.2"
   std::vector<std::string> state_names;
   std::vector<std::string> control_names;
   std::vector<std::string> parameter_names;
@@ -101,7 +101,7 @@ struct ProblemInfo {
 
   std::vector<PhaseInfo> phases;  ///< at least one for dynamic problems; empty for static ones
   double initial_time = 0.0;
-  std::vector<double> initial_state;      ///< nominal x(t0)
+  std::vector<double> initial_state;       ///< nominal x(t0)
   std::vector<Interval> parameter_bounds;  ///< one per static parameter
   bool autonomous = true;                  ///< false if f depends on t explicitly
 

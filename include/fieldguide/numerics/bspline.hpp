@@ -65,7 +65,7 @@ class BSplineBasis {
   static constexpr int kMaxDegree = 7;
 
  private:
-  int nonzero(double s, double* n) const;             // the p+1 non-zero values; returns span
+  int nonzero(double s, double* n) const;              // the p+1 non-zero values; returns span
   int nonzero_derivative(double s, double* dn) const;  // their derivatives; returns span
 
   int p_;

@@ -7,11 +7,10 @@
 // one of the Problem's functions through the helpers at the bottom.
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <span>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "fieldguide/core/dual.hpp"
 #include "fieldguide/core/problem.hpp"

@@ -2,11 +2,10 @@
 // differentiation, for pseudospectral collocation (algorithms.md §4).
 #pragma once
 
+#include <Eigen/Core>
 #include <span>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace fieldguide {
 

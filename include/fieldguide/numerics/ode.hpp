@@ -36,11 +36,11 @@ enum class OdeStatus {
 const char* to_string(OdeStatus s);
 
 struct OdeOptions {
-  double rtol = 1e-8;            ///< relative tolerance per component
-  double atol = 1e-10;           ///< absolute tolerance per component
-  double initial_step = 0.0;     ///< 0 = chosen automatically (Hairer's estimate)
+  double rtol = 1e-8;         ///< relative tolerance per component
+  double atol = 1e-10;        ///< absolute tolerance per component
+  double initial_step = 0.0;  ///< 0 = chosen automatically (Hairer's estimate)
   double max_step = std::numeric_limits<double>::infinity();
-  long max_steps = 1'000'000;    ///< accepted steps before StepLimit
+  long max_steps = 1'000'000;  ///< accepted steps before StepLimit
 };
 
 struct OdeStats {
@@ -52,10 +52,10 @@ struct OdeStats {
 template <typename T>
 struct OdeResult {
   OdeStatus status = OdeStatus::Success;
-  double t = 0.0;        ///< where integration stopped
-  std::vector<T> x;      ///< state at t
+  double t = 0.0;    ///< where integration stopped
+  std::vector<T> x;  ///< state at t
   OdeStats stats;
-  std::string message;   ///< empty on success; otherwise what happened and what to try
+  std::string message;  ///< empty on success; otherwise what happened and what to try
   bool ok() const { return status == OdeStatus::Success || status == OdeStatus::Event; }
 };
 
@@ -89,12 +89,11 @@ bool all_finite(std::span<const T> v) {
   return true;
 }
 template <typename T>
-double error_norm(std::span<const T> err, std::span<const T> x0, std::span<const T> x1,
-                  double rtol, double atol) {
+double error_norm(std::span<const T> err, std::span<const T> x0, std::span<const T> x1, double rtol,
+                  double atol) {
   double s = 0.0;
   for (std::size_t i = 0; i < err.size(); ++i) {
-    const double sc =
-        atol + rtol * std::max(std::abs(value_of(x0[i])), std::abs(value_of(x1[i])));
+    const double sc = atol + rtol * std::max(std::abs(value_of(x0[i])), std::abs(value_of(x1[i])));
     const double e = value_of(err[i]) / sc;
     s += e * e;
   }
@@ -114,12 +113,12 @@ OdeResult<T> integrate_dopri5(Rhs&& rhs, double t0, double t1, std::span<const T
   constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
   constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
                    a54 = -212.0 / 729;
-  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                   a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192,
-                   a75 = -2187.0 / 6784, a76 = 11.0 / 84;
-  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                   e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                   a76 = 11.0 / 84;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
   constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                    d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                    d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
@@ -136,8 +135,8 @@ OdeResult<T> integrate_dopri5(Rhs&& rhs, double t0, double t1, std::span<const T
   std::vector<T> buf(n * 15);
   auto slot = [&](int k) { return std::span<T>(buf.data() + k * n, n); };
   std::span<T> x = res.x, k1 = slot(0), k2 = slot(1), k3 = slot(2), k4 = slot(3), k5 = slot(4),
-               k6 = slot(5), k7 = slot(6), y = slot(7), y1 = slot(8), err = slot(9),
-               r2 = slot(10), r3 = slot(11), r4 = slot(12), r5 = slot(13), xe = slot(14);
+               k6 = slot(5), k7 = slot(6), y = slot(7), y1 = slot(8), err = slot(9), r2 = slot(10),
+               r3 = slot(11), r4 = slot(12), r5 = slot(13), xe = slot(14);
   auto call = [&](double t, std::span<const T> xs, std::span<T> dx) {
     rhs(t, xs, dx);
     ++res.stats.evaluations;
@@ -155,8 +154,8 @@ OdeResult<T> integrate_dopri5(Rhs&& rhs, double t0, double t1, std::span<const T
     return fail(OdeStatus::NonFinite, t, "initial state is not finite");
   if (!call(t, x, k1))
     return fail(OdeStatus::NonFinite, t,
-                "right-hand side returned NaN/Inf at the initial state (t = " +
-                    std::to_string(t) + "); check the model's domain (division by zero?)");
+                "right-hand side returned NaN/Inf at the initial state (t = " + std::to_string(t) +
+                    "); check the model's domain (division by zero?)");
 
   // Initial step: Hairer's hinit.
   double h = opt.initial_step;
@@ -339,7 +338,8 @@ OdeResult<T> integrate_rk4(Rhs&& rhs, double t0, double t1, std::span<const T> x
     for (std::size_t i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
     rhs(t + h, std::span<const T>(y), k4);
     res.stats.evaluations += 4;
-    for (std::size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     ++res.stats.steps;
     if (!detail::all_finite<T>(x)) {
       res.status = OdeStatus::NonFinite;

@@ -28,11 +28,11 @@ struct SimulationOptions {
 
 struct SimulationResult {
   OdeStatus status = OdeStatus::Success;
-  std::string message;          ///< empty on success
+  std::string message;  ///< empty on success
   double final_time = 0.0;
   std::vector<double> final_state;
-  double objective = 0.0;       ///< Mayer + Lagrange integral (the minimized J)
-  double lagrange = 0.0;        ///< the integral part alone
+  double objective = 0.0;                   ///< Mayer + Lagrange integral (the minimized J)
+  double lagrange = 0.0;                    ///< the integral part alone
   std::vector<double> terminal;             ///< Ψ at the end
   std::vector<double> terminal_inequality;  ///< g at the end
   std::vector<double> path_max;             ///< largest C_i over the recorded samples

@@ -1,0 +1,66 @@
+// Global-best particle swarm optimization with the seed's velocity and bound
+// handling (algorithms.md §1): Eq. (2.3)–(2.4) updates, random (2.5) or
+// linearly decreasing (2.6) inertia, velocity clamped to ±(b − a), particles
+// clamped onto the box with their velocity zeroed.
+//
+// The swarm is evaluated as one batch per iteration on `threads` threads. All
+// random numbers are drawn on the calling thread in a fixed order, so a seed
+// gives bit-identical results for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/interval.hpp"
+#include "fieldguide/core/problem_info.hpp"
+
+namespace fieldguide {
+
+/// When the ε1, ε2 of Eq. (2.3) are drawn [A]: per component (default) or once per particle.
+enum class PsoDraw { PerComponent, PerParticle };
+
+struct PsoOptions {
+  int swarm_size = 50;                        ///< N
+  int iterations = 200;                       ///< n_iter
+  InertiaKind inertia = InertiaKind::Random;  ///< Eq. 2.5 or 2.6
+  double w_up = 0.8;                          ///< linear inertia start (Eq. 2.6)
+  double w_low = 0.1;                         ///< linear inertia end
+  double c1 = 1.49445;                        ///< cognitive constant (Hu & Eberhart)
+  double c2 = 1.49445;                        ///< social constant
+  PsoDraw draw = PsoDraw::PerComponent;
+  /// Stop early when the best cost changed by less than stall_tolerance for
+  /// stall_iterations consecutive iterations; 0 disables (the seed ran n_iter).
+  double stall_tolerance = 0.0;
+  int stall_iterations = 0;
+  std::uint64_t seed = 1;
+  int threads = 1;  ///< evaluation threads (results do not depend on it)
+  /// Re-evaluate personal bests each iteration (for iteration-dependent
+  /// penalties); the seed's reading is not to [A].
+  bool reevaluate_bests = false;
+  /// Throws fieldguide::Error naming the bad option.
+  void validate() const;
+};
+
+struct PsoSummary {
+  std::vector<double> best_decision;
+  double best_cost = kInf;
+  int iterations = 0;
+  long evaluations = 0;
+  long failed_evaluations = 0;            ///< fitness returned NaN/Inf (counted as +∞)
+  std::string termination;                ///< "iteration limit" or "stalled: ..."
+  std::vector<double> history_best_cost;  ///< per iteration
+  std::vector<std::vector<double>> history_best_decision;  ///< per iteration (genes included)
+};
+
+/// Fitness of a decision at swarm iteration j (1-based; penalties use it).
+/// Must be safe to call concurrently from several threads.
+using PsoFitness = std::function<double(std::span<const double> decision, int iteration)>;
+
+/// Minimizes fitness over the box `bounds` (one interval per coordinate; all finite).
+PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& bounds,
+                        const PsoOptions& options);
+
+}  // namespace fieldguide

@@ -1,0 +1,123 @@
+// The swarm on the seed's Ackley tests (Table 2.1, Eq. 2.52) and its contract.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/optimize/penalty.hpp"
+#include "fieldguide/optimize/pso.hpp"
+#include "problems/seed_problems.hpp"
+
+using namespace fieldguide;
+
+namespace {
+PsoFitness ackley_fitness(const Problem& p) {
+  return [p](std::span<const double> r, int) { return p.mayer<double>(0.0, {}, r); };
+}
+PsoFitness penalized_constrained_ackley(const Problem& p, PenaltyOptions pen = {}) {
+  return [p, pen](std::span<const double> r, int j) {
+    double g[1], q[1];
+    p.terminal_inequality<double>(0.0, {}, r, g);
+    constraint_violations(g, {}, q);
+    return p.mayer<double>(0.0, {}, r) + multistage_penalty(q, j, pen);
+  };
+}
+}  // namespace
+
+TEST(Penalty, StagesAndPowersFollowEq251) {
+  const PenaltyOptions o;  // {10, 20, 100, 300}
+  const double q[] = {0.0005, 0.05, 0.5, 2.0, 0.0, -1.0};
+  // √4 · (10·0.0005 + 20·0.05 + 100·0.5 + 300·2²)
+  EXPECT_NEAR(multistage_penalty(q, 4, o), 2.0 * (0.005 + 1.0 + 50.0 + 1200.0), 1e-12);
+  double out[3];
+  const double g[] = {-0.2, 0.3}, h[] = {-0.4};
+  constraint_violations(g, h, out);
+  EXPECT_EQ(out[0], 0.0);
+  EXPECT_EQ(out[1], 0.3);
+  EXPECT_EQ(out[2], 0.4);
+  PenaltyOptions bad;
+  bad.stages = {10, 5, 100, 300};
+  EXPECT_THROW(bad.validate(), Error);
+}
+
+TEST(Pso, AckleyTable21BothInertiaLaws) {
+  const Problem p = seed::make_ackley();
+  const auto& s = p.info().shooting;
+  for (InertiaKind inertia : {InertiaKind::Random, InertiaKind::Linear}) {
+    PsoOptions o;
+    o.swarm_size = s.swarm_size;  // 50
+    o.iterations = s.iterations;  // 200
+    o.inertia = inertia;
+    o.w_up = s.w_up;    // 0.8
+    o.w_low = s.w_low;  // 0.1
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      o.seed = seed;
+      const PsoSummary r = minimize_pso(ackley_fitness(p), p.info().parameter_bounds, o);
+      EXPECT_LT(r.best_cost, 1e-6) << "seed " << seed;
+      EXPECT_NEAR(r.best_decision[0], 0.0, 1e-6);
+      EXPECT_NEAR(r.best_decision[1], 0.0, 1e-6);
+      EXPECT_EQ(r.evaluations, 50L * 200);
+      EXPECT_EQ(r.history_best_cost.size(), 200u);
+      for (std::size_t k = 1; k < r.history_best_cost.size(); ++k)
+        EXPECT_LE(r.history_best_cost[k], r.history_best_cost[k - 1]);
+    }
+  }
+}
+
+TEST(Pso, ConstrainedAckleyEq252) {
+  const Problem p = seed::make_ackley_constrained();
+  PsoOptions o;  // settings not given by the seed: Table 2.1's
+  o.swarm_size = 50;
+  o.iterations = 200;
+  int hits = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    o.seed = seed;
+    const PsoSummary r =
+        minimize_pso(penalized_constrained_ackley(p), p.info().parameter_bounds, o);
+    double g[1];
+    p.terminal_inequality<double>(0.0, {}, r.best_decision, g);
+    EXPECT_LE(g[0], 0.0);  // feasible
+    if (std::abs(r.best_cost - 6.55965) < 1e-4 && std::abs(r.best_decision[0] - 1.97445) < 1e-3 &&
+        std::abs(r.best_decision[1] - 1.97445) < 1e-3)
+      ++hits;
+  }
+  // The seed reports its best of 10–15 runs; this swarm finds it from almost every seed.
+  EXPECT_GE(hits, 9);  // 10 of 10 seeds on the development machine
+}
+
+TEST(Pso, SameSeedSameResultForAnyThreadCount) {
+  const Problem p = seed::make_ackley_constrained();
+  PsoOptions o;
+  o.swarm_size = 40;
+  o.iterations = 60;
+  o.seed = 7;
+  const PsoSummary a = minimize_pso(penalized_constrained_ackley(p), p.info().parameter_bounds, o);
+  o.threads = 2;
+  const PsoSummary b = minimize_pso(penalized_constrained_ackley(p), p.info().parameter_bounds, o);
+  EXPECT_EQ(a.best_decision, b.best_decision);
+  EXPECT_EQ(a.history_best_cost, b.history_best_cost);
+  o.seed = 8;
+  const PsoSummary c = minimize_pso(penalized_constrained_ackley(p), p.info().parameter_bounds, o);
+  EXPECT_NE(a.history_best_cost, c.history_best_cost);
+}
+
+TEST(Pso, StallStopAndFailedEvaluationsAreReported) {
+  PsoOptions o;
+  o.swarm_size = 10;
+  o.iterations = 500;
+  o.stall_tolerance = 1e-12;
+  o.stall_iterations = 20;
+  const std::vector<Interval> box{{-1, 1}, {-1, 1}};
+  auto f = [](std::span<const double> r, int) {
+    return r[0] > 0.9 ? std::nan("") : r[0] * r[0] + r[1] * r[1];
+  };
+  const PsoSummary s = minimize_pso(f, box, o);
+  EXPECT_LT(s.iterations, 500);
+  EXPECT_EQ(s.termination.rfind("stalled", 0), 0u);
+  EXPECT_GT(s.failed_evaluations, 0);
+  EXPECT_TRUE(std::isfinite(s.best_cost));
+  o.swarm_size = 1;
+  EXPECT_THROW(minimize_pso(f, box, o), Error);
+  o.swarm_size = 10;
+  EXPECT_THROW(minimize_pso(f, {{-1, kInf}}, o), Error);
+}
