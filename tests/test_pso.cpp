@@ -121,3 +121,46 @@ TEST(Pso, StallStopAndFailedEvaluationsAreReported) {
   o.swarm_size = 10;
   EXPECT_THROW(minimize_pso(f, {{-1, kInf}}, o), Error);
 }
+
+// ---- direct shooting: the swarm on seed problems from bounds alone (reduced swarms)
+
+#include "fieldguide/transcribe/shooting.hpp"
+#include "fieldguide/transcribe/structure.hpp"
+
+namespace {
+PsoSummary shoot(const Problem& p, int swarm, int iterations, std::uint64_t seed) {
+  const ShootingOptions so = shooting_defaults(p);
+  PsoOptions o;
+  o.swarm_size = swarm;
+  o.iterations = iterations;
+  o.inertia = p.info().shooting.inertia;
+  o.w_up = p.info().shooting.w_up;
+  o.w_low = p.info().shooting.w_low;
+  o.seed = seed;
+  o.threads = 2;
+  return minimize_pso(
+      [&](std::span<const double> r, int j) { return shooting_fitness(p, r, j, so); },
+      shooting_bounds(p), o);
+}
+}  // namespace
+
+TEST(DirectShooting, BoundsFollowTheSeedsLayout) {
+  EXPECT_EQ(shooting_bounds(seed::make_max_energy_orbit()).size(), 13u);    // D = 13
+  EXPECT_EQ(shooting_bounds(seed::make_solar_sail()).size(), 8u);           // D = 8
+  EXPECT_EQ(shooting_bounds(seed::make_b727_climb()).size(), 14u);          // D = 14
+  EXPECT_EQ(shooting_bounds(seed::make_multiburn_transfer()).size(), 21u);  // D = 21
+  EXPECT_EQ(shooting_bounds(seed::make_two_link_arm()).size(), 11u);        // 11 at most
+  EXPECT_EQ(shooting_bounds(seed::make_aotv()).size(), 15u);                // D = 15
+}
+
+TEST(DirectShooting, SwarmFindsTheMaxEnergyTransferFromBoundsAlone) {
+  // The seed's settings (N = 200, n_iter = 50) and its protocol (best of
+  // several runs; it used 10). J¹_COV = −0.09512 (Table 3.2). On the
+  // development machine seed 1 gives −0.09569 and seeds 2–3 stall near −0.116.
+  const Problem p = seed::make_max_energy_orbit();
+  double best = kInf;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+    best = std::min(best, shoot(p, 200, 50, seed).best_cost);
+  const double energy = -best;
+  EXPECT_LT(std::abs(energy - (-0.09512)) / 0.09512, 0.01) << "J1 = " << energy;
+}

@@ -1,0 +1,88 @@
+#include "fieldguide/transcribe/shooting.hpp"
+
+#include "fieldguide/transcribe/structure.hpp"
+
+namespace fieldguide {
+
+namespace {
+Interval need(const Interval& b, const std::string& what, const Problem& p) {
+  if (!b.is_bounded())
+    throw Error("problem '" + p.id() + "': the swarm needs finite bounds for " + what,
+                "set info().shooting (coefficient_bounds, time_search) or the parameter bounds");
+  return b;
+}
+}  // namespace
+
+std::vector<Interval> shooting_bounds(const Problem& problem) {
+  const ProblemInfo& info = problem.info();
+  const ShootingDefaults& s = info.shooting;
+  const int nu = problem.sizes().controls;
+  std::vector<Interval> b;
+  auto coefficient = [&](int k) {
+    if (static_cast<int>(s.coefficient_bounds.size()) <= k)
+      throw Error("problem '" + problem.id() + "': no coefficient bounds for control " +
+                  std::to_string(k));
+    return need(s.coefficient_bounds[k], "spline coefficients", problem);
+  };
+  switch (s.control) {
+    case ControlKind::None:
+      for (const auto& pb : info.parameter_bounds) b.push_back(need(pb, "parameters", problem));
+      break;
+    case ControlKind::BSpline:
+      for (int k = 0; k < nu; ++k)
+        for (int i = 0; i < s.coefficients_per_control; ++i) b.push_back(coefficient(k));
+      if (s.fixed_degree == 0)
+        for (int k = 0; k < nu; ++k) b.push_back(s.degree_gene);
+      if (!info.phases.at(0).duration.is_fixed())
+        b.push_back(need(s.time_search, "the final time", problem));
+      break;
+    case ControlKind::BurnCoast:
+      for (int i = 0; i < 3 * s.coefficients_per_control; ++i) b.push_back(coefficient(0));
+      b.push_back({-1.0, 1.0});  // burn-count gene (Eq. 3.30)
+      for (int k = 0; k < 3; ++k) b.push_back(s.degree_gene);
+      for (int k = 0; k < 5; ++k) b.push_back(need(s.time_search, "switching times", problem));
+      break;
+    case ControlKind::BangBang:
+      for (int k = 0; k < nu; ++k) {
+        b.push_back({-1.0, 1.0});  // start level (Eq. 3.45)
+        b.push_back({-1.0, 2.0});  // switch count (Eq. 3.46)
+      }
+      for (int i = 0; i < nu * s.max_switches + 1; ++i)
+        b.push_back(need(s.time_search, "switching times and t_f", problem));
+      break;
+  }
+  return b;
+}
+
+ShootingOptions shooting_defaults(const Problem& problem) {
+  ShootingOptions o;
+  if (problem.info().shooting.penalty_stages)
+    o.penalty.stages = *problem.info().shooting.penalty_stages;
+  return o;
+}
+
+double shooting_fitness(const Problem& problem, std::span<const double> decision, int iteration,
+                        const ShootingOptions& options) {
+  const ProblemSizes& sz = problem.sizes();
+  std::vector<double> q(sz.terminal + sz.terminal_inequality);
+  if (problem.is_static()) {
+    std::vector<double> g(sz.terminal_inequality), h(sz.terminal);
+    problem.terminal_inequality<double>(0.0, {}, decision, g);
+    problem.terminal<double>(0.0, {}, decision, h);
+    constraint_violations(g, h, q);
+    return problem.mayer<double>(0.0, {}, decision) +
+           multistage_penalty(q, iteration, options.penalty);
+  }
+  const OpenLoopProgram prog =
+      decode_decision(problem, std::vector<double>(decision.begin(), decision.end()));
+  SimulationOptions sim;
+  sim.ode = options.ode;
+  sim.record = false;
+  const SimulationResult r =
+      simulate(problem, prog.law, prog.phase_end, problem.info().initial_state, {}, sim);
+  if (!r.ok()) return kInf;
+  constraint_violations(r.terminal_inequality, r.terminal, q);
+  return r.objective + multistage_penalty(q, iteration, options.penalty);
+}
+
+}  // namespace fieldguide
