@@ -305,8 +305,8 @@ TEST(Structure, TwoBurnDecisionIgnoresTheMiddleBurnGenes) {
   const Problem p = seed::make_multiburn_transfer();
   std::vector<double> d = p.info().shooting.published_decision;
   d[12] = -0.5;  // n_b → 2 burns
-  const auto r1 = simulate(p, decode_decision(p, d).law, decode_decision(p, d).phase_end,
-                           p.info().initial_state);
+  const auto two_burn = decode_decision(p, d);
+  const auto r1 = simulate(p, two_burn.law, two_burn.phase_end, p.info().initial_state);
   for (int i = 4; i < 8; ++i) d[i] += 0.3;  // middle-burn coefficients
   d[14] = -1.5;                             // middle-burn degree gene
   d[17] += 0.5;                             // t2, t3 are unused with two burns

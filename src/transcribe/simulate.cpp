@@ -36,7 +36,11 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
   std::vector<double> u(nu), c(sz.path, 0.0);
   res.path_max.assign(sz.path, -kInf);
 
+  // Samples feed the trajectory and the path-constraint peaks; a cost-only
+  // run (the swarm's fitness) needs neither, so skips the extra control calls.
+  const bool sampling = options.record || sz.path > 0;
   auto record = [&](int phase, double t, std::span<const double> x) {
+    if (!sampling) return;
     control(phase, t, x, u);
     if (sz.path > 0) {
       problem.path<double>(phase, t, x, u, p, c);
