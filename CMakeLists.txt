@@ -18,6 +18,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # ---------------------------------------------------------------- library
 file(GLOB_RECURSE FIELDGUIDE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/numerics/*.cpp src/transcribe/*.cpp src/optimize/*.cpp)
@@ -28,7 +30,8 @@ target_include_directories(fieldguide PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+                                        PRIVATE PkgConfig::IPOPT)
 target_compile_options(fieldguide PRIVATE -Wall -Wextra -Wpedantic)
 
 # ---------------------------------------------------------------- CLI

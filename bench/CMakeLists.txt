@@ -1,3 +1,12 @@
 # Benchmarks: build with the release preset, run ./build/release/bench/bench_numerics.
 add_executable(bench_numerics bench_numerics.cpp)
 target_link_libraries(bench_numerics PRIVATE fieldguide benchmark::benchmark)
+
+# The swarm against pagmo2's pso_gen, when Debian's libpagmo-dev is installed.
+find_package(Pagmo QUIET)
+if(Pagmo_FOUND)
+  add_executable(bench_pso_peer bench_pso_peer.cpp)
+  target_link_libraries(bench_pso_peer PRIVATE fieldguide Pagmo::pagmo nlohmann_json::nlohmann_json)
+else()
+  message(STATUS "pagmo2 not found: bench_pso_peer is not built (apt install libpagmo-dev)")
+endif()

@@ -92,7 +92,10 @@ struct Aotv {
                     {"M_kB", 35.09, "Table 6.5"}};
     i.notes = {"[A] swarm knot vector, penalty stages, inertia and bounds not given",
                "[A] D = 15 leaves no room for degree genes: cubic splines fixed",
-               "[A] Table 6.2 entry and nominal delta-V1 differ slightly from (6.18)-(6.19)"};
+               "[A] Table 6.2 entry and nominal delta-V1 differ slightly from (6.18)-(6.19)",
+               "collocation node count not given: 40 (20 misses the heat-rate peak between "
+               "nodes)"};
+    i.collocation_nodes = 40;
     if (!options.heat_rate_limit) i.notes.push_back("heat-rate limit removed (§6a)");
     i.reported_objective_scale = -1.0;  // the seed reports v_s(τ_f) = −J
     return i;

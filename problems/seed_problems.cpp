@@ -1,5 +1,8 @@
 #include "problems/seed_problems.hpp"
 
+#include <cmath>
+#include <set>
+
 namespace seed {
 
 std::vector<Entry> seed_problems() {
@@ -33,6 +36,97 @@ fieldguide::Problem make_seed_problem(const std::string& id) {
     known += (known.empty() ? "" : ", ") + e.id;
   }
   throw fieldguide::Error("unknown problem id '" + id + "'", "known ids: " + known);
+}
+
+
+namespace {
+
+std::string take(Variants& v, const std::string& key) {
+  auto it = v.find(key);
+  if (it == v.end()) return {};
+  std::string value = it->second;
+  v.erase(it);
+  return value;
+}
+
+[[noreturn]] void bad_value(const std::string& id, const std::string& key, const std::string& value,
+                            const std::string& allowed) {
+  throw fieldguide::Error("problem '" + id + "': variant " + key + "=" + value + " is not valid",
+                          "allowed: " + allowed);
+}
+
+double number(const std::string& id, const std::string& key, const std::string& value) {
+  try {
+    std::size_t used = 0;
+    const double x = std::stod(value, &used);
+    if (used == value.size() && std::isfinite(x)) return x;
+  } catch (const std::exception&) {
+  }
+  bad_value(id, key, value, "a finite number");
+}
+
+}  // namespace
+
+fieldguide::Problem make_seed_problem(const std::string& id, const Variants& variants) {
+  if (variants.empty()) return make_seed_problem(id);
+  Variants v = variants;
+  fieldguide::Problem p = [&] {
+    if (id == "ackley") {
+      AckleyOptions o;
+      if (auto d = take(v, "dimension"); !d.empty()) {
+        const double x = number(id, "dimension", d);
+        if (x < 1 || x != std::floor(x)) bad_value(id, "dimension", d, "a positive integer");
+        o.dimension = static_cast<int>(x);
+      }
+      return make_ackley(o);
+    }
+    if (id == "b727-climb") {
+      B727Options o;
+      if (auto l = take(v, "lift"); !l.empty()) {
+        if (l == "linear")
+          o.lift = LiftLaw::Linear;
+        else if (l == "quadratic")
+          o.lift = LiftLaw::Quadratic;
+        else
+          bad_value(id, "lift", l, "linear, quadratic");
+      }
+      return make_b727_climb(o);
+    }
+    if (id == "multiburn-transfer") {
+      MultiburnOptions o;
+      if (auto c = take(v, "exhaust-velocity"); !c.empty()) {
+        o.exhaust_velocity = number(id, "exhaust-velocity", c);
+        if (!(o.exhaust_velocity > 0)) bad_value(id, "exhaust-velocity", c, "a positive number");
+      }
+      return make_multiburn_transfer(o);
+    }
+    if (id == "aotv") {
+      AotvOptions o;
+      if (auto h = take(v, "heat-rate-limit"); !h.empty()) {
+        if (h != "true" && h != "false") bad_value(id, "heat-rate-limit", h, "true, false");
+        o.heat_rate_limit = h == "true";
+      }
+      if (auto e = take(v, "entry"); !e.empty()) {
+        if (e == "increment")
+          o.entry = EntryMode::Increment;
+        else if (e == "absolute")
+          o.entry = EntryMode::Absolute;
+        else
+          bad_value(id, "entry", e, "increment, absolute");
+      }
+      return make_aotv(o);
+    }
+    return make_seed_problem(id);
+  }();
+  if (!v.empty())
+    throw fieldguide::Error("problem '" + id + "' has no variant '" + v.begin()->first + "'",
+                            variants_help());
+  return p;
+}
+
+std::string variants_help() {
+  return "variants: ackley dimension=D; b727-climb lift=linear|quadratic; multiburn-transfer "
+         "exhaust-velocity=c; aotv heat-rate-limit=true|false, entry=increment|absolute";
 }
 
 }  // namespace seed

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,15 @@ struct Entry {
 std::vector<Entry> seed_problems();
 /// Looks an id up; throws fieldguide::Error listing the known ids.
 fieldguide::Problem make_seed_problem(const std::string& id);
+
+/// The spec's [A] alternatives by name, e.g. {"lift", "quadratic"} for
+/// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic;
+/// multiburn-transfer exhaust-velocity=c; aotv heat-rate-limit=true|false,
+/// entry=increment|absolute. An unknown key or value throws Error naming it.
+using Variants = std::map<std::string, std::string>;
+fieldguide::Problem make_seed_problem(const std::string& id, const Variants& variants);
+/// Text listing the variant keys (for --help).
+std::string variants_help();
 
 /// Degrees (and minutes) to radians: dms(80, 38) = 80°38′.
 inline double dms(double degrees, double minutes = 0.0) {

@@ -18,6 +18,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_list_command(app, action);
   add_simulate_command(app, action);
   add_replay_command(app, action);
+  add_solve_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -13,5 +13,6 @@ using Action = std::function<int(std::ostream& out, std::ostream& err)>;
 void add_list_command(CLI::App& app, Action& action);
 void add_simulate_command(CLI::App& app, Action& action);
 void add_replay_command(CLI::App& app, Action& action);
+void add_solve_command(CLI::App& app, Action& action);
 
 }  // namespace fieldguide::app

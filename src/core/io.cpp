@@ -217,4 +217,41 @@ Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::strin
   return traj;
 }
 
+Trajectory trajectory_from_csv(const CsvTable& table, const std::vector<std::string>& state_names,
+                               const std::vector<std::string>& control_names) {
+  const int it = table.column("t");
+  if (it < 0) throw Error(table.source + ": no column 't' (time) in the header");
+  const int iphase = table.column("phase");
+  auto columns = [&](const std::vector<std::string>& names) {
+    std::vector<int> cols;
+    std::string missing;
+    for (const auto& n : names) {
+      const int c = table.column(n);
+      if (c < 0) missing += (missing.empty() ? "" : ", ") + n;
+      cols.push_back(c);
+    }
+    if (!missing.empty())
+      throw Error(table.source + ": missing column(s) " + missing,
+                  "a trajectory CSV has t, phase, one column per state and per control");
+    return cols;
+  };
+  const std::vector<int> xc = columns(state_names), uc = columns(control_names);
+  if (table.rows.empty()) throw Error(table.source + ": no data rows");
+  Trajectory traj(state_names, control_names);
+  std::vector<double> x(xc.size()), u(uc.size());
+  double prev_t = -std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    for (std::size_t k = 0; k < xc.size(); ++k) x[k] = row[xc[k]];
+    for (std::size_t k = 0; k < uc.size(); ++k) u[k] = row[uc[k]];
+    const int ph = iphase >= 0 ? static_cast<int>(row[iphase]) : 0;
+    if (row[it] < prev_t)
+      throw Error(table.source + ": data row " + std::to_string(r + 1) +
+                  ": t = " + std::to_string(row[it]) + " is before the previous row");
+    prev_t = row[it];
+    traj.append(ph, row[it], x, u);
+  }
+  return traj;
+}
+
 }  // namespace fieldguide

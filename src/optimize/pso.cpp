@@ -15,22 +15,22 @@ void PsoOptions::validate() const {
   if (iterations < 1) bad("iterations must be at least 1");
   if (inertia == InertiaKind::Linear && !(w_up > w_low)) bad("linear inertia needs w_up > w_low");
   if (!(c1 >= 0) || !(c2 >= 0)) bad("c1 and c2 must be non-negative");
+  if (!(velocity_limit > 0) || velocity_limit > 1) bad("velocity_limit must be in (0, 1]");
   if (stall_iterations < 0 || stall_tolerance < 0) bad("stall settings must be non-negative");
   if (threads < 1) bad("threads must be at least 1");
+  if (!std::isfinite(failed_cost)) bad("failed_cost must be finite");
 }
 
 namespace {
 
 // Evaluates fitness for particles [0, n) on `threads` threads; results land in
 // per-particle slots, so the order of evaluation does not matter.
+// Non-finite values are left as they are; the caller scores them.
 void evaluate_batch(const PsoFitness& f, const std::vector<std::vector<double>>& x, int iteration,
                     int threads, std::vector<double>& out) {
   const int n = static_cast<int>(x.size());
   auto work = [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      const double v = f(x[i], iteration);
-      out[i] = std::isfinite(v) ? v : kInf;
-    }
+    for (int i = begin; i < end; ++i) out[i] = f(x[i], iteration);
   };
   if (threads <= 1) {
     work(0, n);
@@ -73,16 +73,24 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
   s.termination = "iteration limit";
 
   for (int j = 1; j <= opt.iterations; ++j) {
+    auto score = [&](std::vector<double>& c) {
+      for (double& ci : c)
+        if (!std::isfinite(ci)) {
+          ci = opt.failed_cost;
+          ++s.failed_evaluations;
+        }
+    };
     evaluate_batch(fitness, x, j, opt.threads, cost);
     s.evaluations += N;
+    score(cost);
     if (opt.reevaluate_bests) {
       std::vector<double> re(N);
       evaluate_batch(fitness, pbest, j, opt.threads, re);
       s.evaluations += N;
+      score(re);
       pcost = re;
     }
     for (int i = 0; i < N; ++i) {
-      if (cost[i] == kInf) ++s.failed_evaluations;
       if (cost[i] < pcost[i]) {
         pcost[i] = cost[i];
         pbest[i] = x[i];
@@ -92,6 +100,7 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
     s.history_best_cost.push_back(pcost[gbest]);
     s.history_best_decision.push_back(pbest[gbest]);
     s.iterations = j;
+    if (opt.on_iteration) opt.on_iteration(j, pcost[gbest]);
     if (opt.stall_iterations > 0) {
       stall = std::abs(last_best - pcost[gbest]) <= opt.stall_tolerance ? stall + 1 : 0;
       last_best = pcost[gbest];
@@ -116,7 +125,7 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
           e1 = U(rng);
           e2 = U(rng);
         }
-        const double span = bounds[k].width();
+        const double span = opt.velocity_limit * bounds[k].width();
         double vk = w * v[i][k] + opt.c1 * e1 * (pbest[i][k] - x[i][k]) +
                     opt.c2 * e2 * (pbest[gbest][k] - x[i][k]);
         vk = std::clamp(vk, -span, span);

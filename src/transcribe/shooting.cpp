@@ -2,6 +2,8 @@
 
 #include "fieldguide/transcribe/structure.hpp"
 
+#include <algorithm>
+
 namespace fieldguide {
 
 namespace {
@@ -54,6 +56,45 @@ std::vector<Interval> shooting_bounds(const Problem& problem) {
   return b;
 }
 
+std::vector<GeneSlot> categorical_genes(const Problem& problem) {
+  const ShootingDefaults& s = problem.info().shooting;
+  const int nu = problem.sizes().controls, P = s.coefficients_per_control;
+  const auto& names = problem.info().control_names;
+  std::vector<GeneSlot> g;
+  switch (s.control) {
+    case ControlKind::None: break;
+    case ControlKind::BSpline:
+      if (s.fixed_degree == 0)
+        for (int k = 0; k < nu; ++k) g.push_back({nu * P + k, "degree " + names[k]});
+      break;
+    case ControlKind::BurnCoast:
+      g.push_back({3 * P, "burn count"});
+      for (int b = 0; b < 3; ++b)
+        g.push_back({3 * P + 1 + b, "degree burn " + std::to_string(b + 1)});
+      break;
+    case ControlKind::BangBang:
+      for (int k = 0; k < nu; ++k) {
+        g.push_back({2 * k, "start " + names[k]});
+        g.push_back({2 * k + 1, "switches " + names[k]});
+      }
+      break;
+  }
+  return g;
+}
+
+ControlLaw saturated(const Problem& problem, ControlLaw law) {
+  std::vector<std::vector<Interval>> bounds;
+  for (const PhaseInfo& ph : problem.info().phases) bounds.push_back(ph.control_bounds);
+  return [bounds = std::move(bounds), law = std::move(law)](int phase, double t,
+                                                           std::span<const double> x,
+                                                           std::span<double> u) {
+    law(phase, t, x, u);
+    const auto& b = bounds[std::min<std::size_t>(phase, bounds.size() - 1)];
+    for (std::size_t k = 0; k < b.size() && k < u.size(); ++k)
+      u[k] = std::clamp(u[k], b[k].lower, b[k].upper);
+  };
+}
+
 ShootingOptions shooting_defaults(const Problem& problem) {
   ShootingOptions o;
   if (problem.info().shooting.penalty_stages)
@@ -79,7 +120,8 @@ double shooting_fitness(const Problem& problem, std::span<const double> decision
   sim.ode = options.ode;
   sim.record = false;
   const SimulationResult r =
-      simulate(problem, prog.law, prog.phase_end, problem.info().initial_state, {}, sim);
+      simulate(problem, options.clamp_controls ? saturated(problem, prog.law) : prog.law,
+               prog.phase_end, problem.info().initial_state, {}, sim);
   if (!r.ok()) return kInf;
   constraint_violations(r.terminal_inequality, r.terminal, q);
   return r.objective + multistage_penalty(q, iteration, options.penalty);

@@ -73,6 +73,8 @@ OpenLoopProgram decode_bspline(const Problem& problem, const std::vector<double>
   OpenLoopProgram prog;
   prog.phase_end = {tf};
   prog.structure = structure;
+  prog.chosen.kind = ControlKind::BSpline;
+  for (const auto& b : *bases) prog.chosen.degrees.push_back(b.degree());
   prog.law = [bases, coeffs, nu, P, t0, tf](int, double t, std::span<const double>,
                                             std::span<double> u) {
     const double sn = (t - t0) / (tf - t0);
@@ -100,11 +102,13 @@ OpenLoopProgram decode_burn_coast(const Problem& problem, const std::vector<doub
   ends[4] = std::max(ends[4], ends[3]);
   auto bases = std::make_shared<std::vector<BSplineBasis>>();
   std::string structure = std::to_string(nburns) + " burns;";
+  std::vector<int> flown_degrees;
   int shown = 0;
   for (int b = 0; b < kBurns; ++b) {
     const int p = spline_degree_from_gene(d[kBurns * P + 1 + b]);
     bases->push_back(spline_basis_for(s, p));
     if (nburns == 2 && b == 1) continue;
+    flown_degrees.push_back(p);
     ++shown;
     structure += shown > 1 ? ", burn " : " burn ";
     structure += std::to_string(shown) + " " + degree_name(p);
@@ -114,6 +118,9 @@ OpenLoopProgram decode_burn_coast(const Problem& problem, const std::vector<doub
   OpenLoopProgram prog;
   prog.phase_end = ends;
   prog.structure = structure;
+  prog.chosen.kind = ControlKind::BurnCoast;
+  prog.chosen.burns = nburns;
+  prog.chosen.degrees = flown_degrees;
   prog.law = [bases, coeffs, ends, P, t0](int phase, double tt, std::span<const double>,
                                           std::span<double> u) {
     if (phase % 2 == 1) {
@@ -156,6 +163,11 @@ OpenLoopProgram decode_bang_bang(const Problem& problem, const std::vector<doubl
   OpenLoopProgram prog;
   prog.phase_end = {tf};
   prog.structure = structure;
+  prog.chosen.kind = ControlKind::BangBang;
+  for (const Law& law : *laws) {
+    prog.chosen.start_levels.push_back(law.start);
+    prog.chosen.switch_times.push_back(law.switches);
+  }
   prog.law = [laws, bounds](int, double t, std::span<const double>, std::span<double> u) {
     for (std::size_t k = 0; k < laws->size(); ++k) {
       const Law& law = (*laws)[k];

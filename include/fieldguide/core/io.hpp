@@ -36,5 +36,10 @@ nlohmann::json trajectory_to_json(const Trajectory& traj);
 /// A control history read from a CSV with columns t, optional phase, and one
 /// column per control name. States are not read (zero width).
 Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::string>& control_names);
+/// A full trajectory (t, optional phase, every state and control column by
+/// name; other columns such as costates are ignored), e.g. a solve's --csv.
+/// Throws Error naming the file, row and missing column.
+Trajectory trajectory_from_csv(const CsvTable& table, const std::vector<std::string>& state_names,
+                               const std::vector<std::string>& control_names);
 
 }  // namespace fieldguide

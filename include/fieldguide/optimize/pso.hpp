@@ -30,6 +30,9 @@ struct PsoOptions {
   double w_low = 0.1;                         ///< linear inertia end
   double c1 = 1.49445;                        ///< cognitive constant (Hu & Eberhart)
   double c2 = 1.49445;                        ///< social constant
+  /// Velocity clamp as a fraction of each box width: the seed clamps to the
+  /// full width (1); smaller values (pagmo uses 0.5) damp the early swarm.
+  double velocity_limit = 1.0;
   PsoDraw draw = PsoDraw::PerComponent;
   /// Stop early when the best cost changed by less than stall_tolerance for
   /// stall_iterations consecutive iterations; 0 disables (the seed ran n_iter).
@@ -40,6 +43,12 @@ struct PsoOptions {
   /// Re-evaluate personal bests each iteration (for iteration-dependent
   /// penalties); the seed's reading is not to [A].
   bool reevaluate_bests = false;
+  /// Cost given to an evaluation whose fitness is NaN or ±∞ (a failed
+  /// integration). Large but finite so failed particles still order among
+  /// themselves and never become the best while any evaluation succeeds.
+  double failed_cost = 1e20;
+  /// Called on the calling thread after each iteration (progress reports).
+  std::function<void(int iteration, double best_cost)> on_iteration;
   /// Throws fieldguide::Error naming the bad option.
   void validate() const;
 };
@@ -49,7 +58,7 @@ struct PsoSummary {
   double best_cost = kInf;
   int iterations = 0;
   long evaluations = 0;
-  long failed_evaluations = 0;            ///< fitness returned NaN/Inf (counted as +∞)
+  long failed_evaluations = 0;            ///< fitness was NaN/Inf (scored as failed_cost)
   std::string termination;                ///< "iteration limit" or "stalled: ..."
   std::vector<double> history_best_cost;  ///< per iteration
   std::vector<std::vector<double>> history_best_decision;  ///< per iteration (genes included)

@@ -28,11 +28,23 @@ int switch_count_from_gene(double ns);
 /// equally spaced breakpoints (L = P − p) on [0, 1].
 BSplineBasis spline_basis_for(const ShootingDefaults& shooting, int degree);
 
-/// An open-loop control program: law, phase end times, and the structure in words.
+/// The structure a decision vector selects, as data (for reports and for
+/// handing a swarm solution to collocation).
+struct ControlStructure {
+  ControlKind kind = ControlKind::None;
+  /// Spline degree per control (BSpline) or per flown burn (BurnCoast).
+  std::vector<int> degrees;
+  int burns = 0;                                 ///< BurnCoast: 2 or 3
+  std::vector<int> start_levels;                 ///< BangBang: ±1 per control
+  std::vector<std::vector<double>> switch_times; ///< BangBang: sorted, per control
+};
+
+/// An open-loop control program: law, phase end times, and the structure.
 struct OpenLoopProgram {
   ControlLaw law;
   std::vector<double> phase_end;
-  std::string structure;  ///< e.g. "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear"
+  std::string structure;  ///< in words, e.g. "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear"
+  ControlStructure chosen;
 };
 
 /// Decodes a decision vector for the problem's ControlKind (BSpline, BurnCoast,

@@ -1,0 +1,135 @@
+// Our particle swarm against pagmo2's pso_gen on the same unconstrained
+// fitness, in one run: Ackley D = 13 (cheap fitness: engine overhead shows)
+// and the §3.2 direct-shooting fitness (integration dominates). Equal
+// evaluation budgets; both single-threaded so time per evaluation compares.
+//
+// Usage: bench_pso_peer [--runs R] [--json out.json]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <pagmo/algorithms/pso_gen.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <string>
+#include <vector>
+
+#include "fieldguide/transcribe/swarm_solver.hpp"
+#include "problems/seed_problems.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// pagmo wants a value type with fitness() and get_bounds().
+struct PagmoAdapter {
+  const fieldguide::Problem* problem = nullptr;
+  fieldguide::ShootingOptions shooting;
+  std::vector<double> lower, upper;
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    const double f = fieldguide::shooting_fitness(*problem, x, 1, shooting);
+    return {std::isfinite(f) ? f : 1e20};
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    return {lower, upper};
+  }
+};
+
+struct Outcome {
+  double best, seconds;
+  long evaluations;
+};
+
+Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed) {
+  fieldguide::SwarmSolveOptions o = fieldguide::swarm_solve_defaults(p);
+  o.swarm.swarm_size = N;
+  o.swarm.iterations = iters;
+  o.swarm.seed = seed;
+  o.swarm.threads = 1;
+  const auto bounds = fieldguide::shooting_bounds(p);
+  const auto t0 = Clock::now();
+  const auto s = fieldguide::minimize_pso(
+      [&](std::span<const double> d, int j) {
+        return fieldguide::shooting_fitness(p, d, j, o.shooting);
+      },
+      bounds, o.swarm);
+  return {s.best_cost, std::chrono::duration<double>(Clock::now() - t0).count(), s.evaluations};
+}
+
+Outcome run_pagmo(const fieldguide::Problem& p, int N, int iters, unsigned seed) {
+  PagmoAdapter a;
+  a.problem = &p;
+  a.shooting = fieldguide::shooting_defaults(p);
+  for (const auto& b : fieldguide::shooting_bounds(p)) {
+    a.lower.push_back(b.lower);
+    a.upper.push_back(b.upper);
+  }
+  const auto t0 = Clock::now();
+  pagmo::problem prob{a};
+  pagmo::population pop{prob, static_cast<pagmo::population::size_type>(N), seed};
+  // gbest topology (neighb_type 1) like ours; the rest are pagmo's defaults
+  // (constriction variant 5, ω = 0.7298, η1 = η2 = 2.05, max_vel 0.5).
+  pagmo::pso_gen algo{static_cast<unsigned>(iters - 1), 0.7298, 2.05, 2.05, 0.5, 5u, 1u, 4u,
+                      false, seed};
+  pop = algo.evolve(pop);
+  return {pop.champion_f()[0], std::chrono::duration<double>(Clock::now() - t0).count(),
+          static_cast<long>(pop.get_problem().get_fevals())};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 10;
+  std::string json_path;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: bench_pso_peer [--runs R] [--json out.json]\n");
+      return 2;
+    }
+  }
+  struct Case {
+    const char* name;
+    fieldguide::Problem problem;
+    int N, iters;
+  };
+  std::vector<Case> cases = {
+      {"ackley D=13", seed::make_seed_problem("ackley", {{"dimension", "13"}}), 50, 200},
+      {"3.2 max-energy-orbit", seed::make_seed_problem("max-energy-orbit"), 200, 50}};
+  nlohmann::json out = nlohmann::json::array();
+  std::printf("%-22s %-9s %5s %12s %12s %12s %12s %10s\n", "fitness", "engine", "runs", "best J",
+              "median J", "worst J", "us/eval", "evals");
+  for (const Case& c : cases) {
+    for (int engine = 0; engine < 2; ++engine) {
+      std::vector<double> J;
+      double seconds = 0;
+      long evals = 0;
+      for (int r = 1; r <= runs; ++r) {
+        const Outcome o = engine == 0 ? run_ours(c.problem, c.N, c.iters, r)
+                                      : run_pagmo(c.problem, c.N, c.iters, r);
+        J.push_back(o.best);
+        seconds += o.seconds;
+        evals += o.evaluations;
+      }
+      std::sort(J.begin(), J.end());
+      const double us = 1e6 * seconds / static_cast<double>(evals);
+      const char* name = engine == 0 ? "fieldguide" : "pagmo";
+      std::printf("%-22s %-9s %5d %12.6g %12.6g %12.6g %12.3f %10ld\n", c.name, name, runs, J.front(),
+                  J[J.size() / 2], J.back(), us, evals / runs);
+      out.push_back({{"fitness", c.name},
+                     {"engine", name},
+                     {"runs", runs},
+                     {"swarm", c.N},
+                     {"iterations", c.iters},
+                     {"best", J.front()},
+                     {"median", J[J.size() / 2]},
+                     {"worst", J.back()},
+                     {"microseconds_per_evaluation", us},
+                     {"evaluations_per_run", evals / runs}});
+    }
+  }
+  if (!json_path.empty()) std::ofstream(json_path) << out.dump(2) << "\n";
+  return 0;
+}

@@ -1,0 +1,68 @@
+// A sparse nonlinear program in the form interior-point solvers take:
+//   min f(x)  s.t.  g_l ≤ g(x) ≤ g_u,  x_l ≤ x ≤ x_u,
+// with a fixed sparsity pattern for the constraint Jacobian and for the lower
+// triangle of the Hessian of the Lagrangian σ f + Σ λ_i g_i.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fieldguide {
+
+class SparseNlp {
+ public:
+  virtual ~SparseNlp() = default;
+  virtual int num_variables() const = 0;
+  virtual int num_constraints() const = 0;
+  virtual void bounds(std::vector<double>& x_l, std::vector<double>& x_u, std::vector<double>& g_l,
+                      std::vector<double>& g_u) const = 0;
+  virtual std::vector<double> starting_point() const = 0;
+  /// Optional scaling (1 = none); the solver uses them when asked for user scaling.
+  virtual std::vector<double> variable_scaling() const { return {}; }
+  virtual std::vector<double> constraint_scaling() const { return {}; }
+
+  /// Return false when the value is not finite (the solver then backtracks).
+  virtual bool objective(const double* x, double& f) = 0;
+  virtual bool gradient(const double* x, double* grad) = 0;
+  virtual bool constraints(const double* x, double* g) = 0;
+  virtual void jacobian_pattern(std::vector<int>& rows, std::vector<int>& cols) const = 0;
+  virtual bool jacobian(const double* x, double* values) = 0;
+  /// Lower triangle (row ≥ col).
+  virtual void hessian_pattern(std::vector<int>& rows, std::vector<int>& cols) const = 0;
+  virtual bool hessian(const double* x, double sigma, const double* lambda, double* values) = 0;
+};
+
+enum class NlpStatus { Converged, Acceptable, Infeasible, IterationLimit, Failed };
+std::string to_string(NlpStatus s);
+
+struct NlpOptions {
+  double tolerance = 1e-8;             ///< IPOPT tol
+  double acceptable_tolerance = 1e-6;  ///< IPOPT acceptable_tol
+  double constraint_tolerance = 1e-8;  ///< IPOPT constr_viol_tol
+  int max_iterations = 1000;
+  bool exact_hessian = true;           ///< false: IPOPT's limited-memory quasi-Newton
+  /// "gradient-based" (IPOPT's default), "user" (the NLP's own scaling) or "none".
+  std::string scaling = "gradient-based";
+  std::string linear_solver = "mumps";
+  int print_level = 0;                 ///< IPOPT's 0..12
+  double max_cpu_seconds = 1e6;
+  /// Throws Error naming the bad option.
+  void validate() const;
+};
+
+struct NlpSummary {
+  NlpStatus status = NlpStatus::Failed;
+  std::string message;  ///< IPOPT's return status in words
+  int iterations = 0;
+  double objective = 0.0;
+  double constraint_violation = 0.0;  ///< unscaled, max norm
+  double dual_infeasibility = 0.0;    ///< unscaled, max norm
+  std::vector<double> x, lambda;      ///< primal solution, constraint multipliers
+  bool ok() const { return status == NlpStatus::Converged || status == NlpStatus::Acceptable; }
+};
+
+/// Solves with IPOPT. A numerical outcome (infeasible, iteration limit, a
+/// failure inside IPOPT) is returned in the summary, never thrown; bad options throw Error.
+NlpSummary solve_with_ipopt(SparseNlp& nlp, const NlpOptions& options);
+
+}  // namespace fieldguide

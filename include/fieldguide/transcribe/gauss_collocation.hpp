@@ -1,0 +1,56 @@
+// Gauss pseudospectral collocation (algorithms.md §4; Benson 2005, Garg 2010):
+// per phase, the state at τ = −1 and at the Legendre–Gauss nodes, the control
+// at the LG nodes, the final state from Gauss quadrature of the dynamics and
+// the running cost by the same quadrature. Solved with IPOPT using exact
+// sparse first and second derivatives from the problem's templated functions.
+//
+// Phases share their boundary states and times as variables, so state and
+// time continuity hold by construction (equivalent to linkage constraints).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/core/trajectory.hpp"
+#include "fieldguide/optimize/nlp.hpp"
+
+namespace fieldguide {
+
+struct CollocationOptions {
+  /// LG nodes per phase; one value applies to every phase; empty: the problem's
+  /// info().collocation_nodes (20 when it has none).
+  std::vector<int> nodes;
+  NlpOptions nlp;
+  /// Initial state (default: the problem's nominal x0).
+  std::vector<double> initial_state;
+  /// Boundary controls (τ = ±1 are not collocation points) are extrapolated
+  /// from the node polynomial and saturated at the control bounds.
+  void validate(const Problem& problem) const;
+};
+
+struct CollocationSolution {
+  NlpSummary nlp;
+  double objective = 0.0;
+  std::vector<double> phase_end;   ///< end time of each phase
+  std::vector<double> parameters;  ///< static parameters
+  /// Samples: τ = −1, the LG nodes, τ = +1 per phase, with costate estimates.
+  Trajectory trajectory;
+  std::vector<double> terminal_residual;  ///< Ψ then max(0, g) at the solution
+  double path_max = 0.0;                  ///< max C over the nodes (−∞ without path constraints)
+  double wall_seconds = 0.0;
+  bool ok() const { return nlp.ok(); }
+};
+
+/// Solves by Gauss collocation from `guess` (any trajectory on the problem's
+/// states and controls: a swarm solution, a simulation, an earlier solve),
+/// interpolated onto the nodes; its phase boundaries give the initial phase
+/// end times. Without a guess: states constant at x0, controls at the middle
+/// of their bounds, durations at the middle of their bounds.
+/// Throws Error for bad options or a problem collocation cannot take (a static
+/// problem); numerical failure is reported in nlp.status.
+CollocationSolution solve_gauss_collocation(const Problem& problem,
+                                            const std::optional<Trajectory>& guess,
+                                            const CollocationOptions& options);
+
+}  // namespace fieldguide

@@ -1,0 +1,45 @@
+// Guess-free trajectory optimization (algorithms.md §2): the swarm searches
+// the problem's shooting box, then the best decision is flown once more at a
+// tight tolerance to give the trajectory, the unpenalized cost and the
+// terminal residuals.
+#pragma once
+
+#include "fieldguide/optimize/pso.hpp"
+#include "fieldguide/transcribe/shooting.hpp"
+#include "fieldguide/transcribe/structure.hpp"
+
+namespace fieldguide {
+
+/// The problem's swarm settings (N, n_iter, inertia law and limits) from
+/// info().shooting; everything else keeps PsoOptions' defaults.
+PsoOptions swarm_defaults(const Problem& problem);
+
+struct SwarmSolution {
+  PsoSummary swarm;           ///< the search itself (history, evaluations, termination)
+  OpenLoopProgram program;    ///< decoded best decision (empty law for static problems)
+  SimulationResult flight;    ///< best decision re-flown at replay_ode tolerances
+  double objective = 0.0;     ///< J without penalty, in the problem's own sign
+  std::vector<double> terminal_residual;  ///< Ψ (equalities), then violated inequalities
+  double wall_seconds = 0.0;
+  /// "converged" when the re-flight succeeded and max |Ψ| ≤ feasibility_tolerance,
+  /// "infeasible" when it did not meet the constraints, "failed" when it could not be flown.
+  std::string status;
+};
+
+struct SwarmSolveOptions {
+  PsoOptions swarm;
+  ShootingOptions shooting;
+  OdeOptions replay_ode = {1e-10, 1e-12};
+  /// Max |Ψ| accepted as meeting the terminal constraints (the swarm's answer
+  /// is near-optimal, not exact: the seed's residuals are 1e-3 .. 1e-2).
+  double feasibility_tolerance = 1e-2;
+};
+
+/// Defaults from the problem (swarm_defaults, shooting_defaults).
+SwarmSolveOptions swarm_solve_defaults(const Problem& problem);
+
+/// Runs the swarm on the direct-shooting fitness. Throws Error only for bad
+/// options or a problem without a shooting setup; numerical trouble is in status.
+SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& options);
+
+}  // namespace fieldguide

@@ -1,0 +1,334 @@
+// `fieldguide solve ID --method pso`: guess-free solution by the swarm.
+#include <cstdio>
+#include <iomanip>
+#include <map>
+
+#include "commands.hpp"
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
+#include "output.hpp"
+#include "problems/seed_problems.hpp"
+
+namespace fieldguide::app {
+
+namespace {
+
+struct SolveArgs {
+  std::string id, method = "pso", json, csv, inertia;
+  int swarm = 0, iterations = 0, threads = 1;
+  std::uint64_t seed = 1;
+  double w_up = 0, w_low = 0, velocity_limit = 1.0;
+  std::vector<std::string> variants;
+  std::vector<int> nodes;
+  std::string guess, hessian = "exact", scaling = "gradient-based";
+  int max_nlp_iterations = 1000;
+  double nlp_tolerance = 1e-8;
+  bool quiet = false, reevaluate = false, clamp = false;
+};
+
+seed::Variants parse_variants(const std::vector<std::string>& list) {
+  seed::Variants v;
+  for (const auto& kv : list) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error("--variant '" + kv + "' is not KEY=VALUE", seed::variants_help());
+    v[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return v;
+}
+
+nlohmann::json structure_json(const OpenLoopProgram& p) {
+  const ControlStructure& c = p.chosen;
+  nlohmann::json j = {{"text", p.structure}, {"phase_end", p.phase_end}};
+  switch (c.kind) {
+    case ControlKind::BSpline: j["kind"] = "bspline"; j["degrees"] = c.degrees; break;
+    case ControlKind::BurnCoast:
+      j["kind"] = "burn-coast";
+      j["burns"] = c.burns;
+      j["degrees"] = c.degrees;
+      break;
+    case ControlKind::BangBang:
+      j["kind"] = "bang-bang";
+      j["start_levels"] = c.start_levels;
+      j["switch_times"] = c.switch_times;
+      break;
+    case ControlKind::None: j["kind"] = "parameters"; break;
+  }
+  return j;
+}
+
+SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std::ostream& err) {
+  SwarmSolveOptions opt = swarm_solve_defaults(problem);
+  if (a.swarm) opt.swarm.swarm_size = a.swarm;
+  if (a.iterations) opt.swarm.iterations = a.iterations;
+  if (!a.inertia.empty()) {
+    if (a.inertia != "random" && a.inertia != "linear")
+      throw Error("--inertia must be 'random' or 'linear', not '" + a.inertia + "'");
+    opt.swarm.inertia = a.inertia == "random" ? InertiaKind::Random : InertiaKind::Linear;
+  }
+  if (a.w_up) opt.swarm.w_up = a.w_up;
+  if (a.w_low) opt.swarm.w_low = a.w_low;
+  opt.swarm.seed = a.seed;
+  opt.swarm.threads = a.threads;
+  opt.swarm.velocity_limit = a.velocity_limit;
+  if (a.clamp) opt.shooting.clamp_controls = true;
+  if (a.reevaluate) opt.swarm.reevaluate_bests = true;
+  const int every = std::max(1, opt.swarm.iterations / 10);
+  if (!a.quiet)
+    opt.swarm.on_iteration = [&err, every, n = opt.swarm.iterations](int j, double best) {
+      if (j % every == 0 || j == n)
+        err << "  swarm iteration " << j << "/" << n << "  best F " << std::setprecision(8)
+            << best << "\n";
+    };
+  return opt;
+}
+
+nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const SwarmSolveOptions& opt,
+                          const SwarmSolution& sol) {
+  const ProblemInfo& info = problem.info();
+  const double reported = info.reported_objective_scale * sol.objective;
+
+  // History: best cost and the categorical genes of the best particle.
+  const std::vector<GeneSlot> genes = categorical_genes(problem);
+  nlohmann::json gene_names = nlohmann::json::array(), gene_hist = nlohmann::json::array();
+  for (const auto& g : genes) gene_names.push_back(g.name);
+  for (const auto& d : sol.swarm.history_best_decision) {
+    nlohmann::json row = nlohmann::json::array();
+    for (const auto& g : genes) row.push_back(d[g.index]);
+    gene_hist.push_back(row);
+  }
+  nlohmann::json j = {
+      {"problem", problem.id()},
+      {"method", "pso"},
+      {"variants", a.variants},
+      {"objective", reported},
+      {"objective_minimized", sol.objective},
+      {"final_time", problem.is_static() ? 0.0 : sol.flight.final_time},
+      {"terminal_residual", sol.terminal_residual},
+      {"terminal_names", info.terminal_names},
+      {"structure", problem.is_static() ? nlohmann::json{{"kind", "parameters"}}
+                                        : structure_json(sol.program)},
+      {"decision", sol.swarm.best_decision},
+      {"penalized_cost", sol.swarm.best_cost},
+      {"evaluations", sol.swarm.evaluations},
+      {"failed_evaluations", sol.swarm.failed_evaluations},
+      {"iterations", sol.swarm.iterations},
+      {"termination", sol.swarm.termination},
+      {"wall_seconds", sol.wall_seconds},
+      {"seed", a.seed},
+      {"threads", a.threads},
+      {"swarm",
+       {{"swarm_size", opt.swarm.swarm_size},
+        {"iterations", opt.swarm.iterations},
+        {"inertia", opt.swarm.inertia == InertiaKind::Random ? "random" : "linear"},
+        {"w_up", opt.swarm.w_up},
+        {"w_low", opt.swarm.w_low},
+        {"c1", opt.swarm.c1},
+        {"c2", opt.swarm.c2},
+        {"velocity_limit", opt.swarm.velocity_limit},
+        {"reevaluate_bests", opt.swarm.reevaluate_bests},
+        {"clamp_controls", opt.shooting.clamp_controls}}},
+      {"status", sol.status},
+      {"history",
+       {{"best_cost", sol.swarm.history_best_cost},
+        {"gene_names", gene_names},
+        {"genes", gene_hist}}}};
+  if (!problem.is_static()) j["flight"] = simulation_json(problem, sol.flight);
+  return j;
+}
+
+void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const SwarmSolution& sol,
+                 int threads, std::ostream& out) {
+  const ProblemInfo& info = problem.info();
+  const double reported = info.reported_objective_scale * sol.objective;
+  out << "fieldguide solve " << problem.id() << " (particle swarm, direct shooting)\n"
+      << "  swarm " << opt.swarm.swarm_size << " x " << sol.swarm.iterations << " iterations, "
+      << sol.swarm.evaluations << " evaluations (" << sol.swarm.failed_evaluations
+      << " failed), " << std::setprecision(3) << sol.wall_seconds << " s on " << threads
+      << " thread(s)\n"
+      << std::setprecision(10) << "  objective     " << reported
+      << (info.reported_objective_scale != 1.0 ? "  (as the seed reports it; minimized J = " +
+                                                     std::to_string(sol.objective) + ")"
+                                               : "")
+      << "\n";
+  if (!problem.is_static()) {
+    out << "  final time    " << sol.flight.final_time << "\n"
+        << "  structure     " << sol.program.structure << "\n";
+  }
+  out << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n"
+      << "  status        " << sol.status
+      << (sol.flight.message.empty() ? "" : " (" + sol.flight.message + ")") << "\n";
+}
+
+int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
+  const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
+  const SwarmSolveOptions opt = swarm_options(a, problem, err);
+  const SwarmSolution sol = solve_by_swarm(problem, opt);
+  const nlohmann::json j = swarm_json(a, problem, opt, sol);
+  print_swarm(problem, opt, sol, a.threads, out);
+  if (!a.csv.empty() && !problem.is_static())
+    write_file_atomic(a.csv, trajectory_to_csv(sol.flight.trajectory));
+  if (!a.json.empty()) write_json(a.json, j);
+  if (sol.status == "failed") {
+    err << "fieldguide: the best decision could not be flown: " << sol.flight.message << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+CollocationOptions collocation_options(const SolveArgs& a) {
+  CollocationOptions o;
+  o.nodes = a.nodes;
+  o.nlp.exact_hessian = a.hessian == "exact";
+  o.nlp.scaling = a.scaling;
+  o.nlp.max_iterations = a.max_nlp_iterations;
+  o.nlp.tolerance = a.nlp_tolerance;
+  return o;
+}
+
+int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
+  const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
+  const ProblemInfo& info = problem.info();
+  std::optional<Trajectory> guess;
+  nlohmann::json swarm;
+  std::string structure;
+  if (a.method == "pso+gpm") {
+    if (!a.guess.empty())
+      throw Error("--guess and --method pso+gpm both give the start", "use one of them");
+    const SwarmSolveOptions sopt = swarm_options(a, problem, err);
+    const SwarmSolution s = solve_by_swarm(problem, sopt);
+    print_swarm(problem, sopt, s, a.threads, out);
+    if (s.status == "failed")
+      throw Error("the swarm's best decision could not be flown: " + s.flight.message);
+    swarm = swarm_json(a, problem, sopt, s);
+    swarm.erase("flight");
+    structure = s.program.structure;
+    guess = s.flight.trajectory;
+  } else if (!a.guess.empty()) {
+    guess = trajectory_from_csv(read_csv(a.guess), info.state_names, info.control_names);
+  }
+  const CollocationOptions copt = collocation_options(a);
+  if (!a.quiet) err << "  collocation: IPOPT on the Gauss transcription...\n";
+  const CollocationSolution sol = solve_gauss_collocation(problem, guess, copt);
+  const double reported = info.reported_objective_scale * sol.objective;
+  nlohmann::json j = {
+      {"problem", problem.id()},
+      {"method", a.method},
+      {"variants", a.variants},
+      {"objective", reported},
+      {"objective_minimized", sol.objective},
+      {"final_time", sol.phase_end.back()},
+      {"phase_end", sol.phase_end},
+      {"parameters", sol.parameters},
+      {"terminal_residual", sol.terminal_residual},
+      {"terminal_names", info.terminal_names},
+      {"path_max", sol.path_max},
+      {"path_names", info.path_names},
+      {"nodes", sol.trajectory.size()},
+      {"status", to_string(sol.nlp.status)},
+      {"message", sol.nlp.message},
+      {"wall_seconds", sol.wall_seconds},
+      {"seed", a.seed},
+      {"nlp",
+       {{"iterations", sol.nlp.iterations},
+        {"status", to_string(sol.nlp.status)},
+        {"message", sol.nlp.message},
+        {"constraint_violation", sol.nlp.constraint_violation},
+        {"dual_infeasibility", sol.nlp.dual_infeasibility},
+        {"hessian", a.hessian},
+        {"scaling", a.scaling}}}};
+  if (!swarm.is_null()) {
+    j["swarm"] = swarm;
+    j["structure"] = swarm["structure"];
+  }
+  out << "fieldguide solve " << problem.id() << " (Gauss pseudospectral collocation, IPOPT)\n"
+      << "  status        " << to_string(sol.nlp.status) << " (" << sol.nlp.message << ") after "
+      << sol.nlp.iterations << " iterations, " << std::setprecision(3) << sol.wall_seconds
+      << " s\n"
+      << std::setprecision(10) << "  objective     " << reported << "\n"
+      << "  final time    " << sol.phase_end.back() << "\n"
+      << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n"
+      << "  constraint violation " << sol.nlp.constraint_violation << ", dual infeasibility "
+      << sol.nlp.dual_infeasibility << "\n";
+  if (!info.path_names.empty()) out << "  max path C    " << sol.path_max << "\n";
+  if (!a.csv.empty()) write_file_atomic(a.csv, trajectory_to_csv(sol.trajectory));
+  if (!a.json.empty()) write_json(a.json, j);
+  if (!sol.ok()) {
+    err << "fieldguide: the NLP did not converge: " << sol.nlp.message << "\n"
+        << "  hint: try --method pso+gpm (a swarm start), more --nodes, or --hessian "
+           "limited-memory\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<SolveArgs>();
+  auto* cmd = app.add_subcommand(
+      "solve",
+      "Solve a problem's optimal control. --method pso needs no initial guess: a particle swarm\n"
+      "searches the controls and their structure (spline degree, burn count, bang-bang switches)\n"
+      "within the problem's bounds. Defaults are the seed's settings for each problem.");
+  cmd->add_option("id", a->id, "Problem id (see 'fieldguide list').")->required();
+  cmd->add_option("--method", a->method,
+                  "pso: particle swarm on direct shooting, no guess needed.\n"
+                  "gpm: Gauss pseudospectral collocation solved by IPOPT (from --guess, or a\n"
+                  "naive start). pso+gpm: the swarm, then collocation started from its answer.")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"pso", "gpm", "pso+gpm"}));
+  cmd->add_option("--nodes", a->nodes,
+                  "LG nodes per phase for gpm (one value for all phases, or one per phase;\n"
+                  "default: the seed's count for the problem).")
+      ->expected(1, 16);
+  cmd->add_option("--guess", a->guess,
+                  "Trajectory CSV to start collocation from (e.g. the --csv of an earlier solve).");
+  cmd->add_option("--hessian", a->hessian,
+                  "exact (second derivatives by dual numbers) or limited-memory (IPOPT's L-BFGS).")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "limited-memory"}));
+  cmd->add_option("--scaling", a->scaling,
+                  "NLP scaling: gradient-based (IPOPT's), user (1/width of finite bounds), none.")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gradient-based", "user", "none"}));
+  cmd->add_option("--max-nlp-iterations", a->max_nlp_iterations, "IPOPT iteration limit.")
+      ->capture_default_str();
+  cmd->add_option("--nlp-tolerance", a->nlp_tolerance, "IPOPT convergence tolerance (tol).")
+      ->capture_default_str();
+  cmd->add_option("--swarm", a->swarm, "Swarm size N (default: the problem's).");
+  cmd->add_option("--iterations", a->iterations, "Swarm iterations n_iter (default: the problem's).");
+  cmd->add_option("--inertia", a->inertia,
+                  "Inertia law: random (Eq. 2.5) or linear (Eq. 2.6) (default: the problem's).");
+  cmd->add_option("--w-up", a->w_up, "Linear inertia start value (default: the problem's).");
+  cmd->add_option("--w-low", a->w_low, "Linear inertia end value (default: the problem's).");
+  cmd->add_option("--seed", a->seed, "Random seed; the same seed gives the same answer.")
+      ->capture_default_str();
+  cmd->add_option("--threads", a->threads,
+                  "Threads evaluating the swarm (the answer does not depend on it).")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--variant", a->variants,
+                  "KEY=VALUE: the spec's alternative readings, e.g. lift=quadratic. " +
+                      seed::variants_help())
+      ->expected(1)
+      ->take_all();
+  cmd->add_option("--json", a->json, "Write the result as JSON here (keys: docs/cli.md).");
+  cmd->add_option("--csv", a->csv, "Write the re-flown optimal trajectory as CSV here.");
+  cmd->add_option("--velocity-limit", a->velocity_limit,
+                  "Velocity clamp as a fraction of each search-box width (the seed: 1).")
+      ->capture_default_str();
+  cmd->add_flag("--clamp-controls", a->clamp,
+               "Saturate the decoded controls at the problem's control bounds [A].");
+  cmd->add_flag("--reevaluate-bests", a->reevaluate,
+               "Re-score personal bests each iteration with the current penalty weight h(j)\n"
+               "(the seed keeps the score from when a best was found) [A].");
+  cmd->add_flag("--quiet", a->quiet, "No progress lines.");
+  cmd->callback([&action, a] {
+    action = [a](std::ostream& out, std::ostream& err) {
+      return a->method == "pso" ? run_swarm(*a, out, err) : run_collocation(*a, out, err);
+    };
+  });
+}
+
+}  // namespace fieldguide::app

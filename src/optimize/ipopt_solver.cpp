@@ -1,0 +1,215 @@
+// IPOPT adapter: a TNLP over our SparseNlp. Everything numerical IPOPT reports
+// ends in the NlpSummary; exceptions from user callbacks are turned into a
+// failed evaluation so IPOPT can backtrack instead of unwinding through it.
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpIpoptData.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <cmath>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/optimize/nlp.hpp"
+
+namespace fieldguide {
+
+std::string to_string(NlpStatus s) {
+  switch (s) {
+    case NlpStatus::Converged: return "converged";
+    case NlpStatus::Acceptable: return "acceptable";
+    case NlpStatus::Infeasible: return "infeasible";
+    case NlpStatus::IterationLimit: return "iteration limit";
+    case NlpStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+void NlpOptions::validate() const {
+  auto bad = [](const std::string& what) { throw Error("NLP options: " + what); };
+  if (!(tolerance > 0) || !(acceptable_tolerance > 0) || !(constraint_tolerance > 0))
+    bad("tolerances must be positive");
+  if (max_iterations < 0) bad("max_iterations must be non-negative");
+  if (scaling != "gradient-based" && scaling != "user" && scaling != "none")
+    bad("scaling must be gradient-based, user or none, not '" + scaling + "'");
+  if (print_level < 0 || print_level > 12) bad("print_level must be 0..12");
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+std::string return_text(Ipopt::SolverReturn r) {
+  switch (r) {
+    case Ipopt::SUCCESS: return "optimal solution found";
+    case Ipopt::MAXITER_EXCEEDED: return "maximum number of iterations exceeded";
+    case Ipopt::CPUTIME_EXCEEDED: return "maximum CPU time exceeded";
+    case Ipopt::STOP_AT_TINY_STEP: return "search direction became too small";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "solved to acceptable level";
+    case Ipopt::LOCAL_INFEASIBILITY: return "converged to a point of local infeasibility";
+    case Ipopt::USER_REQUESTED_STOP: return "stopped by the user";
+    case Ipopt::FEASIBLE_POINT_FOUND: return "feasible point found";
+    case Ipopt::DIVERGING_ITERATES: return "iterates diverging";
+    case Ipopt::RESTORATION_FAILURE: return "restoration phase failed";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "error in step computation";
+    case Ipopt::INVALID_NUMBER_DETECTED: return "invalid number (NaN/Inf) in a function";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "too few degrees of freedom";
+    case Ipopt::INVALID_OPTION: return "invalid option";
+    case Ipopt::OUT_OF_MEMORY: return "out of memory";
+    default: return "internal error";
+  }
+}
+
+NlpStatus status_of(Ipopt::SolverReturn r) {
+  switch (r) {
+    case Ipopt::SUCCESS: return NlpStatus::Converged;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return NlpStatus::Acceptable;
+    case Ipopt::LOCAL_INFEASIBILITY: return NlpStatus::Infeasible;
+    case Ipopt::MAXITER_EXCEEDED:
+    case Ipopt::CPUTIME_EXCEEDED: return NlpStatus::IterationLimit;
+    default: return NlpStatus::Failed;
+  }
+}
+
+class Adapter : public Ipopt::TNLP {
+ public:
+  Adapter(SparseNlp& nlp, NlpSummary& out, bool user_scaling)
+      : nlp_(nlp), out_(out), user_scaling_(user_scaling) {
+    nlp_.jacobian_pattern(jr_, jc_);
+    nlp_.hessian_pattern(hr_, hc_);
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = nlp_.num_variables();
+    m = nlp_.num_constraints();
+    nnz_jac = static_cast<Index>(jr_.size());
+    nnz_h = static_cast<Index>(hr_.size());
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    std::vector<double> a, b, c, d;
+    nlp_.bounds(a, b, c, d);
+    auto big = [](double v) { return std::clamp(v, -1e20, 1e20); };
+    for (Index i = 0; i < n; ++i) xl[i] = big(a[i]), xu[i] = big(b[i]);
+    for (Index i = 0; i < m; ++i) gl[i] = big(c[i]), gu[i] = big(d[i]);
+    return true;
+  }
+  bool get_scaling_parameters(Number& obj, bool& use_x, Index n, Number* xs, bool& use_g, Index m,
+                              Number* gs) override {
+    obj = 1.0;
+    use_x = use_g = false;
+    if (!user_scaling_) return true;
+    const auto sx = nlp_.variable_scaling(), sg = nlp_.constraint_scaling();
+    if (static_cast<Index>(sx.size()) == n) {
+      use_x = true;
+      std::copy(sx.begin(), sx.end(), xs);
+    }
+    if (static_cast<Index>(sg.size()) == m) {
+      use_g = true;
+      std::copy(sg.begin(), sg.end(), gs);
+    }
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    if (init_x) {
+      const auto x0 = nlp_.starting_point();
+      std::copy(x0.begin(), x0.begin() + n, x);
+    }
+    return true;
+  }
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    return guard([&] { return nlp_.objective(x, f) && std::isfinite(f); });
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    return guard([&] { return nlp_.gradient(x, g) && finite(g, n); });
+  }
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    return guard([&] { return nlp_.constraints(x, g) && finite(g, m); });
+  }
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* r, Index* c,
+                  Number* v) override {
+    if (!v) {
+      std::copy(jr_.begin(), jr_.end(), r);
+      std::copy(jc_.begin(), jc_.end(), c);
+      return true;
+    }
+    return guard([&] { return nlp_.jacobian(x, v) && finite(v, nele); });
+  }
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
+              Index nele, Index* r, Index* c, Number* v) override {
+    if (!v) {
+      std::copy(hr_.begin(), hr_.end(), r);
+      std::copy(hc_.begin(), hc_.end(), c);
+      return true;
+    }
+    return guard([&] { return nlp_.hessian(x, sigma, lambda, v) && finite(v, nele); });
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number*, const Number* lambda,
+                         Number obj, const Ipopt::IpoptData* data,
+                         Ipopt::IpoptCalculatedQuantities* cq) override {
+    out_.status = status_of(status);
+    out_.message = return_text(status);
+    out_.objective = obj;
+    out_.x.assign(x, x + n);
+    out_.lambda.assign(lambda, lambda + m);
+    if (data) out_.iterations = data->iter_count();
+    if (cq) {
+      out_.constraint_violation = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
+      out_.dual_infeasibility = cq->unscaled_curr_dual_infeasibility(Ipopt::NORM_MAX);
+    }
+  }
+
+ private:
+  template <typename F>
+  static bool guard(F&& f) {
+    try {
+      return f();
+    } catch (const std::exception&) {
+      return false;  // IPOPT treats it as an evaluation error and cuts the step
+    }
+  }
+  static bool finite(const Number* v, Index n) {
+    for (Index i = 0; i < n; ++i)
+      if (!std::isfinite(v[i])) return false;
+    return true;
+  }
+  SparseNlp& nlp_;
+  NlpSummary& out_;
+  bool user_scaling_;
+  std::vector<int> jr_, jc_, hr_, hc_;
+};
+
+}  // namespace
+
+NlpSummary solve_with_ipopt(SparseNlp& nlp, const NlpOptions& o) {
+  o.validate();
+  NlpSummary out;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", o.print_level);
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  app->Options()->SetNumericValue("tol", o.tolerance);
+  app->Options()->SetNumericValue("acceptable_tol", o.acceptable_tolerance);
+  app->Options()->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
+  app->Options()->SetIntegerValue("max_iter", o.max_iterations);
+  app->Options()->SetNumericValue("max_cpu_time", o.max_cpu_seconds);
+  app->Options()->SetStringValue("hessian_approximation",
+                                 o.exact_hessian ? "exact" : "limited-memory");
+  app->Options()->SetStringValue("nlp_scaling_method",
+                                 o.scaling == "user" ? "user-scaling" : o.scaling);
+  app->Options()->SetStringValue("linear_solver", o.linear_solver);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    out.message = "IPOPT could not be initialized (check the linear solver '" + o.linear_solver +
+                  "')";
+    return out;
+  }
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, out, o.scaling == "user");
+  const Ipopt::ApplicationReturnStatus rs = app->OptimizeTNLP(tnlp);
+  if (out.message.empty()) out.message = "IPOPT returned status " + std::to_string(rs);
+  return out;
+}
+
+}  // namespace fieldguide

@@ -1,0 +1,612 @@
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "fieldguide/numerics/derivatives.hpp"
+#include "fieldguide/numerics/legendre.hpp"
+
+namespace fieldguide {
+
+void CollocationOptions::validate(const Problem& problem) const {
+  const std::size_t K = problem.info().phases.size();
+  if (!nodes.empty() && nodes.size() != 1 && nodes.size() != K)
+    throw Error("collocation: " + std::to_string(nodes.size()) + " node counts for " +
+                    std::to_string(K) + " phases",
+                "give one count for every phase or one per phase");
+  for (int n : nodes)
+    if (n < 2 || n > 400) throw Error("collocation: node count " + std::to_string(n) +
+                                      " is outside 2..400");
+  if (!initial_state.empty() &&
+      static_cast<int>(initial_state.size()) != problem.sizes().states)
+    throw Error("collocation: initial state has " + std::to_string(initial_state.size()) +
+                " values, the problem has " + std::to_string(problem.sizes().states) + " states");
+  nlp.validate();
+}
+
+namespace {
+
+// The NLP of the Gauss transcription. Variable layout:
+//   [state points | controls | phase boundary times T_0..T_K | parameters]
+// with state points per phase k at τ = −1 and the N_k LG nodes, the end of
+// phase k being the first point of phase k + 1 (the last one is X_F).
+class GaussNlp final : public SparseNlp {
+ public:
+  GaussNlp(const Problem& problem, const std::vector<int>& nodes, std::vector<double> x0)
+      : pb_(problem), x0_(std::move(x0)) {
+    const ProblemSizes& s = pb_.sizes();
+    nx_ = s.states, nu_ = s.controls, np_ = s.parameters, nc_ = s.path;
+    K_ = static_cast<int>(nodes.size());
+    int point = 0, control = 0;
+    for (int k = 0; k < K_; ++k) {
+      Phase ph;
+      ph.N = nodes[k];
+      ph.q = legendre_gauss(ph.N);
+      ph.D = gauss_differentiation_matrix(ph.N);
+      ph.point0 = point;
+      ph.control0 = control;
+      point += ph.N + 1;
+      control += ph.N;
+      phases_.push_back(std::move(ph));
+    }
+    points_ = point + 1;
+    controls_ = control;
+    time0_ = points_ * nx_ + controls_ * nu_;
+    param0_ = time0_ + K_ + 1;
+    n_ = param0_ + np_;
+    nl_ = nx_ + nu_ + 2 + np_;
+    build_constraints();
+    build_patterns();
+  }
+
+  int num_variables() const override { return n_; }
+  int num_constraints() const override { return m_; }
+
+  // ---- layout helpers
+  int state_index(int k, int j, int r) const {  // j = 0..N_k, j = N_k + 1 is the phase end
+    return (phases_[k].point0 + j) * nx_ + r;
+  }
+  int control_index(int k, int i, int c) const {  // i = 1..N_k
+    return points_ * nx_ + (phases_[k].control0 + i - 1) * nu_ + c;
+  }
+  int time_index(int b) const { return time0_ + b; }
+  int param_index(int l) const { return param0_ + l; }
+  std::vector<int> node_vars(int k, int i) const {
+    std::vector<int> v;
+    for (int r = 0; r < nx_; ++r) v.push_back(state_index(k, i, r));
+    for (int c = 0; c < nu_; ++c) v.push_back(control_index(k, i, c));
+    v.push_back(time_index(k));
+    v.push_back(time_index(k + 1));
+    for (int l = 0; l < np_; ++l) v.push_back(param_index(l));
+    return v;
+  }
+  std::vector<int> end_vars() const {
+    std::vector<int> v{time_index(K_)};
+    for (int r = 0; r < nx_; ++r) v.push_back(state_index(K_ - 1, phases_[K_ - 1].N + 1, r));
+    for (int l = 0; l < np_; ++l) v.push_back(param_index(l));
+    return v;
+  }
+  const Problem& problem() const { return pb_; }
+  int phases() const { return K_; }
+  int nodes(int k) const { return phases_[k].N; }
+  const Quadrature& quadrature(int k) const { return phases_[k].q; }
+  int defect_row(int k, int i, int r) const { return phases_[k].defect0 + (i - 1) * nx_ + r; }
+  int quad_row(int k, int r) const { return phases_[k].quad0 + r; }
+  int path_row(int k, int i, int c) const { return phases_[k].path0 + (i - 1) * nc_ + c; }
+  int terminal_row(int r) const { return terminal0_ + r; }
+
+  // ---- bounds and start
+  void bounds(std::vector<double>& xl, std::vector<double>& xu, std::vector<double>& gl,
+              std::vector<double>& gu) const override {
+    const ProblemInfo& info = pb_.info();
+    xl.assign(n_, -kInf);
+    xu.assign(n_, kInf);
+    for (int k = 0; k < K_; ++k) {
+      const PhaseInfo& pi = info.phases[k];
+      for (int j = 0; j <= phases_[k].N + 1; ++j)
+        for (int r = 0; r < nx_ && r < static_cast<int>(pi.state_bounds.size()); ++r) {
+          const int v = state_index(k, j, r);
+          xl[v] = std::max(xl[v], pi.state_bounds[r].lower);
+          xu[v] = std::min(xu[v], pi.state_bounds[r].upper);
+        }
+      for (int i = 1; i <= phases_[k].N; ++i)
+        for (int c = 0; c < nu_ && c < static_cast<int>(pi.control_bounds.size()); ++c) {
+          xl[control_index(k, i, c)] = pi.control_bounds[c].lower;
+          xu[control_index(k, i, c)] = pi.control_bounds[c].upper;
+        }
+    }
+    for (int r = 0; r < nx_; ++r) xl[state_index(0, 0, r)] = xu[state_index(0, 0, r)] = x0_[r];
+    double lo = info.initial_time, hi = info.initial_time;
+    xl[time_index(0)] = xu[time_index(0)] = info.initial_time;
+    for (int k = 0; k < K_; ++k) {
+      lo += info.phases[k].duration.lower;
+      hi += info.phases[k].duration.upper;
+      xl[time_index(k + 1)] = lo;
+      xu[time_index(k + 1)] = hi;
+    }
+    for (int l = 0; l < np_; ++l) {
+      xl[param_index(l)] = info.parameter_bounds[l].lower;
+      xu[param_index(l)] = info.parameter_bounds[l].upper;
+    }
+    gl.assign(m_, 0.0);
+    gu.assign(m_, 0.0);
+    for (int k = 0; k < K_; ++k) {
+      for (int i = 1; i <= phases_[k].N; ++i)
+        for (int c = 0; c < nc_; ++c) gl[path_row(k, i, c)] = -kInf;
+      gl[duration0_ + k] = info.phases[k].duration.lower;
+      gu[duration0_ + k] = info.phases[k].duration.upper;
+    }
+    for (int r = 0; r < pb_.sizes().terminal_inequality; ++r)
+      gl[terminal_row(pb_.sizes().terminal + r)] = -kInf;
+  }
+  std::vector<double> starting_point() const override { return start_; }
+  void set_start(std::vector<double> x) { start_ = std::move(x); }
+  std::vector<double> variable_scaling() const override { return xscale_; }
+  void set_variable_scaling(std::vector<double> s) { xscale_ = std::move(s); }
+
+  // ---- local functions
+  // Node function of the local variables w = [x, u, T_k, T_k+1, p]:
+  // out = [h f (n_x), h L (1), C (n_c)], h = (T_k+1 − T_k)/2.
+  template <typename S>
+  void node_function(int k, double tau, std::span<const S> w, std::span<S> out) const {
+    const S t0 = w[nx_ + nu_], t1 = w[nx_ + nu_ + 1];
+    const S h = (t1 - t0) * 0.5;
+    S z[kMaxArgs];
+    z[0] = h * tau + (t1 + t0) * 0.5;
+    for (int a = 0; a < nx_ + nu_; ++a) z[1 + a] = w[a];
+    for (int l = 0; l < np_; ++l) z[1 + nx_ + nu_ + l] = w[nx_ + nu_ + 2 + l];
+    const std::span<const S> zs(z, 1 + nx_ + nu_ + np_);
+    pb_.evaluate<S>(NodeFunction::Dynamics, k, zs, out.subspan(0, nx_));
+    for (int r = 0; r < nx_; ++r) out[r] = out[r] * h;
+    S L[1] = {S(0.0)};
+    if (pb_.has_lagrange()) pb_.evaluate<S>(NodeFunction::Lagrange, k, zs, std::span<S>(L, 1));
+    out[nx_] = L[0] * h;
+    if (nc_) pb_.evaluate<S>(NodeFunction::Path, k, zs, out.subspan(nx_ + 1, nc_));
+  }
+  // End-point function of [T_K, X_F, p]: [Mayer, Ψ, g].
+  template <typename S>
+  void end_function(std::span<const S> z, std::span<S> out) const {
+    const ProblemSizes& s = pb_.sizes();
+    S M[1] = {S(0.0)};
+    if (pb_.has_mayer()) pb_.evaluate<S>(EndpointFunction::Mayer, z, std::span<S>(M, 1));
+    out[0] = M[0];
+    if (s.terminal) pb_.evaluate<S>(EndpointFunction::Terminal, z, out.subspan(1, s.terminal));
+    if (s.terminal_inequality)
+      pb_.evaluate<S>(EndpointFunction::TerminalInequality, z,
+                      out.subspan(1 + s.terminal, s.terminal_inequality));
+  }
+
+  // ---- evaluation
+  bool objective(const double* x, double& f) override {
+    f = 0.0;
+    std::vector<double> w(nl_), out(nx_ + 1 + nc_);
+    if (pb_.has_lagrange())
+      for (int k = 0; k < K_; ++k)
+        for (int i = 1; i <= phases_[k].N; ++i) {
+          local(x, k, i, w);
+          node_function<double>(k, phases_[k].q.nodes[i - 1], w, out);
+          f += phases_[k].q.weights[i - 1] * out[nx_];
+        }
+    std::vector<double> z = gather(x, end_vars()), e(end_outputs());
+    end_function<double>(z, e);
+    f += e[0];
+    return std::isfinite(f);
+  }
+  bool gradient(const double* x, double* g) override {
+    std::fill(g, g + n_, 0.0);
+    std::vector<double> w(nl_);
+    if (pb_.has_lagrange())
+      for (int k = 0; k < K_; ++k)
+        for (int i = 1; i <= phases_[k].N; ++i) {
+          local(x, k, i, w);
+          const Eigen::MatrixXd J = node_jac(k, i, w);
+          const std::vector<int> v = node_vars(k, i);
+          for (int a = 0; a < nl_; ++a) g[v[a]] += phases_[k].q.weights[i - 1] * J(nx_, a);
+        }
+    const std::vector<int> ev = end_vars();
+    const Eigen::MatrixXd J = end_jac(gather(x, ev));
+    for (std::size_t a = 0; a < ev.size(); ++a) g[ev[a]] += J(0, a);
+    return true;
+  }
+  bool constraints(const double* x, double* g) override {
+    std::fill(g, g + m_, 0.0);
+    std::vector<double> w(nl_), out(nx_ + 1 + nc_);
+    for (int k = 0; k < K_; ++k) {
+      const Phase& ph = phases_[k];
+      for (int r = 0; r < nx_; ++r)
+        g[quad_row(k, r)] = x[state_index(k, ph.N + 1, r)] - x[state_index(k, 0, r)];
+      for (int i = 1; i <= ph.N; ++i) {
+        local(x, k, i, w);
+        node_function<double>(k, ph.q.nodes[i - 1], w, out);
+        for (int r = 0; r < nx_; ++r) {
+          double dx = 0.0;
+          for (int j = 0; j <= ph.N; ++j) dx += ph.D(i - 1, j) * x[state_index(k, j, r)];
+          g[defect_row(k, i, r)] = dx - out[r];
+          g[quad_row(k, r)] -= ph.q.weights[i - 1] * out[r];
+        }
+        for (int c = 0; c < nc_; ++c) g[path_row(k, i, c)] = out[nx_ + 1 + c];
+      }
+      g[duration0_ + k] = x[time_index(k + 1)] - x[time_index(k)];
+    }
+    std::vector<double> z = gather(x, end_vars()), e(end_outputs());
+    end_function<double>(z, e);
+    for (int r = 0; r + 1 < end_outputs(); ++r) g[terminal_row(r)] = e[1 + r];
+    return true;
+  }
+  void jacobian_pattern(std::vector<int>& rows, std::vector<int>& cols) const override {
+    rows = jrows_;
+    cols = jcols_;
+  }
+  bool jacobian(const double* x, double* v) override {
+    std::fill(v, v + jrows_.size(), 0.0);
+    for (const auto& [pos, value] : jconst_) v[pos] += value;
+    std::vector<double> w(nl_);
+    for (int k = 0; k < K_; ++k)
+      for (int i = 1; i <= phases_[k].N; ++i) {
+        local(x, k, i, w);
+        const Eigen::MatrixXd J = node_jac(k, i, w);
+        const NodePositions& P = node_pos_[k][i - 1];
+        const double wq = phases_[k].q.weights[i - 1];
+        for (int r = 0; r < nx_; ++r)
+          for (int a = 0; a < nl_; ++a) {
+            v[P.defect[r * nl_ + a]] -= J(r, a);
+            v[P.quad[r * nl_ + a]] -= wq * J(r, a);
+          }
+        for (int c = 0; c < nc_; ++c)
+          for (int a = 0; a < nl_; ++a) v[P.path[c * nl_ + a]] += J(nx_ + 1 + c, a);
+      }
+    const std::vector<int> ev = end_vars();
+    const Eigen::MatrixXd J = end_jac(gather(x, ev));
+    for (int r = 0; r + 1 < end_outputs(); ++r)
+      for (std::size_t a = 0; a < ev.size(); ++a) v[end_pos_[r * ev.size() + a]] += J(1 + r, a);
+    return true;
+  }
+  void hessian_pattern(std::vector<int>& rows, std::vector<int>& cols) const override {
+    rows = hrows_;
+    cols = hcols_;
+  }
+  bool hessian(const double* x, double sigma, const double* lambda, double* v) override {
+    std::fill(v, v + hrows_.size(), 0.0);
+    std::vector<double> w(nl_), weights(nx_ + 1 + nc_);
+    for (int k = 0; k < K_; ++k)
+      for (int i = 1; i <= phases_[k].N; ++i) {
+        const double wq = phases_[k].q.weights[i - 1];
+        for (int r = 0; r < nx_; ++r)
+          weights[r] = -lambda[defect_row(k, i, r)] - wq * lambda[quad_row(k, r)];
+        weights[nx_] = sigma * wq;
+        for (int c = 0; c < nc_; ++c) weights[nx_ + 1 + c] = lambda[path_row(k, i, c)];
+        local(x, k, i, w);
+        const double tau = phases_[k].q.nodes[i - 1];
+        const Eigen::MatrixXd H = fieldguide::hessian(
+            [&]<typename S>(std::span<const S> ww, std::span<S> out) {
+              node_function<S>(k, tau, ww, out);
+            },
+            std::span<const double>(w), weights);
+        const std::vector<int>& P = node_hpos_[k][i - 1];
+        for (int a = 0; a < nl_; ++a)
+          for (int b = 0; b <= a; ++b) v[P[a * nl_ + b]] += H(a, b);
+      }
+    const std::vector<int> ev = end_vars();
+    std::vector<double> ew(end_outputs());
+    ew[0] = sigma;
+    for (int r = 0; r + 1 < end_outputs(); ++r) ew[1 + r] = lambda[terminal_row(r)];
+    const Eigen::MatrixXd H = fieldguide::hessian(
+        [&]<typename S>(std::span<const S> zz, std::span<S> out) { end_function<S>(zz, out); },
+        std::span<const double>(gather(x, ev)), ew);
+    const int ne = static_cast<int>(ev.size());
+    for (int a = 0; a < ne; ++a)
+      for (int b = 0; b <= a; ++b) v[end_hpos_[a * ne + b]] += H(a, b);
+    return true;
+  }
+
+  // Gauss-node polynomial of the controls of phase k extrapolated to τ.
+  void local(const double* x, int k, int i, std::vector<double>& w) const {
+    int a = 0;
+    for (int r = 0; r < nx_; ++r) w[a++] = x[state_index(k, i, r)];
+    for (int c = 0; c < nu_; ++c) w[a++] = x[control_index(k, i, c)];
+    w[a++] = x[time_index(k)];
+    w[a++] = x[time_index(k + 1)];
+    for (int l = 0; l < np_; ++l) w[a++] = x[param_index(l)];
+  }
+  int end_outputs() const { return 1 + pb_.sizes().terminal + pb_.sizes().terminal_inequality; }
+  static constexpr int kMaxArgs = 64;
+
+ private:
+  struct Phase {
+    int N = 0;
+    Quadrature q;
+    Eigen::MatrixXd D;
+    int point0 = 0, control0 = 0;
+    int defect0 = 0, quad0 = 0, path0 = 0;
+  };
+  struct NodePositions {
+    std::vector<int> defect, quad, path;  // [row r][local a] → value position
+  };
+
+  static std::vector<double> gather(const double* x, const std::vector<int>& idx) {
+    std::vector<double> z(idx.size());
+    for (std::size_t a = 0; a < idx.size(); ++a) z[a] = x[idx[a]];
+    return z;
+  }
+  Eigen::MatrixXd node_jac(int k, int i, const std::vector<double>& w) const {
+    const double tau = phases_[k].q.nodes[i - 1];
+    return fieldguide::jacobian(
+        [&]<typename S>(std::span<const S> ww, std::span<S> out) {
+          node_function<S>(k, tau, ww, out);
+        },
+        std::span<const double>(w), nx_ + 1 + nc_);
+  }
+  Eigen::MatrixXd end_jac(const std::vector<double>& z) const {
+    return fieldguide::jacobian(
+        [&]<typename S>(std::span<const S> zz, std::span<S> out) { end_function<S>(zz, out); },
+        std::span<const double>(z), end_outputs());
+  }
+
+  void build_constraints() {
+    int row = 0;
+    for (Phase& ph : phases_) {
+      ph.defect0 = row;
+      row += ph.N * nx_;
+      ph.quad0 = row;
+      row += nx_;
+      ph.path0 = row;
+      row += ph.N * nc_;
+    }
+    duration0_ = row;
+    row += K_;
+    terminal0_ = row;
+    row += end_outputs() - 1;
+    m_ = row;
+  }
+
+  void build_patterns() {
+    if (1 + nx_ + nu_ + np_ > kMaxArgs)
+      throw Error("collocation: more than " + std::to_string(kMaxArgs - 1) +
+                  " states + controls + parameters are not supported");
+    std::map<std::pair<int, int>, int> jmap, hmap;
+    auto jpos = [&](int r, int c) {
+      auto [it, fresh] = jmap.try_emplace({r, c}, static_cast<int>(jrows_.size()));
+      if (fresh) jrows_.push_back(r), jcols_.push_back(c);
+      return it->second;
+    };
+    auto hpos = [&](int r, int c) {
+      if (r < c) std::swap(r, c);
+      auto [it, fresh] = hmap.try_emplace({r, c}, static_cast<int>(hrows_.size()));
+      if (fresh) hrows_.push_back(r), hcols_.push_back(c);
+      return it->second;
+    };
+    node_pos_.resize(K_);
+    node_hpos_.resize(K_);
+    for (int k = 0; k < K_; ++k) {
+      const Phase& ph = phases_[k];
+      for (int i = 1; i <= ph.N; ++i)
+        for (int r = 0; r < nx_; ++r)
+          for (int j = 0; j <= ph.N; ++j)
+            jconst_.push_back({jpos(defect_row(k, i, r), state_index(k, j, r)), ph.D(i - 1, j)});
+      for (int r = 0; r < nx_; ++r) {
+        jconst_.push_back({jpos(quad_row(k, r), state_index(k, ph.N + 1, r)), 1.0});
+        jconst_.push_back({jpos(quad_row(k, r), state_index(k, 0, r)), -1.0});
+      }
+      for (int i = 1; i <= ph.N; ++i) {
+        const std::vector<int> v = node_vars(k, i);
+        NodePositions P;
+        for (int r = 0; r < nx_; ++r)
+          for (int a = 0; a < nl_; ++a) {
+            P.defect.push_back(jpos(defect_row(k, i, r), v[a]));
+            P.quad.push_back(jpos(quad_row(k, r), v[a]));
+          }
+        for (int c = 0; c < nc_; ++c)
+          for (int a = 0; a < nl_; ++a) P.path.push_back(jpos(path_row(k, i, c), v[a]));
+        node_pos_[k].push_back(std::move(P));
+        std::vector<int> H(nl_ * nl_, -1);
+        for (int a = 0; a < nl_; ++a)
+          for (int b = 0; b <= a; ++b) H[a * nl_ + b] = hpos(v[a], v[b]);
+        node_hpos_[k].push_back(std::move(H));
+      }
+      jconst_.push_back({jpos(duration0_ + k, time_index(k + 1)), 1.0});
+      jconst_.push_back({jpos(duration0_ + k, time_index(k)), -1.0});
+    }
+    const std::vector<int> ev = end_vars();
+    const int ne = static_cast<int>(ev.size());
+    for (int r = 0; r + 1 < end_outputs(); ++r)
+      for (int a = 0; a < ne; ++a) end_pos_.push_back(jpos(terminal_row(r), ev[a]));
+    end_hpos_.assign(ne * ne, -1);
+    for (int a = 0; a < ne; ++a)
+      for (int b = 0; b <= a; ++b) end_hpos_[a * ne + b] = hpos(ev[a], ev[b]);
+  }
+
+  const Problem& pb_;
+  std::vector<double> x0_, start_, xscale_;
+  int nx_ = 0, nu_ = 0, np_ = 0, nc_ = 0, K_ = 0, nl_ = 0;
+  int points_ = 0, controls_ = 0, time0_ = 0, param0_ = 0, n_ = 0, m_ = 0;
+  int duration0_ = 0, terminal0_ = 0;
+  std::vector<Phase> phases_;
+  std::vector<int> jrows_, jcols_, hrows_, hcols_, end_pos_, end_hpos_;
+  std::vector<std::pair<int, double>> jconst_;
+  std::vector<std::vector<NodePositions>> node_pos_;
+  std::vector<std::vector<std::vector<int>>> node_hpos_;
+};
+
+double mid(const Interval& b, double fallback) {
+  if (b.is_bounded()) return 0.5 * (b.lower + b.upper);
+  if (std::isfinite(b.lower)) return std::max(b.lower, fallback);
+  if (std::isfinite(b.upper)) return std::min(b.upper, fallback);
+  return fallback;
+}
+
+}  // namespace
+
+CollocationSolution solve_gauss_collocation(const Problem& problem,
+                                            const std::optional<Trajectory>& guess,
+                                            const CollocationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  options.validate(problem);
+  if (problem.is_static())
+    throw Error("collocation: '" + problem.id() + "' has no states",
+                "static problems are solved by the swarm alone");
+  const ProblemInfo& info = problem.info();
+  const int K = static_cast<int>(info.phases.size());
+  const ProblemSizes& sz = problem.sizes();
+  std::vector<int> nodes(K, info.collocation_nodes > 0 ? info.collocation_nodes : 20);
+  if (options.nodes.size() == 1)
+    nodes.assign(K, options.nodes[0]);
+  else if (static_cast<int>(options.nodes.size()) == K)
+    nodes = options.nodes;
+  std::vector<double> x0 = options.initial_state.empty() ? info.initial_state
+                                                         : options.initial_state;
+  if (guess) {
+    if (guess->num_states() != sz.states || guess->num_controls() != sz.controls)
+      throw Error("collocation guess has " + std::to_string(guess->num_states()) + " states and " +
+                      std::to_string(guess->num_controls()) + " controls, '" + problem.id() +
+                      "' has " + std::to_string(sz.states) + " and " +
+                      std::to_string(sz.controls),
+                  "give a trajectory of this problem (e.g. the CSV of an earlier solve)");
+    if (guess->size() < 2) throw Error("collocation guess needs at least two samples");
+  }
+  GaussNlp nlp(problem, nodes, x0);
+
+  // ---- starting point
+  std::vector<double> T(K + 1, info.initial_time);
+  if (guess) {
+    std::vector<double> b = guess->phase_boundaries();
+    T[0] = info.initial_time;
+    for (int k = 1; k < K; ++k)
+      T[k] = k - 1 < static_cast<int>(b.size()) ? b[k - 1]
+                                                : guess->final_time() * k / static_cast<double>(K);
+    T[K] = guess->final_time();
+    for (int k = 1; k <= K; ++k) T[k] = std::max(T[k], T[k - 1]);
+  } else {
+    for (int k = 0; k < K; ++k) T[k + 1] = T[k] + mid(info.phases[k].duration, 1.0);
+  }
+  std::vector<double> xs(nlp.num_variables(), 0.0);
+  for (int b = 0; b <= K; ++b) xs[nlp.time_index(b)] = T[b];
+  for (int k = 0; k < K; ++k) {
+    const Quadrature& q = nlp.quadrature(k);
+    const int N = nlp.nodes(k);
+    for (int j = 0; j <= N + 1; ++j) {
+      const double tau = j == 0 ? -1.0 : j == N + 1 ? 1.0 : q.nodes[j - 1];
+      // Nudge boundary samples inside the phase so a guess's jump lands right.
+      const double eps = 1e-9 * std::max(1.0, std::abs(T[k + 1] - T[k]));
+      double t = 0.5 * (T[k + 1] - T[k]) * tau + 0.5 * (T[k + 1] + T[k]);
+      if (j == 0) t += eps;
+      if (j == N + 1) t -= eps;
+      const std::vector<double> xg = guess ? guess->state_at(t) : x0;
+      for (int r = 0; r < sz.states; ++r) xs[nlp.state_index(k, j, r)] = xg[r];
+      if (j >= 1 && j <= N) {
+        std::vector<double> ug(sz.controls);
+        if (guess) {
+          ug = guess->control_at(t);
+        } else {
+          for (int c = 0; c < sz.controls; ++c)
+            ug[c] = c < static_cast<int>(info.phases[k].control_bounds.size())
+                        ? mid(info.phases[k].control_bounds[c], 0.0)
+                        : 0.0;
+        }
+        for (int c = 0; c < sz.controls; ++c) xs[nlp.control_index(k, j, c)] = ug[c];
+      }
+    }
+  }
+  for (int r = 0; r < sz.states; ++r) xs[nlp.state_index(0, 0, r)] = x0[r];
+  for (int l = 0; l < sz.parameters; ++l)
+    xs[nlp.param_index(l)] = mid(info.parameter_bounds[l], 0.0);
+  {  // keep the start inside the variable bounds
+    std::vector<double> xl, xu, gl, gu;
+    nlp.bounds(xl, xu, gl, gu);
+    for (int v = 0; v < nlp.num_variables(); ++v) xs[v] = std::clamp(xs[v], xl[v], xu[v]);
+    // User scaling: 1 / the width of finite state bounds.
+    std::vector<double> scale(nlp.num_variables(), 1.0);
+    for (int v = 0; v < nlp.num_variables(); ++v)
+      if (std::isfinite(xl[v]) && std::isfinite(xu[v]) && xu[v] > xl[v])
+        scale[v] = 1.0 / std::max(1e-8, xu[v] - xl[v]);
+    nlp.set_variable_scaling(scale);
+  }
+  nlp.set_start(xs);
+
+  CollocationSolution sol;
+  sol.nlp = solve_with_ipopt(nlp, options.nlp);
+  const std::vector<double>& x = sol.nlp.x.empty() ? xs : sol.nlp.x;
+  if (sol.nlp.x.empty()) sol.nlp.x = xs;
+  if (sol.nlp.lambda.empty()) sol.nlp.lambda.assign(nlp.num_constraints(), 0.0);
+  const std::vector<double>& lam = sol.nlp.lambda;
+  nlp.objective(x.data(), sol.objective);
+  for (int k = 1; k <= K; ++k) sol.phase_end.push_back(x[nlp.time_index(k)]);
+  for (int l = 0; l < sz.parameters; ++l) sol.parameters.push_back(x[nlp.param_index(l)]);
+
+  // ---- trajectory with costates (Benson: λ_i = Λ_i / w_i + Λ_F, λ(t_f) = Λ_F).
+  // IPOPT's Lagrangian is f + λᵀg with the defects written D X − h f, so the
+  // costate of the optimal control problem is the negated multiplier map.
+  Trajectory traj(info.state_names, info.control_names, true);
+  std::vector<double> w(nlp.node_vars(0, 1).size()), out(sz.states + 1 + sz.path);
+  sol.path_max = -kInf;
+  for (int k = 0; k < K; ++k) {
+    const Quadrature& q = nlp.quadrature(k);
+    const int N = nlp.nodes(k);
+    const double t0 = x[nlp.time_index(k)], t1 = x[nlp.time_index(k + 1)];
+    std::vector<std::vector<double>> U(sz.controls, std::vector<double>(N));
+    for (int i = 1; i <= N; ++i)
+      for (int c = 0; c < sz.controls; ++c) U[c][i - 1] = x[nlp.control_index(k, i, c)];
+    const std::vector<double> bw = barycentric_weights(q.nodes);
+    auto control_at = [&](double tau) {
+      std::vector<double> u(sz.controls);
+      for (int c = 0; c < sz.controls; ++c) {
+        u[c] = lagrange_interpolate(q.nodes, bw, U[c], tau);
+        if (c < static_cast<int>(info.phases[k].control_bounds.size()))
+          u[c] = std::clamp(u[c], info.phases[k].control_bounds[c].lower,
+                            info.phases[k].control_bounds[c].upper);
+      }
+      return u;
+    };
+    std::vector<double> lamF(sz.states);
+    for (int r = 0; r < sz.states; ++r) lamF[r] = -lam[nlp.quad_row(k, r)];
+    for (int j = 0; j <= N + 1; ++j) {
+      const double tau = j == 0 ? -1.0 : j == N + 1 ? 1.0 : q.nodes[j - 1];
+      // Exact ends so consecutive phases meet without rounding going backwards.
+      const double t = j == 0       ? t0
+                       : j == N + 1 ? t1
+                                    : std::clamp(0.5 * (t1 - t0) * tau + 0.5 * (t1 + t0), t0, t1);
+      std::vector<double> xv(sz.states), lv = lamF;
+      for (int r = 0; r < sz.states; ++r) xv[r] = x[nlp.state_index(k, j, r)];
+      std::vector<double> u;
+      if (j >= 1 && j <= N) {
+        for (int c = 0; c < sz.controls; ++c) u.push_back(x[nlp.control_index(k, j, c)]);
+        for (int r = 0; r < sz.states; ++r)
+          lv[r] += -lam[nlp.defect_row(k, j, r)] / q.weights[j - 1];
+        if (sz.path) {
+          nlp.local(x.data(), k, j, w);
+          nlp.node_function<double>(k, tau, w, out);
+          for (int c = 0; c < sz.path; ++c) sol.path_max = std::max(sol.path_max, out[sz.states + 1 + c]);
+        }
+      } else {
+        u = control_at(tau);
+        if (j == 0) {
+          // λ(t_0) = Λ_F − Σ_i Λ_i D_i0 / ... ; use the polynomial extrapolation
+          // of the node costates, which is what the quadrature estimate implies.
+          std::vector<double> node_l(N);
+          for (int r = 0; r < sz.states; ++r) {
+            for (int i = 1; i <= N; ++i)
+              node_l[i - 1] = lamF[r] - lam[nlp.defect_row(k, i, r)] / q.weights[i - 1];
+            lv[r] = lagrange_interpolate(q.nodes, bw, node_l, -1.0);
+          }
+        }
+      }
+      traj.append(k, t, xv, u, lv);
+    }
+  }
+  sol.trajectory = std::move(traj);
+  {
+    const std::vector<int> ev = nlp.end_vars();
+    std::vector<double> z(ev.size()), e(nlp.end_outputs());
+    for (std::size_t a = 0; a < ev.size(); ++a) z[a] = x[ev[a]];
+    nlp.end_function<double>(z, e);
+    for (int r = 0; r < sz.terminal; ++r) sol.terminal_residual.push_back(e[1 + r]);
+    for (int r = 0; r < sz.terminal_inequality; ++r)
+      sol.terminal_residual.push_back(std::max(0.0, e[1 + sz.terminal + r]));
+  }
+  sol.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return sol;
+}
+
+}  // namespace fieldguide

@@ -1,0 +1,74 @@
+#include "fieldguide/transcribe/swarm_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace fieldguide {
+
+PsoOptions swarm_defaults(const Problem& problem) {
+  const ShootingDefaults& s = problem.info().shooting;
+  PsoOptions o;
+  if (s.swarm_size > 0) o.swarm_size = s.swarm_size;
+  if (s.iterations > 0) o.iterations = s.iterations;
+  o.inertia = s.inertia;
+  o.w_up = s.w_up;
+  o.w_low = s.w_low;
+  return o;
+}
+
+SwarmSolveOptions swarm_solve_defaults(const Problem& problem) {
+  SwarmSolveOptions o;
+  o.swarm = swarm_defaults(problem);
+  o.shooting = shooting_defaults(problem);
+  return o;
+}
+
+SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Interval> bounds = shooting_bounds(problem);
+  SwarmSolution sol;
+  sol.swarm = minimize_pso(
+      [&](std::span<const double> d, int j) {
+        return shooting_fitness(problem, d, j, options.shooting);
+      },
+      bounds, options.swarm);
+  const std::vector<double>& d = sol.swarm.best_decision;
+  const ProblemSizes& sz = problem.sizes();
+  std::vector<double> g(sz.terminal_inequality), h(sz.terminal);
+  bool flown = true;
+  if (problem.is_static()) {
+    problem.terminal_inequality<double>(0.0, {}, d, g);
+    problem.terminal<double>(0.0, {}, d, h);
+    sol.objective = problem.mayer<double>(0.0, {}, d);
+  } else {
+    sol.program = decode_decision(problem, d);
+    if (options.shooting.clamp_controls)
+      sol.program.law = saturated(problem, std::move(sol.program.law));
+    SimulationOptions sim;
+    sim.ode = options.replay_ode;
+    sol.flight = simulate(problem, sol.program.law, sol.program.phase_end,
+                          problem.info().initial_state, {}, sim);
+    flown = sol.flight.ok();
+    if (flown) {
+      g = sol.flight.terminal_inequality;
+      h = sol.flight.terminal;
+      sol.objective = sol.flight.objective;
+    }
+  }
+  double worst = 0.0;
+  sol.terminal_residual = h;
+  for (double v : h) worst = std::max(worst, std::abs(v));
+  for (double v : g) {
+    sol.terminal_residual.push_back(std::max(0.0, v));
+    worst = std::max(worst, v);
+  }
+  sol.status = !flown ? "failed"
+               : worst <= options.feasibility_tolerance ? "converged"
+                                                        : "infeasible";
+  sol.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return sol;
+}
+
+}  // namespace fieldguide
