@@ -10,3 +10,6 @@ if(Pagmo_FOUND)
 else()
   message(STATUS "pagmo2 not found: bench_pso_peer is not built (apt install libpagmo-dev)")
 endif()
+
+add_executable(bench_collocation bench_collocation.cpp)
+target_link_libraries(bench_collocation PRIVATE fieldguide)

@@ -563,9 +563,12 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
     for (int j = 0; j <= N + 1; ++j) {
       const double tau = j == 0 ? -1.0 : j == N + 1 ? 1.0 : q.nodes[j - 1];
       // Exact ends so consecutive phases meet without rounding going backwards.
-      const double t = j == 0       ? t0
-                       : j == N + 1 ? t1
-                                    : std::clamp(0.5 * (t1 - t0) * tau + 0.5 * (t1 + t0), t0, t1);
+      // An unconverged NLP may leave a phase with negative duration: keep the
+      // samples in time order so the (failed) solution can still be written.
+      double t = j == 0       ? t0
+                 : j == N + 1 ? t1
+                              : 0.5 * (t1 - t0) * tau + 0.5 * (t1 + t0);
+      if (traj.size() > 0) t = std::max(t, traj.final_time());
       std::vector<double> xv(sz.states), lv = lamF;
       for (int r = 0; r < sz.states; ++r) xv[r] = x[nlp.state_index(k, j, r)];
       std::vector<double> u;

@@ -1,0 +1,175 @@
+// Gauss collocation on IPOPT against analytic optima and the seed's GPM
+// figures (each run well under a second).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fieldguide/core/io.hpp"
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
+#include "fieldguide/transcribe/structure.hpp"
+#include "problems/seed_problems.hpp"
+
+using namespace fieldguide;
+
+namespace {
+
+// min ∫ u²/2 dt, x' = u, x(0) = 0, x(1) = 1: u = 1, J = 1/2, costate λ = −1.
+struct MinimumEnergy {
+  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "minimum-energy";
+    i.phases = {{"one", Interval::fixed(1.0), {{-10, 10}}, {}}};
+    i.initial_state = {0.0};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return 0.5 * u[0] * u[0];
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+  }
+};
+
+// Minimum time to rest for a double integrator, |u| ≤ 1, from (1, 0): t_f = 2.
+struct DoubleIntegratorMinTime {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 2;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "double-integrator";
+    i.phases = {{"one", {0.1, 10.0}, {{-1, 1}}, {}}};
+    i.initial_state = {1.0, 0.0};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = x[1];
+    dx[1] = u[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+    psi[1] = xf[1];
+  }
+};
+
+CollocationOptions nodes(int n) {
+  CollocationOptions o;
+  o.nodes = {n};
+  return o;
+}
+
+Trajectory published_flight(const Problem& p) {
+  const OpenLoopProgram prog = decode_decision(p, p.info().shooting.published_decision);
+  SimulationOptions o;
+  o.ode = {1e-10, 1e-12};
+  return simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, o).trajectory;
+}
+
+}  // namespace
+
+TEST(GaussCollocation, MinimumEnergyIsExactWithCostates) {
+  const Problem p{MinimumEnergy{}};
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, nodes(10));
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.objective, 0.5, 1e-9);
+  for (std::size_t i = 0; i < s.trajectory.size(); ++i) {
+    EXPECT_NEAR(s.trajectory.control(i)[0], 1.0, 1e-7);
+    EXPECT_NEAR(s.trajectory.state(i)[0], s.trajectory.time(i), 1e-8);
+    EXPECT_NEAR(s.trajectory.costate(i)[0], -1.0, 1e-6) << "sample " << i;
+  }
+}
+
+TEST(GaussCollocation, BangBangMinimumTimeNearAnalytic) {
+  const Problem p{DoubleIntegratorMinTime{}};
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, nodes(30));
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.phase_end.back(), 2.0, 2e-3);
+  EXPECT_LT(s.nlp.constraint_violation, 1e-7);
+}
+
+TEST(GaussCollocation, LimitedMemoryHessianAgrees) {
+  const Problem p{MinimumEnergy{}};
+  CollocationOptions o = nodes(8);
+  o.nlp.exact_hessian = false;
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.objective, 0.5, 1e-7);
+}
+
+TEST(GaussCollocation, SolarSailMatchesSeedGpm) {
+  // Table 3.4: J_SNOPT = −1.525 at 40 LG nodes (three digits printed).
+  const Problem p = seed::make_solar_sail();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.objective, -1.525, 2.5e-3);
+  EXPECT_LT(std::abs(s.terminal_residual[1]), 1e-8);
+}
+
+TEST(GaussCollocation, TwoLinkArmMatchesSeedAndPsoptMesh) {
+  // Table 3.10: t_f = 2.982 at 50 nodes; the mesh-converged value is ≈ 2.98230.
+  const Problem p = seed::make_two_link_arm();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.phase_end.back(), 2.982, 1e-3);
+}
+
+TEST(GaussCollocation, MultiburnThreeBurnsFromPublishedStructure) {
+  // Table 3.8: three burns, J = 0.3955 at t_f = 19.45 (20 nodes per phase).
+  const Problem p = seed::make_multiburn_transfer();
+  const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.objective, 0.3955, 1e-4);
+  EXPECT_NEAR(s.phase_end.back(), 19.45, 0.01);
+  EXPECT_EQ(s.phase_end.size(), 5u);
+  EXPECT_GT(s.phase_end[2] - s.phase_end[1], 0.5);  // the middle burn is flown
+}
+
+TEST(GaussCollocation, AotvUnconstrainedMatchesTable64) {
+  // Table 6.4 GPM: τ_f = 78.5611, v_s = 0.950618, started from a flown swarm-like program.
+  const Problem p = seed::make_aotv({.heat_rate_limit = false});
+  const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(-s.objective, 0.950618, 2e-5);
+  EXPECT_NEAR(s.phase_end.back(), 78.5611, 0.1);
+}
+
+TEST(GaussCollocation, AotvHeatRateLimitIsActive) {
+  const Problem p = seed::make_aotv();
+  const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_LT(-s.objective, 0.950618);   // the limit costs final speed
+  EXPECT_GT(s.path_max, -1e-3);        // Q̇ − Q̇_max reaches zero (active)
+  EXPECT_LT(s.path_max, 1e-6);
+}
+
+TEST(GaussCollocation, GuessOfWrongShapeIsRejected) {
+  const Problem p = seed::make_two_link_arm();
+  Trajectory bad({"a"}, {"b"});
+  bad.append(0, 0.0, std::vector<double>{0.0}, std::vector<double>{0.0});
+  bad.append(0, 1.0, std::vector<double>{0.0}, std::vector<double>{0.0});
+  EXPECT_THROW(solve_gauss_collocation(p, bad, {}), Error);
+  EXPECT_THROW(solve_gauss_collocation(p, std::nullopt, nodes(1)), Error);
+}
+
+TEST(GaussCollocation, IterationLimitIsAStatusNotAnException) {
+  const Problem p = seed::make_two_link_arm();
+  CollocationOptions o;
+  o.nlp.max_iterations = 2;
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
+  EXPECT_EQ(s.nlp.status, NlpStatus::IterationLimit);
+  EXPECT_FALSE(s.ok());
+}
