@@ -25,13 +25,19 @@ CASES = [
     ("two-link-arm", [], 2.993, 2.993, "u1 +1, 1 switch; u2 +1, 2 switches"),
     ("aotv", ["heat-rate-limit=false"], 0.94999, 78.7483, "c_l cubic, sigma cubic"),
 ]
-CONFIGS = {"seed": [], "tuned": ["--velocity-limit", "0.2"]}
+CONFIGS = {
+    "seed": [],
+    "tuned": ["--velocity-limit", "0.2"],
+    "v0.2+reeval": ["--velocity-limit", "0.2", "--reevaluate-bests"],
+    "v0.5": ["--velocity-limit", "0.5"],
+    "v0.1": ["--velocity-limit", "0.1"],
+}
 
 
 def run(exe, case, extra, seed, threads, out_dir):
     pid, variants = case[0], case[1]
     tag = "_".join([pid] + [v.replace("=", "-") for v in variants])
-    path = os.path.join(out_dir, f"{tag}_{'-'.join(extra) or 'seed'}_{seed}.json")
+    path = os.path.join(out_dir, f"{tag}_{''.join(extra) or 'seed'}_{seed}.json")
     cmd = [exe, "solve", pid, "--method", "pso", "--seed", str(seed), "--threads", str(threads),
            "--quiet", "--json", path] + sum([["--variant", v] for v in variants], []) + extra
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
@@ -43,13 +49,17 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--runs", type=int, default=10)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--config", choices=["seed", "tuned", "both"], default="both")
+    ap.add_argument("--config", default="seed,tuned",
+                    help="comma-separated: " + ", ".join(CONFIGS))
     ap.add_argument("--exe", default="build/release/fieldguide")
     ap.add_argument("--out", default="out/bench/swarm")
     ap.add_argument("--only", default="", help="comma-separated problem ids")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    configs = ["seed", "tuned"] if a.config == "both" else [a.config]
+    configs = a.config.split(",")
+    for c in configs:
+        if c not in CONFIGS:
+            ap.error(f"unknown config '{c}'")
     rows, summary = [], []
     print("| problem | config | seed J | best J | median J | worst J | best max|Psi| | best t_f |"
           " structure of best | runs with seed's structure | mean wall s |")

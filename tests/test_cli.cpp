@@ -119,3 +119,62 @@ TEST(Cli, ReplayReproducesThePublishedSolutions) {
     EXPECT_LT(run["check"]["relative_difference"].get<double>(), 1e-5) << run["problem"];
   EXPECT_EQ(j["runs"][1]["structure"], "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear");
 }
+
+TEST(Cli, SolveBySwarmWritesTheDocumentedJson) {
+  const fs::path d = temp_dir("solve_pso");
+  const CliRun r = run({"solve", "two-link-arm", "--method", "pso", "--swarm", "30",
+                        "--iterations", "5", "--seed", "3", "--threads", "2", "--quiet", "--json",
+                        (d / "s.json").string(), "--csv", (d / "s.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(d / "s.json");
+  for (const char* key : {"problem", "method", "objective", "final_time", "terminal_residual",
+                          "structure", "decision", "evaluations", "iterations", "wall_seconds",
+                          "seed", "status", "history"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["evaluations"], 150);
+  EXPECT_EQ(j["structure"]["kind"], "bang-bang");
+  EXPECT_EQ(j["history"]["best_cost"].size(), 5u);
+  EXPECT_EQ(j["history"]["genes"][0].size(), 4u);  // start and switch count of both controls
+  EXPECT_EQ(j["decision"].size(), 11u);
+  EXPECT_TRUE(fs::exists(d / "s.csv"));
+}
+
+TEST(Cli, SolveByCollocationReportsNlpAndCostates) {
+  const fs::path d = temp_dir("solve_gpm");
+  const CliRun r = run({"solve", "two-link-arm", "--method", "gpm", "--nodes", "20", "--quiet",
+                        "--json", (d / "g.json").string(), "--csv", (d / "g.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(d / "g.json");
+  EXPECT_EQ(j["status"], "converged");
+  for (const char* key : {"iterations", "status", "constraint_violation", "dual_infeasibility"})
+    EXPECT_TRUE(j["nlp"].contains(key)) << key;
+  EXPECT_NEAR(j["final_time"].get<double>(), 2.985, 2e-3);
+  std::ifstream t(d / "g.csv");
+  std::string header;
+  std::getline(t, header);
+  EXPECT_NE(header.find("lambda_x1"), std::string::npos) << header;
+  // The trajectory CSV is a valid warm start for another solve.
+  const CliRun again = run({"solve", "two-link-arm", "--method", "gpm", "--nodes", "30",
+                            "--guess", (d / "g.csv").string(), "--quiet"});
+  EXPECT_EQ(again.code, 0) << again.err;
+}
+
+TEST(Cli, SolveRejectsBadVariantsAndGuesses) {
+  CliRun r = run({"solve", "b727-climb", "--variant", "lift=cubic"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("lift=cubic"), std::string::npos) << r.err;
+  r = run({"solve", "solar-sail", "--variant", "nonsense"});
+  EXPECT_EQ(r.code, 2);
+  r = run({"solve", "solar-sail", "--method", "gpm", "--guess", "/no/such/file.csv"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/no/such/file.csv"), std::string::npos) << r.err;
+  r = run({"solve", "solar-sail", "--method", "shooting"});
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Cli, NlpIterationLimitExitsWithCode1AndAHint) {
+  const CliRun r = run({"solve", "two-link-arm", "--method", "gpm", "--max-nlp-iterations", "2",
+                        "--quiet"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("hint:"), std::string::npos) << r.err;
+}

@@ -173,3 +173,39 @@ TEST(GaussCollocation, IterationLimitIsAStatusNotAnException) {
   EXPECT_EQ(s.nlp.status, NlpStatus::IterationLimit);
   EXPECT_FALSE(s.ok());
 }
+
+TEST(GaussCollocation, OrbitInsertionFollowsTheLinearTangentLaw) {
+  // Flat Earth, constant thrust, free X(t_f): the optimal steering is
+  // tan β = tan β0 − c t (Bryson & Ho §2.7), an independent optimality check.
+  const Problem p = seed::make_orbit_insertion();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, nodes(30));
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  const Trajectory& tr = s.trajectory;
+  double st = 0, sy = 0, stt = 0, sty = 0;
+  int n = 0;
+  for (std::size_t i = 1; i + 1 < tr.size(); ++i) {  // LG nodes only
+    const double t = tr.time(i), y = std::tan(tr.control(i)[0]);
+    st += t, sy += y, stt += t * t, sty += t * y, ++n;
+  }
+  const double slope = (n * sty - st * sy) / (n * stt - st * st), icpt = (sy - slope * st) / n;
+  for (std::size_t i = 1; i + 1 < tr.size(); ++i)
+    EXPECT_NEAR(std::tan(tr.control(i)[0]), icpt + slope * tr.time(i), 1e-5) << "node " << i;
+  EXPECT_LT(slope, 0.0);
+}
+
+TEST(GaussCollocation, HcvNominalAvoidsBothZonesOnTheSeedsSides) {
+  // §5.4: south of zone 1, then north of zone 2; both constraints touched.
+  const Problem p = seed::make_hcv_no_fly();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, nodes(40));
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_LT(s.path_max, 1e-7);
+  EXPECT_GT(s.path_max, -1e-4);
+  EXPECT_LT(s.trajectory.state_at(2.5)[1], 0.600044);  // below zone 1's centre near x ≈ −0.7
+  const auto mid = s.trajectory.state_at(5.96);        // x ≈ 0.14, above zone 2 (y_c = 0.395)
+  EXPECT_GT(mid[1], 0.395317 + 0.2);
+  // Mesh convergence: 60 nodes agree to 1e-3. (The printed nominal cost is
+  // 7.6314; the printed data give 7.734, see docs/benchmarks.md.)
+  const CollocationSolution fine = solve_gauss_collocation(p, s.trajectory, nodes(60));
+  ASSERT_TRUE(fine.ok()) << fine.nlp.message;
+  EXPECT_NEAR(s.objective, fine.objective, 1e-3);
+}

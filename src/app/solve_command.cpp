@@ -20,6 +20,7 @@ struct SolveArgs {
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
   std::vector<std::string> variants;
   std::vector<int> nodes;
+  std::vector<double> penalty_stages;
   std::string guess, hessian = "exact", scaling = "gradient-based";
   int max_nlp_iterations = 1000;
   double nlp_tolerance = 1e-8;
@@ -72,6 +73,13 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std:
   opt.swarm.threads = a.threads;
   opt.swarm.velocity_limit = a.velocity_limit;
   if (a.clamp) opt.shooting.clamp_controls = true;
+  if (!a.penalty_stages.empty()) {
+    if (a.penalty_stages.size() != 4)
+      throw Error("--penalty-stages takes 4 values (upsilon 1..4), got " +
+                  std::to_string(a.penalty_stages.size()));
+    std::copy(a.penalty_stages.begin(), a.penalty_stages.end(), opt.shooting.penalty.stages.begin());
+    opt.shooting.penalty.validate();
+  }
   if (a.reevaluate) opt.swarm.reevaluate_bests = true;
   const int every = std::max(1, opt.swarm.iterations / 10);
   if (!a.quiet)
@@ -127,7 +135,8 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
         {"c2", opt.swarm.c2},
         {"velocity_limit", opt.swarm.velocity_limit},
         {"reevaluate_bests", opt.swarm.reevaluate_bests},
-        {"clamp_controls", opt.shooting.clamp_controls}}},
+        {"clamp_controls", opt.shooting.clamp_controls},
+        {"penalty_stages", opt.shooting.penalty.stages}}},
       {"status", sol.status},
       {"history",
        {{"best_cost", sol.swarm.history_best_cost},
@@ -318,6 +327,11 @@ void add_solve_command(CLI::App& app, Action& action) {
   cmd->add_option("--velocity-limit", a->velocity_limit,
                   "Velocity clamp as a fraction of each search-box width (the seed: 1).")
       ->capture_default_str();
+  cmd->add_option("--penalty-stages", a->penalty_stages,
+                  "The four penalty weights upsilon1 < ... < upsilon4 of Eq. 2.51 (default: the\n"
+                  "problem's, {10, 20, 100, 300} when the seed gives none).")
+      ->expected(4)
+      ->delimiter(',');
   cmd->add_flag("--clamp-controls", a->clamp,
                "Saturate the decoded controls at the problem's control bounds [A].");
   cmd->add_flag("--reevaluate-bests", a->reevaluate,
