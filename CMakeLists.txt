@@ -22,7 +22,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # ---------------------------------------------------------------- library
-file(GLOB_RECURSE FIELDGUIDE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/numerics/*.cpp src/transcribe/*.cpp src/optimize/*.cpp)
+file(GLOB_RECURSE FIELDGUIDE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/numerics/*.cpp src/transcribe/*.cpp src/optimize/*.cpp src/surrogate/*.cpp)
 file(GLOB FIELDGUIDE_PROBLEM_SOURCES CONFIGURE_DEPENDS problems/*.cpp)
 add_library(fieldguide ${FIELDGUIDE_SOURCES} ${FIELDGUIDE_PROBLEM_SOURCES})
 add_library(fieldguide::fieldguide ALIAS fieldguide)
@@ -30,6 +30,17 @@ target_include_directories(fieldguide PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Vector instructions of the building machine (AVX2/FMA where present) roughly
+# halve the kriging fit. PUBLIC so every translation unit using Eigen agrees on
+# alignment; turn off to build a package for other machines.
+option(FIELDGUIDE_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+if(FIELDGUIDE_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native FIELDGUIDE_HAS_MARCH_NATIVE)
+  if(FIELDGUIDE_HAS_MARCH_NATIVE)
+    target_compile_options(fieldguide PUBLIC -march=native)
+  endif()
+endif()
 target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                         PRIVATE PkgConfig::IPOPT)
 target_compile_options(fieldguide PRIVATE -Wall -Wextra -Wpedantic)

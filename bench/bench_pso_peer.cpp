@@ -3,6 +3,9 @@
 // and the §3.2 direct-shooting fitness (integration dominates). Equal
 // evaluation budgets; both single-threaded so time per evaluation compares.
 //
+// Engines: ours at the seed's settings (velocity clamp = box width), ours with
+// the clamp at 0.2 of the width, pagmo's pso_gen (gbest, its defaults).
+//
 // Usage: bench_pso_peer [--runs R] [--json out.json]
 #include <chrono>
 #include <cstdio>
@@ -41,8 +44,10 @@ struct Outcome {
   long evaluations;
 };
 
-Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed) {
+Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed,
+                 double velocity_limit) {
   fieldguide::SwarmSolveOptions o = fieldguide::swarm_solve_defaults(p);
+  o.swarm.velocity_limit = velocity_limit;
   o.swarm.swarm_size = N;
   o.swarm.iterations = iters;
   o.swarm.seed = seed;
@@ -102,20 +107,21 @@ int main(int argc, char** argv) {
   std::printf("%-22s %-9s %5s %12s %12s %12s %12s %10s\n", "fitness", "engine", "runs", "best J",
               "median J", "worst J", "us/eval", "evals");
   for (const Case& c : cases) {
-    for (int engine = 0; engine < 2; ++engine) {
+    for (int engine = 0; engine < 3; ++engine) {
       std::vector<double> J;
       double seconds = 0;
       long evals = 0;
       for (int r = 1; r <= runs; ++r) {
-        const Outcome o = engine == 0 ? run_ours(c.problem, c.N, c.iters, r)
-                                      : run_pagmo(c.problem, c.N, c.iters, r);
+        const Outcome o = engine == 0   ? run_ours(c.problem, c.N, c.iters, r, 1.0)
+                          : engine == 1 ? run_ours(c.problem, c.N, c.iters, r, 0.2)
+                                        : run_pagmo(c.problem, c.N, c.iters, r);
         J.push_back(o.best);
         seconds += o.seconds;
         evals += o.evaluations;
       }
       std::sort(J.begin(), J.end());
       const double us = 1e6 * seconds / static_cast<double>(evals);
-      const char* name = engine == 0 ? "fieldguide" : "pagmo";
+      const char* name = engine == 0 ? "fieldguide" : engine == 1 ? "fg-v0.2" : "pagmo";
       std::printf("%-22s %-9s %5d %12.6g %12.6g %12.6g %12.3f %10ld\n", c.name, name, runs, J.front(),
                   J[J.size() / 2], J.back(), us, evals / runs);
       out.push_back({{"fitness", c.name},

@@ -25,6 +25,9 @@ CASES = [
     ("two-link-arm", [], 2.993, 2.993, "u1 +1, 1 switch; u2 +1, 2 switches"),
     ("aotv", ["heat-rate-limit=false"], 0.94999, 78.7483, "c_l cubic, sigma cubic"),
 ]
+# The seed's collocation (GPOPS + SNOPT) optima, as the seed reports them.
+GPM = {"max-energy-orbit": "-0.09512 (COV)", "solar-sail": "-1.525", "b727-climb": "-0.5131",
+       "multiburn-transfer": "0.3955", "two-link-arm": "2.982", "aotv": "0.950618"}
 CONFIGS = {
     "seed": [],
     "tuned": ["--velocity-limit", "0.2"],
@@ -32,6 +35,9 @@ CONFIGS = {
     "v0.5": ["--velocity-limit", "0.5"],
     "v0.1": ["--velocity-limit", "0.1"],
 }
+# The guess-free pipeline: best of R swarms, each refined by collocation (plus
+# collocation's naive start), at the seed's swarm settings.
+PIPELINE = ["--method", "pso+gpm"]
 
 
 def run(exe, case, extra, seed, threads, out_dir):
@@ -54,6 +60,8 @@ def main():
     ap.add_argument("--exe", default="build/release/fieldguide")
     ap.add_argument("--out", default="out/bench/swarm")
     ap.add_argument("--only", default="", help="comma-separated problem ids")
+    ap.add_argument("--pipeline", action="store_true",
+                    help="also run pso+gpm with --restarts RUNS for every problem")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     configs = a.config.split(",")
@@ -90,6 +98,23 @@ def main():
                             "seed_objective": case[2], "seed_final_time": case[3],
                             "seed_structure": case[4], "objectives_ranked": J,
                             "best": best, "mean_wall_seconds": wall})
+    if a.pipeline:
+        print("\n| problem | swarm config | pso+gpm objective | t_f | start that won | NLP status |"
+              " seed GPM J | wall s |")
+        print("|---|---|---|---|---|---|---|---|")
+        for case in CASES:
+            if a.only and case[0] not in a.only.split(","):
+                continue
+            for cfg in configs:
+                extra = PIPELINE + ["--restarts", str(a.runs)] + CONFIGS[cfg]
+                r = run(a.exe, case, extra, 1, a.threads, a.out)
+                name = case[0] + (" (" + ",".join(case[1]) + ")" if case[1] else "")
+                print(f"| {name} | {cfg} | {r['objective']:.6g} | {r['final_time']:.6g} | "
+                      f"{r['start']} | {r['status']} | {GPM.get(case[0], '')} | "
+                      f"{r['wall_seconds'] + sum(x.get('wall_seconds', 0) for x in r['restarts']):.1f} |")
+                sys.stdout.flush()
+                summary.append({"problem": case[0], "variants": case[1], "config": cfg,
+                                "pipeline": r})
     with open(os.path.join(a.out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
 

@@ -14,8 +14,8 @@ namespace fieldguide::app {
 namespace {
 
 struct SolveArgs {
-  std::string id, method = "pso", json, csv, inertia;
-  int swarm = 0, iterations = 0, threads = 1;
+  std::string id, method = "pso", json, csv, inertia, draw = "per-component";
+  int swarm = 0, iterations = 0, threads = 1, restarts = 1;
   std::uint64_t seed = 1;
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
   std::vector<std::string> variants;
@@ -72,6 +72,7 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std:
   opt.swarm.seed = a.seed;
   opt.swarm.threads = a.threads;
   opt.swarm.velocity_limit = a.velocity_limit;
+  opt.swarm.draw = a.draw == "per-particle" ? PsoDraw::PerParticle : PsoDraw::PerComponent;
   if (a.clamp) opt.shooting.clamp_controls = true;
   if (!a.penalty_stages.empty()) {
     if (a.penalty_stages.size() != 4)
@@ -134,6 +135,7 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
         {"c1", opt.swarm.c1},
         {"c2", opt.swarm.c2},
         {"velocity_limit", opt.swarm.velocity_limit},
+        {"draw", a.draw},
         {"reevaluate_bests", opt.swarm.reevaluate_bests},
         {"clamp_controls", opt.shooting.clamp_controls},
         {"penalty_stages", opt.shooting.penalty.stages}}},
@@ -169,12 +171,49 @@ void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const Swa
       << (sol.flight.message.empty() ? "" : " (" + sol.flight.message + ")") << "\n";
 }
 
+// Ranks swarm answers like the seed: ones that meet the constraints first, then by cost.
+bool better(const SwarmSolution& a, const SwarmSolution& b) {
+  auto rank = [](const SwarmSolution& s) {
+    return s.status == "converged" ? 0 : s.status == "infeasible" ? 1 : 2;
+  };
+  if (rank(a) != rank(b)) return rank(a) < rank(b);
+  return a.objective < b.objective;
+}
+
+nlohmann::json restart_row(const Problem& problem, std::uint64_t seed, const SwarmSolution& s) {
+  return {{"seed", seed},
+          {"objective", problem.info().reported_objective_scale * s.objective},
+          {"max_abs_residual", max_abs(s.terminal_residual)},
+          {"structure", s.program.structure},
+          {"status", s.status},
+          {"wall_seconds", s.wall_seconds}};
+}
+
 int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
-  const SwarmSolveOptions opt = swarm_options(a, problem, err);
-  const SwarmSolution sol = solve_by_swarm(problem, opt);
-  const nlohmann::json j = swarm_json(a, problem, opt, sol);
+  SwarmSolveOptions opt = swarm_options(a, problem, err);
+  std::optional<SwarmSolution> best;
+  std::uint64_t best_seed = a.seed;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < a.restarts; ++r) {
+    opt.swarm.seed = a.seed + r;
+    if (a.restarts > 1 && !a.quiet)
+      err << "  swarm " << r + 1 << "/" << a.restarts << " (seed " << opt.swarm.seed << ")\n";
+    SwarmSolution s = solve_by_swarm(problem, opt);
+    rows.push_back(restart_row(problem, opt.swarm.seed, s));
+    if (!best || better(s, *best)) {
+      best = std::move(s);
+      best_seed = opt.swarm.seed;
+    }
+  }
+  const SwarmSolution& sol = *best;
+  opt.swarm.seed = best_seed;
+  SolveArgs shown = a;
+  shown.seed = best_seed;
+  nlohmann::json j = swarm_json(shown, problem, opt, sol);
+  if (a.restarts > 1) j["restarts"] = rows;
   print_swarm(problem, opt, sol, a.threads, out);
+  if (a.restarts > 1) out << "  best of " << a.restarts << " swarms: seed " << best_seed << "\n";
   if (!a.csv.empty() && !problem.is_static())
     write_file_atomic(a.csv, trajectory_to_csv(sol.flight.trajectory));
   if (!a.json.empty()) write_json(a.json, j);
@@ -198,27 +237,64 @@ CollocationOptions collocation_options(const SolveArgs& a) {
 int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
   const ProblemInfo& info = problem.info();
-  std::optional<Trajectory> guess;
-  nlohmann::json swarm;
-  std::string structure;
+  const CollocationOptions copt = collocation_options(a);
+  nlohmann::json swarm, rows = nlohmann::json::array();
+  std::optional<CollocationSolution> best;
+  std::string winner = a.method == "pso+gpm" ? "swarm" : a.guess.empty() ? "naive" : "guess";
   if (a.method == "pso+gpm") {
     if (!a.guess.empty())
       throw Error("--guess and --method pso+gpm both give the start", "use one of them");
-    const SwarmSolveOptions sopt = swarm_options(a, problem, err);
-    const SwarmSolution s = solve_by_swarm(problem, sopt);
-    print_swarm(problem, sopt, s, a.threads, out);
-    if (s.status == "failed")
-      throw Error("the swarm's best decision could not be flown: " + s.flight.message);
-    swarm = swarm_json(a, problem, sopt, s);
-    swarm.erase("flight");
-    structure = s.program.structure;
-    guess = s.flight.trajectory;
-  } else if (!a.guess.empty()) {
-    guess = trajectory_from_csv(read_csv(a.guess), info.state_names, info.control_names);
+    // Each swarm hands its flown answer (structure, switching times, controls,
+    // final time) to collocation; the best converged refinement wins.
+    SwarmSolveOptions sopt = swarm_options(a, problem, err);
+    for (int r = 0; r < a.restarts; ++r) {
+      sopt.swarm.seed = a.seed + r;
+      const SwarmSolution s = solve_by_swarm(problem, sopt);
+      print_swarm(problem, sopt, s, a.threads, out);
+      nlohmann::json row = restart_row(problem, sopt.swarm.seed, s);
+      if (s.status == "failed") {
+        row["gpm_status"] = "not started: the swarm's answer could not be flown";
+        rows.push_back(row);
+        continue;
+      }
+      if (!a.quiet) err << "  collocation from swarm " << r + 1 << "...\n";
+      CollocationSolution c = solve_gauss_collocation(problem, s.flight.trajectory, copt);
+      row["gpm_status"] = to_string(c.nlp.status);
+      row["gpm_objective"] = info.reported_objective_scale * c.objective;
+      rows.push_back(row);
+      const bool take = !best || (c.ok() && !best->ok()) ||
+                        (c.ok() == best->ok() && c.objective < best->objective);
+      if (take) {
+        best = std::move(c);
+        winner = "swarm seed " + std::to_string(sopt.swarm.seed);
+        SolveArgs shown = a;
+        shown.seed = sopt.swarm.seed;
+        swarm = swarm_json(shown, problem, sopt, s);
+        swarm.erase("flight");
+      }
+    }
+    // Collocation's own naive start costs a fraction of a swarm and sometimes
+    // lands in a better basin (3.3): keep it as one more candidate.
+    if (!a.quiet) err << "  collocation from the naive start...\n";
+    CollocationSolution naive = solve_gauss_collocation(problem, std::nullopt, copt);
+    rows.push_back({{"start", "naive"},
+                    {"gpm_status", to_string(naive.nlp.status)},
+                    {"gpm_objective", info.reported_objective_scale * naive.objective}});
+    if (!best || (naive.ok() && !best->ok()) ||
+        (naive.ok() == best->ok() && naive.objective < best->objective - 1e-9)) {
+      best = std::move(naive);
+      winner = "naive";
+    }
+    if (!best) throw Error("no swarm answer could be flown, so collocation had no start",
+                           "try another --seed, more --restarts or a larger --swarm");
+  } else {
+    std::optional<Trajectory> guess;
+    if (!a.guess.empty())
+      guess = trajectory_from_csv(read_csv(a.guess), info.state_names, info.control_names);
+    if (!a.quiet) err << "  collocation: IPOPT on the Gauss transcription...\n";
+    best = solve_gauss_collocation(problem, guess, copt);
   }
-  const CollocationOptions copt = collocation_options(a);
-  if (!a.quiet) err << "  collocation: IPOPT on the Gauss transcription...\n";
-  const CollocationSolution sol = solve_gauss_collocation(problem, guess, copt);
+  const CollocationSolution& sol = *best;
   const double reported = info.reported_objective_scale * sol.objective;
   nlohmann::json j = {
       {"problem", problem.id()},
@@ -249,13 +325,17 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   if (!swarm.is_null()) {
     j["swarm"] = swarm;
     j["structure"] = swarm["structure"];
+    j["seed"] = swarm["seed"];
+    j["restarts"] = rows;
   }
+  j["start"] = winner;
   out << "fieldguide solve " << problem.id() << " (Gauss pseudospectral collocation, IPOPT)\n"
       << "  status        " << to_string(sol.nlp.status) << " (" << sol.nlp.message << ") after "
       << sol.nlp.iterations << " iterations, " << std::setprecision(3) << sol.wall_seconds
       << " s\n"
       << std::setprecision(10) << "  objective     " << reported << "\n"
       << "  final time    " << sol.phase_end.back() << "\n"
+      << "  started from  " << winner << "\n"
       << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n"
       << "  constraint violation " << sol.nlp.constraint_violation << ", dual infeasibility "
       << sol.nlp.dual_infeasibility << "\n";
@@ -313,6 +393,11 @@ void add_solve_command(CLI::App& app, Action& action) {
   cmd->add_option("--w-low", a->w_low, "Linear inertia end value (default: the problem's).");
   cmd->add_option("--seed", a->seed, "Random seed; the same seed gives the same answer.")
       ->capture_default_str();
+  cmd->add_option("--restarts", a->restarts,
+                  "Independent swarms with seeds S, S+1, ...; the best answer is kept (the seed\n"
+                  "reported the best of 10). With pso+gpm each swarm is refined by collocation.")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--threads", a->threads,
                   "Threads evaluating the swarm (the answer does not depend on it).")
       ->capture_default_str()
@@ -332,6 +417,11 @@ void add_solve_command(CLI::App& app, Action& action) {
                   "problem's, {10, 20, 100, 300} when the seed gives none).")
       ->expected(4)
       ->delimiter(',');
+  cmd->add_option("--draw", a->draw,
+                  "When the random factors of Eq. 2.3 are drawn: per-component (default) or\n"
+                  "per-particle [A].")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"per-component", "per-particle"}));
   cmd->add_flag("--clamp-controls", a->clamp,
                "Saturate the decoded controls at the problem's control bounds [A].");
   cmd->add_flag("--reevaluate-bests", a->reevaluate,

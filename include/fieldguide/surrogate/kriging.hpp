@@ -1,0 +1,146 @@
+// Universal kriging in the formulation of the DACE toolbox (Lophaven,
+// Nielsen, Søndergaard, IMM-TR-2002-12; algorithms.md §8): sites and
+// responses normalized by mean and standard deviation (divisor m − 1), a
+// polynomial trend of degree 0, 1 or 2, a product correlation model, β by
+// generalized least squares through the Cholesky factor of R and a QR of
+// C⁻¹F, and θ by maximum likelihood, i.e. min ψ(θ) = σ̂²(θ)·det R(θ)^(1/m),
+// with DACE's Hooke–Jeeves box search (or a multi-start refinement of it).
+//
+// Several responses share the sites, the correlation and θ; each has its own
+// β and γ. Prediction needs only the stored sites, β and γ (and, for the MSE,
+// the Cholesky factor), with no allocation when given a workspace.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace fieldguide {
+
+enum class Correlation { Exponential, GeneralExponential, Gaussian, Linear, Spline, Cubic };
+/// "exponential", "general-exponential", "gaussian", "linear", "spline", "cubic".
+std::string to_string(Correlation c);
+/// Inverse of to_string; also accepts DACE's names (correxp, corrgauss, ...). Throws Error.
+Correlation correlation_from_string(const std::string& name);
+
+/// What to do with sites that coincide (after normalization) [A].
+enum class DuplicatePolicy {
+  Reject,  ///< DACE's behaviour: an error naming the two rows
+  Merge    ///< average the responses of sites closer than merge_tolerance
+};
+
+/// θ search: DACE's box search, or that followed by box searches from
+/// further starting points spread log-uniformly over [lower, upper].
+enum class ThetaSearch { Fixed, BoxMin, MultiStart };
+
+struct KrigingOptions {
+  int regression = 1;  ///< polynomial degree 0, 1, 2 (DACE regpoly0/1/2)
+  Correlation correlation = Correlation::Gaussian;
+  /// θ0, and the box [lower, upper] for the ML search. One value is repeated
+  /// for every dimension. General exponential has n + 1 parameters (the last is the power).
+  std::vector<double> theta0 = {0.5}, lower = {1e-3}, upper = {10.0};
+  ThetaSearch search = ThetaSearch::BoxMin;
+  int multistart_points = 8;
+  /// Added to R's diagonal. DACE's value (10 + m)·ε when negative.
+  double nugget = -1.0;
+  DuplicatePolicy duplicates = DuplicatePolicy::Reject;
+  double merge_tolerance = 1e-12;  ///< in normalized coordinates
+  /// Threads for building and factoring R (the fit is bit-identical for any count).
+  int threads = 1;
+  void validate(int dims) const;   ///< throws Error naming the bad option
+};
+
+/// One evaluation of ψ during the θ search (DACE's perf rows).
+struct ThetaTrial {
+  std::vector<double> theta;
+  double psi;
+  int kind;  ///< 1 start, 2 explore, 3 move; negative = rejected
+  double condition = 0.0;  ///< (max/min Cholesky pivot)², a lower bound on κ₂(R)
+};
+
+struct KrigingFitSummary {
+  std::vector<double> theta;
+  double psi = 0.0;
+  int evaluations = 0;
+  std::vector<ThetaTrial> trace;
+  int merged_sites = 0;
+  double seconds = 0.0;
+};
+
+class KrigingModel {
+ public:
+  /// Fits to sites (m × n, one row per site) and responses (m × ν).
+  /// Throws Error (with a hint) for bad shapes, non-finite data, duplicate
+  /// sites under Reject, more trend terms than sites, or no θ with a
+  /// positive-definite R (the message gives R's condition estimate).
+  static KrigingModel fit(const Eigen::MatrixXd& sites, const Eigen::MatrixXd& responses,
+                          const KrigingOptions& options, KrigingFitSummary* summary = nullptr);
+
+  int dims() const { return static_cast<int>(site_mean_.size()); }
+  int responses() const { return static_cast<int>(response_mean_.size()); }
+  int sites() const { return static_cast<int>(sites_.rows()); }
+  int trend_terms() const { return static_cast<int>(beta_.rows()); }
+  const std::vector<double>& theta() const { return theta_; }
+  Correlation correlation() const { return correlation_; }
+  int regression() const { return regression_; }
+  /// β in normalized units (p × ν), σ² unscaled (ν).
+  const Eigen::MatrixXd& beta() const { return beta_; }
+  const Eigen::VectorXd& sigma2() const { return sigma2_; }
+
+  /// Scratch memory so predict() does not allocate; one per thread.
+  struct Workspace {
+    Eigen::ArrayXd acc, r, tmp;
+    Eigen::VectorXd f, u;
+  };
+  Workspace workspace() const;
+
+  /// Prediction at one point (n values) into y (ν values).
+  void predict(std::span<const double> x, std::span<double> y, Workspace& ws) const;
+  std::vector<double> predict(std::span<const double> x) const;
+  /// Mean squared error of the predictor at x, per response (DACE's MSE).
+  std::vector<double> mse(std::span<const double> x) const;
+  /// ∂y/∂x at x: ν × n, row-major.
+  std::vector<double> gradient(std::span<const double> x) const;
+
+  /// Bytes of what prediction keeps: sites, γ, β and the normalization.
+  std::size_t prediction_memory_bytes() const;
+
+  /// JSON text with a format name and version, validated on load.
+  std::string to_json() const;
+  /// Throws Error naming `source` and what is wrong (version, sizes, non-finite values).
+  static KrigingModel from_json(const std::string& text, const std::string& source);
+
+ private:
+  int regression_ = 1;
+  Correlation correlation_ = Correlation::Gaussian;
+  std::vector<double> theta_;
+  Eigen::VectorXd site_mean_, site_std_, response_mean_, response_std_;
+  Eigen::MatrixXd sites_;   ///< normalized, m × n (a contiguous column per input)
+  Eigen::MatrixXd beta_;    ///< p × ν
+  Eigen::MatrixXd gamma_;   ///< ν × m
+  Eigen::VectorXd sigma2_;  ///< ν, unscaled
+  double nugget_ = -1.0;
+  // For the MSE: lower Cholesky factor of R, C⁻¹F and the QR factor G (p × p);
+  // rebuilt from the sites on first use after loading a model file.
+  struct MseFactors;
+  std::shared_ptr<MseFactors> mse_;
+  const MseFactors& mse_factors() const;
+};
+
+/// Regression row f(x) of a DACE polynomial (regpoly0/1/2 term order) for normalized x.
+void regression_row(int degree, std::span<const double> x, std::span<double> f);
+int regression_terms(int degree, int dims);
+
+/// DACE's ψ(θ) = Σ σ̂²(θ) · det R(θ)^(1/m) for data already normalized (sites
+/// m × n); +∞ when R is not positive definite or C⁻¹F is ill conditioned.
+double kriging_psi(const Eigen::MatrixXd& normalized_sites, const Eigen::MatrixXd& normalized_y,
+                   int regression, Correlation correlation, std::span<const double> theta,
+                   double nugget = -1.0);
+
+/// Column means and standard deviations (divisor m − 1; a zero std becomes 1), as DACE.
+void normalization(const Eigen::MatrixXd& data, Eigen::VectorXd& mean, Eigen::VectorXd& stdev);
+
+}  // namespace fieldguide
