@@ -13,3 +13,6 @@ endif()
 
 add_executable(bench_collocation bench_collocation.cpp)
 target_link_libraries(bench_collocation PRIVATE fieldguide)
+
+add_executable(bench_kriging bench_kriging.cpp)
+target_link_libraries(bench_kriging PRIVATE fieldguide nlohmann_json::nlohmann_json)

@@ -44,9 +44,14 @@ def run(exe, case, extra, seed, threads, out_dir):
     pid, variants = case[0], case[1]
     tag = "_".join([pid] + [v.replace("=", "-") for v in variants])
     path = os.path.join(out_dir, f"{tag}_{''.join(extra) or 'seed'}_{seed}.json")
-    cmd = [exe, "solve", pid, "--method", "pso", "--seed", str(seed), "--threads", str(threads),
+    method = [] if "--method" in extra else ["--method", "pso"]
+    cmd = [exe, "solve", pid] + method + ["--seed", str(seed), "--threads", str(threads),
            "--quiet", "--json", path] + sum([["--variant", v] for v in variants], []) + extra
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    # Exit code 1 is a numerical outcome (e.g. an NLP that did not converge):
+    # its JSON is still written and reported.
+    rc = subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode
+    if rc not in (0, 1):
+        raise SystemExit(f"{' '.join(cmd)} failed with exit code {rc}")
     with open(path) as f:
         return json.load(f)
 
@@ -62,6 +67,7 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated problem ids")
     ap.add_argument("--pipeline", action="store_true",
                     help="also run pso+gpm with --restarts RUNS for every problem")
+    ap.add_argument("--pipeline-only", action="store_true", help="skip the swarm-only table")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     configs = a.config.split(",")
@@ -75,13 +81,15 @@ def main():
     for case in CASES:
         if a.only and case[0] not in a.only.split(","):
             continue
+        if a.pipeline_only:
+            break
         for cfg in configs:
             results = [run(a.exe, case, CONFIGS[cfg], s, a.threads, a.out)
                        for s in range(1, a.runs + 1)]
-            # Rank like the seed: feasible first (max|Psi| <= 1e-2), then by cost.
+            # Rank like the seed: answers meeting the constraints first (the
+            # problem's feasibility tolerance), then by cost.
             def key(r):
-                viol = max([abs(x) for x in r["terminal_residual"]] or [0.0])
-                return (viol > 1e-2, r["objective_minimized"])
+                return (r["status"] != "converged", r["objective_minimized"])
             results.sort(key=key)
             J = [r["objective"] for r in results]
             best = results[0]
@@ -98,7 +106,7 @@ def main():
                             "seed_objective": case[2], "seed_final_time": case[3],
                             "seed_structure": case[4], "objectives_ranked": J,
                             "best": best, "mean_wall_seconds": wall})
-    if a.pipeline:
+    if a.pipeline or a.pipeline_only:
         print("\n| problem | swarm config | pso+gpm objective | t_f | start that won | NLP status |"
               " seed GPM J | wall s |")
         print("|---|---|---|---|---|---|---|---|")

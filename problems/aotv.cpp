@@ -96,6 +96,9 @@ struct Aotv {
                "collocation node count not given: 40 (20 misses the heat-rate peak between "
                "nodes)"};
     i.collocation_nodes = 40;
+    // Ψ2 = cos φ cos ψ − cos i_f is small in these units: missing the whole 5°
+    // plane change leaves only 0.0038.
+    i.shooting.feasibility_tolerance = 1e-4;
     if (!options.heat_rate_limit) i.notes.push_back("heat-rate limit removed (§6a)");
     i.reported_objective_scale = -1.0;  // the seed reports v_s(τ_f) = −J
     return i;

@@ -19,6 +19,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_simulate_command(app, action);
   add_replay_command(app, action);
   add_solve_command(app, action);
+  add_fit_command(app, action);
+  add_predict_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -14,5 +14,7 @@ void add_list_command(CLI::App& app, Action& action);
 void add_simulate_command(CLI::App& app, Action& action);
 void add_replay_command(CLI::App& app, Action& action);
 void add_solve_command(CLI::App& app, Action& action);
+void add_fit_command(CLI::App& app, Action& action);
+void add_predict_command(CLI::App& app, Action& action);
 
 }  // namespace fieldguide::app

@@ -585,7 +585,8 @@ KrigingModel KrigingModel::fit(const Eigen::MatrixXd& sites_in, const Eigen::Mat
                             "theta tried (condition estimate ") +
                     buf + ")",
                 "near-duplicate sites are the usual cause: merge them (duplicates = merge with a "
-                "larger merge tolerance) or add a nugget such as 1e-10");
+                "larger merge tolerance) or add a nugget such as 1e-10; with a compactly "
+                "supported correlation (linear, spline, cubic) try a larger theta0");
   }
   M.theta_ = theta;
   M.sites_ = S;  // m × n, column per dimension (contiguous for prediction)
@@ -604,6 +605,12 @@ KrigingModel KrigingModel::fit(const Eigen::MatrixXd& sites_in, const Eigen::Mat
     summary->evaluations = static_cast<int>(trace.size());
     summary->trace = std::move(trace);
     summary->merged_sites = merged;
+    summary->condition = fit.condition;
+    if (fit.condition > 1e12)
+      summary->warnings.push_back(
+          "the correlation matrix is nearly singular (condition estimate > 1e12): sites "
+          "nearly coincide; predictions near them follow whichever response rounding "
+          "favours. Merge them (duplicates = merge, merge_tolerance) or add a nugget");
     summary->seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -752,7 +759,9 @@ std::string KrigingModel::to_json() const {
                       {"sigma2", vec(sigma2_)},
                       {"normalized_sites", flat(sites_)},
                       {"beta", flat(beta_)},
-                      {"gamma", flat(gamma_)}};
+                      {"gamma", flat(gamma_)},
+                      {"input_names", input_names},
+                      {"response_names", response_names}};
   return j.dump();
 }
 
@@ -814,6 +823,13 @@ KrigingModel KrigingModel::from_json(const std::string& text, const std::string&
     M.beta_ = mat("beta", p, nu);
     M.gamma_ = mat("gamma", nu, m);
     M.mse_ = std::make_shared<MseFactors>();
+    if (j.contains("input_names")) {
+      M.input_names = j.at("input_names").get<std::vector<std::string>>();
+      M.response_names = j.at("response_names").get<std::vector<std::string>>();
+      if ((!M.input_names.empty() && static_cast<int>(M.input_names.size()) != n) ||
+          (!M.response_names.empty() && static_cast<int>(M.response_names.size()) != nu))
+        throw bad("name lists have the wrong size");
+    }
     return M;
   } catch (const Error&) {
     throw;

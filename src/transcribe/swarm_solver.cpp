@@ -21,6 +21,7 @@ SwarmSolveOptions swarm_solve_defaults(const Problem& problem) {
   SwarmSolveOptions o;
   o.swarm = swarm_defaults(problem);
   o.shooting = shooting_defaults(problem);
+  o.feasibility_tolerance = problem.info().shooting.feasibility_tolerance;
   return o;
 }
 

@@ -55,6 +55,9 @@ struct ShootingDefaults {
   int max_switches = 0;                     ///< bang-bang: most switches per control
   /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
   /// categorical genes, times); empty if not printed or not reproducible.
+  /// Max |Ψ| at which a swarm answer counts as meeting the terminal
+  /// constraints (scale it to the constraints' units).
+  double feasibility_tolerance = 1e-2;
   std::vector<double> published_decision;
 };
 

@@ -67,6 +67,8 @@ struct KrigingFitSummary {
   int evaluations = 0;
   std::vector<ThetaTrial> trace;
   int merged_sites = 0;
+  double condition = 0.0;             ///< lower bound on κ₂(R) at the fitted θ
+  std::vector<std::string> warnings;  ///< e.g. a nearly singular R
   double seconds = 0.0;
 };
 
@@ -104,6 +106,9 @@ class KrigingModel {
   std::vector<double> mse(std::span<const double> x) const;
   /// ∂y/∂x at x: ν × n, row-major.
   std::vector<double> gradient(std::span<const double> x) const;
+
+  /// Optional names of the inputs and responses (kept in the model file).
+  std::vector<std::string> input_names, response_names;
 
   /// Bytes of what prediction keeps: sites, γ, β and the normalization.
   std::size_t prediction_memory_bytes() const;

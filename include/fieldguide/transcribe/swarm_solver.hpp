@@ -31,7 +31,8 @@ struct SwarmSolveOptions {
   ShootingOptions shooting;
   OdeOptions replay_ode = {1e-10, 1e-12};
   /// Max |Ψ| accepted as meeting the terminal constraints (the swarm's answer
-  /// is near-optimal, not exact: the seed's residuals are 1e-3 .. 1e-2).
+  /// is near-optimal, not exact: the seed's residuals are 1e-3 .. 1e-2); the
+  /// defaults take info().shooting.feasibility_tolerance.
   double feasibility_tolerance = 1e-2;
 };
 
