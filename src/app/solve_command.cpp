@@ -224,6 +224,15 @@ int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+// Converged beats not converged, verified by re-flight beats unverified; among
+// verified answers the lower cost wins, among unverified the smaller re-flight error.
+bool preferred(const CollocationSolution& a, const CollocationSolution& b) {
+  if (a.ok() != b.ok()) return a.ok();
+  if (a.verified != b.verified) return a.verified;
+  if (!a.verified) return a.verification_error < b.verification_error;
+  return a.objective < b.objective - 1e-9;
+}
+
 CollocationOptions collocation_options(const SolveArgs& a) {
   CollocationOptions o;
   o.nodes = a.nodes;
@@ -261,9 +270,9 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
       CollocationSolution c = solve_gauss_collocation(problem, s.flight.trajectory, copt);
       row["gpm_status"] = to_string(c.nlp.status);
       row["gpm_objective"] = info.reported_objective_scale * c.objective;
+      row["gpm_verified"] = c.verified;
       rows.push_back(row);
-      const bool take = !best || (c.ok() && !best->ok()) ||
-                        (c.ok() == best->ok() && c.objective < best->objective);
+      const bool take = !best || preferred(c, *best);
       if (take) {
         best = std::move(c);
         winner = "swarm seed " + std::to_string(sopt.swarm.seed);
@@ -279,9 +288,9 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
     CollocationSolution naive = solve_gauss_collocation(problem, std::nullopt, copt);
     rows.push_back({{"start", "naive"},
                     {"gpm_status", to_string(naive.nlp.status)},
-                    {"gpm_objective", info.reported_objective_scale * naive.objective}});
-    if (!best || (naive.ok() && !best->ok()) ||
-        (naive.ok() == best->ok() && naive.objective < best->objective - 1e-9)) {
+                    {"gpm_objective", info.reported_objective_scale * naive.objective},
+                    {"gpm_verified", naive.verified}});
+    if (!best || preferred(naive, *best)) {
       best = std::move(naive);
       winner = "naive";
     }
@@ -310,6 +319,10 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
       {"path_max", sol.path_max},
       {"path_names", info.path_names},
       {"nodes", sol.trajectory.size()},
+      {"verification",
+       {{"verified", sol.verified},
+        {"final_state_error", sol.verification_error},
+        {"reflown_objective", info.reported_objective_scale * sol.verified_objective}}},
       {"status", to_string(sol.nlp.status)},
       {"message", sol.nlp.message},
       {"wall_seconds", sol.wall_seconds},
@@ -340,6 +353,13 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
       << "  constraint violation " << sol.nlp.constraint_violation << ", dual infeasibility "
       << sol.nlp.dual_infeasibility << "\n";
   if (!info.path_names.empty()) out << "  max path C    " << sol.path_max << "\n";
+  out << "  re-flight     " << (sol.verified ? "agrees" : "DISAGREES") << ": final state "
+      << std::setprecision(3) << sol.verification_error << " (relative), objective "
+      << std::setprecision(10) << info.reported_objective_scale * sol.verified_objective << "\n";
+  if (!sol.verified)
+    err << "fieldguide: warning: the control re-flown through the dynamics does not reproduce "
+           "the NLP's final state;\n  the mesh is likely too coarse for this solution: try more "
+           "--nodes\n";
   if (!a.csv.empty()) write_file_atomic(a.csv, trajectory_to_csv(sol.trajectory));
   if (!a.json.empty()) write_json(a.json, j);
   if (!sol.ok()) {

@@ -7,6 +7,7 @@
 
 #include "fieldguide/numerics/derivatives.hpp"
 #include "fieldguide/numerics/legendre.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide {
 
@@ -606,6 +607,59 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
     for (int r = 0; r < sz.terminal; ++r) sol.terminal_residual.push_back(e[1 + r]);
     for (int r = 0; r < sz.terminal_inequality; ++r)
       sol.terminal_residual.push_back(std::max(0.0, e[1 + sz.terminal + r]));
+  }
+  if (options.verify) {
+    // The control polynomial of each phase, saturated at the bounds.
+    struct PhaseControl {
+      std::vector<double> nodes, bw;
+      std::vector<std::vector<double>> U;
+      double t0, t1;
+      std::vector<Interval> bounds;
+    };
+    auto pcs = std::make_shared<std::vector<PhaseControl>>();
+    for (int k = 0; k < K; ++k) {
+      PhaseControl pc;
+      pc.nodes = nlp.quadrature(k).nodes;
+      pc.bw = barycentric_weights(pc.nodes);
+      pc.t0 = x[nlp.time_index(k)];
+      pc.t1 = x[nlp.time_index(k + 1)];
+      pc.bounds = info.phases[k].control_bounds;
+      pc.U.assign(sz.controls, std::vector<double>(nlp.nodes(k)));
+      for (int i = 1; i <= nlp.nodes(k); ++i)
+        for (int c = 0; c < sz.controls; ++c) pc.U[c][i - 1] = x[nlp.control_index(k, i, c)];
+      pcs->push_back(std::move(pc));
+    }
+    ControlLaw law = [pcs](int phase, double t, std::span<const double>, std::span<double> u) {
+      const PhaseControl& pc = (*pcs)[std::min<std::size_t>(phase, pcs->size() - 1)];
+      const double tau = pc.t1 > pc.t0 ? 2.0 * (t - pc.t0) / (pc.t1 - pc.t0) - 1.0 : 0.0;
+      for (std::size_t c = 0; c < u.size(); ++c) {
+        u[c] = lagrange_interpolate(pc.nodes, pc.bw, pc.U[c], std::clamp(tau, -1.0, 1.0));
+        if (c < pc.bounds.size()) u[c] = std::clamp(u[c], pc.bounds[c].lower, pc.bounds[c].upper);
+      }
+    };
+    SimulationOptions so;
+    so.ode = {1e-10, 1e-12};
+    so.record = false;
+    const auto last = sol.trajectory.state(sol.trajectory.size() - 1);
+    const std::vector<double> xf(last.begin(), last.end());
+    auto reflight = [&](const ControlLaw& l) -> std::pair<double, double> {
+      const SimulationResult r = simulate(problem, l, sol.phase_end, x0, sol.parameters, so);
+      if (!r.ok()) return {kInf, 0.0};
+      double err = 0.0;
+      for (int i = 0; i < sz.states; ++i)
+        err = std::max(err, std::abs(r.final_state[i] - xf[i]) / (1.0 + std::abs(xf[i])));
+      return {err, r.objective};
+    };
+    auto [err, obj] = reflight(law);
+    if (!(err <= options.verify_tolerance)) {
+      // Discontinuous (bang-bang) controls ring in a global polynomial: also
+      // try the piecewise-linear interpolant of the samples.
+      const auto [e2, o2] = reflight(control_from_trajectory(sol.trajectory));
+      if (e2 < err) err = e2, obj = o2;
+    }
+    sol.verification_error = err;
+    sol.verified_objective = obj;
+    sol.verified = err <= options.verify_tolerance;
   }
   sol.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,6 +26,11 @@ struct CollocationOptions {
   std::vector<double> initial_state;
   /// Boundary controls (τ = ±1 are not collocation points) are extrapolated
   /// from the node polynomial and saturated at the control bounds.
+  /// Re-fly the solution's control polynomial through the true dynamics
+  /// (DOPRI5) and compare the final states: catches meshes too coarse for
+  /// the solution (a spurious optimum of the discretization).
+  bool verify = true;
+  double verify_tolerance = 1e-2;  ///< max |x_sim(t_f) − x_nlp(t_f)| / (1 + |x|)
   void validate(const Problem& problem) const;
 };
 
@@ -38,6 +43,11 @@ struct CollocationSolution {
   Trajectory trajectory;
   std::vector<double> terminal_residual;  ///< Ψ then max(0, g) at the solution
   double path_max = 0.0;                  ///< max C over the nodes (−∞ without path constraints)
+  /// Re-flight check: max relative final-state difference (−1 when not run),
+  /// the re-flown objective, and whether it is within verify_tolerance.
+  double verification_error = -1.0;
+  double verified_objective = 0.0;
+  bool verified = false;
   double wall_seconds = 0.0;
   bool ok() const { return nlp.ok(); }
 };
