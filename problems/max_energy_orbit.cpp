@@ -24,7 +24,9 @@ struct MaxEnergyOrbit {
     i.source = "dissertation §3.2";
     i.state_names = {"r", "theta", "v_r", "v_t"};
     i.control_names = {"beta"};
-    i.phases = {{"transfer", fieldguide::Interval::fixed(kFinalTime), {{-2 * pi, 2 * pi}}, {}}};
+    // β is an angle: one turn, so collocation cannot jump between β and β ± 2π
+    // at neighbouring nodes (the swarm's spline coefficients still span ±2π).
+    i.phases = {{"transfer", fieldguide::Interval::fixed(kFinalTime), {{-pi, pi}}, {}}};
     // Circular speed √(1/1.1) (printed rounded as 0.9534): with it the published
     // spline gives exactly the spec's check value J¹ = −0.095152.
     i.initial_state = {1.1, 0.0, 0.0, std::sqrt(1.0 / 1.1)};
@@ -43,6 +45,10 @@ struct MaxEnergyOrbit {
     // Table 3.1: α1..α12 then m_{1,1}.
     s.published_decision = {0.003136, 0.06828, -0.02482, 0.08414, -0.08530, 0.1643, 0.01377,
                             -0.05852, 0.02355, 0.1449,   0.2630,  0.2947,   -0.2076};
+    // ≈ 8 revolutions in 50 TU: one global polynomial cannot follow the
+    // spiral; 5 segments of 20 LG nodes reproduce J_COV (the seed used no GPM here).
+    i.collocation_nodes = 20;
+    i.collocation_segments = 5;
     i.references = {{"J1_cov", -9.512e-2, "Table 3.2"},
                     {"J1_pso", -9.515e-2, "Table 3.2"},
                     {"J1_published_simulated", -0.095152, "problems.md §3.2 [V]"}};

@@ -209,3 +209,20 @@ TEST(GaussCollocation, HcvNominalAvoidsBothZonesOnTheSeedsSides) {
   ASSERT_TRUE(fine.ok()) << fine.nlp.message;
   EXPECT_NEAR(s.objective, fine.objective, 1e-3);
 }
+
+TEST(GaussCollocation, MaxEnergySpiralNeedsSegmentsAndMatchesCalculusOfVariations) {
+  // Table 3.2: J_COV = −0.09512 (energy). 5 segments × 20 nodes; the re-flight
+  // of the control polynomial through DOPRI5 reproduces the NLP's final state.
+  const Problem p = seed::make_max_energy_orbit();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(-s.objective, -0.09512, 5e-6);
+  EXPECT_TRUE(s.verified);
+  EXPECT_LT(s.verification_error, 1e-6);
+  // One global polynomial of the same total size does not resolve 8 revolutions.
+  CollocationOptions one;
+  one.nodes = {20};
+  one.segments = {1};
+  const CollocationSolution coarse = solve_gauss_collocation(p, std::nullopt, one);
+  EXPECT_FALSE(coarse.ok() && coarse.verified);
+}

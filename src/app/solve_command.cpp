@@ -19,7 +19,7 @@ struct SolveArgs {
   std::uint64_t seed = 1;
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
   std::vector<std::string> variants;
-  std::vector<int> nodes;
+  std::vector<int> nodes, segments;
   std::vector<double> penalty_stages;
   std::string guess, hessian = "exact", scaling = "gradient-based";
   int max_nlp_iterations = 1000;
@@ -236,6 +236,7 @@ bool preferred(const CollocationSolution& a, const CollocationSolution& b) {
 CollocationOptions collocation_options(const SolveArgs& a) {
   CollocationOptions o;
   o.nodes = a.nodes;
+  o.segments = a.segments;
   o.nlp.exact_hessian = a.hessian == "exact";
   o.nlp.scaling = a.scaling;
   o.nlp.max_iterations = a.max_nlp_iterations;
@@ -390,6 +391,10 @@ void add_solve_command(CLI::App& app, Action& action) {
   cmd->add_option("--nodes", a->nodes,
                   "LG nodes per phase for gpm (one value for all phases, or one per phase;\n"
                   "default: the seed's count for the problem).")
+      ->expected(1, 16);
+  cmd->add_option("--segments", a->segments,
+                  "Equal mesh segments per phase, each with --nodes LG nodes (one value for\n"
+                  "all phases, or one per phase; default 1).")
       ->expected(1, 16);
   cmd->add_option("--guess", a->guess,
                   "Trajectory CSV to start collocation from (e.g. the --csv of an earlier solve).");

@@ -20,6 +20,12 @@ void CollocationOptions::validate(const Problem& problem) const {
   for (int n : nodes)
     if (n < 2 || n > 400) throw Error("collocation: node count " + std::to_string(n) +
                                       " is outside 2..400");
+  if (!segments.empty() && segments.size() != 1 && segments.size() != K)
+    throw Error("collocation: " + std::to_string(segments.size()) + " segment counts for " +
+                std::to_string(K) + " phases");
+  for (int s : segments)
+    if (s < 1 || s > 200) throw Error("collocation: segment count " + std::to_string(s) +
+                                      " is outside 1..200");
   if (!initial_state.empty() &&
       static_cast<int>(initial_state.size()) != problem.sizes().states)
     throw Error("collocation: initial state has " + std::to_string(initial_state.size()) +
@@ -35,11 +41,17 @@ namespace {
 // phase k being the first point of phase k + 1 (the last one is X_F).
 class GaussNlp final : public SparseNlp {
  public:
-  GaussNlp(const Problem& problem, const std::vector<int>& nodes, std::vector<double> x0)
-      : pb_(problem), x0_(std::move(x0)) {
+  // One LG interval per segment; seg_phase[k] is the problem phase of segment
+  // k (segments of a phase are consecutive and split it into equal parts).
+  GaussNlp(const Problem& problem, const std::vector<int>& nodes, std::vector<int> seg_phase,
+           std::vector<double> x0)
+      : pb_(problem), x0_(std::move(x0)), seg_phase_(std::move(seg_phase)) {
     const ProblemSizes& s = pb_.sizes();
     nx_ = s.states, nu_ = s.controls, np_ = s.parameters, nc_ = s.path;
     K_ = static_cast<int>(nodes.size());
+    seg_first_.resize(K_);
+    for (int k = 0; k < K_; ++k)
+      seg_first_[k] = k > 0 && seg_phase_[k] == seg_phase_[k - 1] ? seg_first_[k - 1] : k;
     int point = 0, control = 0;
     for (int k = 0; k < K_; ++k) {
       Phase ph;
@@ -91,6 +103,8 @@ class GaussNlp final : public SparseNlp {
   }
   const Problem& problem() const { return pb_; }
   int phases() const { return K_; }
+  int segment_phase(int k) const { return seg_phase_[k]; }
+  bool last_of_phase(int k) const { return k + 1 == K_ || seg_phase_[k + 1] != seg_phase_[k]; }
   int nodes(int k) const { return phases_[k].N; }
   const Quadrature& quadrature(int k) const { return phases_[k].q; }
   int defect_row(int k, int i, int r) const { return phases_[k].defect0 + (i - 1) * nx_ + r; }
@@ -105,7 +119,7 @@ class GaussNlp final : public SparseNlp {
     xl.assign(n_, -kInf);
     xu.assign(n_, kInf);
     for (int k = 0; k < K_; ++k) {
-      const PhaseInfo& pi = info.phases[k];
+      const PhaseInfo& pi = info.phases[seg_phase_[k]];
       for (int j = 0; j <= phases_[k].N + 1; ++j)
         for (int r = 0; r < nx_ && r < static_cast<int>(pi.state_bounds.size()); ++r) {
           const int v = state_index(k, j, r);
@@ -122,8 +136,16 @@ class GaussNlp final : public SparseNlp {
     double lo = info.initial_time, hi = info.initial_time;
     xl[time_index(0)] = xu[time_index(0)] = info.initial_time;
     for (int k = 0; k < K_; ++k) {
-      lo += info.phases[k].duration.lower;
-      hi += info.phases[k].duration.upper;
+      if (!last_of_phase(k)) continue;
+      const Interval& d = info.phases[seg_phase_[k]].duration;
+      // Interior segment boundaries lie between the phase's earliest start
+      // and latest end.
+      for (int s2 = seg_first_[k]; s2 < k; ++s2) {
+        xl[time_index(s2 + 1)] = lo;
+        xu[time_index(s2 + 1)] = hi + d.upper;
+      }
+      lo += d.lower;
+      hi += d.upper;
       xl[time_index(k + 1)] = lo;
       xu[time_index(k + 1)] = hi;
     }
@@ -136,8 +158,10 @@ class GaussNlp final : public SparseNlp {
     for (int k = 0; k < K_; ++k) {
       for (int i = 1; i <= phases_[k].N; ++i)
         for (int c = 0; c < nc_; ++c) gl[path_row(k, i, c)] = -kInf;
-      gl[duration0_ + k] = info.phases[k].duration.lower;
-      gu[duration0_ + k] = info.phases[k].duration.upper;
+      if (last_of_phase(k)) {
+        gl[duration0_ + k] = info.phases[seg_phase_[k]].duration.lower;
+        gu[duration0_ + k] = info.phases[seg_phase_[k]].duration.upper;
+      }
     }
     for (int r = 0; r < pb_.sizes().terminal_inequality; ++r)
       gl[terminal_row(pb_.sizes().terminal + r)] = -kInf;
@@ -159,12 +183,12 @@ class GaussNlp final : public SparseNlp {
     for (int a = 0; a < nx_ + nu_; ++a) z[1 + a] = w[a];
     for (int l = 0; l < np_; ++l) z[1 + nx_ + nu_ + l] = w[nx_ + nu_ + 2 + l];
     const std::span<const S> zs(z, 1 + nx_ + nu_ + np_);
-    pb_.evaluate<S>(NodeFunction::Dynamics, k, zs, out.subspan(0, nx_));
+    pb_.evaluate<S>(NodeFunction::Dynamics, seg_phase_[k], zs, out.subspan(0, nx_));
     for (int r = 0; r < nx_; ++r) out[r] = out[r] * h;
     S L[1] = {S(0.0)};
-    if (pb_.has_lagrange()) pb_.evaluate<S>(NodeFunction::Lagrange, k, zs, std::span<S>(L, 1));
+    if (pb_.has_lagrange()) pb_.evaluate<S>(NodeFunction::Lagrange, seg_phase_[k], zs, std::span<S>(L, 1));
     out[nx_] = L[0] * h;
-    if (nc_) pb_.evaluate<S>(NodeFunction::Path, k, zs, out.subspan(nx_ + 1, nc_));
+    if (nc_) pb_.evaluate<S>(NodeFunction::Path, seg_phase_[k], zs, out.subspan(nx_ + 1, nc_));
   }
   // End-point function of [T_K, X_F, p]: [Mayer, Ψ, g].
   template <typename S>
@@ -229,7 +253,10 @@ class GaussNlp final : public SparseNlp {
         }
         for (int c = 0; c < nc_; ++c) g[path_row(k, i, c)] = out[nx_ + 1 + c];
       }
-      g[duration0_ + k] = x[time_index(k + 1)] - x[time_index(k)];
+      // Last segment: the phase's duration; others: equal consecutive lengths.
+      g[duration0_ + k] = last_of_phase(k) ? x[time_index(k + 1)] - x[time_index(seg_first_[k])]
+                                           : 2.0 * x[time_index(k + 1)] - x[time_index(k)] -
+                                                 x[time_index(k + 2)];
     }
     std::vector<double> z = gather(x, end_vars()), e(end_outputs());
     end_function<double>(z, e);
@@ -406,8 +433,14 @@ class GaussNlp final : public SparseNlp {
           for (int b = 0; b <= a; ++b) H[a * nl_ + b] = hpos(v[a], v[b]);
         node_hpos_[k].push_back(std::move(H));
       }
-      jconst_.push_back({jpos(duration0_ + k, time_index(k + 1)), 1.0});
-      jconst_.push_back({jpos(duration0_ + k, time_index(k)), -1.0});
+      if (last_of_phase(k)) {
+        jconst_.push_back({jpos(duration0_ + k, time_index(k + 1)), 1.0});
+        jconst_.push_back({jpos(duration0_ + k, time_index(seg_first_[k])), -1.0});
+      } else {
+        jconst_.push_back({jpos(duration0_ + k, time_index(k)), -1.0});
+        jconst_.push_back({jpos(duration0_ + k, time_index(k + 1)), 2.0});
+        jconst_.push_back({jpos(duration0_ + k, time_index(k + 2)), -1.0});
+      }
     }
     const std::vector<int> ev = end_vars();
     const int ne = static_cast<int>(ev.size());
@@ -420,6 +453,7 @@ class GaussNlp final : public SparseNlp {
 
   const Problem& pb_;
   std::vector<double> x0_, start_, xscale_;
+  std::vector<int> seg_phase_, seg_first_;
   int nx_ = 0, nu_ = 0, np_ = 0, nc_ = 0, K_ = 0, nl_ = 0;
   int points_ = 0, controls_ = 0, time0_ = 0, param0_ = 0, n_ = 0, m_ = 0;
   int duration0_ = 0, terminal0_ = 0;
@@ -455,6 +489,16 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
     nodes.assign(K, options.nodes[0]);
   else if (static_cast<int>(options.nodes.size()) == K)
     nodes = options.nodes;
+  std::vector<int> segs(K, std::max(1, info.collocation_segments));
+  if (options.segments.size() == 1)
+    segs.assign(K, options.segments[0]);
+  else if (static_cast<int>(options.segments.size()) == K)
+    segs = options.segments;
+  // The NLP's intervals: segs[P] equal segments of nodes[P] LG nodes per phase P.
+  std::vector<int> seg_nodes, seg_phase;
+  for (int P = 0; P < K; ++P)
+    for (int s2 = 0; s2 < segs[P]; ++s2) seg_nodes.push_back(nodes[P]), seg_phase.push_back(P);
+  const int NS = static_cast<int>(seg_nodes.size());
   std::vector<double> x0 = options.initial_state.empty() ? info.initial_state
                                                          : options.initial_state;
   if (guess) {
@@ -466,9 +510,9 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
                   "give a trajectory of this problem (e.g. the CSV of an earlier solve)");
     if (guess->size() < 2) throw Error("collocation guess needs at least two samples");
   }
-  GaussNlp nlp(problem, nodes, x0);
+  GaussNlp nlp(problem, seg_nodes, seg_phase, x0);
 
-  // ---- starting point
+  // ---- starting point: phase boundaries, then equal segments inside each phase
   std::vector<double> T(K + 1, info.initial_time);
   if (guess) {
     std::vector<double> b = guess->phase_boundaries();
@@ -481,9 +525,14 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
   } else {
     for (int k = 0; k < K; ++k) T[k + 1] = T[k] + mid(info.phases[k].duration, 1.0);
   }
+  std::vector<double> TS{T[0]};
+  for (int P = 0; P < K; ++P)
+    for (int s2 = 1; s2 <= segs[P]; ++s2) TS.push_back(T[P] + (T[P + 1] - T[P]) * s2 / segs[P]);
+  T = TS;
   std::vector<double> xs(nlp.num_variables(), 0.0);
-  for (int b = 0; b <= K; ++b) xs[nlp.time_index(b)] = T[b];
-  for (int k = 0; k < K; ++k) {
+  for (int b = 0; b <= NS; ++b) xs[nlp.time_index(b)] = T[b];
+  for (int k = 0; k < NS; ++k) {
+    const int P = seg_phase[k];
     const Quadrature& q = nlp.quadrature(k);
     const int N = nlp.nodes(k);
     for (int j = 0; j <= N + 1; ++j) {
@@ -501,8 +550,8 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
           ug = guess->control_at(t);
         } else {
           for (int c = 0; c < sz.controls; ++c)
-            ug[c] = c < static_cast<int>(info.phases[k].control_bounds.size())
-                        ? mid(info.phases[k].control_bounds[c], 0.0)
+            ug[c] = c < static_cast<int>(info.phases[P].control_bounds.size())
+                        ? mid(info.phases[P].control_bounds[c], 0.0)
                         : 0.0;
         }
         for (int c = 0; c < sz.controls; ++c) xs[nlp.control_index(k, j, c)] = ug[c];
@@ -532,7 +581,8 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
   if (sol.nlp.lambda.empty()) sol.nlp.lambda.assign(nlp.num_constraints(), 0.0);
   const std::vector<double>& lam = sol.nlp.lambda;
   nlp.objective(x.data(), sol.objective);
-  for (int k = 1; k <= K; ++k) sol.phase_end.push_back(x[nlp.time_index(k)]);
+  for (int k = 0; k < NS; ++k)
+    if (nlp.last_of_phase(k)) sol.phase_end.push_back(x[nlp.time_index(k + 1)]);
   for (int l = 0; l < sz.parameters; ++l) sol.parameters.push_back(x[nlp.param_index(l)]);
 
   // ---- trajectory with costates (Benson: λ_i = Λ_i / w_i + Λ_F, λ(t_f) = Λ_F).
@@ -541,7 +591,8 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
   Trajectory traj(info.state_names, info.control_names, true);
   std::vector<double> w(nlp.node_vars(0, 1).size()), out(sz.states + 1 + sz.path);
   sol.path_max = -kInf;
-  for (int k = 0; k < K; ++k) {
+  for (int k = 0; k < NS; ++k) {
+    const int P = seg_phase[k];
     const Quadrature& q = nlp.quadrature(k);
     const int N = nlp.nodes(k);
     const double t0 = x[nlp.time_index(k)], t1 = x[nlp.time_index(k + 1)];
@@ -553,9 +604,9 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
       std::vector<double> u(sz.controls);
       for (int c = 0; c < sz.controls; ++c) {
         u[c] = lagrange_interpolate(q.nodes, bw, U[c], tau);
-        if (c < static_cast<int>(info.phases[k].control_bounds.size()))
-          u[c] = std::clamp(u[c], info.phases[k].control_bounds[c].lower,
-                            info.phases[k].control_bounds[c].upper);
+        if (c < static_cast<int>(info.phases[P].control_bounds.size()))
+          u[c] = std::clamp(u[c], info.phases[P].control_bounds[c].lower,
+                            info.phases[P].control_bounds[c].upper);
       }
       return u;
     };
@@ -595,7 +646,7 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
           }
         }
       }
-      traj.append(k, t, xv, u, lv);
+      traj.append(P, t, xv, u, lv);
     }
   }
   sol.trajectory = std::move(traj);
@@ -610,31 +661,40 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
   }
   if (options.verify) {
     // The control polynomial of each phase, saturated at the bounds.
-    struct PhaseControl {
+    struct SegmentControl {
+      int phase;
       std::vector<double> nodes, bw;
       std::vector<std::vector<double>> U;
       double t0, t1;
       std::vector<Interval> bounds;
     };
-    auto pcs = std::make_shared<std::vector<PhaseControl>>();
-    for (int k = 0; k < K; ++k) {
-      PhaseControl pc;
+    auto pcs = std::make_shared<std::vector<SegmentControl>>();
+    for (int k = 0; k < NS; ++k) {
+      SegmentControl pc;
+      pc.phase = seg_phase[k];
       pc.nodes = nlp.quadrature(k).nodes;
       pc.bw = barycentric_weights(pc.nodes);
       pc.t0 = x[nlp.time_index(k)];
       pc.t1 = x[nlp.time_index(k + 1)];
-      pc.bounds = info.phases[k].control_bounds;
+      pc.bounds = info.phases[pc.phase].control_bounds;
       pc.U.assign(sz.controls, std::vector<double>(nlp.nodes(k)));
       for (int i = 1; i <= nlp.nodes(k); ++i)
         for (int c = 0; c < sz.controls; ++c) pc.U[c][i - 1] = x[nlp.control_index(k, i, c)];
       pcs->push_back(std::move(pc));
     }
     ControlLaw law = [pcs](int phase, double t, std::span<const double>, std::span<double> u) {
-      const PhaseControl& pc = (*pcs)[std::min<std::size_t>(phase, pcs->size() - 1)];
-      const double tau = pc.t1 > pc.t0 ? 2.0 * (t - pc.t0) / (pc.t1 - pc.t0) - 1.0 : 0.0;
+      const SegmentControl* pc = nullptr;
+      for (const SegmentControl& s2 : *pcs)
+        if (s2.phase == phase) {
+          pc = &s2;
+          if (t <= s2.t1) break;
+        }
+      if (!pc) pc = &pcs->back();
+      const double tau = pc->t1 > pc->t0 ? 2.0 * (t - pc->t0) / (pc->t1 - pc->t0) - 1.0 : 0.0;
       for (std::size_t c = 0; c < u.size(); ++c) {
-        u[c] = lagrange_interpolate(pc.nodes, pc.bw, pc.U[c], std::clamp(tau, -1.0, 1.0));
-        if (c < pc.bounds.size()) u[c] = std::clamp(u[c], pc.bounds[c].lower, pc.bounds[c].upper);
+        u[c] = lagrange_interpolate(pc->nodes, pc->bw, pc->U[c], std::clamp(tau, -1.0, 1.0));
+        if (c < pc->bounds.size())
+          u[c] = std::clamp(u[c], pc->bounds[c].lower, pc->bounds[c].upper);
       }
     };
     SimulationOptions so;

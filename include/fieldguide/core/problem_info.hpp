@@ -117,6 +117,8 @@ struct ProblemInfo {
   FieldDefaults field;
   KrigingDefaults kriging;
   int collocation_nodes = 0;  ///< LG nodes per phase the seed used (0 = not stated)
+  /// Equal collocation mesh segments per phase (each with collocation_nodes).
+  int collocation_segments = 1;
   std::vector<Reference> references;
   std::vector<std::string> notes;  ///< the spec's [A]/[R] caveats that apply
   /// The objective as the seed prints it = scale × (the minimized J); −1 for

@@ -21,6 +21,10 @@ struct CollocationOptions {
   /// LG nodes per phase; one value applies to every phase; empty: the problem's
   /// info().collocation_nodes (20 when it has none).
   std::vector<int> nodes;
+  /// Equal mesh segments per phase, each with `nodes` LG nodes (one value for
+  /// every phase, or one per phase; default 1): long or rough solutions need
+  /// several (e.g. the 8-revolution spiral of §3.2).
+  std::vector<int> segments;
   NlpOptions nlp;
   /// Initial state (default: the problem's nominal x0).
   std::vector<double> initial_state;
