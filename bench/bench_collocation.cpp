@@ -63,5 +63,19 @@ int main(int argc, char** argv) {
     std::printf("| %d | %.6f | %d | %.3f |\n", r.nodes, s.phase_end.back(), s.nlp.iterations, sec);
     guess = s.trajectory;
   }
+  // Segmented meshes (hp): the bang-bang switches are resolved by many short
+  // low-degree intervals instead of one high-degree polynomial.
+  std::printf("\nsegmented meshes (equal segments, naive start)\n");
+  std::printf("| nodes x segments | t_f | IPOPT iterations | wall s |\n|---|---|---|---|\n");
+  for (auto [n, seg] : {std::pair{10, 12}, {10, 24}, {8, 40}, {10, 60}}) {
+    fieldguide::CollocationOptions o;
+    o.nodes = {n};
+    o.segments = {seg};
+    const auto t0 = std::chrono::steady_clock::now();
+    const fieldguide::CollocationSolution s = fieldguide::solve_gauss_collocation(arm, std::nullopt, o);
+    const double sec =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("| %d x %d | %.6f | %d | %.3f |\n", n, seg, s.phase_end.back(), s.nlp.iterations, sec);
+  }
   return 0;
 }

@@ -20,11 +20,12 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
   if (phase_end.empty() || phase_end.size() > info.phases.size())
     throw Error("simulate: '" + info.id + "' has " + std::to_string(info.phases.size()) +
                 " phase(s); " + std::to_string(phase_end.size()) + " end times given");
-  double t_prev = info.initial_time;
+  const double t_start = options.start_time.value_or(info.initial_time);
+  double t_prev = t_start;
   for (double te : phase_end) {
     if (!std::isfinite(te) || te < t_prev)
       throw Error("simulate: phase end times must be finite and non-decreasing from t0 = " +
-                  std::to_string(info.initial_time));
+                  std::to_string(t_start));
     t_prev = te;
   }
 
@@ -49,7 +50,7 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
     if (options.record) res.trajectory.append(phase, t, x, u);
   };
 
-  double t = info.initial_time;
+  double t = t_start;
   for (std::size_t k = 0; k < phase_end.size(); ++k) {
     const int phase = static_cast<int>(k);
     const double t1 = phase_end[k];
@@ -75,12 +76,26 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
         record(phase, step.t1(), step.x1.first(nx));
       }
     };
-    auto r =
-        integrate_dopri5<double>(rhs, t, t1, std::span<const double>(z), options.ode, observer);
+    OdeResult<double> r;
+    if (options.stop_when) {
+      auto event = [&](double tt, std::span<const double> zz) {
+        return options.stop_when(tt, zz.first(nx));
+      };
+      r = integrate_dopri5<double>(rhs, t, t1, std::span<const double>(z), options.ode, observer,
+                                   event);
+    } else {
+      r = integrate_dopri5<double>(rhs, t, t1, std::span<const double>(z), options.ode, observer);
+    }
     res.stats.steps += r.stats.steps;
     res.stats.rejected += r.stats.rejected;
     res.stats.evaluations += r.stats.evaluations;
     z = r.x;
+    if (r.status == OdeStatus::Event) {
+      res.stopped = true;
+      if (options.record) record(phase, r.t, std::span<const double>(z).first(nx));
+      t = r.t;
+      break;
+    }
     if (!r.ok()) {
       res.status = r.status;
       res.message = "phase " + std::to_string(k) + " (" + info.phases[k].name + "): " + r.message;

@@ -284,12 +284,10 @@ OdeResult<T> integrate_dopri5(Rhs&& rhs, double t0, double t1, std::span<const T
             side = +1;
           }
         }
+        // The observer does not see the step that contains the event (its
+        // end lies past the event); the state at the event is the result.
         const double te = tb;
         step.evaluate(te, xe);
-        if constexpr (kHasObserver) {
-          DenseStep<T> partial = step;
-          observer(partial);
-        }
         std::copy(xe.begin(), xe.end(), x.begin());
         res.t = te;
         res.status = OdeStatus::Event;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,6 +25,11 @@ struct SimulationOptions {
   double output_step = 0.0;
   /// Record the trajectory (off for cost-only evaluations).
   bool record = true;
+  /// Start time (default: the problem's initial time); phase_end stays absolute.
+  std::optional<double> start_time;
+  /// Stop early where this function of (t, x) falls to zero (e.g. a feedback
+  /// law's predicted time-to-go); the run then ends there with success.
+  std::function<double(double t, std::span<const double> x)> stop_when;
 };
 
 struct SimulationResult {
@@ -36,6 +42,7 @@ struct SimulationResult {
   std::vector<double> terminal;             ///< Ψ at the end
   std::vector<double> terminal_inequality;  ///< g at the end
   std::vector<double> path_max;             ///< largest C_i over the recorded samples
+  bool stopped = false;                     ///< stop_when ended the run
   OdeStats stats;
   Trajectory trajectory;
   bool ok() const { return status == OdeStatus::Success; }

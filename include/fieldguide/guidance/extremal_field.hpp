@@ -1,0 +1,66 @@
+// A field of extremals (algorithms.md §7; seed chapters 4–6): maximin Latin
+// hypercube samples of the problem's uncertain initial box, one optimal
+// trajectory per sample by Gauss collocation warm-started from the nominal.
+//
+// The field file is JSON lines: a header line, then one line per finished
+// extremal, appended and flushed as soon as it is solved, so an interrupted
+// run resumes where it stopped without recomputing or duplicating anything.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/core/trajectory.hpp"
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+
+namespace fieldguide {
+
+struct Extremal {
+  int index = 0;                       ///< position in the LHS design
+  std::vector<double> sample;          ///< the box sample
+  std::vector<double> initial_state;   ///< x0 it implies
+  bool ok = false;                     ///< NLP converged and re-flight agreed
+  std::string status;                  ///< NLP status, or why it failed
+  std::string start;                   ///< "nominal", "naive", "neighbour"
+  double objective = 0.0;              ///< minimized J
+  double final_time = 0.0;
+  Trajectory trajectory;               ///< nodes with costates
+};
+
+struct FieldOptions {
+  int extremals = 0;          ///< 0: the problem's info().field.extremals
+  std::uint64_t seed = 1;     ///< LHS seed
+  int candidates = 100;       ///< best-of-P maximin designs
+  int exchange_sweeps = 0;    ///< maximin exchange improvement sweeps
+  /// Collocation settings; nodes default to info().field.nodes_per_extremal − 2
+  /// (so each extremal gives that many sites with τ = ±1), else info().collocation_nodes.
+  CollocationOptions collocation;
+  std::string path;           ///< field file (JSON lines); empty = keep in memory only
+  /// Called after each extremal: (finished, total, the extremal).
+  std::function<void(int, int, const Extremal&)> progress;
+};
+
+struct ExtremalField {
+  std::string problem;
+  std::vector<Extremal> extremals;  ///< in design order, successful or not
+  int resumed = 0;                  ///< extremals read back from the file
+  int failed() const;
+};
+
+/// The LHS samples of the box (rows), as generate_field draws them.
+std::vector<std::vector<double>> field_samples(const Problem& problem, const FieldOptions& options);
+
+/// Generates (or resumes) the field. Throws Error when the problem has no
+/// box, the nominal cannot be solved, or the field file belongs to another
+/// problem or other settings.
+ExtremalField generate_field(const Problem& problem, const FieldOptions& options);
+
+/// Reads a field file; validates every line (a truncated last line, as a
+/// kill leaves it, is ignored and reported in resumed/extremals).
+ExtremalField read_field(const std::string& path);
+
+}  // namespace fieldguide

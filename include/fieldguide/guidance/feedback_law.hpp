@@ -1,0 +1,64 @@
+// A near-optimal feedback law synthesized from a field of extremals by
+// kriging (seed chapters 4–6): the observation sites are the samples of every
+// successful extremal (p = n_extremals × samples per extremal), the inputs the
+// states the law reads (and t for non-autonomous problems), the responses the
+// controls and, for free-final-time problems, the time-to-go t_f − t.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/surrogate/kriging.hpp"
+
+namespace fieldguide {
+
+struct FeedbackLawOptions {
+  /// Inputs: state names and optionally "t"; responses: control names and
+  /// optionally "t_go". Empty: the problem's info().kriging choices, else all
+  /// states → all controls (+ t_go when t_f is free).
+  std::vector<std::string> inputs, responses;
+  /// Kriging settings; regression and correlation default to info().kriging
+  /// when `from_problem` is true. θ0 = 0.02 in every dimension (the seed's
+  /// DACE start), box [1e-4, 100]. Sites that coincide — every extremal ends
+  /// on the same terminal manifold — are merged.
+  KrigingOptions kriging;
+  bool from_problem = true;
+  /// Fit on the extremals (by field index) this accepts only (validation splits).
+  std::function<bool(int)> only_extremal;
+};
+
+class FeedbackLaw {
+ public:
+  static FeedbackLaw fit(const Problem& problem, const ExtremalField& field,
+                         const FeedbackLawOptions& options, KrigingFitSummary* summary = nullptr);
+
+  /// u (the problem's controls, saturated at the phase-0 bounds) and the
+  /// predicted time-to-go (NaN when the law has none) at (t, x).
+  void evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go) const;
+  bool has_time_to_go() const { return t_go_index_ >= 0; }
+
+  const KrigingModel& model() const { return model_; }
+  const std::vector<std::string>& inputs() const { return model_.input_names; }
+  const std::vector<std::string>& responses() const { return model_.response_names; }
+
+  std::string to_json() const;  ///< the model plus the problem id and the input/response map
+  static FeedbackLaw from_json(const Problem& problem, const std::string& text,
+                               const std::string& source);
+
+ private:
+  void bind(const Problem& problem);  // resolves names to indices, checks them
+  KrigingModel model_;
+  std::string problem_id_;
+  std::vector<int> input_state_;    // state index per input, −1 for t
+  std::vector<int> response_ctrl_;  // control index per response, −1 for t_go
+  int t_go_index_ = -1;
+  std::vector<Interval> bounds_;
+  mutable KrigingModel::Workspace ws_;  // one law per thread
+  mutable std::vector<double> xin_, yout_;
+};
+
+}  // namespace fieldguide

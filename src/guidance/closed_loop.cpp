@@ -1,0 +1,205 @@
+#include "fieldguide/guidance/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fieldguide/core/error.hpp"
+
+namespace fieldguide {
+
+namespace {
+
+// Integrates in legs between disturbances, concatenating the legs' records
+// and accumulating the running cost.
+SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<const double> x0,
+                     double t_end, const std::vector<double>& jump_times,
+                     const std::vector<Disturbance>& jumps, const ClosedLoopOptions& options,
+                     const std::function<double(double, std::span<const double>)>& stop) {
+  const ProblemInfo& info = problem.info();
+  double t = info.initial_time;
+  std::vector<double> x(x0.begin(), x0.end());
+  SimulationResult total;
+  total.trajectory = Trajectory(info.state_names, info.control_names);
+  double lagrange = 0.0;
+  for (std::size_t leg = 0; leg <= jump_times.size(); ++leg) {
+    const double leg_end = leg < jump_times.size() ? std::min(jump_times[leg], t_end) : t_end;
+    SimulationOptions so;
+    so.ode = options.ode;
+    so.start_time = t;
+    so.stop_when = stop;
+    SimulationResult r = simulate(problem, law, std::vector<double>{leg_end}, x, {}, so);
+    for (std::size_t i = 0; i < r.trajectory.size(); ++i)
+      total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
+                              r.trajectory.control(i));
+    total.stats.steps += r.stats.steps;
+    total.stats.evaluations += r.stats.evaluations;
+    lagrange += r.lagrange;
+    if (total.path_max.empty()) total.path_max = r.path_max;
+    for (std::size_t i = 0; i < r.path_max.size(); ++i)
+      total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
+    x = r.final_state;
+    t = r.final_time;
+    if (!r.ok()) {
+      total.status = r.status;
+      total.message = r.message;
+      break;
+    }
+    if (r.stopped || leg == jump_times.size() || t >= t_end) {
+      total.stopped = r.stopped;
+      break;
+    }
+    const Disturbance& d = jumps[leg];
+    for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i) x[i] += d.relative[i] * x[i];
+  }
+  total.final_time = t;
+  total.final_state = x;
+  total.lagrange = lagrange;
+  total.objective = problem.mayer<double>(t, x, {}) + lagrange;
+  total.terminal.assign(problem.sizes().terminal, 0.0);
+  total.terminal_inequality.assign(problem.sizes().terminal_inequality, 0.0);
+  problem.terminal<double>(t, x, {}, total.terminal);
+  problem.terminal_inequality<double>(t, x, {}, total.terminal_inequality);
+  return total;
+}
+
+std::vector<double> times_of(const std::vector<Disturbance>& d, double t0, double tf) {
+  std::vector<double> t;
+  for (const Disturbance& j : d) {
+    if (!(j.fraction > 0 && j.fraction < 1))
+      throw Error("closed loop: a disturbance fraction must be in (0, 1)");
+    t.push_back(t0 + j.fraction * (tf - t0));
+  }
+  if (!std::is_sorted(t.begin(), t.end()))
+    throw Error("closed loop: disturbances must be given in time order");
+  return t;
+}
+
+}  // namespace
+
+ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
+                                 std::span<const double> x0, const ClosedLoopOptions& options) {
+  const ProblemInfo& info = problem.info();
+  if (info.phases.size() != 1)
+    throw Error("closed loop: only single-phase problems are supported");
+  const double t0 = info.initial_time;
+  std::vector<double> u(problem.sizes().controls);
+  double tgo0 = 0;
+  law.evaluate(t0, x0, u, tgo0);
+  ClosedLoopResult out;
+  const Interval& dur = info.phases[0].duration;
+  const bool free_tf = !dur.is_fixed();
+  if (free_tf && !law.has_time_to_go())
+    throw Error("closed loop: the final time is free but the law predicts no time-to-go",
+                "fit the law with a t_go response");
+  out.predicted_final_time = free_tf ? t0 + tgo0 : t0 + dur.lower;
+  if (!(out.predicted_final_time > t0))
+    throw Error("closed loop: the law predicts no flight time from this state (t_go = " +
+                std::to_string(tgo0) + ")",
+                "the initial state is probably far outside the field the law was fitted on");
+  out.disturbance_times = times_of(options.disturbances, t0, out.predicted_final_time);
+  // Zero-order hold: the control is refreshed at multiples of hold_period.
+  auto held = std::make_shared<std::vector<double>>(u);
+  auto next = std::make_shared<double>(t0);
+  ControlLaw cl = [&law, options, held, next](int, double t, std::span<const double> x,
+                                             std::span<double> uu) {
+    double tgo;
+    if (options.hold_period <= 0) {
+      law.evaluate(t, x, uu, tgo);
+      return;
+    }
+    if (t >= *next) {
+      law.evaluate(t, x, *held, tgo);
+      *next = t + options.hold_period;
+    }
+    std::copy(held->begin(), held->end(), uu.begin());
+  };
+  std::function<double(double, std::span<const double>)> stop;
+  if (free_tf)
+    stop = [&law, &u](double t, std::span<const double> x) {
+      double tgo;
+      law.evaluate(t, x, u, tgo);
+      return tgo;
+    };
+  const double t_end = free_tf ? t0 + options.max_time_factor * (out.predicted_final_time - t0)
+                               : out.predicted_final_time;
+  out.flight =
+      fly(problem, cl, x0, t_end, out.disturbance_times, options.disturbances, options, stop);
+  if (free_tf && out.flight.ok() && !out.flight.stopped) {
+    out.flight.status = OdeStatus::StepLimit;
+    out.flight.message = "the predicted time-to-go never reached zero within " +
+                         std::to_string(options.max_time_factor) + " x the predicted flight time";
+  }
+  return out;
+}
+
+SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program,
+                               std::span<const double> x0, const ClosedLoopOptions& options) {
+  const double t0 = problem.info().initial_time, tf = program.final_time();
+  return fly(problem, control_from_trajectory(program), x0, tf,
+             times_of(options.disturbances, t0, tf), options.disturbances, options, nullptr);
+}
+
+FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field,
+                              const FeedbackLawOptions& options,
+                              std::vector<Correlation> candidates, KrigingFitSummary* summary,
+                              std::vector<LawValidation>* validation) {
+  FeedbackLawOptions o = options;
+  if (candidates.empty()) {
+    const std::string own = problem.info().kriging.correlation;
+    candidates = {own.empty() ? o.kriging.correlation : correlation_from_string(own),
+                  Correlation::Gaussian, Correlation::Exponential};
+  }
+  std::vector<Correlation> unique;
+  for (Correlation c : candidates)
+    if (std::find(unique.begin(), unique.end(), c) == unique.end()) unique.push_back(c);
+  std::vector<int> held;
+  for (std::size_t e = 0; e < field.extremals.size(); ++e)
+    if (field.extremals[e].ok && e % 5 == 4) held.push_back(static_cast<int>(e));
+  auto with = [&](Correlation c) {
+    FeedbackLawOptions oc = o;
+    if (oc.from_problem) {  // keep the problem's trend and search, change the model
+      oc.from_problem = false;
+      const ProblemInfo& info = problem.info();
+      oc.kriging.regression = info.kriging.regression;
+      oc.kriging.theta0 = {0.02};
+      oc.kriging.lower = {1e-4};
+      oc.kriging.upper = {100.0};
+      oc.kriging.duplicates = DuplicatePolicy::Merge;
+      oc.kriging.merge_tolerance = 1e-9;
+    }
+    oc.kriging.correlation = c;
+    return oc;
+  };
+  if (unique.size() > 1 && !held.empty()) {
+    double best = kInf;
+    Correlation chosen = unique[0];
+    for (Correlation c : unique) {
+      double score = 0.0;
+      try {
+        FeedbackLawOptions oc = with(c);
+        oc.only_extremal = [](int e) { return e % 5 != 4; };
+        const FeedbackLaw law = FeedbackLaw::fit(problem, field, oc);
+        for (int e : held) {
+          const Extremal& x = field.extremals[e];
+          const ClosedLoopResult r = fly_closed_loop(problem, law, x.initial_state);
+          if (!r.ok()) {
+            score = kInf;
+            break;
+          }
+          double psi = 0.0;
+          for (double v : r.flight.terminal) psi = std::max(psi, std::abs(v));
+          score += (psi + std::abs(r.flight.objective - x.objective) / (1 + std::abs(x.objective))) /
+                   held.size();
+        }
+      } catch (const Error&) {
+        score = kInf;
+      }
+      if (validation) validation->push_back({c, score});
+      if (score < best) best = score, chosen = c;
+    }
+    return FeedbackLaw::fit(problem, field, with(chosen), summary);
+  }
+  return FeedbackLaw::fit(problem, field, unique.size() == 1 ? with(unique[0]) : o, summary);
+}
+
+}  // namespace fieldguide

@@ -1,0 +1,238 @@
+#include "fieldguide/guidance/extremal_field.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/core/io.hpp"
+#include "fieldguide/surrogate/latin_hypercube.hpp"
+
+namespace fieldguide {
+
+int ExtremalField::failed() const {
+  int n = 0;
+  for (const auto& e : extremals) n += e.ok ? 0 : 1;
+  return n;
+}
+
+namespace {
+
+nlohmann::json to_json(const Extremal& e) {
+  nlohmann::json t = nlohmann::json::array();
+  const Trajectory& tr = e.trajectory;
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    nlohmann::json row = {tr.phase(i), tr.time(i)};
+    for (double v : tr.state(i)) row.push_back(v);
+    for (double v : tr.control(i)) row.push_back(v);
+    if (tr.has_costates())
+      for (double v : tr.costate(i)) row.push_back(v);
+    t.push_back(row);
+  }
+  return {{"index", e.index},       {"sample", e.sample},       {"initial_state", e.initial_state},
+          {"ok", e.ok},             {"status", e.status},       {"start", e.start},
+          {"objective", e.objective}, {"final_time", e.final_time}, {"samples", t}};
+}
+
+Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
+                   const std::vector<std::string>& us) {
+  Extremal e;
+  e.index = j.at("index").get<int>();
+  e.sample = j.at("sample").get<std::vector<double>>();
+  e.initial_state = j.at("initial_state").get<std::vector<double>>();
+  e.ok = j.at("ok").get<bool>();
+  e.status = j.at("status").get<std::string>();
+  e.start = j.at("start").get<std::string>();
+  e.objective = j.at("objective").get<double>();
+  e.final_time = j.at("final_time").get<double>();
+  e.trajectory = Trajectory(xs, us, true);
+  const std::size_t nx = xs.size(), nu = us.size();
+  for (const auto& row : j.at("samples")) {
+    const auto v = row.get<std::vector<double>>();
+    if (v.size() != 2 + 2 * nx + nu) throw Error("a trajectory sample has the wrong width");
+    e.trajectory.append(static_cast<int>(v[0]), v[1], std::span(v).subspan(2, nx),
+                        std::span(v).subspan(2 + nx, nu), std::span(v).subspan(2 + nx + nu, nx));
+  }
+  return e;
+}
+
+nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
+  return {{"format", "fieldguide-field"},
+          {"version", 1},
+          {"problem", p.id()},
+          {"extremals", n},
+          {"seed", o.seed},
+          {"candidates", o.candidates},
+          {"exchange_sweeps", o.exchange_sweeps},
+          {"state_names", p.info().state_names},
+          {"control_names", p.info().control_names}};
+}
+
+// Appends one line and flushes it to the disk before returning.
+void append_line(const std::string& path, const std::string& line) {
+  std::FILE* f = std::fopen(path.c_str(), "ab");
+  if (!f) throw Error("cannot append to the field file '" + path + "'");
+  const bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size() &&
+                  std::fputc('\n', f) != EOF && std::fflush(f) == 0;
+  std::fclose(f);
+  if (!ok) throw Error("cannot write the field file '" + path + "' (disk full?)");
+}
+
+int default_nodes(const Problem& p) {
+  const ProblemInfo& info = p.info();
+  if (info.field.nodes_per_extremal > 2) return info.field.nodes_per_extremal - 2;
+  return info.collocation_nodes > 0 ? info.collocation_nodes : 20;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> field_samples(const Problem& problem, const FieldOptions& o) {
+  const ProblemInfo& info = problem.info();
+  const int n = o.extremals > 0 ? o.extremals : info.field.extremals;
+  if (info.field.box.empty())
+    throw Error("problem '" + problem.id() + "' has no uncertainty box for a field of extremals");
+  if (n < 1) throw Error("field: the number of extremals must be at least 1");
+  // Sample only the box's non-degenerate directions; fixed ones keep their value.
+  std::vector<int> free_dims;
+  for (std::size_t k = 0; k < info.field.box.size(); ++k)
+    if (info.field.box[k].upper > info.field.box[k].lower) free_dims.push_back(static_cast<int>(k));
+  LhsOptions lo;
+  lo.points = n;
+  lo.dims = std::max<int>(1, static_cast<int>(free_dims.size()));
+  lo.seed = o.seed;
+  lo.candidates = o.candidates;
+  lo.exchange_sweeps = o.exchange_sweeps;
+  const Design d = maximin_latin_hypercube(lo);
+  std::vector<std::vector<double>> out(n);
+  for (int i = 0; i < n; ++i) {
+    for (const Interval& b : info.field.box) out[i].push_back(b.lower);
+    for (std::size_t f = 0; f < free_dims.size(); ++f) {
+      const Interval& b = info.field.box[free_dims[f]];
+      out[i][free_dims[f]] = b.lower + d.at(i, static_cast<int>(f)) * (b.upper - b.lower);
+    }
+  }
+  return out;
+}
+
+ExtremalField read_field(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read the field file '" + path + "'");
+  std::string line;
+  ExtremalField f;
+  int lineno = 0;
+  std::vector<std::string> xs, us;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::parse_error&) {
+      if (in.peek() == EOF) break;  // the half-written last line of a killed run
+      throw Error(path + ":" + std::to_string(lineno) + ": not a JSON line",
+                  "the field file is damaged; remove this line to resume from the rest");
+    }
+    try {
+      if (lineno == 1) {
+        if (j.value("format", "") != "fieldguide-field" || j.value("version", 0) != 1)
+          throw Error(path + ": not a fieldguide field file (format/version)");
+        f.problem = j.at("problem").get<std::string>();
+        xs = j.at("state_names").get<std::vector<std::string>>();
+        us = j.at("control_names").get<std::vector<std::string>>();
+        continue;
+      }
+      f.extremals.push_back(from_json(j, xs, us));
+    } catch (const Error& e) {
+      throw Error(path + ":" + std::to_string(lineno) + ": " + e.what(), e.hint());
+    } catch (const std::exception& e) {
+      throw Error(path + ":" + std::to_string(lineno) + ": " + e.what(),
+                  "the field file is damaged");
+    }
+  }
+  if (lineno == 0) throw Error(path + ": empty field file");
+  return f;
+}
+
+ExtremalField generate_field(const Problem& problem, const FieldOptions& options) {
+  const std::vector<std::vector<double>> samples = field_samples(problem, options);
+  const int n = static_cast<int>(samples.size());
+  CollocationOptions copt = options.collocation;
+  if (copt.nodes.empty()) copt.nodes = {default_nodes(problem)};
+
+  ExtremalField field;
+  field.problem = problem.id();
+  field.extremals.resize(n);
+  std::vector<bool> done(n, false);
+  const nlohmann::json head = header(problem, options, n);
+  if (!options.path.empty()) {
+    if (std::filesystem::exists(options.path) && std::filesystem::file_size(options.path) > 0) {
+      std::ifstream in(options.path);
+      std::string first;
+      std::getline(in, first);
+      nlohmann::json h;
+      try {
+        h = nlohmann::json::parse(first);
+      } catch (const std::exception&) {
+        throw Error(options.path + ":1: not a field file header", "remove the file to start over");
+      }
+      if (h != head)
+        throw Error(options.path + " was made for other settings (problem, count or seed)",
+                    "use another --out, or delete the file to start over");
+      for (Extremal& e : read_field(options.path).extremals) {
+        if (e.index < 0 || e.index >= n || done[e.index]) continue;
+        done[e.index] = true;
+        ++field.resumed;
+        field.extremals[e.index] = std::move(e);
+      }
+      // Rewrite without a torn last line so later appends start cleanly.
+      std::string text = head.dump() + "\n";
+      for (int i = 0; i < n; ++i)
+        if (done[i]) text += to_json(field.extremals[i]).dump() + "\n";
+      write_file_atomic(options.path, text);
+    } else {
+      write_file_atomic(options.path, head.dump() + "\n");
+    }
+  }
+
+  // Nominal extremal, the warm start of every other one.
+  CollocationSolution nominal = solve_gauss_collocation(problem, std::nullopt, copt);
+  if (!nominal.ok())
+    throw Error("field: the nominal problem did not converge (" + nominal.nlp.message + ")",
+                "check the problem, or give more collocation nodes");
+  int finished = field.resumed;
+  std::optional<Trajectory> last_good = nominal.trajectory;
+  for (int i = 0; i < n; ++i) {
+    if (done[i]) continue;
+    Extremal e;
+    e.index = i;
+    e.sample = samples[i];
+    e.initial_state = problem.initial_state_from(samples[i]);
+    CollocationOptions o = copt;
+    o.initial_state = e.initial_state;
+    // Starts in order: the nominal, the previous extremal, collocation's naive start.
+    const std::vector<std::pair<std::string, std::optional<Trajectory>>> starts = {
+        {"nominal", nominal.trajectory}, {"neighbour", last_good}, {"naive", std::nullopt}};
+    for (const auto& [name, guess] : starts) {
+      const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
+      e.status = to_string(s.nlp.status) + (s.verified ? "" : " (re-flight disagrees)");
+      e.start = name;
+      if (s.ok() && s.verified) {
+        e.ok = true;
+        e.objective = s.objective;
+        e.final_time = s.phase_end.back();
+        e.trajectory = s.trajectory;
+        last_good = s.trajectory;
+        break;
+      }
+    }
+    if (!options.path.empty()) append_line(options.path, to_json(e).dump());
+    field.extremals[i] = std::move(e);
+    ++finished;
+    if (options.progress) options.progress(finished, n, field.extremals[i]);
+  }
+  return field;
+}
+
+}  // namespace fieldguide

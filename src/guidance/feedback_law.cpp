@@ -1,0 +1,180 @@
+#include "fieldguide/guidance/feedback_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/core/interval.hpp"
+
+namespace fieldguide {
+
+namespace {
+int index_of(const std::vector<std::string>& names, const std::string& n) {
+  const auto it = std::find(names.begin(), names.end(), n);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+}  // namespace
+
+void FeedbackLaw::bind(const Problem& problem) {
+  const ProblemInfo& info = problem.info();
+  problem_id_ = problem.id();
+  input_state_.clear();
+  response_ctrl_.clear();
+  t_go_index_ = -1;
+  for (const auto& n : model_.input_names) {
+    const int k = n == "t" ? -1 : index_of(info.state_names, n);
+    if (n != "t" && k < 0)
+      throw Error("feedback law: input '" + n + "' is not a state of '" + problem.id() + "'");
+    input_state_.push_back(k);
+  }
+  for (std::size_t j = 0; j < model_.response_names.size(); ++j) {
+    const std::string& n = model_.response_names[j];
+    if (n == "t_go") {
+      t_go_index_ = static_cast<int>(j);
+      response_ctrl_.push_back(-1);
+      continue;
+    }
+    const int c = index_of(info.control_names, n);
+    if (c < 0)
+      throw Error("feedback law: response '" + n + "' is not a control of '" + problem.id() + "'");
+    response_ctrl_.push_back(c);
+  }
+  bounds_ = info.phases.at(0).control_bounds;
+  ws_ = model_.workspace();
+  xin_.assign(model_.dims(), 0.0);
+  yout_.assign(model_.responses(), 0.0);
+}
+
+namespace {
+
+struct Sites {
+  Eigen::MatrixXd S, Y;
+};
+
+// Sites of the successful extremals selected by `use(index in field)`.
+Sites gather(const ExtremalField& field, const std::vector<int>& in_state,
+             const std::vector<int>& out_ctrl, const std::function<bool(int)>& use) {
+  int rows = 0;
+  for (std::size_t e = 0; e < field.extremals.size(); ++e)
+    if (field.extremals[e].ok && use(static_cast<int>(e)))
+      rows += static_cast<int>(field.extremals[e].trajectory.size());
+  Sites s{Eigen::MatrixXd(rows, in_state.size()), Eigen::MatrixXd(rows, out_ctrl.size())};
+  int r = 0;
+  for (std::size_t e = 0; e < field.extremals.size(); ++e) {
+    const Extremal& x = field.extremals[e];
+    if (!x.ok || !use(static_cast<int>(e))) continue;
+    const Trajectory& tr = x.trajectory;
+    for (std::size_t i = 0; i < tr.size(); ++i, ++r) {
+      for (std::size_t k = 0; k < in_state.size(); ++k)
+        s.S(r, k) = in_state[k] < 0 ? tr.time(i) : tr.state(i)[in_state[k]];
+      for (std::size_t j = 0; j < out_ctrl.size(); ++j)
+        s.Y(r, j) = out_ctrl[j] < 0 ? x.final_time - tr.time(i) : tr.control(i)[out_ctrl[j]];
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
+                             const FeedbackLawOptions& options, KrigingFitSummary* summary) {
+  const ProblemInfo& info = problem.info();
+  if (field.problem != problem.id())
+    throw Error("feedback law: the field is of '" + field.problem + "', not '" + problem.id() + "'");
+  std::vector<std::string> inputs = options.inputs, responses = options.responses;
+  const bool free_tf = !info.phases.back().duration.is_fixed();
+  if (inputs.empty()) inputs = info.kriging.inputs;
+  if (responses.empty()) responses = info.kriging.responses;
+  if (inputs.empty()) {
+    inputs = info.state_names;
+    if (!info.autonomous) inputs.push_back("t");
+  }
+  if (responses.empty()) {
+    responses = info.control_names;
+    if (free_tf) responses.push_back("t_go");
+  }
+  FeedbackLaw law;
+  law.model_.input_names = inputs;
+  law.model_.response_names = responses;
+  law.bind(problem);  // validates the names before the (long) fit
+  const Sites all = gather(field, law.input_state_, law.response_ctrl_, [](int) { return true; });
+  if (all.S.rows() == 0) throw Error("feedback law: the field has no successful extremal");
+
+  KrigingOptions ko = options.kriging;
+  if (options.from_problem) {
+    if (!info.kriging.correlation.empty())
+      ko.correlation = correlation_from_string(info.kriging.correlation);
+    ko.regression = info.kriging.regression;
+    ko.theta0 = {0.02};
+    ko.lower = {1e-4};
+    ko.upper = {100.0};
+    ko.duplicates = DuplicatePolicy::Merge;
+    ko.merge_tolerance = 1e-9;
+  }
+  if (options.only_extremal) {
+    const Sites part = gather(field, law.input_state_, law.response_ctrl_, options.only_extremal);
+    KrigingModel m = KrigingModel::fit(part.S, part.Y, ko, summary);
+    m.input_names = inputs;
+    m.response_names = responses;
+    law.model_ = std::move(m);
+    law.bind(problem);
+    return law;
+  }
+  KrigingModel m = KrigingModel::fit(all.S, all.Y, ko, summary);
+  m.input_names = inputs;
+  m.response_names = responses;
+  law.model_ = std::move(m);
+  law.bind(problem);
+  return law;
+}
+
+void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double> u,
+                           double& t_go) const {
+  for (std::size_t k = 0; k < input_state_.size(); ++k)
+    xin_[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
+  model_.predict(xin_, yout_, ws_);
+  t_go = std::nan("");
+  for (std::size_t j = 0; j < response_ctrl_.size(); ++j) {
+    const int c = response_ctrl_[j];
+    if (c < 0) {
+      t_go = yout_[j];
+      continue;
+    }
+    double v = yout_[j];
+    if (c < static_cast<int>(bounds_.size())) v = std::clamp(v, bounds_[c].lower, bounds_[c].upper);
+    u[c] = v;
+  }
+}
+
+std::string FeedbackLaw::to_json() const {
+  nlohmann::json j = {{"format", "fieldguide-feedback-law"},
+                      {"version", 1},
+                      {"problem", problem_id_},
+                      {"model", nlohmann::json::parse(model_.to_json())}};
+  return j.dump();
+}
+
+FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& text,
+                                   const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(source + ": not a valid feedback law: " + e.what(),
+                "the file may be truncated; fit the law again");
+  }
+  if (!j.is_object() || j.value("format", "") != "fieldguide-feedback-law" ||
+      j.value("version", 0) != 1 || !j.contains("model"))
+    throw Error(source + ": not a fieldguide feedback-law file (format/version)");
+  if (j.value("problem", "") != problem.id())
+    throw Error(source + ": the law is for '" + j.value("problem", "") + "', not '" +
+                problem.id() + "'");
+  FeedbackLaw law;
+  law.model_ = KrigingModel::from_json(j.at("model").dump(), source);
+  law.bind(problem);
+  return law;
+}
+
+}  // namespace fieldguide
