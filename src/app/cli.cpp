@@ -21,6 +21,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_solve_command(app, action);
   add_fit_command(app, action);
   add_predict_command(app, action);
+  add_field_command(app, action);
+  add_fit_law_command(app, action);
+  add_guide_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -16,5 +16,8 @@ void add_replay_command(CLI::App& app, Action& action);
 void add_solve_command(CLI::App& app, Action& action);
 void add_fit_command(CLI::App& app, Action& action);
 void add_predict_command(CLI::App& app, Action& action);
+void add_field_command(CLI::App& app, Action& action);
+void add_fit_law_command(CLI::App& app, Action& action);
+void add_guide_command(CLI::App& app, Action& action);
 
 }  // namespace fieldguide::app

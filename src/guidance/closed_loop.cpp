@@ -74,6 +74,80 @@ std::vector<double> times_of(const std::vector<Disturbance>& d, double t0, doubl
   return t;
 }
 
+SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
+                             std::span<const double> x0, double t_end,
+                             const std::vector<double>& jump_times,
+                             const ClosedLoopOptions& options, bool free_tf) {
+  const ProblemInfo& info = problem.info();
+  const int nu = problem.sizes().controls;
+  double t = info.initial_time;
+  std::vector<double> x(x0.begin(), x0.end()), u(nu);
+  SimulationResult total;
+  total.trajectory = Trajectory(info.state_names, info.control_names);
+  std::size_t next_jump = 0;
+  double lagrange = 0.0;
+  while (t < t_end - 1e-12) {
+    double tgo;
+    law.evaluate(t, x, u, tgo);
+    double t1 = std::min(t_end, t + options.hold_period);
+    bool last = false;
+    if (free_tf) {
+      if (!(tgo > 1e-12)) {
+        total.stopped = true;
+        break;
+      }
+      if (t + tgo <= t1) t1 = t + tgo, last = true;  // the last, shorter hold interval
+    }
+    if (next_jump < jump_times.size() && jump_times[next_jump] < t1)
+      t1 = jump_times[next_jump], last = false;
+    const std::vector<double> held = u;
+    SimulationOptions so;
+    so.ode = options.ode;
+    so.start_time = t;
+    const ControlLaw frozen = [held](int, double, std::span<const double>, std::span<double> uu) {
+      std::copy(held.begin(), held.end(), uu.begin());
+    };
+    const SimulationResult r = simulate(problem, frozen, std::vector<double>{t1}, x, {}, so);
+    for (std::size_t i = 0; i < r.trajectory.size(); ++i)
+      total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
+                              r.trajectory.control(i));
+    lagrange += r.lagrange;
+    total.stats.steps += r.stats.steps;
+    total.stats.evaluations += r.stats.evaluations;
+    if (total.path_max.empty()) total.path_max = r.path_max;
+    for (std::size_t i = 0; i < r.path_max.size(); ++i)
+      total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
+    if (!r.ok()) {
+      total.status = r.status;
+      total.message = r.message;
+      break;
+    }
+    x = r.final_state;
+    t = t1;
+    if (next_jump < jump_times.size() && std::abs(t - jump_times[next_jump]) < 1e-12) {
+      const Disturbance& d = options.disturbances[next_jump++];
+      for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i) x[i] += d.relative[i] * x[i];
+    }
+    if (last) {
+      total.stopped = true;
+      break;
+    }
+  }
+  total.final_time = t;
+  total.final_state = x;
+  total.lagrange = lagrange;
+  total.objective = problem.mayer<double>(t, x, {}) + lagrange;
+  total.terminal.assign(problem.sizes().terminal, 0.0);
+  total.terminal_inequality.assign(problem.sizes().terminal_inequality, 0.0);
+  problem.terminal<double>(t, x, {}, total.terminal);
+  problem.terminal_inequality<double>(t, x, {}, total.terminal_inequality);
+  if (free_tf && !total.stopped && total.ok()) {
+    total.status = OdeStatus::StepLimit;
+    total.message = "the predicted time-to-go never reached zero";
+  }
+  return total;
+}
+
 }  // namespace
 
 ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
@@ -97,21 +171,9 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
                 std::to_string(tgo0) + ")",
                 "the initial state is probably far outside the field the law was fitted on");
   out.disturbance_times = times_of(options.disturbances, t0, out.predicted_final_time);
-  // Zero-order hold: the control is refreshed at multiples of hold_period.
-  auto held = std::make_shared<std::vector<double>>(u);
-  auto next = std::make_shared<double>(t0);
-  ControlLaw cl = [&law, options, held, next](int, double t, std::span<const double> x,
-                                             std::span<double> uu) {
+  ControlLaw cl = [&law](int, double t, std::span<const double> x, std::span<double> uu) {
     double tgo;
-    if (options.hold_period <= 0) {
-      law.evaluate(t, x, uu, tgo);
-      return;
-    }
-    if (t >= *next) {
-      law.evaluate(t, x, *held, tgo);
-      *next = t + options.hold_period;
-    }
-    std::copy(held->begin(), held->end(), uu.begin());
+    law.evaluate(t, x, uu, tgo);
   };
   std::function<double(double, std::span<const double>)> stop;
   if (free_tf)
@@ -122,6 +184,12 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
     };
   const double t_end = free_tf ? t0 + options.max_time_factor * (out.predicted_final_time - t0)
                                : out.predicted_final_time;
+  if (options.hold_period > 0) {
+    // Zero-order hold: integrate hold interval by hold interval with the
+    // control frozen at the interval's start; stop when t_go ≤ 0 there.
+    out.flight = hold_flight(problem, law, x0, t_end, out.disturbance_times, options, free_tf);
+    return out;
+  }
   out.flight =
       fly(problem, cl, x0, t_end, out.disturbance_times, options.disturbances, options, stop);
   if (free_tf && out.flight.ok() && !out.flight.stopped) {

@@ -20,9 +20,12 @@ struct Disturbance {
 
 struct ClosedLoopOptions {
   std::vector<Disturbance> disturbances;
-  /// 0: the law is evaluated continuously; > 0: zero-order hold at this period.
+  /// 0: the law is evaluated continuously; > 0: zero-order hold: the control
+  /// is computed at multiples of this period and held in between.
   double hold_period = 0.0;
-  OdeOptions ode = {1e-9, 1e-11};
+  /// The law is smooth only to its kriging conditioning, so very tight
+  /// tolerances buy nothing but steps.
+  OdeOptions ode = {1e-7, 1e-9};
   /// Give up after this multiple of the first predicted flight time.
   double max_time_factor = 2.0;
 };

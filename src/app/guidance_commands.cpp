@@ -1,0 +1,341 @@
+// `fieldguide field`, `fieldguide fit-law` and `fieldguide guide`: the
+// feedback-guidance pipeline from the command line.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
+
+#include "commands.hpp"
+#include "fieldguide/guidance/closed_loop.hpp"
+#include "output.hpp"
+#include "problems/seed_problems.hpp"
+
+namespace fieldguide::app {
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read '" + path + "'", "check the path");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct FieldArgs {
+  std::string id, out;
+  int extremals = 0, nodes = 0, sweeps = 0;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+struct LawArgs {
+  std::string field, out, json, correlation = "auto";
+  int regression = -1;
+};
+
+struct GuideArgs {
+  std::string id, model, json, csv;
+  std::vector<double> initial_state;
+  std::vector<std::string> disturb;
+  int trials = 0, nodes = 0;
+  std::uint64_t seed = 1;
+  double hold = 0.0;
+  bool quiet = false;
+};
+
+Disturbance parse_disturbance(const std::string& text, int nx) {
+  // FRACTION:r1,r2,...  (relative jumps per state)
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw Error("--disturb '" + text + "' is not FRACTION:r1,r2,...",
+                "e.g. 0.6:0.05,0.05,0.1,0.1 for +5 % position and +10 % velocity at 0.6 t_f");
+  Disturbance d;
+  try {
+    d.fraction = std::stod(text.substr(0, colon));
+    std::stringstream ss(text.substr(colon + 1));
+    std::string c;
+    while (std::getline(ss, c, ',')) d.relative.push_back(std::stod(c));
+  } catch (const std::exception&) {
+    throw Error("--disturb '" + text + "': not numbers");
+  }
+  if (static_cast<int>(d.relative.size()) != nx)
+    throw Error("--disturb '" + text + "' gives " + std::to_string(d.relative.size()) +
+                " relative jumps; the problem has " + std::to_string(nx) + " states");
+  return d;
+}
+
+}  // namespace
+
+void add_field_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<FieldArgs>();
+  auto* cmd = app.add_subcommand(
+      "field",
+      "Generate a field of extremals: maximin Latin hypercube samples of the problem's\n"
+      "uncertain initial box, one collocation solution each (warm-started from the nominal).\n"
+      "Each extremal is appended to --out as soon as it is solved; rerun the same command\n"
+      "to resume an interrupted field.");
+  cmd->add_option("id", a->id, "Problem id.")->required();
+  cmd->add_option("--extremals", a->extremals, "Number of samples (default: the seed's).");
+  cmd->add_option("--seed", a->seed, "LHS seed.")->capture_default_str();
+  cmd->add_option("--nodes", a->nodes,
+                  "LG nodes per extremal (default: the seed's sites per extremal − 2).");
+  cmd->add_option("--exchange-sweeps", a->sweeps,
+                  "Improve the best-of-100 maximin design by coordinate exchanges.")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
+  cmd->add_flag("--quiet", a->quiet, "No progress lines.");
+  cmd->callback([&action, a] {
+    action = [a](std::ostream& out, std::ostream& err) {
+      const Problem problem = seed::make_seed_problem(a->id);
+      FieldOptions o;
+      o.extremals = a->extremals;
+      o.seed = a->seed;
+      o.exchange_sweeps = a->sweeps;
+      if (a->nodes) o.collocation.nodes = {a->nodes};
+      o.path = a->out;
+      if (!a->quiet)
+        o.progress = [&err](int done, int total, const Extremal& e) {
+          err << "  extremal " << done << "/" << total << ": " << (e.ok ? "ok" : "FAILED") << " ("
+              << e.status << ", from " << e.start << ")\n";
+        };
+      const auto t0 = std::chrono::steady_clock::now();
+      const ExtremalField f = generate_field(problem, o);
+      const double sec =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out << "fieldguide field " << problem.id() << ": " << f.extremals.size() << " extremals ("
+          << f.resumed << " resumed, " << f.failed() << " failed) in " << std::setprecision(3)
+          << sec << " s -> " << a->out << "\n";
+      return f.failed() ? 1 : 0;
+    };
+  });
+}
+
+void add_fit_law_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<LawArgs>();
+  auto* cmd = app.add_subcommand(
+      "fit-law",
+      "Fit the kriging feedback law to a field: sites are every extremal's samples; inputs\n"
+      "and responses as the seed's tables (controls and time-to-go). --correlation auto tries\n"
+      "the seed's model, Gaussian and exponential and keeps the one that flies held-out\n"
+      "extremals best in closed loop.");
+  cmd->add_option("field", a->field, "Field file from 'fieldguide field'.")->required();
+  cmd->add_option("--out", a->out, "Law file to write (JSON).")->required();
+  cmd->add_option("--correlation", a->correlation,
+                  "auto, seed (the seed's table), or a model name (gaussian, exponential, ...).")
+      ->capture_default_str();
+  cmd->add_option("--regression", a->regression, "Trend degree (default: the seed's).");
+  cmd->add_option("--json", a->json, "Write the model information (p, d, k, nu, theta, ...).");
+  cmd->callback([&action, a] {
+    action = [a](std::ostream& out, std::ostream&) {
+      const ExtremalField f = read_field(a->field);
+      const Problem problem = seed::make_seed_problem(f.problem);
+      FeedbackLawOptions o;
+      std::vector<Correlation> candidates;
+      if (a->correlation == "seed") {
+        candidates = {correlation_from_string(problem.info().kriging.correlation.empty()
+                                                  ? "gaussian"
+                                                  : problem.info().kriging.correlation)};
+      } else if (a->correlation != "auto") {
+        candidates = {correlation_from_string(a->correlation)};
+      }
+      if (a->regression >= 0) {
+        o.from_problem = false;
+        o.kriging.regression = a->regression;
+        o.kriging.theta0 = {0.02};
+        o.kriging.lower = {1e-4};
+        o.kriging.upper = {100.0};
+        o.kriging.duplicates = DuplicatePolicy::Merge;
+        o.kriging.merge_tolerance = 1e-9;
+        o.kriging.correlation = candidates.empty() ? Correlation::Gaussian : candidates[0];
+      }
+      KrigingFitSummary sum;
+      std::vector<LawValidation> val;
+      const FeedbackLaw law = fit_validated_law(problem, f, o, candidates, &sum, &val);
+      write_file_atomic(a->out, law.to_json());
+      const KrigingModel& m = law.model();
+      KrigingModel::Workspace ws = m.workspace();
+      std::vector<double> x(m.dims(), 0.0), y(m.responses());
+      const int reps = 5000;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int r = 0; r < reps; ++r) m.predict(x, y, ws);
+      const double t_pred =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
+      out << "fieldguide fit-law " << f.problem << ": p = " << m.sites() << " sites ("
+          << sum.merged_sites << " merged), d = " << m.regression() << ", k = " << m.trend_terms()
+          << ", nu = " << m.responses() << ", " << to_string(m.correlation()) << "\n  theta ";
+      for (double t : m.theta()) out << std::setprecision(4) << t << " ";
+      out << "\n  M = " << m.prediction_memory_bytes() / 1024.0 << " kB, t_pred = "
+          << t_pred * 1e6 << " us, fit " << sum.seconds << " s\n";
+      for (const auto& v : val)
+        out << "  closed-loop validation: " << to_string(v.correlation) << " score " << v.score
+            << "\n";
+      for (const auto& w : sum.warnings) out << "  warning: " << w << "\n";
+      if (!a->json.empty()) {
+        nlohmann::json vj = nlohmann::json::array();
+        for (const auto& v : val)
+          vj.push_back({{"correlation", to_string(v.correlation)},
+                        {"score", std::isfinite(v.score) ? nlohmann::json(v.score) : nullptr}});
+        write_json(a->json, {{"problem", f.problem},
+                             {"p", m.sites()},
+                             {"d", m.regression()},
+                             {"k", m.trend_terms()},
+                             {"nu", m.responses()},
+                             {"correlation", to_string(m.correlation())},
+                             {"theta", m.theta()},
+                             {"memory_bytes", m.prediction_memory_bytes()},
+                             {"predict_seconds", t_pred},
+                             {"merged_sites", sum.merged_sites},
+                             {"validation", vj}});
+      }
+      return 0;
+    };
+  });
+}
+
+void add_guide_command(CLI::App& app, Action& action) {
+  auto a = std::make_shared<GuideArgs>();
+  auto* cmd = app.add_subcommand(
+      "guide",
+      "Fly the feedback law in closed loop from given or random initial states (uniform in\n"
+      "the problem's box), optionally with state jumps, and compare each flight with the\n"
+      "open-loop optimum re-solved from the same start.");
+  cmd->add_option("id", a->id, "Problem id.")->required();
+  cmd->add_option("--model", a->model, "Law file from 'fieldguide fit-law'.")->required();
+  cmd->add_option("--initial-state", a->initial_state,
+                  "One initial state (all states); default: the nominal x0.")
+      ->expected(-1);
+  cmd->add_option("--trials", a->trials,
+                  "Random initial states drawn uniformly in the box (replaces --initial-state).");
+  cmd->add_option("--seed", a->seed, "Seed of the random trials.")->capture_default_str();
+  cmd->add_option("--disturb", a->disturb,
+                  "FRACTION:r1,...,rn: at FRACTION of the predicted flight, x_i += r_i x_i.\n"
+                  "Repeatable, in time order.")
+      ->take_all();
+  cmd->add_option("--hold-period", a->hold, "Zero-order hold of the control (0 = continuous).")
+      ->capture_default_str();
+  cmd->add_option("--nodes", a->nodes, "LG nodes of the open-loop re-solves.");
+  cmd->add_option("--json", a->json, "Write model info, one row per trial and a summary.");
+  cmd->add_option("--csv", a->csv, "Write the first trial's closed-loop trajectory.");
+  cmd->add_flag("--quiet", a->quiet, "No progress lines.");
+  cmd->callback([&action, a] {
+    action = [a](std::ostream& out, std::ostream& err) {
+      const Problem problem = seed::make_seed_problem(a->id);
+      const ProblemInfo& info = problem.info();
+      const FeedbackLaw law = FeedbackLaw::from_json(problem, slurp(a->model), a->model);
+      ClosedLoopOptions co;
+      co.hold_period = a->hold;
+      for (const auto& d : a->disturb)
+        co.disturbances.push_back(parse_disturbance(d, problem.sizes().states));
+      std::vector<std::vector<double>> starts;
+      if (a->trials > 0) {
+        std::mt19937_64 rng(a->seed);
+        std::uniform_real_distribution<double> U(0.0, 1.0);
+        for (int i = 0; i < a->trials; ++i) {
+          std::vector<double> s;
+          for (const Interval& b : info.field.box) s.push_back(b.lower + U(rng) * b.width());
+          starts.push_back(problem.initial_state_from(s));
+        }
+      } else {
+        starts.push_back(a->initial_state.empty() ? info.initial_state : a->initial_state);
+      }
+      CollocationOptions ol;
+      if (a->nodes) ol.nodes = {a->nodes};
+      nlohmann::json trials = nlohmann::json::array();
+      int within = 0;
+      double worst_psi = 0.0, worst_gap = 0.0, worst_peak = -kInf;
+      std::vector<double> gaps;
+      for (std::size_t i = 0; i < starts.size(); ++i) {
+        const std::vector<double>& x0 = starts[i];
+        if (static_cast<int>(x0.size()) != problem.sizes().states)
+          throw Error("--initial-state needs " + std::to_string(problem.sizes().states) +
+                      " values");
+        nlohmann::json row = {{"initial_state", x0}};
+        ClosedLoopResult fb;
+        try {
+          fb = fly_closed_loop(problem, law, x0, co);
+        } catch (const Error& e) {
+          row["status"] = std::string("failed: ") + e.what();
+          trials.push_back(row);
+          continue;
+        }
+        ol.initial_state = x0;
+        // The closed-loop flight is a good warm start for the open-loop re-solve.
+        const CollocationSolution s = solve_gauss_collocation(
+            problem, fb.flight.ok() ? std::optional<Trajectory>(fb.flight.trajectory) : std::nullopt,
+            ol);
+        double psi = 0.0;
+        for (double v : fb.flight.terminal) psi = std::max(psi, std::abs(v));
+        const double gap = std::abs(fb.flight.objective - s.objective);
+        const double peak = fb.flight.path_max.empty()
+                                ? -kInf
+                                : *std::max_element(fb.flight.path_max.begin(),
+                                                    fb.flight.path_max.end());
+        row["status"] = fb.ok() ? std::string("ok")
+                                : std::string(to_string(fb.flight.status)) + ": " + fb.flight.message;
+        row["terminal_residual"] = fb.flight.terminal;
+        row["cost_feedback"] = info.reported_objective_scale * fb.flight.objective;
+        row["cost_open_loop"] = info.reported_objective_scale * s.objective;
+        row["cost_gap"] = gap;
+        row["open_loop_status"] = to_string(s.nlp.status);
+        row["final_time_feedback"] = fb.flight.final_time;
+        row["final_time_open_loop"] = s.phase_end.back();
+        if (std::isfinite(peak)) row["peak_path"] = peak;
+        if (!co.disturbances.empty() && s.ok()) {
+          const SimulationResult cont = fly_open_loop(problem, s.trajectory, x0, co);
+          row["open_loop_continued_residual"] = cont.terminal;
+        }
+        if (fb.ok() && psi <= 1e-3) ++within;
+        if (fb.ok()) {
+          worst_psi = std::max(worst_psi, psi);
+          worst_gap = std::max(worst_gap, gap);
+          gaps.push_back(gap);
+          worst_peak = std::max(worst_peak, peak);
+        }
+        if (i == 0 && !a->csv.empty())
+          write_file_atomic(a->csv, trajectory_to_csv(fb.flight.trajectory));
+        trials.push_back(row);
+        if (!a->quiet && starts.size() > 1 && (i + 1) % std::max<std::size_t>(1, starts.size() / 10) == 0)
+          err << "  trial " << i + 1 << "/" << starts.size() << "\n";
+      }
+      std::sort(gaps.begin(), gaps.end());
+      const KrigingModel& m = law.model();
+      nlohmann::json summary = {{"trials", starts.size()},
+                                {"within_1e-3", within},
+                                {"fraction_within_1e-3", double(within) / starts.size()},
+                                {"max_abs_residual", worst_psi},
+                                {"max_cost_gap", worst_gap},
+                                {"median_cost_gap", gaps.empty() ? 0.0 : gaps[gaps.size() / 2]}};
+      if (std::isfinite(worst_peak)) summary["max_peak_path"] = worst_peak;
+      out << "fieldguide guide " << problem.id() << ": " << starts.size() << " flight(s), "
+          << within << " with max |Psi| <= 1e-3; worst |Psi| " << std::setprecision(3)
+          << worst_psi << ", worst |J_fb - J_ol| " << worst_gap << "\n";
+      if (starts.size() == 1 && trials[0].contains("terminal_residual")) {
+        out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
+            << std::setprecision(8) << trials[0]["final_time_feedback"].get<double>()
+            << ", open loop " << trials[0]["final_time_open_loop"].get<double>() << "\n";
+        if (trials[0].contains("open_loop_continued_residual"))
+          out << "  open-loop program continued after the disturbance: Psi "
+              << trials[0]["open_loop_continued_residual"].dump() << "\n";
+      }
+      if (!a->json.empty())
+        write_json(a->json, {{"problem", problem.id()},
+                             {"model",
+                              {{"p", m.sites()},
+                               {"d", m.regression()},
+                               {"k", m.trend_terms()},
+                               {"nu", m.responses()},
+                               {"correlation", to_string(m.correlation())},
+                               {"theta", m.theta()},
+                               {"memory_bytes", m.prediction_memory_bytes()}}},
+                             {"trials", trials},
+                             {"summary", summary}});
+      return within == static_cast<int>(starts.size()) ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace fieldguide::app
