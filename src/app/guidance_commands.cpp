@@ -26,7 +26,7 @@ std::string slurp(const std::string& path) {
 }
 
 struct FieldArgs {
-  std::string id, out;
+  std::string id, out, guess;
   int extremals = 0, nodes = 0, sweeps = 0;
   std::uint64_t seed = 1;
   bool quiet = false;
@@ -86,12 +86,18 @@ void add_field_command(CLI::App& app, Action& action) {
   cmd->add_option("--exchange-sweeps", a->sweeps,
                   "Improve the best-of-100 maximin design by coordinate exchanges.")
       ->capture_default_str();
+  cmd->add_option("--guess", a->guess,
+                  "Trajectory CSV to start the nominal solve from (e.g. a 'solve --method\n"
+                  "pso+gpm' --csv); default: collocation's naive start.");
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
       const Problem problem = seed::make_seed_problem(a->id);
       FieldOptions o;
+      if (!a->guess.empty())
+        o.nominal_guess = trajectory_from_csv(read_csv(a->guess), problem.info().state_names,
+                                              problem.info().control_names);
       o.extremals = a->extremals;
       o.seed = a->seed;
       o.exchange_sweeps = a->sweeps;

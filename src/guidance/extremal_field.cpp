@@ -197,7 +197,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   }
 
   // Nominal extremal, the warm start of every other one.
-  CollocationSolution nominal = solve_gauss_collocation(problem, std::nullopt, copt);
+  CollocationSolution nominal = solve_gauss_collocation(problem, options.nominal_guess, copt);
   if (!nominal.ok())
     throw Error("field: the nominal problem did not converge (" + nominal.nlp.message + ")",
                 "check the problem, or give more collocation nodes");

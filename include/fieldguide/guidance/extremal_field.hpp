@@ -40,6 +40,9 @@ struct FieldOptions {
   /// (so each extremal gives that many sites with τ = ±1), else info().collocation_nodes.
   CollocationOptions collocation;
   std::string path;           ///< field file (JSON lines); empty = keep in memory only
+  /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
+  /// collocation's naive start. Problems with several local optima need one.
+  std::optional<Trajectory> nominal_guess;
   /// Called after each extremal: (finished, total, the extremal).
   std::function<void(int, int, const Extremal&)> progress;
 };
