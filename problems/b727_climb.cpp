@@ -16,6 +16,7 @@ constexpr double kFinalTime = 2.4;
 
 struct B727Climb {
   LiftLaw lift = LiftLaw::Linear;
+  double smoothing = 0.0;  // rad; > 0 rounds the linear law's kink (softplus)
   static constexpr int kStates = 6;
   static constexpr int kControls = 2;
   static constexpr int kTerminal = 2;
@@ -52,6 +53,8 @@ struct B727Climb {
         "square",
         "Table 3.5 is garbled and does not reproduce the reported terminal state"};
     if (lift == LiftLaw::Quadratic) i.notes.push_back("lift law: quadratic (option)");
+    if (smoothing > 0)
+      i.notes.push_back("lift kink rounded over " + std::to_string(smoothing) + " rad (softplus)");
     return i;
   }
 
@@ -64,7 +67,13 @@ struct B727Climb {
     const T thrust = 0.2476 - 0.04312 * V + 0.008392 * V * V;
     const T drag = (0.07351 - 0.08617 * alpha + 1.996 * alpha * alpha) * V * V;
     T cl = 0.1667 + 6.231 * alpha;
-    if (alpha > kAlphaBreak) {
+    if (lift == LiftLaw::Linear && smoothing > 0) {
+      // softplus: ε log(1 + e^{(α − 12°)/ε}) → max(0, α − 12°) as ε → 0, C∞ for
+      // Newton-type solvers (continuation in ε recovers the kinked optimum).
+      const T z = (alpha - kAlphaBreak) / smoothing;
+      const T excess = smoothing * (z > 0.0 ? z + log(1.0 + exp(-z)) : log(1.0 + exp(z)));
+      cl = cl - 21.65 * excess;
+    } else if (alpha > kAlphaBreak) {
       const T excess = alpha - kAlphaBreak;
       cl = cl - 21.65 * (lift == LiftLaw::Linear ? excess : excess * excess);
     }
@@ -91,7 +100,7 @@ struct B727Climb {
 }  // namespace
 
 fieldguide::Problem make_b727_climb(B727Options options) {
-  return fieldguide::Problem{B727Climb{options.lift}};
+  return fieldguide::Problem{B727Climb{options.lift, options.lift_smoothing}};
 }
 
 }  // namespace seed

@@ -90,6 +90,10 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
         else
           bad_value(id, "lift", l, "linear, quadratic");
       }
+      if (auto e = take(v, "lift-smoothing"); !e.empty()) {
+        o.lift_smoothing = number(id, "lift-smoothing", e);
+        if (o.lift_smoothing < 0) bad_value(id, "lift-smoothing", e, "a non-negative number");
+      }
       return make_b727_climb(o);
     }
     if (id == "multiburn-transfer") {
@@ -125,7 +129,8 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
 }
 
 std::string variants_help() {
-  return "variants: ackley dimension=D; b727-climb lift=linear|quadratic; multiburn-transfer "
+  return "variants: ackley dimension=D; b727-climb lift=linear|quadratic, lift-smoothing=rad; "
+         "multiburn-transfer "
          "exhaust-velocity=c; aotv heat-rate-limit=true|false, entry=increment|absolute";
 }
 

@@ -22,6 +22,9 @@ namespace seed {
 enum class LiftLaw { Linear, Quadratic };
 struct B727Options {
   LiftLaw lift = LiftLaw::Linear;
+  /// > 0 rounds the linear law's kink at 12° over this width (rad), so that
+  /// collocation converges; decrease it towards 0 by continuation.
+  double lift_smoothing = 0.0;
 };
 
 /// 3.5 exhaust velocity: printed 0.15, which cannot reproduce the published
@@ -78,7 +81,8 @@ std::vector<Entry> seed_problems();
 fieldguide::Problem make_seed_problem(const std::string& id);
 
 /// The spec's [A] alternatives by name, e.g. {"lift", "quadratic"} for
-/// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic;
+/// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic,
+/// lift-smoothing=radians;
 /// multiburn-transfer exhaust-velocity=c; aotv heat-rate-limit=true|false,
 /// entry=increment|absolute. An unknown key or value throws Error naming it.
 using Variants = std::map<std::string, std::string>;
