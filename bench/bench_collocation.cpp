@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
                        {120, 2.982507, 22.5}};
   const fieldguide::Problem arm = seed::make_two_link_arm();
   std::printf("two-link arm, Gauss collocation, exact Hessian, naive start (best of %d)\n", repeat);
-  std::printf("| nodes | t_f (ours) | IPOPT iterations | wall s (ours) | t_f (PSOPT) | wall s (PSOPT) "
-              "| speed-up |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| nodes | t_f (ours) | IPOPT iterations | wall s (ours) | t_f (PSOPT) | wall s (PSOPT) "
+      "| speed-up |\n|---|---|---|---|---|---|---|\n");
   for (const Ref& r : psopt) {
     fieldguide::CollocationOptions o;
     o.nodes = {r.nodes};
@@ -41,8 +42,8 @@ int main(int argc, char** argv) {
     for (int k = 0; k < repeat; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       s = fieldguide::solve_gauss_collocation(arm, std::nullopt, o);
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                                .count());
+      best = std::min(best,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     std::printf("| %d | %.6f | %d | %.3f | %.6f | %.2f | %.0fx |\n", r.nodes, s.phase_end.back(),
                 s.nlp.iterations, best, r.tf, r.seconds, r.seconds / best);
@@ -58,8 +59,7 @@ int main(int argc, char** argv) {
     o.nodes = {r.nodes};
     const auto t0 = std::chrono::steady_clock::now();
     const fieldguide::CollocationSolution s = fieldguide::solve_gauss_collocation(arm, guess, o);
-    const double sec =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("| %d | %.6f | %d | %.3f |\n", r.nodes, s.phase_end.back(), s.nlp.iterations, sec);
     guess = s.trajectory;
   }
@@ -72,10 +72,11 @@ int main(int argc, char** argv) {
     o.nodes = {n};
     o.segments = {seg};
     const auto t0 = std::chrono::steady_clock::now();
-    const fieldguide::CollocationSolution s = fieldguide::solve_gauss_collocation(arm, std::nullopt, o);
-    const double sec =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("| %d x %d | %.6f | %d | %.3f |\n", n, seg, s.phase_end.back(), s.nlp.iterations, sec);
+    const fieldguide::CollocationSolution s =
+        fieldguide::solve_gauss_collocation(arm, std::nullopt, o);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("| %d x %d | %.6f | %d | %.3f |\n", n, seg, s.phase_end.back(), s.nlp.iterations,
+                sec);
   }
   return 0;
 }

@@ -85,8 +85,7 @@ Latency latency(const KrigingModel& m, const Eigen::MatrixXd& X) {
 double rmse(const KrigingModel& m, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
   double s = 0;
   for (int i = 0; i < X.rows(); ++i) {
-    std::vector<double> x(X.row(i).data(), X.row(i).data() + 0);
-    x.resize(X.cols());
+    std::vector<double> x(X.cols());
     for (int k = 0; k < X.cols(); ++k) x[k] = X(i, k);
     const double d = m.predict(x)[0] - Y(i, 0);
     s += d * d;
@@ -100,9 +99,12 @@ int main(int argc, char** argv) {
   std::string dir = "tests/data/dace", json_path;
   int threads = 2;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--data") && i + 1 < argc) dir = argv[++i];
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    if (!std::strcmp(argv[i], "--data") && i + 1 < argc)
+      dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_kriging [--data DIR] [--threads T] [--json out.json]\n");
       return 2;
@@ -113,9 +115,10 @@ int main(int argc, char** argv) {
   std::ifstream js(dir + "/dace_octave.json");
   const nlohmann::json dace = nlohmann::json::parse(js);
   nlohmann::json out = nlohmann::json::array();
-  std::printf("| data | config | fit s (ours) | psi evals | s per psi | DACE fit s | DACE s per psi | "
-              "speed-up per psi | RMSE novel (ours) | RMSE novel (DACE) | t_pred median us | "
-              "DACE t_pred us | batch points/s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| data | config | fit s (ours) | psi evals | s per psi | DACE fit s | DACE s per psi | "
+      "speed-up per psi | RMSE novel (ours) | RMSE novel (DACE) | t_pred median us | "
+      "DACE t_pred us | batch points/s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& cfg : dace["configs"]) {
     KrigingOptions o;
     o.regression = cfg["regr_order"].get<int>();
@@ -131,12 +134,13 @@ int main(int argc, char** argv) {
     const Latency lat = latency(m, Xn);
     const double ours_rmse = rmse(m, Xn, Yn);
     const double per = fit_s / sum.evaluations, dace_per = cfg["s_per_objective"].get<double>();
-    std::printf("| oracle 1400x5 | %s | %.3f | %d | %.4f | %.2f | %.3f | %.1fx | %.6g | %.6g | %.2f | "
-                "%.0f | %.0f |\n",
-                cfg["name"].get<std::string>().c_str(), fit_s, sum.evaluations, per,
-                cfg["fit_s"].get<double>(), dace_per, dace_per / per, ours_rmse,
-                cfg["err_novel_extremals"]["rmse"].get<double>(), lat.median_us,
-                cfg["single_predict"]["median_us"].get<double>(), lat.batch_points_per_s);
+    std::printf(
+        "| oracle 1400x5 | %s | %.3f | %d | %.4f | %.2f | %.3f | %.1fx | %.6g | %.6g | %.2f | "
+        "%.0f | %.0f |\n",
+        cfg["name"].get<std::string>().c_str(), fit_s, sum.evaluations, per,
+        cfg["fit_s"].get<double>(), dace_per, dace_per / per, ours_rmse,
+        cfg["err_novel_extremals"]["rmse"].get<double>(), lat.median_us,
+        cfg["single_predict"]["median_us"].get<double>(), lat.batch_points_per_s);
     out.push_back({{"data", "oracle"},
                    {"config", cfg["name"]},
                    {"fit_seconds", fit_s},
@@ -168,9 +172,9 @@ int main(int argc, char** argv) {
     const KrigingModel m = KrigingModel::fit(X, R, o, &sum);
     const double fit_s = seconds(t0);
     const Latency lat = latency(m, X);
-    std::printf("| synthetic 1450x5, nu=3 | poly1_exp | %.3f | %d | %.4f | | | | | | %.2f | | %.0f |\n",
-                fit_s, sum.evaluations, fit_s / sum.evaluations, lat.median_us,
-                lat.batch_points_per_s);
+    std::printf(
+        "| synthetic 1450x5, nu=3 | poly1_exp | %.3f | %d | %.4f | | | | | | %.2f | | %.0f |\n",
+        fit_s, sum.evaluations, fit_s / sum.evaluations, lat.median_us, lat.batch_points_per_s);
     std::printf("\nsynthetic model memory M = %.1f kB, t_pred p90 = %.2f us\n",
                 m.prediction_memory_bytes() / 1024.0, lat.p90_us);
     out.push_back({{"data", "synthetic"},

@@ -75,8 +75,8 @@ Outcome run_pagmo(const fieldguide::Problem& p, int N, int iters, unsigned seed)
   pagmo::population pop{prob, static_cast<pagmo::population::size_type>(N), seed};
   // gbest topology (neighb_type 1) like ours; the rest are pagmo's defaults
   // (constriction variant 5, ω = 0.7298, η1 = η2 = 2.05, max_vel 0.5).
-  pagmo::pso_gen algo{static_cast<unsigned>(iters - 1), 0.7298, 2.05, 2.05, 0.5, 5u, 1u, 4u,
-                      false, seed};
+  pagmo::pso_gen algo{
+      static_cast<unsigned>(iters - 1), 0.7298, 2.05, 2.05, 0.5, 5u, 1u, 4u, false, seed};
   pop = algo.evolve(pop);
   return {pop.champion_f()[0], std::chrono::duration<double>(Clock::now() - t0).count(),
           static_cast<long>(pop.get_problem().get_fevals())};
@@ -88,8 +88,10 @@ int main(int argc, char** argv) {
   int runs = 10;
   std::string json_path;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--json") && i + 1 < argc)
+      json_path = argv[++i];
     else {
       std::fprintf(stderr, "usage: bench_pso_peer [--runs R] [--json out.json]\n");
       return 2;
@@ -122,8 +124,8 @@ int main(int argc, char** argv) {
       std::sort(J.begin(), J.end());
       const double us = 1e6 * seconds / static_cast<double>(evals);
       const char* name = engine == 0 ? "fieldguide" : engine == 1 ? "fg-v0.2" : "pagmo";
-      std::printf("%-22s %-9s %5d %12.6g %12.6g %12.6g %12.3f %10ld\n", c.name, name, runs, J.front(),
-                  J[J.size() / 2], J.back(), us, evals / runs);
+      std::printf("%-22s %-9s %5d %12.6g %12.6g %12.6g %12.3f %10ld\n", c.name, name, runs,
+                  J.front(), J[J.size() / 2], J.back(), us, evals / runs);
       out.push_back({{"fitness", c.name},
                      {"engine", name},
                      {"runs", runs},

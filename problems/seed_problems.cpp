@@ -38,7 +38,6 @@ fieldguide::Problem make_seed_problem(const std::string& id) {
   throw fieldguide::Error("unknown problem id '" + id + "'", "known ids: " + known);
 }
 
-
 namespace {
 
 std::string take(Variants& v, const std::string& key) {

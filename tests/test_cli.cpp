@@ -122,14 +122,14 @@ TEST(Cli, ReplayReproducesThePublishedSolutions) {
 
 TEST(Cli, SolveBySwarmWritesTheDocumentedJson) {
   const fs::path d = temp_dir("solve_pso");
-  const CliRun r = run({"solve", "two-link-arm", "--method", "pso", "--swarm", "30",
-                        "--iterations", "5", "--seed", "3", "--threads", "2", "--quiet", "--json",
+  const CliRun r = run({"solve", "two-link-arm", "--method", "pso", "--swarm", "30", "--iterations",
+                        "5", "--seed", "3", "--threads", "2", "--quiet", "--json",
                         (d / "s.json").string(), "--csv", (d / "s.csv").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = read_json(d / "s.json");
-  for (const char* key : {"problem", "method", "objective", "final_time", "terminal_residual",
-                          "structure", "decision", "evaluations", "iterations", "wall_seconds",
-                          "seed", "status", "history"})
+  for (const char* key :
+       {"problem", "method", "objective", "final_time", "terminal_residual", "structure",
+        "decision", "evaluations", "iterations", "wall_seconds", "seed", "status", "history"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["evaluations"], 150);
   EXPECT_EQ(j["structure"]["kind"], "bang-bang");
@@ -154,8 +154,8 @@ TEST(Cli, SolveByCollocationReportsNlpAndCostates) {
   std::getline(t, header);
   EXPECT_NE(header.find("lambda_x1"), std::string::npos) << header;
   // The trajectory CSV is a valid warm start for another solve.
-  const CliRun again = run({"solve", "two-link-arm", "--method", "gpm", "--nodes", "30",
-                            "--guess", (d / "g.csv").string(), "--quiet"});
+  const CliRun again = run({"solve", "two-link-arm", "--method", "gpm", "--nodes", "30", "--guess",
+                            (d / "g.csv").string(), "--quiet"});
   EXPECT_EQ(again.code, 0) << again.err;
 }
 
@@ -173,8 +173,8 @@ TEST(Cli, SolveRejectsBadVariantsAndGuesses) {
 }
 
 TEST(Cli, NlpIterationLimitExitsWithCode1AndAHint) {
-  const CliRun r = run({"solve", "two-link-arm", "--method", "gpm", "--max-nlp-iterations", "2",
-                        "--quiet"});
+  const CliRun r =
+      run({"solve", "two-link-arm", "--method", "gpm", "--max-nlp-iterations", "2", "--quiet"});
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("hint:"), std::string::npos) << r.err;
 }

@@ -151,8 +151,8 @@ TEST(GaussCollocation, AotvHeatRateLimitIsActive) {
   const Problem p = seed::make_aotv();
   const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
   ASSERT_TRUE(s.ok()) << s.nlp.message;
-  EXPECT_LT(-s.objective, 0.950618);   // the limit costs final speed
-  EXPECT_GT(s.path_max, -1e-3);        // Q̇ − Q̇_max reaches zero (active)
+  EXPECT_LT(-s.objective, 0.950618);  // the limit costs final speed
+  EXPECT_GT(s.path_max, -1e-3);       // Q̇ − Q̇_max reaches zero (active)
   EXPECT_LT(s.path_max, 1e-6);
 }
 

@@ -57,9 +57,10 @@ TEST(Guidance, ClosedLoopMeetsTable51) {
   // Table 5.1's initial states: |Ψ| ≤ 1e-3 (the seed: ≤ 4.3e-4) and the
   // feedback flight time within 1e-3 of the re-solved open-loop optimum.
   const Pipeline& p = pipeline();
-  for (const auto& x0 : std::vector<std::vector<double>>{
-           {0.1265, 0.0906, 0, 0}, {0.1094, 0.0278, 0, 0}, {0.1941, 0.0485, 0, 0},
-           {0.0763, 0.0766, 0, 0}}) {
+  for (const auto& x0 : std::vector<std::vector<double>>{{0.1265, 0.0906, 0, 0},
+                                                         {0.1094, 0.0278, 0, 0},
+                                                         {0.1941, 0.0485, 0, 0},
+                                                         {0.0763, 0.0766, 0, 0}}) {
     const ClosedLoopResult fb = fly_closed_loop(p.problem, p.law, x0);
     ASSERT_TRUE(fb.ok()) << fb.flight.message;
     EXPECT_LT(max_abs(fb.flight.terminal), 1e-3);

@@ -110,8 +110,9 @@ TEST_P(Dace, PsiAtEveryTracedThetaAndTheTraceItself) {
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(model.theta()[k], theta[k], 1e-6 * theta[k]);
   EXPECT_NEAR(sum.psi, ref["psi"].get<double>(), 1e-10 * ref["psi"].get<double>());
   EXPECT_NEAR(model.sigma2()[0], ref["sigma2"].get<double>(), 1e-8 * ref["sigma2"].get<double>());
-  std::vector<double> beta = ref["beta"].is_array() ? ref["beta"].get<std::vector<double>>()
-                                                    : std::vector<double>{ref["beta"].get<double>()};
+  std::vector<double> beta = ref["beta"].is_array()
+                                 ? ref["beta"].get<std::vector<double>>()
+                                 : std::vector<double>{ref["beta"].get<double>()};
   ASSERT_EQ(model.beta().rows(), static_cast<int>(beta.size()));
   for (std::size_t i = 0; i < beta.size(); ++i) EXPECT_NEAR(model.beta()(i, 0), beta[i], 1e-8);
   EXPECT_EQ(sum.evaluations, ref["nv"].get<int>());
@@ -123,7 +124,6 @@ TEST_P(Dace, PsiAtEveryTracedThetaAndTheTraceItself) {
   KrigingModel::Workspace ws = model.workspace();
   double y[1];
   for (int i = 0; i < X.rows(); ++i) {
-    const std::vector<double> x(X.row(i).data(), X.row(i).data() + 0);
     std::vector<double> xi(5);
     for (int k = 0; k < 5; ++k) xi[k] = X(i, k);
     model.predict(xi, y, ws);

@@ -17,14 +17,6 @@ namespace fieldguide::app {
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read '" + path + "'", "check the path");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 struct FieldArgs {
   std::string id, out, guess;
   int extremals = 0, nodes = 0, sweeps = 0;
@@ -150,13 +142,9 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       }
       if (a->regression >= 0) {
         o.from_problem = false;
+        o.kriging = law_kriging_defaults(problem);
         o.kriging.regression = a->regression;
-        o.kriging.theta0 = {0.02};
-        o.kriging.lower = {1e-4};
-        o.kriging.upper = {100.0};
-        o.kriging.duplicates = DuplicatePolicy::Merge;
-        o.kriging.merge_tolerance = 1e-9;
-        o.kriging.correlation = candidates.empty() ? Correlation::Gaussian : candidates[0];
+        if (!candidates.empty()) o.kriging.correlation = candidates[0];
       }
       KrigingFitSummary sum;
       std::vector<LawValidation> val;
@@ -174,8 +162,8 @@ void add_fit_law_command(CLI::App& app, Action& action) {
           << sum.merged_sites << " merged), d = " << m.regression() << ", k = " << m.trend_terms()
           << ", nu = " << m.responses() << ", " << to_string(m.correlation()) << "\n  theta ";
       for (double t : m.theta()) out << std::setprecision(4) << t << " ";
-      out << "\n  M = " << m.prediction_memory_bytes() / 1024.0 << " kB, t_pred = "
-          << t_pred * 1e6 << " us, fit " << sum.seconds << " s\n";
+      out << "\n  M = " << m.prediction_memory_bytes() / 1024.0 << " kB, t_pred = " << t_pred * 1e6
+          << " us, fit " << sum.seconds << " s\n";
       for (const auto& v : val)
         out << "  closed-loop validation: " << to_string(v.correlation) << " score " << v.score
             << "\n";
@@ -231,7 +219,7 @@ void add_guide_command(CLI::App& app, Action& action) {
     action = [a](std::ostream& out, std::ostream& err) {
       const Problem problem = seed::make_seed_problem(a->id);
       const ProblemInfo& info = problem.info();
-      const FeedbackLaw law = FeedbackLaw::from_json(problem, slurp(a->model), a->model);
+      const FeedbackLaw law = FeedbackLaw::from_json(problem, read_text_file(a->model), a->model);
       ClosedLoopOptions co;
       co.hold_period = a->hold;
       for (const auto& d : a->disturb)
@@ -271,17 +259,18 @@ void add_guide_command(CLI::App& app, Action& action) {
         ol.initial_state = x0;
         // The closed-loop flight is a good warm start for the open-loop re-solve.
         const CollocationSolution s = solve_gauss_collocation(
-            problem, fb.flight.ok() ? std::optional<Trajectory>(fb.flight.trajectory) : std::nullopt,
-            ol);
+            problem,
+            fb.flight.ok() ? std::optional<Trajectory>(fb.flight.trajectory) : std::nullopt, ol);
         double psi = 0.0;
         for (double v : fb.flight.terminal) psi = std::max(psi, std::abs(v));
         const double gap = std::abs(fb.flight.objective - s.objective);
-        const double peak = fb.flight.path_max.empty()
-                                ? -kInf
-                                : *std::max_element(fb.flight.path_max.begin(),
-                                                    fb.flight.path_max.end());
-        row["status"] = fb.ok() ? std::string("ok")
-                                : std::string(to_string(fb.flight.status)) + ": " + fb.flight.message;
+        const double peak =
+            fb.flight.path_max.empty()
+                ? -kInf
+                : *std::max_element(fb.flight.path_max.begin(), fb.flight.path_max.end());
+        row["status"] = fb.ok()
+                            ? std::string("ok")
+                            : std::string(to_string(fb.flight.status)) + ": " + fb.flight.message;
         row["terminal_residual"] = fb.flight.terminal;
         row["cost_feedback"] = info.reported_objective_scale * fb.flight.objective;
         row["cost_open_loop"] = info.reported_objective_scale * s.objective;
@@ -304,7 +293,8 @@ void add_guide_command(CLI::App& app, Action& action) {
         if (i == 0 && !a->csv.empty())
           write_file_atomic(a->csv, trajectory_to_csv(fb.flight.trajectory));
         trials.push_back(row);
-        if (!a->quiet && starts.size() > 1 && (i + 1) % std::max<std::size_t>(1, starts.size() / 10) == 0)
+        if (!a->quiet && starts.size() > 1 &&
+            (i + 1) % std::max<std::size_t>(1, starts.size() / 10) == 0)
           err << "  trial " << i + 1 << "/" << starts.size() << "\n";
       }
       std::sort(gaps.begin(), gaps.end());
@@ -317,8 +307,8 @@ void add_guide_command(CLI::App& app, Action& action) {
                                 {"median_cost_gap", gaps.empty() ? 0.0 : gaps[gaps.size() / 2]}};
       if (std::isfinite(worst_peak)) summary["max_peak_path"] = worst_peak;
       out << "fieldguide guide " << problem.id() << ": " << starts.size() << " flight(s), "
-          << within << " with max |Psi| <= 1e-3; worst |Psi| " << std::setprecision(3)
-          << worst_psi << ", worst |J_fb - J_ol| " << worst_gap << "\n";
+          << within << " with max |Psi| <= 1e-3; worst |Psi| " << std::setprecision(3) << worst_psi
+          << ", worst |J_fb - J_ol| " << worst_gap << "\n";
       if (starts.size() == 1 && trials[0].contains("terminal_residual")) {
         out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
             << std::setprecision(8) << trials[0]["final_time_feedback"].get<double>()

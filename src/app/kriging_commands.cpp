@@ -13,8 +13,7 @@ namespace fieldguide::app {
 namespace {
 
 struct FitArgs {
-  std::string data, out, json, correlation = "gaussian", search = "boxmin",
-                                duplicates = "reject";
+  std::string data, out, json, correlation = "gaussian", search = "boxmin", duplicates = "reject";
   int responses = 1, regression = 1, threads = 1;
   std::vector<double> theta0{0.5}, lower{1e-3}, upper{10.0};
   double nugget = -1.0, merge_tolerance = 1e-12;
@@ -24,14 +23,6 @@ struct PredictArgs {
   std::string model, points, out;
   bool mse = false, gradient = false;
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read '" + path + "'", "check the path");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string fmt(double v) {
   std::ostringstream ss;
@@ -73,8 +64,7 @@ void add_fit_command(CLI::App& app, Action& action) {
   cmd->add_option("--merge-tolerance", a->merge_tolerance,
                   "Max-norm distance (normalized units) under which sites merge.")
       ->capture_default_str();
-  cmd->add_option("--nugget", a->nugget,
-                  "Added to R's diagonal (default: DACE's (10 + m) eps).");
+  cmd->add_option("--nugget", a->nugget, "Added to R's diagonal (default: DACE's (10 + m) eps).");
   cmd->add_option("--threads", a->threads, "Threads for R and its Cholesky factor.")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -113,8 +103,7 @@ void add_fit_command(CLI::App& app, Action& action) {
       write_file_atomic(a->out, model.to_json());
       // Single-point prediction time (median of repeated calls, no allocation).
       KrigingModel::Workspace ws = model.workspace();
-      std::vector<double> x(S.row(0).data(), S.row(0).data() + 0), y(model.responses());
-      x.assign(n, 0.0);
+      std::vector<double> x(n), y(model.responses());
       for (int k = 0; k < n; ++k) x[k] = S.col(k).mean();
       const int reps = 2000;
       const auto t0 = std::chrono::steady_clock::now();
@@ -126,8 +115,8 @@ void add_fit_command(CLI::App& app, Action& action) {
           << "  trend degree " << o.regression << ", correlation " << to_string(o.correlation)
           << "\n  theta        ";
       for (double th : sum.theta) out << std::setprecision(6) << th << " ";
-      out << "\n  psi          " << std::setprecision(10) << sum.psi << " after "
-          << sum.evaluations << " evaluations, " << std::setprecision(3) << sum.seconds << " s\n"
+      out << "\n  psi          " << std::setprecision(10) << sum.psi << " after " << sum.evaluations
+          << " evaluations, " << std::setprecision(3) << sum.seconds << " s\n"
           << "  memory M     " << model.prediction_memory_bytes() / 1024.0 << " kB, t_pred "
           << t_pred * 1e6 << " us\n";
       if (sum.merged_sites) out << "  merged       " << sum.merged_sites << " sites\n";
@@ -171,7 +160,7 @@ void add_predict_command(CLI::App& app, Action& action) {
   cmd->add_option("--out", a->out, "Write the CSV here (default: standard output).");
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream&) {
-      const KrigingModel model = KrigingModel::from_json(read_text(a->model), a->model);
+      const KrigingModel model = KrigingModel::from_json(read_text_file(a->model), a->model);
       const CsvTable t = read_csv(a->points);
       const int n = model.dims(), nu = model.responses();
       std::vector<int> cols(n);
@@ -189,8 +178,7 @@ void add_predict_command(CLI::App& app, Action& action) {
         }
       }
       auto rname = [&](int j) {
-        return model.response_names.empty() ? "y" + std::to_string(j + 1)
-                                            : model.response_names[j];
+        return model.response_names.empty() ? "y" + std::to_string(j + 1) : model.response_names[j];
       };
       std::string csv;
       for (int k = 0; k < n; ++k) csv += (k ? "," : "") + t.columns[cols[k]];

@@ -1,6 +1,10 @@
 #include "output.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "fieldguide/core/error.hpp"
 
 namespace fieldguide::app {
 
@@ -29,6 +33,14 @@ nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r
                      {"rejected", r.stats.rejected},
                      {"evaluations", r.stats.evaluations}};
   return j;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read '" + path + "'", "check the path");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {

@@ -14,6 +14,8 @@ namespace fieldguide::app {
 nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r);
 /// Writes pretty JSON atomically.
 void write_json(const std::string& path, const nlohmann::json& j);
+/// A whole file as text; throws Error naming the path when it cannot be read.
+std::string read_text_file(const std::string& path);
 /// Max |Ψ_i|.
 double max_abs(const std::vector<double>& v);
 

@@ -15,7 +15,7 @@ namespace {
 
 struct SolveArgs {
   std::string id, method = "pso", json, csv, inertia, draw = "per-component";
-  int swarm = 0, iterations = 0, threads = 1, restarts = 1;
+  int swarm = 0, iterations = 0, threads = 1, restarts = 1, structures = 3;
   std::uint64_t seed = 1;
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
   std::vector<std::string> variants;
@@ -42,7 +42,10 @@ nlohmann::json structure_json(const OpenLoopProgram& p) {
   const ControlStructure& c = p.chosen;
   nlohmann::json j = {{"text", p.structure}, {"phase_end", p.phase_end}};
   switch (c.kind) {
-    case ControlKind::BSpline: j["kind"] = "bspline"; j["degrees"] = c.degrees; break;
+    case ControlKind::BSpline:
+      j["kind"] = "bspline";
+      j["degrees"] = c.degrees;
+      break;
     case ControlKind::BurnCoast:
       j["kind"] = "burn-coast";
       j["burns"] = c.burns;
@@ -78,7 +81,8 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std:
     if (a.penalty_stages.size() != 4)
       throw Error("--penalty-stages takes 4 values (upsilon 1..4), got " +
                   std::to_string(a.penalty_stages.size()));
-    std::copy(a.penalty_stages.begin(), a.penalty_stages.end(), opt.shooting.penalty.stages.begin());
+    std::copy(a.penalty_stages.begin(), a.penalty_stages.end(),
+              opt.shooting.penalty.stages.begin());
     opt.shooting.penalty.validate();
   }
   if (a.reevaluate) opt.swarm.reevaluate_bests = true;
@@ -86,8 +90,8 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std:
   if (!a.quiet)
     opt.swarm.on_iteration = [&err, every, n = opt.swarm.iterations](int j, double best) {
       if (j % every == 0 || j == n)
-        err << "  swarm iteration " << j << "/" << n << "  best F " << std::setprecision(8)
-            << best << "\n";
+        err << "  swarm iteration " << j << "/" << n << "  best F " << std::setprecision(8) << best
+            << "\n";
     };
   return opt;
 }
@@ -106,44 +110,43 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
     for (const auto& g : genes) row.push_back(d[g.index]);
     gene_hist.push_back(row);
   }
-  nlohmann::json j = {
-      {"problem", problem.id()},
-      {"method", "pso"},
-      {"variants", a.variants},
-      {"objective", reported},
-      {"objective_minimized", sol.objective},
-      {"final_time", problem.is_static() ? 0.0 : sol.flight.final_time},
-      {"terminal_residual", sol.terminal_residual},
-      {"terminal_names", info.terminal_names},
-      {"structure", problem.is_static() ? nlohmann::json{{"kind", "parameters"}}
-                                        : structure_json(sol.program)},
-      {"decision", sol.swarm.best_decision},
-      {"penalized_cost", sol.swarm.best_cost},
-      {"evaluations", sol.swarm.evaluations},
-      {"failed_evaluations", sol.swarm.failed_evaluations},
-      {"iterations", sol.swarm.iterations},
-      {"termination", sol.swarm.termination},
-      {"wall_seconds", sol.wall_seconds},
-      {"seed", a.seed},
-      {"threads", a.threads},
-      {"swarm",
-       {{"swarm_size", opt.swarm.swarm_size},
-        {"iterations", opt.swarm.iterations},
-        {"inertia", opt.swarm.inertia == InertiaKind::Random ? "random" : "linear"},
-        {"w_up", opt.swarm.w_up},
-        {"w_low", opt.swarm.w_low},
-        {"c1", opt.swarm.c1},
-        {"c2", opt.swarm.c2},
-        {"velocity_limit", opt.swarm.velocity_limit},
-        {"draw", a.draw},
-        {"reevaluate_bests", opt.swarm.reevaluate_bests},
-        {"clamp_controls", opt.shooting.clamp_controls},
-        {"penalty_stages", opt.shooting.penalty.stages}}},
-      {"status", sol.status},
-      {"history",
-       {{"best_cost", sol.swarm.history_best_cost},
-        {"gene_names", gene_names},
-        {"genes", gene_hist}}}};
+  nlohmann::json j = {{"problem", problem.id()},
+                      {"method", "pso"},
+                      {"variants", a.variants},
+                      {"objective", reported},
+                      {"objective_minimized", sol.objective},
+                      {"final_time", problem.is_static() ? 0.0 : sol.flight.final_time},
+                      {"terminal_residual", sol.terminal_residual},
+                      {"terminal_names", info.terminal_names},
+                      {"structure", problem.is_static() ? nlohmann::json{{"kind", "parameters"}}
+                                                        : structure_json(sol.program)},
+                      {"decision", sol.swarm.best_decision},
+                      {"penalized_cost", sol.swarm.best_cost},
+                      {"evaluations", sol.swarm.evaluations},
+                      {"failed_evaluations", sol.swarm.failed_evaluations},
+                      {"iterations", sol.swarm.iterations},
+                      {"termination", sol.swarm.termination},
+                      {"wall_seconds", sol.wall_seconds},
+                      {"seed", a.seed},
+                      {"threads", a.threads},
+                      {"swarm",
+                       {{"swarm_size", opt.swarm.swarm_size},
+                        {"iterations", opt.swarm.iterations},
+                        {"inertia", opt.swarm.inertia == InertiaKind::Random ? "random" : "linear"},
+                        {"w_up", opt.swarm.w_up},
+                        {"w_low", opt.swarm.w_low},
+                        {"c1", opt.swarm.c1},
+                        {"c2", opt.swarm.c2},
+                        {"velocity_limit", opt.swarm.velocity_limit},
+                        {"draw", a.draw},
+                        {"reevaluate_bests", opt.swarm.reevaluate_bests},
+                        {"clamp_controls", opt.shooting.clamp_controls},
+                        {"penalty_stages", opt.shooting.penalty.stages}}},
+                      {"status", sol.status},
+                      {"history",
+                       {{"best_cost", sol.swarm.history_best_cost},
+                        {"gene_names", gene_names},
+                        {"genes", gene_hist}}}};
   if (!problem.is_static()) j["flight"] = simulation_json(problem, sol.flight);
   return j;
 }
@@ -154,13 +157,12 @@ void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const Swa
   const double reported = info.reported_objective_scale * sol.objective;
   out << "fieldguide solve " << problem.id() << " (particle swarm, direct shooting)\n"
       << "  swarm " << opt.swarm.swarm_size << " x " << sol.swarm.iterations << " iterations, "
-      << sol.swarm.evaluations << " evaluations (" << sol.swarm.failed_evaluations
-      << " failed), " << std::setprecision(3) << sol.wall_seconds << " s on " << threads
-      << " thread(s)\n"
+      << sol.swarm.evaluations << " evaluations (" << sol.swarm.failed_evaluations << " failed), "
+      << std::setprecision(3) << sol.wall_seconds << " s on " << threads << " thread(s)\n"
       << std::setprecision(10) << "  objective     " << reported
-      << (info.reported_objective_scale != 1.0 ? "  (as the seed reports it; minimized J = " +
-                                                     std::to_string(sol.objective) + ")"
-                                               : "")
+      << (info.reported_objective_scale != 1.0
+              ? "  (as the seed reports it; minimized J = " + std::to_string(sol.objective) + ")"
+              : "")
       << "\n";
   if (!problem.is_static()) {
     out << "  final time    " << sol.flight.final_time << "\n"
@@ -262,25 +264,40 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
       const SwarmSolution s = solve_by_swarm(problem, sopt);
       print_swarm(problem, sopt, s, a.threads, out);
       nlohmann::json row = restart_row(problem, sopt.swarm.seed, s);
-      if (s.status == "failed") {
-        row["gpm_status"] = "not started: the swarm's answer could not be flown";
-        rows.push_back(row);
-        continue;
-      }
-      if (!a.quiet) err << "  collocation from swarm " << r + 1 << "...\n";
-      CollocationSolution c = solve_gauss_collocation(problem, s.flight.trajectory, copt);
-      row["gpm_status"] = to_string(c.nlp.status);
-      row["gpm_objective"] = info.reported_objective_scale * c.objective;
-      row["gpm_verified"] = c.verified;
-      rows.push_back(row);
-      const bool take = !best || preferred(c, *best);
-      if (take) {
-        best = std::move(c);
-        winner = "swarm seed " + std::to_string(sopt.swarm.seed);
-        SolveArgs shown = a;
-        shown.seed = sopt.swarm.seed;
-        swarm = swarm_json(shown, problem, sopt, s);
-        swarm.erase("flight");
+      // The swarm's best of each structure it holds (its overall best first):
+      // collocation refines each, so a structure the penalty ranked second
+      // (e.g. 3 burns while 2 burns led) still gets its chance.
+      const std::vector<std::vector<double>> picks =
+          best_per_structure(problem, s.swarm, std::max(1, a.structures));
+      for (std::size_t k = 0; k < picks.size(); ++k) {
+        OpenLoopProgram prog = decode_decision(problem, picks[k]);
+        SimulationOptions so;
+        so.ode = sopt.replay_ode;
+        const SimulationResult fl =
+            simulate(problem, prog.law, prog.phase_end, info.initial_state, {}, so);
+        nlohmann::json rk = row;
+        rk["structure"] = prog.structure;
+        if (!fl.ok()) {
+          rk["gpm_status"] = "not started: " + fl.message;
+          rows.push_back(rk);
+          continue;
+        }
+        if (!a.quiet)
+          err << "  collocation from swarm " << r + 1 << " (" << prog.structure << ")...\n";
+        CollocationSolution c = solve_gauss_collocation(problem, fl.trajectory, copt);
+        rk["gpm_status"] = to_string(c.nlp.status);
+        rk["gpm_objective"] = info.reported_objective_scale * c.objective;
+        rk["gpm_verified"] = c.verified;
+        rows.push_back(rk);
+        if (!best || preferred(c, *best)) {
+          best = std::move(c);
+          winner = "swarm seed " + std::to_string(sopt.swarm.seed) + ", " + prog.structure;
+          SolveArgs shown = a;
+          shown.seed = sopt.swarm.seed;
+          swarm = swarm_json(shown, problem, sopt, s);
+          swarm.erase("flight");
+          swarm["structure"]["handed_off"] = prog.structure;
+        }
       }
     }
     // Collocation's own naive start costs a fraction of a swarm and sometimes
@@ -295,8 +312,9 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
       best = std::move(naive);
       winner = "naive";
     }
-    if (!best) throw Error("no swarm answer could be flown, so collocation had no start",
-                           "try another --seed, more --restarts or a larger --swarm");
+    if (!best)
+      throw Error("no swarm answer could be flown, so collocation had no start",
+                  "try another --seed, more --restarts or a larger --swarm");
   } else {
     std::optional<Trajectory> guess;
     if (!a.guess.empty())
@@ -345,8 +363,7 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   j["start"] = winner;
   out << "fieldguide solve " << problem.id() << " (Gauss pseudospectral collocation, IPOPT)\n"
       << "  status        " << to_string(sol.nlp.status) << " (" << sol.nlp.message << ") after "
-      << sol.nlp.iterations << " iterations, " << std::setprecision(3) << sol.wall_seconds
-      << " s\n"
+      << sol.nlp.iterations << " iterations, " << std::setprecision(3) << sol.wall_seconds << " s\n"
       << std::setprecision(10) << "  objective     " << reported << "\n"
       << "  final time    " << sol.phase_end.back() << "\n"
       << "  started from  " << winner << "\n"
@@ -411,7 +428,8 @@ void add_solve_command(CLI::App& app, Action& action) {
   cmd->add_option("--nlp-tolerance", a->nlp_tolerance, "IPOPT convergence tolerance (tol).")
       ->capture_default_str();
   cmd->add_option("--swarm", a->swarm, "Swarm size N (default: the problem's).");
-  cmd->add_option("--iterations", a->iterations, "Swarm iterations n_iter (default: the problem's).");
+  cmd->add_option("--iterations", a->iterations,
+                  "Swarm iterations n_iter (default: the problem's).");
   cmd->add_option("--inertia", a->inertia,
                   "Inertia law: random (Eq. 2.5) or linear (Eq. 2.6) (default: the problem's).");
   cmd->add_option("--w-up", a->w_up, "Linear inertia start value (default: the problem's).");
@@ -423,6 +441,10 @@ void add_solve_command(CLI::App& app, Action& action) {
                   "reported the best of 10). With pso+gpm each swarm is refined by collocation.")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--structures", a->structures,
+                  "pso+gpm: refine the swarm's best of up to this many distinct structures.")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
   cmd->add_option("--threads", a->threads,
                   "Threads evaluating the swarm (the answer does not depend on it).")
       ->capture_default_str()
@@ -448,10 +470,10 @@ void add_solve_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::IsMember({"per-component", "per-particle"}));
   cmd->add_flag("--clamp-controls", a->clamp,
-               "Saturate the decoded controls at the problem's control bounds [A].");
+                "Saturate the decoded controls at the problem's control bounds [A].");
   cmd->add_flag("--reevaluate-bests", a->reevaluate,
-               "Re-score personal bests each iteration with the current penalty weight h(j)\n"
-               "(the seed keeps the score from when a best was found) [A].");
+                "Re-score personal bests each iteration with the current penalty weight h(j)\n"
+                "(the seed keeps the score from when a best was found) [A].");
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {

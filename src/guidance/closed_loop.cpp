@@ -49,7 +49,8 @@ SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<co
       break;
     }
     const Disturbance& d = jumps[leg];
-    for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i) x[i] += d.relative[i] * x[i];
+    for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i)
+      x[i] += d.relative[i] * x[i];
   }
   total.final_time = t;
   total.final_state = x;
@@ -126,7 +127,8 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
     t = t1;
     if (next_jump < jump_times.size() && std::abs(t - jump_times[next_jump]) < 1e-12) {
       const Disturbance& d = options.disturbances[next_jump++];
-      for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i) x[i] += d.relative[i] * x[i];
+      for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i)
+        x[i] += d.relative[i] * x[i];
     }
     if (last) {
       total.stopped = true;
@@ -153,8 +155,7 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
 ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
                                  std::span<const double> x0, const ClosedLoopOptions& options) {
   const ProblemInfo& info = problem.info();
-  if (info.phases.size() != 1)
-    throw Error("closed loop: only single-phase problems are supported");
+  if (info.phases.size() != 1) throw Error("closed loop: only single-phase problems are supported");
   const double t0 = info.initial_time;
   std::vector<double> u(problem.sizes().controls);
   double tgo0 = 0;
@@ -168,7 +169,7 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
   out.predicted_final_time = free_tf ? t0 + tgo0 : t0 + dur.lower;
   if (!(out.predicted_final_time > t0))
     throw Error("closed loop: the law predicts no flight time from this state (t_go = " +
-                std::to_string(tgo0) + ")",
+                    std::to_string(tgo0) + ")",
                 "the initial state is probably far outside the field the law was fitted on");
   out.disturbance_times = times_of(options.disturbances, t0, out.predicted_final_time);
   ControlLaw cl = [&law](int, double t, std::span<const double> x, std::span<double> uu) {
@@ -227,13 +228,7 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
     FeedbackLawOptions oc = o;
     if (oc.from_problem) {  // keep the problem's trend and search, change the model
       oc.from_problem = false;
-      const ProblemInfo& info = problem.info();
-      oc.kriging.regression = info.kriging.regression;
-      oc.kriging.theta0 = {0.02};
-      oc.kriging.lower = {1e-4};
-      oc.kriging.upper = {100.0};
-      oc.kriging.duplicates = DuplicatePolicy::Merge;
-      oc.kriging.merge_tolerance = 1e-9;
+      oc.kriging = law_kriging_defaults(problem);
     }
     oc.kriging.correlation = c;
     return oc;
@@ -256,8 +251,9 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
           }
           double psi = 0.0;
           for (double v : r.flight.terminal) psi = std::max(psi, std::abs(v));
-          score += (psi + std::abs(r.flight.objective - x.objective) / (1 + std::abs(x.objective))) /
-                   held.size();
+          score +=
+              (psi + std::abs(r.flight.objective - x.objective) / (1 + std::abs(x.objective))) /
+              held.size();
         }
       } catch (const Error&) {
         score = kInf;

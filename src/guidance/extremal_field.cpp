@@ -31,9 +31,15 @@ nlohmann::json to_json(const Extremal& e) {
       for (double v : tr.costate(i)) row.push_back(v);
     t.push_back(row);
   }
-  return {{"index", e.index},       {"sample", e.sample},       {"initial_state", e.initial_state},
-          {"ok", e.ok},             {"status", e.status},       {"start", e.start},
-          {"objective", e.objective}, {"final_time", e.final_time}, {"samples", t}};
+  return {{"index", e.index},
+          {"sample", e.sample},
+          {"initial_state", e.initial_state},
+          {"ok", e.ok},
+          {"status", e.status},
+          {"start", e.start},
+          {"objective", e.objective},
+          {"final_time", e.final_time},
+          {"samples", t}};
 }
 
 Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,

@@ -17,6 +17,21 @@ int index_of(const std::vector<std::string>& names, const std::string& n) {
 }
 }  // namespace
 
+KrigingOptions law_kriging_defaults(const Problem& problem, double nugget) {
+  const ProblemInfo& info = problem.info();
+  KrigingOptions k;
+  if (!info.kriging.correlation.empty())
+    k.correlation = correlation_from_string(info.kriging.correlation);
+  k.regression = info.kriging.regression;
+  k.theta0 = {0.02};
+  k.lower = {1e-4};
+  k.upper = {1.0};
+  k.duplicates = DuplicatePolicy::Merge;
+  k.merge_tolerance = 1e-9;
+  k.nugget = nugget;
+  return k;
+}
+
 void FeedbackLaw::bind(const Problem& problem) {
   const ProblemInfo& info = problem.info();
   problem_id_ = problem.id();
@@ -82,7 +97,8 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
                              const FeedbackLawOptions& options, KrigingFitSummary* summary) {
   const ProblemInfo& info = problem.info();
   if (field.problem != problem.id())
-    throw Error("feedback law: the field is of '" + field.problem + "', not '" + problem.id() + "'");
+    throw Error("feedback law: the field is of '" + field.problem + "', not '" + problem.id() +
+                "'");
   std::vector<std::string> inputs = options.inputs, responses = options.responses;
   const bool free_tf = !info.phases.back().duration.is_fixed();
   if (inputs.empty()) inputs = info.kriging.inputs;
@@ -102,17 +118,7 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
   const Sites all = gather(field, law.input_state_, law.response_ctrl_, [](int) { return true; });
   if (all.S.rows() == 0) throw Error("feedback law: the field has no successful extremal");
 
-  KrigingOptions ko = options.kriging;
-  if (options.from_problem) {
-    if (!info.kriging.correlation.empty())
-      ko.correlation = correlation_from_string(info.kriging.correlation);
-    ko.regression = info.kriging.regression;
-    ko.theta0 = {0.02};
-    ko.lower = {1e-4};
-    ko.upper = {100.0};
-    ko.duplicates = DuplicatePolicy::Merge;
-    ko.merge_tolerance = 1e-9;
-  }
+  const KrigingOptions ko = options.from_problem ? law_kriging_defaults(problem) : options.kriging;
   if (options.only_extremal) {
     const Sites part = gather(field, law.input_state_, law.response_ctrl_, options.only_extremal);
     KrigingModel m = KrigingModel::fit(part.S, part.Y, ko, summary);
@@ -169,8 +175,8 @@ FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& te
       j.value("version", 0) != 1 || !j.contains("model"))
     throw Error(source + ": not a fieldguide feedback-law file (format/version)");
   if (j.value("problem", "") != problem.id())
-    throw Error(source + ": the law is for '" + j.value("problem", "") + "', not '" +
-                problem.id() + "'");
+    throw Error(source + ": the law is for '" + j.value("problem", "") + "', not '" + problem.id() +
+                "'");
   FeedbackLaw law;
   law.model_ = KrigingModel::from_json(j.at("model").dump(), source);
   law.bind(problem);

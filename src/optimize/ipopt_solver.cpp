@@ -148,8 +148,8 @@ class Adapter : public Ipopt::TNLP {
     return guard([&] { return nlp_.hessian(x, sigma, lambda, v) && finite(v, nele); });
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                         const Number*, Index m, const Number*, const Number* lambda,
-                         Number obj, const Ipopt::IpoptData* data,
+                         const Number*, Index m, const Number*, const Number* lambda, Number obj,
+                         const Ipopt::IpoptData* data,
                          Ipopt::IpoptCalculatedQuantities* cq) override {
     out_.status = status_of(status);
     out_.message = return_text(status);
@@ -202,8 +202,8 @@ NlpSummary solve_with_ipopt(SparseNlp& nlp, const NlpOptions& o) {
                                  o.scaling == "user" ? "user-scaling" : o.scaling);
   app->Options()->SetStringValue("linear_solver", o.linear_solver);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    out.message = "IPOPT could not be initialized (check the linear solver '" + o.linear_solver +
-                  "')";
+    out.message =
+        "IPOPT could not be initialized (check the linear solver '" + o.linear_solver + "')";
     return out;
   }
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, out, o.scaling == "user");

@@ -144,6 +144,8 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
   }
   s.best_decision = pbest[gbest];
   s.best_cost = pcost[gbest];
+  s.personal_best_decisions = std::move(pbest);
+  s.personal_best_costs = std::move(pcost);
   return s;
 }
 

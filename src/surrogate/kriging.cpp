@@ -1,17 +1,17 @@
 #include "fieldguide/surrogate/kriging.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/QR>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <thread>
-#include <nlohmann/json.hpp>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
@@ -114,14 +114,15 @@ inline double correlation_value(Correlation c, std::span<const double> theta, co
     const double power = c == Correlation::GeneralExponential ? theta[n] : 1.0;
     for (int k = 0; k < n; ++k) {
       const double d = a[k] - b[k * stride_b];
-      s += theta[k] * (c == Correlation::Gaussian            ? d * d
-                       : c == Correlation::Exponential        ? std::abs(d)
-                                                              : std::pow(std::abs(d), power));
+      s += theta[k] * (c == Correlation::Gaussian      ? d * d
+                       : c == Correlation::Exponential ? std::abs(d)
+                                                       : std::pow(std::abs(d), power));
     }
     return std::exp(-s);
   }
   double v = 1.0;
-  for (int k = 0; k < n && v != 0.0; ++k) v *= factor(c, theta[k], 1.0, a[k] - b[k * stride_b], nullptr);
+  for (int k = 0; k < n && v != 0.0; ++k)
+    v *= factor(c, theta[k], 1.0, a[k] - b[k * stride_b], nullptr);
   return v;
 }
 
@@ -219,8 +220,8 @@ FitAt fit_at(const Eigen::MatrixXd& S, const Eigen::MatrixXd& Y, const Eigen::Ma
   // rcond(G) by the 1-norm of G and of its inverse (p is small).
   const Eigen::MatrixXd Ginv =
       G.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
-  const double rc = 1.0 / (G.cwiseAbs().colwise().sum().maxCoeff() *
-                           Ginv.cwiseAbs().colwise().sum().maxCoeff());
+  const double rc =
+      1.0 / (G.cwiseAbs().colwise().sum().maxCoeff() * Ginv.cwiseAbs().colwise().sum().maxCoeff());
   if (!(rc >= 1e-10)) return out;
   const Eigen::MatrixXd Yt = L.solve(Y);
   const Eigen::MatrixXd QtY = (qr.householderQ().transpose() * Yt).topRows(p);
@@ -691,7 +692,8 @@ std::vector<double> KrigingModel::mse(std::span<const double> x) const {
     r[i] = correlation_value(correlation_, theta_, xn.data(), St.col(i).data(), n, 1);
   const MseFactors& mf = mse_factors();
   const Eigen::VectorXd rt = mf.L.triangularView<Eigen::Lower>().solve(r);
-  const Eigen::VectorXd u = mf.Ft.transpose() * rt - Eigen::Map<Eigen::VectorXd>(f.data(), f.size());
+  const Eigen::VectorXd u =
+      mf.Ft.transpose() * rt - Eigen::Map<Eigen::VectorXd>(f.data(), f.size());
   const Eigen::VectorXd v = mf.G.transpose().triangularView<Eigen::Lower>().solve(u);
   const double common = 1.0 + v.squaredNorm() - rt.squaredNorm();
   std::vector<double> out(responses());
@@ -707,7 +709,8 @@ std::vector<double> KrigingModel::gradient(std::span<const double> x) const {
   std::vector<double> phi(n), dphi(n);
   const double power = correlation_ == Correlation::GeneralExponential ? theta_[n] : 1.0;
   for (int i = 0; i < m; ++i) {
-    for (int k = 0; k < n; ++k) phi[k] = factor(correlation_, theta_[k], power, xn[k] - sites_(i, k), &dphi[k]);
+    for (int k = 0; k < n; ++k)
+      phi[k] = factor(correlation_, theta_[k], power, xn[k] - sites_(i, k), &dphi[k]);
     for (int k = 0; k < n; ++k) {
       double prod = dphi[k];
       for (int l = 0; l < n; ++l)
@@ -742,7 +745,9 @@ std::vector<double> flat(const Eigen::MatrixXd& a) {  // row-major
 }  // namespace
 
 std::string KrigingModel::to_json() const {
-  auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  auto vec = [](const Eigen::VectorXd& v) {
+    return std::vector<double>(v.data(), v.data() + v.size());
+  };
   nlohmann::json j = {{"format", kFormat},
                       {"version", kVersion},
                       {"sites", sites()},
@@ -777,7 +782,8 @@ KrigingModel KrigingModel::from_json(const std::string& text, const std::string&
     throw bad(std::string("JSON error: ") + e.what());
   }
   try {
-    if (!j.is_object() || j.value("format", "") != kFormat) throw bad("format is not '" + std::string(kFormat) + "'");
+    if (!j.is_object() || j.value("format", "") != kFormat)
+      throw bad("format is not '" + std::string(kFormat) + "'");
     if (j.at("version").get<int>() != kVersion)
       throw bad("version " + std::to_string(j.at("version").get<int>()) + " (this build reads " +
                 std::to_string(kVersion) + ")");
@@ -790,7 +796,8 @@ KrigingModel KrigingModel::from_json(const std::string& text, const std::string&
     M.correlation_ = correlation_from_string(j.at("correlation").get<std::string>());
     M.nugget_ = j.at("nugget").get<double>();
     M.theta_ = j.at("theta").get<std::vector<double>>();
-    if (static_cast<int>(M.theta_.size()) != theta_count(M.correlation_, n)) throw bad("theta size");
+    if (static_cast<int>(M.theta_.size()) != theta_count(M.correlation_, n))
+      throw bad("theta size");
     for (double t : M.theta_)
       if (!(t > 0) || !std::isfinite(t)) throw bad("theta must be positive and finite");
     const int p = regression_terms(M.regression_, n);

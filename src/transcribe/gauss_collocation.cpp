@@ -18,16 +18,15 @@ void CollocationOptions::validate(const Problem& problem) const {
                     std::to_string(K) + " phases",
                 "give one count for every phase or one per phase");
   for (int n : nodes)
-    if (n < 2 || n > 400) throw Error("collocation: node count " + std::to_string(n) +
-                                      " is outside 2..400");
+    if (n < 2 || n > 400)
+      throw Error("collocation: node count " + std::to_string(n) + " is outside 2..400");
   if (!segments.empty() && segments.size() != 1 && segments.size() != K)
     throw Error("collocation: " + std::to_string(segments.size()) + " segment counts for " +
                 std::to_string(K) + " phases");
   for (int s : segments)
-    if (s < 1 || s > 200) throw Error("collocation: segment count " + std::to_string(s) +
-                                      " is outside 1..200");
-  if (!initial_state.empty() &&
-      static_cast<int>(initial_state.size()) != problem.sizes().states)
+    if (s < 1 || s > 200)
+      throw Error("collocation: segment count " + std::to_string(s) + " is outside 1..200");
+  if (!initial_state.empty() && static_cast<int>(initial_state.size()) != problem.sizes().states)
     throw Error("collocation: initial state has " + std::to_string(initial_state.size()) +
                 " values, the problem has " + std::to_string(problem.sizes().states) + " states");
   nlp.validate();
@@ -186,7 +185,8 @@ class GaussNlp final : public SparseNlp {
     pb_.evaluate<S>(NodeFunction::Dynamics, seg_phase_[k], zs, out.subspan(0, nx_));
     for (int r = 0; r < nx_; ++r) out[r] = out[r] * h;
     S L[1] = {S(0.0)};
-    if (pb_.has_lagrange()) pb_.evaluate<S>(NodeFunction::Lagrange, seg_phase_[k], zs, std::span<S>(L, 1));
+    if (pb_.has_lagrange())
+      pb_.evaluate<S>(NodeFunction::Lagrange, seg_phase_[k], zs, std::span<S>(L, 1));
     out[nx_] = L[0] * h;
     if (nc_) pb_.evaluate<S>(NodeFunction::Path, seg_phase_[k], zs, out.subspan(nx_ + 1, nc_));
   }
@@ -254,9 +254,9 @@ class GaussNlp final : public SparseNlp {
         for (int c = 0; c < nc_; ++c) g[path_row(k, i, c)] = out[nx_ + 1 + c];
       }
       // Last segment: the phase's duration; others: equal consecutive lengths.
-      g[duration0_ + k] = last_of_phase(k) ? x[time_index(k + 1)] - x[time_index(seg_first_[k])]
-                                           : 2.0 * x[time_index(k + 1)] - x[time_index(k)] -
-                                                 x[time_index(k + 2)];
+      g[duration0_ + k] =
+          last_of_phase(k) ? x[time_index(k + 1)] - x[time_index(seg_first_[k])]
+                           : 2.0 * x[time_index(k + 1)] - x[time_index(k)] - x[time_index(k + 2)];
     }
     std::vector<double> z = gather(x, end_vars()), e(end_outputs());
     end_function<double>(z, e);
@@ -499,14 +499,13 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
   for (int P = 0; P < K; ++P)
     for (int s2 = 0; s2 < segs[P]; ++s2) seg_nodes.push_back(nodes[P]), seg_phase.push_back(P);
   const int NS = static_cast<int>(seg_nodes.size());
-  std::vector<double> x0 = options.initial_state.empty() ? info.initial_state
-                                                         : options.initial_state;
+  std::vector<double> x0 =
+      options.initial_state.empty() ? info.initial_state : options.initial_state;
   if (guess) {
     if (guess->num_states() != sz.states || guess->num_controls() != sz.controls)
       throw Error("collocation guess has " + std::to_string(guess->num_states()) + " states and " +
                       std::to_string(guess->num_controls()) + " controls, '" + problem.id() +
-                      "' has " + std::to_string(sz.states) + " and " +
-                      std::to_string(sz.controls),
+                      "' has " + std::to_string(sz.states) + " and " + std::to_string(sz.controls),
                   "give a trajectory of this problem (e.g. the CSV of an earlier solve)");
     if (guess->size() < 2) throw Error("collocation guess needs at least two samples");
   }
@@ -617,9 +616,7 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
       // Exact ends so consecutive phases meet without rounding going backwards.
       // An unconverged NLP may leave a phase with negative duration: keep the
       // samples in time order so the (failed) solution can still be written.
-      double t = j == 0       ? t0
-                 : j == N + 1 ? t1
-                              : 0.5 * (t1 - t0) * tau + 0.5 * (t1 + t0);
+      double t = j == 0 ? t0 : j == N + 1 ? t1 : 0.5 * (t1 - t0) * tau + 0.5 * (t1 + t0);
       if (traj.size() > 0) t = std::max(t, traj.final_time());
       std::vector<double> xv(sz.states), lv = lamF;
       for (int r = 0; r < sz.states; ++r) xv[r] = x[nlp.state_index(k, j, r)];
@@ -631,7 +628,8 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
         if (sz.path) {
           nlp.local(x.data(), k, j, w);
           nlp.node_function<double>(k, tau, w, out);
-          for (int c = 0; c < sz.path; ++c) sol.path_max = std::max(sol.path_max, out[sz.states + 1 + c]);
+          for (int c = 0; c < sz.path; ++c)
+            sol.path_max = std::max(sol.path_max, out[sz.states + 1 + c]);
         }
       } else {
         u = control_at(tau);
@@ -703,6 +701,10 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
     const auto last = sol.trajectory.state(sol.trajectory.size() - 1);
     const std::vector<double> xf(last.begin(), last.end());
     auto reflight = [&](const ControlLaw& l) -> std::pair<double, double> {
+      // An unconverged NLP may leave phases of negative length: no re-flight.
+      if (!std::is_sorted(sol.phase_end.begin(), sol.phase_end.end()) ||
+          sol.phase_end.front() < info.initial_time)
+        return {kInf, 0.0};
       const SimulationResult r = simulate(problem, l, sol.phase_end, x0, sol.parameters, so);
       if (!r.ok()) return {kInf, 0.0};
       double err = 0.0;

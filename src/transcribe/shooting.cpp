@@ -1,8 +1,8 @@
 #include "fieldguide/transcribe/shooting.hpp"
 
-#include "fieldguide/transcribe/structure.hpp"
-
 #include <algorithm>
+
+#include "fieldguide/transcribe/structure.hpp"
 
 namespace fieldguide {
 
@@ -85,9 +85,8 @@ std::vector<GeneSlot> categorical_genes(const Problem& problem) {
 ControlLaw saturated(const Problem& problem, ControlLaw law) {
   std::vector<std::vector<Interval>> bounds;
   for (const PhaseInfo& ph : problem.info().phases) bounds.push_back(ph.control_bounds);
-  return [bounds = std::move(bounds), law = std::move(law)](int phase, double t,
-                                                           std::span<const double> x,
-                                                           std::span<double> u) {
+  return [bounds = std::move(bounds), law = std::move(law)](
+             int phase, double t, std::span<const double> x, std::span<double> u) {
     law(phase, t, x, u);
     const auto& b = bounds[std::min<std::size_t>(phase, bounds.size() - 1)];
     for (std::size_t k = 0; k < b.size() && k < u.size(); ++k)

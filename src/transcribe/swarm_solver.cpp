@@ -25,15 +25,33 @@ SwarmSolveOptions swarm_solve_defaults(const Problem& problem) {
   return o;
 }
 
+std::vector<std::vector<double>> best_per_structure(const Problem& problem,
+                                                    const PsoSummary& swarm, int count) {
+  std::vector<std::size_t> order(swarm.personal_best_costs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return swarm.personal_best_costs[a] < swarm.personal_best_costs[b];
+  });
+  std::vector<std::string> seen;
+  std::vector<std::vector<double>> out;
+  for (std::size_t i : order) {
+    if (static_cast<int>(out.size()) >= count) break;
+    const std::vector<double>& d = swarm.personal_best_decisions[i];
+    const std::string key = problem.is_static() ? "" : decode_decision(problem, d).structure;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(key);
+    out.push_back(d);
+  }
+  return out;
+}
+
 SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Interval> bounds = shooting_bounds(problem);
   SwarmSolution sol;
-  sol.swarm = minimize_pso(
-      [&](std::span<const double> d, int j) {
-        return shooting_fitness(problem, d, j, options.shooting);
-      },
-      bounds, options.swarm);
+  sol.swarm = minimize_pso([&](std::span<const double> d,
+                               int j) { return shooting_fitness(problem, d, j, options.shooting); },
+                           bounds, options.swarm);
   const std::vector<double>& d = sol.swarm.best_decision;
   const ProblemSizes& sz = problem.sizes();
   std::vector<double> g(sz.terminal_inequality), h(sz.terminal);
@@ -64,7 +82,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     sol.terminal_residual.push_back(std::max(0.0, v));
     worst = std::max(worst, v);
   }
-  sol.status = !flown ? "failed"
+  sol.status = !flown                                   ? "failed"
                : worst <= options.feasibility_tolerance ? "converged"
                                                         : "infeasible";
   sol.wall_seconds =

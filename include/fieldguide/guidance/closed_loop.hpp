@@ -31,8 +31,8 @@ struct ClosedLoopOptions {
 };
 
 struct ClosedLoopResult {
-  SimulationResult flight;           ///< recorded trajectory, terminal residual, cost
-  double predicted_final_time = 0.0; ///< t0 + t_go(x0)
+  SimulationResult flight;            ///< recorded trajectory, terminal residual, cost
+  double predicted_final_time = 0.0;  ///< t0 + t_go(x0)
   std::vector<double> disturbance_times;
   bool ok() const { return flight.ok(); }
 };

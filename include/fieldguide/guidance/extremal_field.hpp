@@ -20,26 +20,26 @@
 namespace fieldguide {
 
 struct Extremal {
-  int index = 0;                       ///< position in the LHS design
-  std::vector<double> sample;          ///< the box sample
-  std::vector<double> initial_state;   ///< x0 it implies
-  bool ok = false;                     ///< NLP converged and re-flight agreed
-  std::string status;                  ///< NLP status, or why it failed
-  std::string start;                   ///< "nominal", "naive", "neighbour"
-  double objective = 0.0;              ///< minimized J
+  int index = 0;                      ///< position in the LHS design
+  std::vector<double> sample;         ///< the box sample
+  std::vector<double> initial_state;  ///< x0 it implies
+  bool ok = false;                    ///< NLP converged and re-flight agreed
+  std::string status;                 ///< NLP status, or why it failed
+  std::string start;                  ///< "nominal", "naive", "neighbour"
+  double objective = 0.0;             ///< minimized J
   double final_time = 0.0;
-  Trajectory trajectory;               ///< nodes with costates
+  Trajectory trajectory;  ///< nodes with costates
 };
 
 struct FieldOptions {
-  int extremals = 0;          ///< 0: the problem's info().field.extremals
-  std::uint64_t seed = 1;     ///< LHS seed
-  int candidates = 100;       ///< best-of-P maximin designs
-  int exchange_sweeps = 0;    ///< maximin exchange improvement sweeps
+  int extremals = 0;        ///< 0: the problem's info().field.extremals
+  std::uint64_t seed = 1;   ///< LHS seed
+  int candidates = 100;     ///< best-of-P maximin designs
+  int exchange_sweeps = 0;  ///< maximin exchange improvement sweeps
   /// Collocation settings; nodes default to info().field.nodes_per_extremal − 2
   /// (so each extremal gives that many sites with τ = ±1), else info().collocation_nodes.
   CollocationOptions collocation;
-  std::string path;           ///< field file (JSON lines); empty = keep in memory only
+  std::string path;  ///< field file (JSON lines); empty = keep in memory only
   /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
   /// collocation's naive start. Problems with several local optima need one.
   std::optional<Trajectory> nominal_guess;

@@ -16,15 +16,21 @@
 
 namespace fieldguide {
 
+/// Kriging settings for a feedback law: the problem's trend degree and
+/// correlation (info().kriging), θ0 = 0.02 in every dimension (the seed's DACE
+/// start) in [1e-4, 100], coincident sites merged (every extremal ends on the
+/// same terminal manifold), and a nugget of `nugget` on R's diagonal: the
+/// clustered nodes make R nearly singular, and without it the law's values off
+/// the field depend on rounding.
+KrigingOptions law_kriging_defaults(const Problem& problem, double nugget = -1.0);
+
 struct FeedbackLawOptions {
   /// Inputs: state names and optionally "t"; responses: control names and
   /// optionally "t_go". Empty: the problem's info().kriging choices, else all
   /// states → all controls (+ t_go when t_f is free).
   std::vector<std::string> inputs, responses;
-  /// Kriging settings; regression and correlation default to info().kriging
-  /// when `from_problem` is true. θ0 = 0.02 in every dimension (the seed's
-  /// DACE start), box [1e-4, 100]. Sites that coincide — every extremal ends
-  /// on the same terminal manifold — are merged.
+  /// Kriging settings, used as given when `from_problem` is false;
+  /// otherwise law_kriging_defaults(problem).
   KrigingOptions kriging;
   bool from_problem = true;
   /// Fit on the extremals (by field index) this accepts only (validation splits).

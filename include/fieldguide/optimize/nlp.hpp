@@ -40,11 +40,11 @@ struct NlpOptions {
   double acceptable_tolerance = 1e-6;  ///< IPOPT acceptable_tol
   double constraint_tolerance = 1e-8;  ///< IPOPT constr_viol_tol
   int max_iterations = 1000;
-  bool exact_hessian = true;           ///< false: IPOPT's limited-memory quasi-Newton
+  bool exact_hessian = true;  ///< false: IPOPT's limited-memory quasi-Newton
   /// "gradient-based" (IPOPT's default), "user" (the NLP's own scaling) or "none".
   std::string scaling = "gradient-based";
   std::string linear_solver = "mumps";
-  int print_level = 0;                 ///< IPOPT's 0..12
+  int print_level = 0;  ///< IPOPT's 0..12
   double max_cpu_seconds = 1e6;
   /// Throws Error naming the bad option.
   void validate() const;

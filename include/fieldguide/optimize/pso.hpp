@@ -62,6 +62,9 @@ struct PsoSummary {
   std::string termination;                ///< "iteration limit" or "stalled: ..."
   std::vector<double> history_best_cost;  ///< per iteration
   std::vector<std::vector<double>> history_best_decision;  ///< per iteration (genes included)
+  /// Every particle's personal best at the end, with its stored cost.
+  std::vector<std::vector<double>> personal_best_decisions;
+  std::vector<double> personal_best_costs;
 };
 
 /// Fitness of a decision at swarm iteration j (1-based; penalties use it).

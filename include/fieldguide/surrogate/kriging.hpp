@@ -50,14 +50,14 @@ struct KrigingOptions {
   double merge_tolerance = 1e-12;  ///< in normalized coordinates
   /// Threads for building and factoring R (the fit is bit-identical for any count).
   int threads = 1;
-  void validate(int dims) const;   ///< throws Error naming the bad option
+  void validate(int dims) const;  ///< throws Error naming the bad option
 };
 
 /// One evaluation of ψ during the θ search (DACE's perf rows).
 struct ThetaTrial {
   std::vector<double> theta;
   double psi;
-  int kind;  ///< 1 start, 2 explore, 3 move; negative = rejected
+  int kind;                ///< 1 start, 2 explore, 3 move; negative = rejected
   double condition = 0.0;  ///< (max/min Cholesky pivot)², a lower bound on κ₂(R)
 };
 

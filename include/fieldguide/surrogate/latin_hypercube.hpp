@@ -29,9 +29,9 @@ struct LhsOptions {
   int dims = 2;
   std::uint64_t seed = 1;
   StratumPosition position = StratumPosition::Random;
-  int candidates = 100;        ///< P random designs for best-of-P maximin (Eq. 4.53)
-  int exchange_sweeps = 0;     ///< > 0: improve the best-of-P design by coordinate exchanges
-  void validate() const;       ///< throws Error naming the bad option
+  int candidates = 100;     ///< P random designs for best-of-P maximin (Eq. 4.53)
+  int exchange_sweeps = 0;  ///< > 0: improve the best-of-P design by coordinate exchanges
+  void validate() const;    ///< throws Error naming the bad option
 };
 
 /// One random Latin hypercube.

@@ -46,7 +46,7 @@ struct CollocationSolution {
   /// Samples: τ = −1, the LG nodes, τ = +1 per phase, with costate estimates.
   Trajectory trajectory;
   std::vector<double> terminal_residual;  ///< Ψ then max(0, g) at the solution
-  double path_max = 0.0;                  ///< max C over the nodes (−∞ without path constraints)
+  double path_max = 0.0;  ///< max C over the nodes (−∞ without path constraints)
   /// Re-flight check: max relative final-state difference (−1 when not run),
   /// the re-flown objective, and whether it is within verify_tolerance.
   double verification_error = -1.0;

@@ -34,9 +34,9 @@ struct ControlStructure {
   ControlKind kind = ControlKind::None;
   /// Spline degree per control (BSpline) or per flown burn (BurnCoast).
   std::vector<int> degrees;
-  int burns = 0;                                 ///< BurnCoast: 2 or 3
-  std::vector<int> start_levels;                 ///< BangBang: ±1 per control
-  std::vector<std::vector<double>> switch_times; ///< BangBang: sorted, per control
+  int burns = 0;                                  ///< BurnCoast: 2 or 3
+  std::vector<int> start_levels;                  ///< BangBang: ±1 per control
+  std::vector<std::vector<double>> switch_times;  ///< BangBang: sorted, per control
 };
 
 /// An open-loop control program: law, phase end times, and the structure.

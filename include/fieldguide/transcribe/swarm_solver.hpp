@@ -15,10 +15,10 @@ namespace fieldguide {
 PsoOptions swarm_defaults(const Problem& problem);
 
 struct SwarmSolution {
-  PsoSummary swarm;           ///< the search itself (history, evaluations, termination)
-  OpenLoopProgram program;    ///< decoded best decision (empty law for static problems)
-  SimulationResult flight;    ///< best decision re-flown at replay_ode tolerances
-  double objective = 0.0;     ///< J without penalty, in the problem's own sign
+  PsoSummary swarm;                       ///< the search itself (history, evaluations, termination)
+  OpenLoopProgram program;                ///< decoded best decision (empty law for static problems)
+  SimulationResult flight;                ///< best decision re-flown at replay_ode tolerances
+  double objective = 0.0;                 ///< J without penalty, in the problem's own sign
   std::vector<double> terminal_residual;  ///< Ψ (equalities), then violated inequalities
   double wall_seconds = 0.0;
   /// "converged" when the re-flight succeeded and max |Ψ| ≤ feasibility_tolerance,
@@ -38,6 +38,13 @@ struct SwarmSolveOptions {
 
 /// Defaults from the problem (swarm_defaults, shooting_defaults).
 SwarmSolveOptions swarm_solve_defaults(const Problem& problem);
+
+/// The best personal best of each distinct control structure (spline
+/// degrees, burn count, bang-bang start levels and switch counts) the swarm
+/// holds at the end, best first, at most `count`: candidates to hand to
+/// collocation when the swarm's overall best has the wrong structure.
+std::vector<std::vector<double>> best_per_structure(const Problem& problem,
+                                                    const PsoSummary& swarm, int count);
 
 /// Runs the swarm on the direct-shooting fitness. Throws Error only for bad
 /// options or a problem without a shooting setup; numerical trouble is in status.
