@@ -9,6 +9,19 @@ namespace fieldguide {
 
 namespace {
 
+// End-point quantities of a flight assembled from legs.
+void finish(const Problem& problem, double t, const std::vector<double>& x, double lagrange,
+            SimulationResult& total) {
+  total.final_time = t;
+  total.final_state = x;
+  total.lagrange = lagrange;
+  total.objective = problem.mayer<double>(t, x, {}) + lagrange;
+  total.terminal.assign(problem.sizes().terminal, 0.0);
+  total.terminal_inequality.assign(problem.sizes().terminal_inequality, 0.0);
+  problem.terminal<double>(t, x, {}, total.terminal);
+  problem.terminal_inequality<double>(t, x, {}, total.terminal_inequality);
+}
+
 // Integrates in legs between disturbances, concatenating the legs' records
 // and accumulating the running cost.
 SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<const double> x0,
@@ -52,14 +65,7 @@ SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<co
     for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i)
       x[i] += d.relative[i] * x[i];
   }
-  total.final_time = t;
-  total.final_state = x;
-  total.lagrange = lagrange;
-  total.objective = problem.mayer<double>(t, x, {}) + lagrange;
-  total.terminal.assign(problem.sizes().terminal, 0.0);
-  total.terminal_inequality.assign(problem.sizes().terminal_inequality, 0.0);
-  problem.terminal<double>(t, x, {}, total.terminal);
-  problem.terminal_inequality<double>(t, x, {}, total.terminal_inequality);
+  finish(problem, t, x, lagrange, total);
   return total;
 }
 
@@ -135,14 +141,7 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
       break;
     }
   }
-  total.final_time = t;
-  total.final_state = x;
-  total.lagrange = lagrange;
-  total.objective = problem.mayer<double>(t, x, {}) + lagrange;
-  total.terminal.assign(problem.sizes().terminal, 0.0);
-  total.terminal_inequality.assign(problem.sizes().terminal_inequality, 0.0);
-  problem.terminal<double>(t, x, {}, total.terminal);
-  problem.terminal_inequality<double>(t, x, {}, total.terminal_inequality);
+  finish(problem, t, x, lagrange, total);
   if (free_tf && !total.stopped && total.ok()) {
     total.status = OdeStatus::StepLimit;
     total.message = "the predicted time-to-go never reached zero";

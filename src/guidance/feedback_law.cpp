@@ -115,20 +115,12 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
   law.model_.input_names = inputs;
   law.model_.response_names = responses;
   law.bind(problem);  // validates the names before the (long) fit
-  const Sites all = gather(field, law.input_state_, law.response_ctrl_, [](int) { return true; });
-  if (all.S.rows() == 0) throw Error("feedback law: the field has no successful extremal");
-
+  const std::function<bool(int)> use =
+      options.only_extremal ? options.only_extremal : [](int) { return true; };
+  const Sites sites = gather(field, law.input_state_, law.response_ctrl_, use);
+  if (sites.S.rows() == 0) throw Error("feedback law: the field has no successful extremal");
   const KrigingOptions ko = options.from_problem ? law_kriging_defaults(problem) : options.kriging;
-  if (options.only_extremal) {
-    const Sites part = gather(field, law.input_state_, law.response_ctrl_, options.only_extremal);
-    KrigingModel m = KrigingModel::fit(part.S, part.Y, ko, summary);
-    m.input_names = inputs;
-    m.response_names = responses;
-    law.model_ = std::move(m);
-    law.bind(problem);
-    return law;
-  }
-  KrigingModel m = KrigingModel::fit(all.S, all.Y, ko, summary);
+  KrigingModel m = KrigingModel::fit(sites.S, sites.Y, ko, summary);
   m.input_names = inputs;
   m.response_names = responses;
   law.model_ = std::move(m);
