@@ -178,3 +178,21 @@ TEST(Cli, NlpIterationLimitExitsWithCode1AndAHint) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("hint:"), std::string::npos) << r.err;
 }
+
+TEST(Cli, GuessFreePipelineFindsTheThreeBurnOptimum) {
+  // §3.5 from bounds alone: reduced swarms (3 × 100 × 40) hand their best
+  // particle per structure to collocation; the seed's truth is three burns,
+  // J = 0.3955 at t_f = 19.45 (Table 3.8).
+  const fs::path d = temp_dir("pipeline");
+  const CliRun r = run({"solve", "multiburn-transfer", "--method", "pso+gpm", "--restarts", "3",
+                        "--swarm", "100", "--iterations", "40", "--threads", "2", "--quiet",
+                        "--json", (d / "p.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(d / "p.json");
+  EXPECT_NEAR(j["objective"].get<double>(), 0.3955, 1e-4);
+  EXPECT_NEAR(j["final_time"].get<double>(), 19.45, 0.01);
+  const auto ends = j["phase_end"].get<std::vector<double>>();
+  ASSERT_EQ(ends.size(), 5u);
+  EXPECT_GT(ends[2] - ends[1], 0.5);  // the middle burn is flown: three burns
+  EXPECT_TRUE(j["verification"]["verified"].get<bool>());
+}
