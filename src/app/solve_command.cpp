@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
@@ -226,15 +227,6 @@ int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-// Converged beats not converged, verified by re-flight beats unverified; among
-// verified answers the lower cost wins, among unverified the smaller re-flight error.
-bool preferred(const CollocationSolution& a, const CollocationSolution& b) {
-  if (a.ok() != b.ok()) return a.ok();
-  if (a.verified != b.verified) return a.verified;
-  if (!a.verified) return a.verification_error < b.verification_error;
-  return a.objective < b.objective - 1e-9;
-}
-
 CollocationOptions collocation_options(const SolveArgs& a) {
   CollocationOptions o;
   o.nodes = a.nodes;
@@ -256,65 +248,39 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   if (a.method == "pso+gpm") {
     if (!a.guess.empty())
       throw Error("--guess and --method pso+gpm both give the start", "use one of them");
-    // Each swarm hands its flown answer (structure, switching times, controls,
-    // final time) to collocation; the best converged refinement wins.
-    SwarmSolveOptions sopt = swarm_options(a, problem, err);
-    for (int r = 0; r < a.restarts; ++r) {
-      sopt.swarm.seed = a.seed + r;
-      const SwarmSolution s = solve_by_swarm(problem, sopt);
-      print_swarm(problem, sopt, s, a.threads, out);
-      nlohmann::json row = restart_row(problem, sopt.swarm.seed, s);
-      // The swarm's best of each structure it holds (its overall best first):
-      // collocation refines each, so a structure the penalty ranked second
-      // (e.g. 3 burns while 2 burns led) still gets its chance.
-      const std::vector<std::vector<double>> picks =
-          best_per_structure(problem, s.swarm, std::max(1, a.structures));
-      for (std::size_t k = 0; k < picks.size(); ++k) {
-        OpenLoopProgram prog = decode_decision(problem, picks[k]);
-        SimulationOptions so;
-        so.ode = sopt.replay_ode;
-        const SimulationResult fl =
-            simulate(problem, prog.law, prog.phase_end, info.initial_state, {}, so);
-        nlohmann::json rk = row;
-        rk["structure"] = prog.structure;
-        if (!fl.ok()) {
-          rk["gpm_status"] = "not started: " + fl.message;
-          rows.push_back(rk);
-          continue;
-        }
-        if (!a.quiet)
-          err << "  collocation from swarm " << r + 1 << " (" << prog.structure << ")...\n";
-        CollocationSolution c = solve_gauss_collocation(problem, fl.trajectory, copt);
-        rk["gpm_status"] = to_string(c.nlp.status);
-        rk["gpm_objective"] = info.reported_objective_scale * c.objective;
-        rk["gpm_verified"] = c.verified;
-        rows.push_back(rk);
-        if (!best || preferred(c, *best)) {
-          best = std::move(c);
-          winner = "swarm seed " + std::to_string(sopt.swarm.seed) + ", " + prog.structure;
-          SolveArgs shown = a;
-          shown.seed = sopt.swarm.seed;
-          swarm = swarm_json(shown, problem, sopt, s);
-          swarm.erase("flight");
-          swarm["structure"]["handed_off"] = prog.structure;
-        }
-      }
+    GuessFreeOptions g;
+    g.swarm = swarm_options(a, problem, err);
+    g.swarm.swarm.seed = a.seed;
+    g.collocation = copt;
+    g.restarts = a.restarts;
+    g.structures = a.structures;
+    g.on_swarm = [&](int, const SwarmSolution& s) {
+      print_swarm(problem, g.swarm, s, a.threads, out);
+    };
+    if (!a.quiet)
+      g.on_collocation = [&err](const std::string& start) {
+        err << "  collocation from " << start << "...\n";
+      };
+    GuessFreeSolution gf = solve_guess_free(problem, g);
+    for (const GuessFreeCandidate& c : gf.candidates)
+      rows.push_back({{"start", c.start},
+                      {"seed", c.seed},
+                      {"structure", c.structure},
+                      {"swarm_objective", info.reported_objective_scale * c.swarm_objective},
+                      {"gpm_status", c.status},
+                      {"gpm_objective", info.reported_objective_scale * c.objective},
+                      {"gpm_verified", c.verified}});
+    winner = gf.start;
+    if (gf.swarm) {
+      SolveArgs shown = a;
+      SwarmSolveOptions won = g.swarm;
+      for (const GuessFreeCandidate& c : gf.candidates)
+        if (c.start == gf.start) shown.seed = won.swarm.seed = c.seed;
+      swarm = swarm_json(shown, problem, won, *gf.swarm);
+      swarm.erase("flight");
+      swarm["structure"]["handed_off"] = gf.handed_off;
     }
-    // Collocation's own naive start costs a fraction of a swarm and sometimes
-    // lands in a better basin (3.3): keep it as one more candidate.
-    if (!a.quiet) err << "  collocation from the naive start...\n";
-    CollocationSolution naive = solve_gauss_collocation(problem, std::nullopt, copt);
-    rows.push_back({{"start", "naive"},
-                    {"gpm_status", to_string(naive.nlp.status)},
-                    {"gpm_objective", info.reported_objective_scale * naive.objective},
-                    {"gpm_verified", naive.verified}});
-    if (!best || preferred(naive, *best)) {
-      best = std::move(naive);
-      winner = "naive";
-    }
-    if (!best)
-      throw Error("no swarm answer could be flown, so collocation had no start",
-                  "try another --seed, more --restarts or a larger --swarm");
+    best = std::move(gf.best);
   } else {
     std::optional<Trajectory> guess;
     if (!a.guess.empty())
@@ -358,8 +324,8 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
     j["swarm"] = swarm;
     j["structure"] = swarm["structure"];
     j["seed"] = swarm["seed"];
-    j["restarts"] = rows;
   }
+  if (a.method == "pso+gpm") j["restarts"] = rows;  // every collocation start and its outcome
   j["start"] = winner;
   out << "fieldguide solve " << problem.id() << " (Gauss pseudospectral collocation, IPOPT)\n"
       << "  status        " << to_string(sol.nlp.status) << " (" << sol.nlp.message << ") after "

@@ -1,0 +1,58 @@
+// The guess-free pipeline (seed chapter 3 → GPM): independent swarms find
+// near-optimal controls and structures from bounds alone; the best particle
+// of each distinct structure each swarm holds is flown and starts a Gauss
+// collocation solve; collocation's naive start is one more candidate. The
+// winner is a converged solution whose re-flight agrees, then the lowest cost.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
+
+namespace fieldguide {
+
+struct GuessFreeOptions {
+  SwarmSolveOptions swarm;  ///< seeds run from swarm.swarm.seed upwards
+  CollocationOptions collocation;
+  int restarts = 1;    ///< independent swarms
+  int structures = 3;  ///< distinct structures handed off per swarm
+  bool naive_candidate = true;
+  /// Called after each swarm (index, solution) and before each collocation
+  /// solve (description of the start): progress reports.
+  std::function<void(int, const SwarmSolution&)> on_swarm;
+  std::function<void(const std::string&)> on_collocation;
+};
+
+/// One collocation start and its outcome.
+struct GuessFreeCandidate {
+  std::string start;       ///< "swarm seed S, <structure>" or "naive"
+  std::uint64_t seed = 0;  ///< swarm seed (0 for the naive start)
+  std::string structure;   ///< the handed-off structure in words
+  double swarm_objective = 0.0;
+  std::string status;  ///< collocation status, or why it did not start
+  double objective = 0.0;
+  bool verified = false;
+};
+
+struct GuessFreeSolution {
+  CollocationSolution best;
+  std::string start;                   ///< which candidate won
+  std::optional<SwarmSolution> swarm;  ///< the winning swarm (empty if the naive start won)
+  std::string handed_off;              ///< the winning structure in words
+  std::vector<GuessFreeCandidate> candidates;
+};
+
+/// Converged beats not converged, verified by re-flight beats unverified;
+/// among verified answers the lower cost wins, among unverified the smaller
+/// re-flight error.
+bool preferred(const CollocationSolution& a, const CollocationSolution& b);
+
+/// Throws Error when no candidate could start (no swarm answer could be flown
+/// and the naive start is off).
+GuessFreeSolution solve_guess_free(const Problem& problem, const GuessFreeOptions& options);
+
+}  // namespace fieldguide
