@@ -16,6 +16,25 @@ GuessFreeSolution solve_guess_free(const Problem& problem, const GuessFreeOption
   std::optional<CollocationSolution> best;
   SwarmSolveOptions sopt = options.swarm;
   const std::uint64_t first_seed = sopt.swarm.seed;
+  // Solves one candidate start, records it, and keeps it if it is preferred.
+  auto consider = [&](GuessFreeCandidate c, const std::optional<Trajectory>& guess,
+                      const SwarmSolution* swarm) {
+    if (options.on_collocation) options.on_collocation(c.start);
+    CollocationSolution g = solve_gauss_collocation(problem, guess, options.collocation);
+    c.status = to_string(g.nlp.status);
+    c.objective = g.objective;
+    c.verified = g.verified;
+    out.candidates.push_back(c);
+    if (!best || preferred(g, *best)) {
+      best = std::move(g);
+      out.start = c.start;
+      out.handed_off = c.structure;
+      if (swarm)
+        out.swarm = *swarm;
+      else
+        out.swarm.reset();
+    }
+  };
   for (int r = 0; r < options.restarts; ++r) {
     sopt.swarm.seed = first_seed + r;
     SwarmSolution s = solve_by_swarm(problem, sopt);
@@ -39,37 +58,15 @@ GuessFreeSolution solve_guess_free(const Problem& problem, const GuessFreeOption
         out.candidates.push_back(c);
         continue;
       }
-      if (options.on_collocation) options.on_collocation(c.start);
-      CollocationSolution g = solve_gauss_collocation(problem, fl.trajectory, options.collocation);
-      c.status = to_string(g.nlp.status);
-      c.objective = g.objective;
-      c.verified = g.verified;
-      out.candidates.push_back(c);
-      if (!best || preferred(g, *best)) {
-        best = std::move(g);
-        out.start = c.start;
-        out.handed_off = c.structure;
-        out.swarm = s;
-      }
+      consider(c, fl.trajectory, &s);
     }
   }
   // Collocation's own naive start costs a fraction of a swarm and sometimes
   // lands in a better basin (3.3): one more candidate.
   if (options.naive_candidate) {
-    if (options.on_collocation) options.on_collocation("naive");
-    CollocationSolution g = solve_gauss_collocation(problem, std::nullopt, options.collocation);
     GuessFreeCandidate c;
     c.start = "naive";
-    c.status = to_string(g.nlp.status);
-    c.objective = g.objective;
-    c.verified = g.verified;
-    out.candidates.push_back(c);
-    if (!best || preferred(g, *best)) {
-      best = std::move(g);
-      out.start = "naive";
-      out.handed_off.clear();
-      out.swarm.reset();
-    }
+    consider(c, std::nullopt, nullptr);
   }
   if (!best)
     throw Error("no swarm answer could be flown, so collocation had no start",
