@@ -151,13 +151,7 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       const FeedbackLaw law = fit_validated_law(problem, f, o, candidates, &sum, &val);
       write_file_atomic(a->out, law.to_json());
       const KrigingModel& m = law.model();
-      KrigingModel::Workspace ws = m.workspace();
-      std::vector<double> x(m.dims(), 0.0), y(m.responses());
-      const int reps = 5000;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int r = 0; r < reps; ++r) m.predict(x, y, ws);
-      const double t_pred =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
+      const double t_pred = predict_seconds(m, std::vector<double>(m.dims(), 0.0));
       out << "fieldguide fit-law " << f.problem << ": p = " << m.sites() << " sites ("
           << sum.merged_sites << " merged), d = " << m.regression() << ", k = " << m.trend_terms()
           << ", nu = " << m.responses() << ", " << to_string(m.correlation()) << "\n  theta ";

@@ -101,15 +101,9 @@ void add_fit_command(CLI::App& app, Action& action) {
       model.input_names.assign(t.columns.begin(), t.columns.begin() + n);
       model.response_names.assign(t.columns.begin() + n, t.columns.end());
       write_file_atomic(a->out, model.to_json());
-      // Single-point prediction time (median of repeated calls, no allocation).
-      KrigingModel::Workspace ws = model.workspace();
-      std::vector<double> x(n), y(model.responses());
+      std::vector<double> x(n);
       for (int k = 0; k < n; ++k) x[k] = S.col(k).mean();
-      const int reps = 2000;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int r = 0; r < reps; ++r) model.predict(x, y, ws);
-      const double t_pred =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
+      const double t_pred = predict_seconds(model, x);
       out << "fieldguide fit " << a->data << ": " << m << " sites, " << n << " inputs, "
           << model.responses() << " responses\n"
           << "  trend degree " << o.regression << ", correlation " << to_string(o.correlation)

@@ -1,5 +1,6 @@
 #include "output.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -33,6 +34,14 @@ nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r
                      {"rejected", r.stats.rejected},
                      {"evaluations", r.stats.evaluations}};
   return j;
+}
+
+double predict_seconds(const KrigingModel& model, std::span<const double> x, int reps) {
+  KrigingModel::Workspace ws = model.workspace();
+  std::vector<double> y(model.responses());
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r) model.predict(x, y, ws);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
 }
 
 std::string read_text_file(const std::string& path) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fieldguide/core/io.hpp"
+#include "fieldguide/surrogate/kriging.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide::app {
@@ -16,6 +17,9 @@ nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r
 void write_json(const std::string& path, const nlohmann::json& j);
 /// A whole file as text; throws Error naming the path when it cannot be read.
 std::string read_text_file(const std::string& path);
+/// Mean wall time of one allocation-free model.predict at x over `reps` calls
+/// (the seed's t_pred).
+double predict_seconds(const KrigingModel& model, std::span<const double> x, int reps = 2000);
 /// Max |Ψ_i|.
 double max_abs(const std::vector<double>& v);
 
