@@ -56,6 +56,14 @@ struct BallisticPursuit {
     dx[2] = se * cos(u[1]);
     dx[3] = se * sin(u[1]);
   }
+  /// Saddle point of H = λᵀf: P heads against (λ_xP, λ_yP), E along (λ_xE, λ_yE).
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[1], -lam[0]);
+    u[1] = atan2(lam[3], lam[2]);
+  }
   /// The game's value: capture time (P minimizes).
   template <typename T>
   T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
@@ -68,10 +76,77 @@ struct BallisticPursuit {
   }
 };
 
+/// The semi-direct (semi-DCNLP) form of the same game, Eqs. (5.47)–(5.52):
+/// the pursuer's optimal response is built in through its necessary
+/// conditions (its control w_P = atan μ from the costate ratio μ = λ_yP/λ_xP,
+/// which becomes a state), and the NLP maximizes t_f over the evader's
+/// control only. μ(0) is free: it is the static parameter μ0 and the state
+/// carries s = μ − μ0, so that every state starts at a fixed value.
+struct BallisticPursuitSemiDirect {
+  static constexpr int kStates = 5;  // x_P, y_P, s, x_E, y_E
+  static constexpr int kControls = 1;
+  static constexpr int kParameters = 1;
+  static constexpr int kTerminal = 2;
+
+  fieldguide::ProblemInfo info() const {
+    using std::numbers::pi;
+    fieldguide::ProblemInfo i;
+    i.id = "ballistic-pursuit-semidirect";
+    i.title = "Ballistic pursuit-evasion game, semi-direct form: max t_f over w_E (§5.5)";
+    i.source = "dissertation §5.5, Eqs. (5.47)-(5.52)";
+    i.state_names = {"x_P", "y_P", "mu_minus_mu0", "x_E", "y_E"};
+    i.control_names = {"w_E"};
+    i.parameter_names = {"mu0"};
+    i.terminal_names = {"x_P - x_E", "y_P - y_E"};
+    i.phases = {{"engagement", {0.05, 10.0}, {{-pi, pi}}, {}}};
+    i.initial_state = {0.0, 0.0, 0.0, 1.0, 0.0};
+    i.parameter_bounds = {{-10.0, 10.0}};
+    i.collocation_nodes = 30;
+    i.reported_objective_scale = -1.0;  // the value is t_f = −J
+    i.notes = {"[R] pursuer's x-costate normalized to 1 (source's sign convention)"};
+    return i;
+  }
+
+  /// w_P = atan(μ) with μ = s + μ0.
+  template <typename T>
+  static T pursuer_angle(std::span<const T> x, std::span<const T> p) {
+    using namespace fieldguide::math;
+    return atan(x[2] + p[0]);
+  }
+
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T> p,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    const T sp = sqrt(kPursuerSpeed * kPursuerSpeed - 2.0 * kGravity * x[1]);
+    const T se = sqrt(kEvaderSpeed * kEvaderSpeed - 2.0 * kGravity * x[4]);
+    const T mu = x[2] + p[0];
+    const T wp = atan(mu);
+    dx[0] = sp * cos(wp);
+    dx[1] = sp * sin(wp);
+    dx[2] = kGravity / sp * (cos(wp) + mu * sin(wp));
+    dx[3] = se * cos(u[0]);
+    dx[4] = se * sin(u[0]);
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return -tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - xf[3];
+    psi[1] = xf[1] - xf[4];
+  }
+};
+
 }  // namespace
 
 fieldguide::Problem make_ballistic_pursuit() {
   return fieldguide::Problem{BallisticPursuit{}};
+}
+
+fieldguide::Problem make_ballistic_pursuit_semidirect() {
+  return fieldguide::Problem{BallisticPursuitSemiDirect{}};
 }
 
 }  // namespace seed

@@ -65,6 +65,14 @@ struct MaxEnergyOrbit {
     dx[2] = vt * vt / r - 1.0 / (r * r) + kGamma * sin(u[0]);
     dx[3] = -vr * vt / r + kGamma * cos(u[0]);
   }
+  /// Minimum principle: H is smallest with the thrust opposite to (λ_vr, λ_vt),
+  /// sin β = −λ_vr/|λ_v|, cos β = −λ_vt/|λ_v| (problems.md §3.2, COV benchmark).
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[2], -lam[3]);
+  }
   /// J = −(½(v_r² + v_t²) − 1/r): minimizing it maximizes the energy.
   template <typename T>
   T mayer(const T&, std::span<const T> xf, std::span<const T>) const {

@@ -28,9 +28,16 @@ struct OrbitTransfer {
     i.state_names = {"r", "u", "v"};
     i.control_names = {"alpha"};
     i.terminal_names = {"r - r_f", "u", "v - sqrt(mu/r)"};
-    i.phases = {{"transfer", {0.0, 10.0}, {{-pi, pi}}, {}}};
+    // The thrust turns from outward (≈ 25°) through inward to ≈ 310°: bounds
+    // [0, 2π] keep that one smooth arc (with ±π it would jump by 2π, which
+    // neither a collocation polynomial nor a kriging model can follow).
+    i.phases = {{"transfer", {0.0, 10.0}, {{0.0, 2 * pi}}, {}}};
     i.initial_state = {1.0, 0.0, 1.0};
     i.autonomous = false;
+    // The thrust turns fast mid-transfer: 4 segments × 20 nodes agree with
+    // indirect shooting on t_f to 1e-9, one 60-node polynomial only to 1e-5.
+    i.collocation_nodes = 20;
+    i.collocation_segments = 4;
     i.field.extremals = 21;
     i.field.box = {{1.0, 1.1}};
     i.field.box_names = {"r0"};
@@ -61,6 +68,14 @@ struct OrbitTransfer {
     dx[0] = ur;
     dx[1] = v * v / r - 1.0 / (r * r) + accel * sin(u[0]);
     dx[2] = -ur * v / r + accel * cos(u[0]);
+  }
+  /// Thrust opposite to (λ_u, λ_v): Eqs. (5.15)–(5.17), as an angle in [0, 2π).
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[1], -lam[2]);
+    if (fieldguide::value_of(u[0]) < 0.0) u[0] += 2 * std::numbers::pi;
   }
   template <typename T>
   T mayer(const T& tf, std::span<const T>, std::span<const T>) const {

@@ -68,6 +68,16 @@ struct OrbitalPursuit {
       dx[4 * k + 3] = v / r;
     }
   }
+  /// Saddle point of H = λᵀf: P steers against its (λ_u, λ_v) to minimize H,
+  /// E along its own to maximize it (Eqs. 5.71–5.72 with the costate sign of
+  /// H = L + λᵀf, i.e. the source's costates negated).
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[1], -lam[2]);
+    u[1] = atan2(lam[5], lam[6]);
+  }
   template <typename T>
   T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
     return tf;

@@ -19,6 +19,7 @@ std::vector<Entry> seed_problems() {
       make_orbit_transfer,
       make_hcv_no_fly,
       make_ballistic_pursuit,
+      make_ballistic_pursuit_semidirect,
       make_orbital_pursuit,
       [] { return make_aotv(); }};
   std::vector<Entry> entries;

@@ -59,6 +59,9 @@ fieldguide::Problem make_orbit_insertion();
 fieldguide::Problem make_orbit_transfer();
 fieldguide::Problem make_hcv_no_fly();
 fieldguide::Problem make_ballistic_pursuit();
+/// §5.5 in the semi-direct form (states x_P, y_P, μ − μ0, x_E, y_E; control
+/// w_E; parameter μ0; the pursuer flies w_P = atan μ).
+fieldguide::Problem make_ballistic_pursuit_semidirect();
 fieldguide::Problem make_orbital_pursuit();
 fieldguide::Problem make_aotv(AotvOptions options = {});
 

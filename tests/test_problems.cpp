@@ -30,8 +30,8 @@ TEST(SeedProblems, RegistryHasEveryProblemOnce) {
   const std::vector<std::string> ids = {"ackley",       "ackley-constrained", "max-energy-orbit",
                                         "solar-sail",   "b727-climb",         "multiburn-transfer",
                                         "two-link-arm", "orbit-insertion",    "orbit-transfer",
-                                        "hcv-no-fly",   "ballistic-pursuit",  "orbital-pursuit",
-                                        "aotv"};
+                                        "hcv-no-fly",   "ballistic-pursuit",  "ballistic-pursuit-semidirect",
+                                        "orbital-pursuit", "aotv"};
   const auto entries = seed::seed_problems();
   ASSERT_EQ(entries.size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {

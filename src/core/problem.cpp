@@ -87,6 +87,7 @@ void Problem::finish() {
   sizes_ = impl_->sizes();
   has_lagrange_ = impl_->has_lagrange();
   has_mayer_ = impl_->has_mayer();
+  has_optimal_control_ = impl_->has_optimal_control();
   fill_default_names(info_, sizes_);
   validate(info_, sizes_);
   if (!impl_->has_initial_state_map() && !info_.field.box.empty() &&

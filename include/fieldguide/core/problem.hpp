@@ -19,6 +19,11 @@
 //     template <class T> void path(int phase, const T& t, std::span<const T> x,
 //                                  std::span<const T> u, std::span<const T> p,
 //                                  std::span<T> c) const;                              // C ≤ 0
+//     // the minimum principle's control u*(t, x, λ) = argmin_u H (each player of a
+//     // game minimizes or maximizes H as its role says); indirect methods need it:
+//     template <class T> void optimal_control(int phase, const T& t, std::span<const T> x,
+//                                             std::span<const T> lambda,
+//                                             std::span<const T> p, std::span<T> u) const;
 //     // initial state from a point of the uncertainty box (when the box is not
 //     // simply over the states, e.g. a de-orbit impulse that sets the entry state):
 //     std::vector<double> initial_state_from(std::span<const double> sample) const;
@@ -94,6 +99,8 @@ class ProblemFunctions {
   virtual void terminal(const T& tf, In<T> xf, In<T> p, Out<T> psi) const = 0;
   virtual void terminal_inequality(const T& tf, In<T> xf, In<T> p, Out<T> g) const = 0;
   virtual void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const = 0;
+  virtual void optimal_control(int phase, const T& t, In<T> x, In<T> lambda, In<T> p,
+                               Out<T> u) const = 0;
 };
 
 class ProblemConcept : public ProblemFunctions<double>,
@@ -105,6 +112,7 @@ class ProblemConcept : public ProblemFunctions<double>,
   virtual bool has_lagrange() const = 0;
   virtual bool has_mayer() const = 0;
   virtual bool has_initial_state_map() const = 0;
+  virtual bool has_optimal_control() const = 0;
   virtual std::vector<double> initial_state_from(std::span<const double> sample) const = 0;
 };
 
@@ -134,6 +142,11 @@ class ProblemModel final : public ProblemConcept {
   bool has_initial_state_map() const override {
     return requires(const P& q, In<double> v) {
       q.initial_state_from(v);
+    };
+  }
+  bool has_optimal_control() const override {
+    return requires(const P& q, In<double> v, Out<double> o) {
+      q.optimal_control(0, 0.0, v, v, v, o);
     };
   }
   std::vector<double> initial_state_from(std::span<const double> sample) const override {
@@ -173,6 +186,11 @@ class ProblemModel final : public ProblemConcept {
   }                                                                                           \
   void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const override {      \
     if constexpr (requires { p_.path(phase, t, x, u, p, c); }) p_.path(phase, t, x, u, p, c); \
+  }                                                                                           \
+  void optimal_control(int phase, const T& t, In<T> x, In<T> lambda, In<T> p, Out<T> u)       \
+      const override {                                                                        \
+    if constexpr (requires { p_.optimal_control(phase, t, x, lambda, p, u); })                \
+      p_.optimal_control(phase, t, x, lambda, p, u);                                          \
   }
   FIELDGUIDE_FORWARD(double)
   FIELDGUIDE_FORWARD(Dual1)
@@ -211,6 +229,8 @@ class Problem {
   bool has_lagrange() const { return has_lagrange_; }
   bool has_mayer() const { return has_mayer_; }
   bool is_static() const { return sizes_.states == 0; }
+  /// True when the definition states u*(t, x, λ) (needed by indirect methods).
+  bool has_optimal_control() const { return has_optimal_control_; }
 
   /// Initial state for a point of the uncertainty box info().field.box
   /// (the identity when the box is over the states). Throws Error on a size mismatch.
@@ -242,6 +262,11 @@ class Problem {
   template <typename T>
   void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const {
     fns<T>().path(phase, t, x, u, p, c);
+  }
+  /// u*(t, x, λ) from the minimum principle; only when has_optimal_control().
+  template <typename T>
+  void optimal_control(int phase, const T& t, In<T> x, In<T> lambda, In<T> p, Out<T> u) const {
+    fns<T>().optimal_control(phase, t, x, lambda, p, u);
   }
 
   /// Length of z for a node function: 1 + n_x + n_u + n_p.
@@ -288,6 +313,7 @@ class Problem {
   ProblemSizes sizes_;
   bool has_lagrange_ = false;
   bool has_mayer_ = false;
+  bool has_optimal_control_ = false;
 };
 
 /// Throws Error if info is inconsistent with sizes (the message names the field).

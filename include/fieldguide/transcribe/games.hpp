@@ -1,0 +1,29 @@
+// Two-player zero-sum games (pursuit–evasion): the player roles live in
+// ProblemInfo (control_player, state_player; player 0 minimizes the Mayer
+// cost, player 1 maximizes it). Open-loop saddle points come from
+// solve_indirect (each player's optimal_control extremizes the common
+// Hamiltonian) or from a semi-direct problem on collocation (§5.5).
+//
+// A saddle point is checked here by a second, independent method: with the
+// other player's open-loop program frozen, one player's best response is an
+// ordinary optimal control problem that collocation solves; at a saddle point
+// its optimum equals the game's value.
+#pragma once
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/core/trajectory.hpp"
+
+namespace fieldguide {
+
+/// The optimal control problem of `player` (0 = minimizer, 1 = maximizer,
+/// whose cost is negated so that every solver minimizes) against the other
+/// player's controls frozen to `program`'s control history (linear
+/// interpolation in t; held constant past its end). Throws Error if the
+/// problem is not a game or the program's controls do not match.
+Problem best_response_problem(const Problem& game, int player, const Trajectory& program);
+
+/// `solution` with only `player`'s controls (and no costates): the guess for
+/// its best_response_problem.
+Trajectory player_trajectory(const Problem& game, int player, const Trajectory& solution);
+
+}  // namespace fieldguide

@@ -1,0 +1,86 @@
+// Indirect shooting: the two-point boundary-value problem of the minimum
+// principle, solved by shooting on the unknown initial costates, terminal
+// multipliers ν and (when free) the final time.
+//
+// The user writes only what a direct method needs plus u*(t, x, λ)
+// (Problem::optimal_control). The costate equations λ' = −∂H/∂x with
+// H = L + λᵀf, the transversality conditions λ(t_f) = ∂Φ/∂x + νᵀ∂Ψ/∂x and,
+// for a free final time, H(t_f) + ∂Φ/∂t_f + νᵀ∂Ψ/∂t_f = 0 are derived here by
+// forward-mode dual numbers from the same templated functions — no
+// hand-written costate equations to get wrong (Bryson & Ho, ch. 2 and 9).
+//
+// Games use the same conditions: each player's optimal_control minimizes or
+// maximizes the common Hamiltonian, and the value is the Mayer cost
+// (Isaacs; the saddle-point conditions of dissertation §5.6).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/core/trajectory.hpp"
+#include "fieldguide/numerics/ode.hpp"
+#include "fieldguide/numerics/root_finding.hpp"
+
+namespace fieldguide {
+
+/// Starting values for the shooting unknowns.
+struct IndirectGuess {
+  std::vector<double> costate;      ///< λ(t0), one per state (empty: zeros)
+  std::vector<double> multipliers;  ///< ν, one per terminal constraint (empty: zeros)
+  double final_time = 0.0;          ///< free t_f (≤ t0: the middle of its bounds)
+  /// For multiple shooting: states and costates at the interior nodes are read
+  /// from this trajectory when it has costates; otherwise they are integrated
+  /// from the guess.
+  std::optional<Trajectory> trajectory;
+};
+
+struct IndirectOptions {
+  std::vector<double> initial_state;  ///< default: the problem's nominal x0
+  /// Tight tolerances: the shooting Jacobian is taken by central differences
+  /// and must not be swamped by integration error.
+  OdeOptions ode{1e-12, 1e-12};
+  RootOptions root;
+  /// Shooting segments over [t0, t_f] (1 = simple shooting). More segments
+  /// tame sensitive problems: the unknowns then include states and costates
+  /// at the interior nodes, with continuity conditions.
+  int segments = 1;
+  int output_points = 201;  ///< equally spaced samples in the solution trajectory
+  void validate(const Problem& problem) const;  ///< throws Error naming the option
+};
+
+struct IndirectSolution {
+  RootSummary root;  ///< status, residual norm, iterations, evaluations, all unknowns
+  int unknowns = 0;
+  std::vector<double> costate;      ///< λ(t0)
+  std::vector<double> multipliers;  ///< ν
+  double final_time = 0.0;
+  double objective = 0.0;                 ///< Mayer + Lagrange cost of the extremal
+  std::vector<double> terminal_residual;  ///< Ψ at t_f
+  /// max |H(t) − H(t0)| along the extremal for an autonomous problem (H is
+  /// constant there: a check independent of the boundary conditions); −1 otherwise.
+  double hamiltonian_drift = -1.0;
+  Trajectory trajectory;  ///< states, controls u*, costates
+  double wall_seconds = 0.0;
+  bool ok() const { return root.ok(); }
+};
+
+/// Solves the TPBVP of `problem` from `guess`. Throws Error when the problem
+/// cannot be treated (no optimal_control, several phases, static parameters)
+/// or the options are bad; a numerical failure is reported in root.status.
+IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
+                                const IndirectOptions& options = {});
+
+/// Shooting unknowns from a trajectory with costates (a collocation
+/// solution): λ(t0), t_f and ν from the least-squares fit of the
+/// transversality condition to λ(t_f).
+IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution);
+
+/// The Hamiltonian H = L + λᵀf at one point, with u = u*(t, x, λ).
+double hamiltonian(const Problem& problem, double t, std::span<const double> x,
+                   std::span<const double> lambda);
+/// λ' = −∂H/∂x at one point, with u = u*(t, x, λ) (what the shooting integrates).
+std::vector<double> costate_derivative(const Problem& problem, double t, std::span<const double> x,
+                                       std::span<const double> lambda);
+
+}  // namespace fieldguide

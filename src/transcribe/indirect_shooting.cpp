@@ -1,0 +1,333 @@
+#include "fieldguide/transcribe/indirect_shooting.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/numerics/derivatives.hpp"
+
+namespace fieldguide {
+
+void IndirectOptions::validate(const Problem& problem) const {
+  const auto& sz = problem.sizes();
+  const auto& info = problem.info();
+  if (!problem.has_optimal_control())
+    throw Error("indirect: problem '" + info.id + "' does not define optimal_control(t, x, λ)",
+                "add the minimum principle's control law to the problem, or use --method gpm");
+  if (info.phases.size() != 1)
+    throw Error("indirect: problem '" + info.id + "' has " + std::to_string(info.phases.size()) +
+                    " phases; indirect shooting here handles one phase",
+                "use --method gpm for multi-phase problems");
+  if (sz.parameters > 0 || sz.terminal_inequality > 0)
+    throw Error("indirect: problem '" + info.id +
+                    "' has static parameters or terminal inequalities, which indirect shooting "
+                    "does not treat",
+                "use --method gpm");
+  if (!initial_state.empty() && static_cast<int>(initial_state.size()) != sz.states)
+    throw Error("indirect: initial_state has " + std::to_string(initial_state.size()) +
+                " entries, '" + info.id + "' has " + std::to_string(sz.states) + " states");
+  if (segments < 1) throw Error("indirect: segments must be >= 1");
+  if (output_points < 2) throw Error("indirect: output_points must be >= 2");
+  root.validate();
+}
+
+namespace {
+
+/// The augmented system y = [x, λ] (and ∫L when y has one more entry) of one problem.
+class Extremal {
+ public:
+  explicit Extremal(const Problem& p)
+      : pb_(p),
+        nx_(p.sizes().states),
+        nu_(p.sizes().controls),
+        u_(nu_),
+        xd_(nx_),
+        ud_(nu_),
+        fd_(nx_) {}
+
+  int states() const { return nx_; }
+
+  void control(double t, std::span<const double> x, std::span<const double> lam,
+               std::span<double> u) const {
+    pb_.optimal_control<double>(0, t, x, lam, {}, u);
+  }
+
+  void rhs(double t, std::span<const double> y, std::span<double> dy) {
+    const auto x = y.first(nx_), lam = y.subspan(nx_, nx_);
+    control(t, x, lam, u_);
+    pb_.dynamics<double>(0, t, x, u_, {}, dy.first(nx_));
+    if (static_cast<int>(y.size()) > 2 * nx_) dy[2 * nx_] = pb_.lagrange<double>(0, t, x, u_, {});
+    // λ' = −∂H/∂x at fixed u (the minimizing u makes ∂H/∂u·∂u/∂x vanish).
+    for (int i = 0; i < nu_; ++i) ud_[i] = Dual1(u_[i]);
+    const Dual1 td(t);
+    for (int c0 = 0; c0 < nx_; c0 += kDualChunk) {
+      const int c1 = std::min(nx_, c0 + kDualChunk);
+      for (int i = 0; i < nx_; ++i)
+        xd_[i] = (i >= c0 && i < c1) ? Dual1::variable(x[i], i - c0) : Dual1(x[i]);
+      pb_.dynamics<Dual1>(0, td, xd_, ud_, {}, fd_);
+      Dual1 h = pb_.lagrange<Dual1>(0, td, xd_, ud_, {});
+      for (int i = 0; i < nx_; ++i) h += lam[i] * fd_[i];
+      for (int j = c0; j < c1; ++j) dy[nx_ + j] = -h.d[j - c0];
+    }
+  }
+
+  double hamiltonian(double t, std::span<const double> x, std::span<const double> lam) {
+    control(t, x, lam, u_);
+    std::vector<double> f(nx_);
+    pb_.dynamics<double>(0, t, x, u_, {}, f);
+    double h = pb_.lagrange<double>(0, t, x, u_, {});
+    for (int i = 0; i < nx_; ++i) h += lam[i] * f[i];
+    return h;
+  }
+
+ private:
+  const Problem& pb_;
+  int nx_, nu_;
+  std::vector<double> u_;
+  std::vector<Dual1> xd_, ud_, fd_;
+};
+
+/// Layout of the unknowns z = [λ0 | ν | t_f (if free) | y_1 .. y_{K−1}].
+struct Layout {
+  int nx = 0, nq = 0, segments = 1;
+  bool free_tf = false;
+  int tf_index() const { return nx + nq; }
+  int node_index(int k) const { return nx + nq + (free_tf ? 1 : 0) + 2 * nx * (k - 1); }
+  int size() const { return node_index(segments); }
+};
+
+}  // namespace
+
+double hamiltonian(const Problem& problem, double t, std::span<const double> x,
+                   std::span<const double> lambda) {
+  Extremal e(problem);
+  return e.hamiltonian(t, x, lambda);
+}
+
+std::vector<double> costate_derivative(const Problem& problem, double t, std::span<const double> x,
+                                       std::span<const double> lambda) {
+  const int nx = problem.sizes().states;
+  if (static_cast<int>(x.size()) != nx || static_cast<int>(lambda.size()) != nx)
+    throw Error("costate_derivative: x and lambda need " + std::to_string(nx) + " entries");
+  Extremal e(problem);
+  std::vector<double> y(x.begin(), x.end()), dy(2 * nx);
+  y.insert(y.end(), lambda.begin(), lambda.end());
+  e.rhs(t, y, dy);
+  return {dy.begin() + nx, dy.end()};
+}
+
+IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
+                                const IndirectOptions& options) {
+  options.validate(problem);
+  const auto start = std::chrono::steady_clock::now();
+  const auto& info = problem.info();
+  const auto& sz = problem.sizes();
+  Layout L{sz.states, sz.terminal, options.segments, !info.phases[0].duration.is_fixed()};
+  const int nx = L.nx, nq = L.nq, K = L.segments;
+  const double t0 = info.initial_time;
+  const std::vector<double> x0 =
+      options.initial_state.empty() ? info.initial_state : options.initial_state;
+  const Interval dur = info.phases[0].duration;
+  const double fixed_tf = t0 + dur.lower;
+
+  if (!guess.costate.empty() && static_cast<int>(guess.costate.size()) != nx)
+    throw Error("indirect: guess has " + std::to_string(guess.costate.size()) +
+                " costates, the problem has " + std::to_string(nx) + " states");
+  if (!guess.multipliers.empty() && static_cast<int>(guess.multipliers.size()) != nq)
+    throw Error("indirect: guess has " + std::to_string(guess.multipliers.size()) +
+                " multipliers, the problem has " + std::to_string(nq) + " terminal constraints");
+
+  Extremal ex(problem);
+  auto rhs = [&ex](double t, std::span<const double> y, std::span<double> dy) { ex.rhs(t, y, dy); };
+  auto final_time_of = [&](std::span<const double> z) {
+    return L.free_tf ? z[L.tf_index()] : fixed_tf;
+  };
+  auto node_time = [&](double tf, int k) { return t0 + (tf - t0) * k / K; };
+  auto start_of = [&](std::span<const double> z, int k) {
+    std::vector<double> y(2 * nx);
+    if (k == 0) {
+      std::copy(x0.begin(), x0.end(), y.begin());
+      std::copy(z.begin(), z.begin() + nx, y.begin() + nx);
+    } else {
+      const auto s = z.subspan(L.node_index(k), 2 * nx);
+      std::copy(s.begin(), s.end(), y.begin());
+    }
+    return y;
+  };
+
+  // The residual: continuity at the interior nodes, Ψ, transversality, H(t_f).
+  auto residual = [&](std::span<const double> z, std::span<double> r) {
+    const double tf = final_time_of(z);
+    if (!std::isfinite(tf) || tf <= t0) return false;
+    std::vector<double> yf;
+    int row = 0;
+    for (int k = 0; k < K; ++k) {
+      const auto y0 = start_of(z, k);
+      auto res = integrate_dopri5<double>(rhs, node_time(tf, k), node_time(tf, k + 1),
+                                          std::span<const double>(y0), options.ode);
+      if (!res.ok()) return false;
+      if (k + 1 < K) {
+        const auto next = z.subspan(L.node_index(k + 1), 2 * nx);
+        for (int i = 0; i < 2 * nx; ++i) r[row++] = res.x[i] - next[i];
+      } else {
+        yf = std::move(res.x);
+      }
+    }
+    const auto xf = std::span<const double>(yf).first(nx);
+    const auto lf = std::span<const double>(yf).subspan(nx, nx);
+    std::vector<double> ze(1 + nx);
+    ze[0] = tf;
+    std::copy(xf.begin(), xf.end(), ze.begin() + 1);
+    std::vector<double> psi(nq);
+    problem.terminal<double>(tf, xf, {}, psi);
+    for (int i = 0; i < nq; ++i) r[row++] = psi[i];
+    const Eigen::MatrixXd dphi = endpoint_jacobian(problem, EndpointFunction::Mayer, ze);
+    Eigen::MatrixXd dpsi = nq ? endpoint_jacobian(problem, EndpointFunction::Terminal, ze)
+                              : Eigen::MatrixXd::Zero(0, 1 + nx);
+    const Eigen::Map<const Eigen::VectorXd> nu(z.data() + nx, nq);
+    const Eigen::VectorXd target = dphi.row(0).transpose() + dpsi.transpose() * nu;
+    for (int i = 0; i < nx; ++i) r[row++] = lf[i] - target[1 + i];
+    if (L.free_tf) r[row++] = ex.hamiltonian(tf, xf, lf) + target[0];
+    return true;
+  };
+
+  // Starting point.
+  std::vector<double> z(L.size(), 0.0);
+  if (!guess.costate.empty()) std::copy(guess.costate.begin(), guess.costate.end(), z.begin());
+  if (!guess.multipliers.empty())
+    std::copy(guess.multipliers.begin(), guess.multipliers.end(), z.begin() + nx);
+  if (L.free_tf)
+    z[L.tf_index()] =
+        guess.final_time > t0
+            ? guess.final_time
+            : t0 + 0.5 * (dur.lower + (std::isfinite(dur.upper) ? dur.upper : dur.lower + 1));
+  if (K > 1) {
+    const double tf = final_time_of(z);
+    const bool from_trajectory = guess.trajectory && guess.trajectory->has_costates() &&
+                                 guess.trajectory->num_states() == nx;
+    std::vector<double> y = start_of(z, 0);
+    for (int k = 1; k < K; ++k) {
+      const double tk = node_time(tf, k);
+      if (from_trajectory) {
+        const Trajectory& tr = *guess.trajectory;
+        // nearest sample's costate, the interpolated state
+        std::size_t best = 0;
+        for (std::size_t i = 0; i < tr.size(); ++i)
+          if (std::abs(tr.time(i) - tk) < std::abs(tr.time(best) - tk)) best = i;
+        const auto xs = tr.state_at(tk);
+        const auto ls = tr.costate(best);
+        std::copy(xs.begin(), xs.end(), z.begin() + L.node_index(k));
+        std::copy(ls.begin(), ls.end(), z.begin() + L.node_index(k) + nx);
+      } else {
+        auto res = integrate_dopri5<double>(rhs, node_time(tf, k - 1), tk,
+                                            std::span<const double>(y), options.ode);
+        y = res.x;
+        std::copy(y.begin(), y.end(), z.begin() + L.node_index(k));
+      }
+    }
+  }
+
+  IndirectSolution sol;
+  sol.unknowns = L.size();
+  sol.root = solve_nonlinear(residual, z, L.size(), options.root);
+  const std::span<const double> zs(sol.root.z);
+  sol.costate.assign(zs.begin(), zs.begin() + nx);
+  sol.multipliers.assign(zs.begin() + nx, zs.begin() + nx + nq);
+  sol.final_time = final_time_of(zs);
+
+  // The extremal itself: each segment flown from its node, sampled evenly,
+  // with the running cost integrated alongside.
+  std::vector<std::string> names = info.state_names;
+  sol.trajectory = Trajectory(info.state_names, info.control_names, true);
+  const double tf = sol.final_time;
+  double lagrange = 0.0, h0 = 0.0;
+  std::vector<double> u(sz.controls), xfinal(x0);
+  bool first = true;
+  if (std::isfinite(tf) && tf > t0) {
+    int next_sample = 0;
+    const int npts = options.output_points;
+    auto sample_time = [&](int i) { return t0 + (tf - t0) * i / (npts - 1); };
+    for (int k = 0; k < K; ++k) {
+      std::vector<double> y = start_of(zs, k);
+      y.push_back(0.0);
+      const double ta = node_time(tf, k), tb = node_time(tf, k + 1);
+      std::vector<double> buf(2 * nx + 1);
+      auto record = [&](double t, std::span<const double> yy) {
+        const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
+        ex.control(t, x, lam, u);
+        sol.trajectory.append(0, t, x, u, lam);
+        const double h = ex.hamiltonian(t, x, lam);
+        if (first) h0 = h, first = false;
+        if (info.autonomous)
+          sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0));
+      };
+      auto observer = [&](const DenseStep<double>& st) {
+        while (next_sample < npts && sample_time(next_sample) <= st.t1() + 1e-14 * (1 + tf)) {
+          const double ts = std::min(sample_time(next_sample), st.t1());
+          if (ts >= st.t0) {
+            st.evaluate(ts, buf);
+            record(ts, buf);
+          }
+          ++next_sample;
+        }
+      };
+      if (k == 0) {
+        record(ta, y);
+        next_sample = 1;
+      }
+      auto res =
+          integrate_dopri5<double>(rhs, ta, tb, std::span<const double>(y), options.ode, observer);
+      if (!res.ok()) break;
+      lagrange += res.x[2 * nx];
+      if (k + 1 == K) {
+        xfinal.assign(res.x.begin(), res.x.begin() + nx);
+        while (next_sample < npts) {  // a last sample lost to rounding
+          record(tb, res.x);
+          ++next_sample;
+        }
+      }
+    }
+  }
+  sol.terminal_residual.assign(nq, 0.0);
+  problem.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
+  sol.objective = problem.mayer<double>(tf, xfinal, {}) + lagrange;
+  if (!info.autonomous) sol.hamiltonian_drift = -1.0;
+  sol.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return sol;
+}
+
+IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution) {
+  if (!solution.has_costates() || solution.empty())
+    throw Error("indirect guess: the trajectory has no costates",
+                "use a collocation solution (it estimates costates from the multipliers)");
+  const int nx = problem.sizes().states, nq = problem.sizes().terminal;
+  if (solution.num_states() != nx)
+    throw Error("indirect guess: trajectory has " + std::to_string(solution.num_states()) +
+                " states, problem '" + problem.id() + "' has " + std::to_string(nx));
+  IndirectGuess g;
+  const auto l0 = solution.costate(0);
+  g.costate.assign(l0.begin(), l0.end());
+  g.final_time = solution.final_time();
+  const std::size_t last = solution.size() - 1;
+  const auto xf = solution.state(last), lf = solution.costate(last);
+  std::vector<double> ze(1 + nx);
+  ze[0] = g.final_time;
+  std::copy(xf.begin(), xf.end(), ze.begin() + 1);
+  g.multipliers.assign(nq, 0.0);
+  if (nq > 0) {
+    const Eigen::MatrixXd dphi = endpoint_jacobian(problem, EndpointFunction::Mayer, ze);
+    const Eigen::MatrixXd dpsi = endpoint_jacobian(problem, EndpointFunction::Terminal, ze);
+    // λ(t_f) − ∂Φ/∂x = (∂Ψ/∂x)ᵀ ν in the least-squares sense.
+    Eigen::VectorXd rhs(nx);
+    for (int i = 0; i < nx; ++i) rhs[i] = lf[i] - dphi(0, 1 + i);
+    const Eigen::MatrixXd A = dpsi.rightCols(nx).transpose();
+    const Eigen::VectorXd nu = A.completeOrthogonalDecomposition().solve(rhs);
+    for (int i = 0; i < nq; ++i) g.multipliers[i] = nu[i];
+  }
+  return g;
+}
+
+}  // namespace fieldguide

@@ -1,0 +1,324 @@
+// Indirect shooting and games: the costate equations derived by duals are
+// checked against the seed's printed ones, and every extremal against a
+// second method (collocation, or the other formulation of the game).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fieldguide/numerics/root_finding.hpp"
+#include "fieldguide/transcribe/games.hpp"
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "problems/seed_problems.hpp"
+
+using namespace fieldguide;
+
+namespace {
+
+// min ∫ u²/2, x' = u, x(0) = 0, x(1) = 1: λ ≡ −1, u = 1, J = 1/2.
+struct MinimumEnergy {
+  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "minimum-energy";
+    i.phases = {{"one", Interval::fixed(1.0), {{-10, 10}}, {}}};
+    i.initial_state = {0.0};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return 0.5 * u[0] * u[0];
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+  }
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    u[0] = -lam[0];
+  }
+};
+
+// Zermelo-like free-time problem with a known answer: reach x = 1 with
+// x' = cos u, y' = sin u, y free, min t_f: u = 0, t_f = 1.
+struct StraightLine {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "straight-line";
+    i.phases = {{"one", {0.1, 5.0}, {{-4, 4}}, {}}};
+    i.initial_state = {0.0, 0.0};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    dx[0] = cos(u[0]);
+    dx[1] = sin(u[0]);
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+  }
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[1], -lam[0]);
+  }
+};
+
+}  // namespace
+
+TEST(RootFinding, SolvesRosenbrockAsEquations) {
+  // F = (10 (y − x²), 1 − x): root (1, 1) from the classic start (−1.2, 1).
+  auto f = [](std::span<const double> z, std::span<double> r) {
+    r[0] = 10 * (z[1] - z[0] * z[0]);
+    r[1] = 1 - z[0];
+    return true;
+  };
+  const RootSummary s = solve_nonlinear(f, {-1.2, 1.0}, 2);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_NEAR(s.z[0], 1.0, 1e-10);
+  EXPECT_NEAR(s.z[1], 1.0, 1e-10);
+}
+
+TEST(RootFinding, ReportsALocalMinimumThatIsNotARoot) {
+  // x² + 1 = 0 has no real root: the status says so instead of looping.
+  auto f = [](std::span<const double> z, std::span<double> r) {
+    r[0] = z[0] * z[0] + 1.0;
+    return true;
+  };
+  const RootSummary s = solve_nonlinear(f, {3.0}, 1);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.status, RootStatus::Converged);
+  EXPECT_NEAR(s.residual_norm, 1.0, 1e-6);
+  EXPECT_FALSE(s.message.empty());
+}
+
+TEST(RootFinding, BacksOffFromPointsWhereTheResidualFails) {
+  // The residual is undefined for z ≤ 0 (like a trajectory that crashes):
+  // the solver must shrink its steps, not give up.
+  auto f = [](std::span<const double> z, std::span<double> r) {
+    if (z[0] <= 0) return false;
+    r[0] = std::log(z[0]) - 2.0;
+    return true;
+  };
+  const RootSummary s = solve_nonlinear(f, {0.05}, 1);
+  ASSERT_TRUE(s.ok()) << s.message;
+  EXPECT_NEAR(s.z[0], std::exp(2.0), 1e-8);
+}
+
+TEST(RootFinding, RejectsUnderdeterminedSystems) {
+  auto f = [](std::span<const double>, std::span<double>) { return true; };
+  EXPECT_THROW(solve_nonlinear(f, {1.0, 2.0}, 1), Error);
+}
+
+TEST(Indirect, MinimumEnergyFromZeroGuess) {
+  const Problem p{MinimumEnergy{}};
+  const IndirectSolution s = solve_indirect(p, {});
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  EXPECT_NEAR(s.costate[0], -1.0, 1e-10);
+  EXPECT_NEAR(s.multipliers[0], -1.0, 1e-10);
+  EXPECT_NEAR(s.objective, 0.5, 1e-10);
+  EXPECT_NEAR(s.hamiltonian_drift, 0.0, 1e-12);
+}
+
+TEST(Indirect, FreeFinalTimeUsesTheHamiltonianCondition) {
+  const Problem p{StraightLine{}};
+  IndirectGuess g;
+  g.costate = {-0.5, 0.1};
+  g.multipliers = {-0.5};
+  g.final_time = 2.0;
+  const IndirectSolution s = solve_indirect(p, g);
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  EXPECT_NEAR(s.final_time, 1.0, 1e-10);
+  EXPECT_NEAR(s.trajectory.control(0)[0], 0.0, 1e-9);
+  EXPECT_NEAR(s.costate[0], -1.0, 1e-9);  // H(t_f) = −1 with λ_x = ν
+}
+
+TEST(Indirect, ProblemWithoutControlLawIsRejectedWithAHint) {
+  const Problem p = seed::make_solar_sail();
+  try {
+    solve_indirect(p, {});
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("optimal_control"), std::string::npos);
+  }
+}
+
+TEST(Indirect, MaxEnergySpiralByCalculusOfVariationsMatchesCollocation) {
+  // Table 3.2: J_COV = −0.09512. Costates from collocation start the shooting.
+  const Problem p = seed::make_max_energy_orbit();
+  const CollocationSolution gpm = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(gpm.ok()) << gpm.nlp.message;
+  const IndirectSolution s = solve_indirect(p, indirect_guess_from(p, gpm.trajectory));
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  EXPECT_NEAR(-s.objective, -0.09512, 5e-6);
+  EXPECT_NEAR(s.objective, gpm.objective, 1e-6);
+  // (3.13): λ(t_f) = [−1/r², 0, −v_r, −v_t]; λ_θ ≡ 0.
+  const auto n = s.trajectory.size() - 1;
+  const auto xf = s.trajectory.state(n), lf = s.trajectory.costate(n);
+  EXPECT_NEAR(lf[0], -1.0 / (xf[0] * xf[0]), 1e-9);
+  EXPECT_NEAR(lf[1], 0.0, 1e-9);
+  EXPECT_NEAR(lf[2], -xf[2], 1e-9);
+  EXPECT_NEAR(lf[3], -xf[3], 1e-9);
+  EXPECT_LT(s.hamiltonian_drift, 1e-9);
+}
+
+TEST(Indirect, DerivedCostateEquationsMatchThePrintedOnes) {
+  // Eqs. (3.9)–(3.12) and (5.18)–(5.20) at an arbitrary point: the duals
+  // reproduce what the seed derived by hand.
+  const double r = 1.3, th = 0.4, vr = 0.07, vt = 0.83;
+  const double lr = -0.6, lth = 0.2, lvr = 0.35, lvt = -1.1;
+  {
+    const Problem p = seed::make_max_energy_orbit();
+    const auto d =
+        costate_derivative(p, 3.0, std::vector{r, th, vr, vt}, std::vector{lr, lth, lvr, lvt});
+    EXPECT_NEAR(
+        d[0],
+        vt * lth / (r * r) + lvr * (vt * vt / (r * r) - 2 / (r * r * r)) - lvt * vr * vt / (r * r),
+        1e-14);
+    EXPECT_NEAR(d[1], 0.0, 1e-15);
+    EXPECT_NEAR(d[2], -lr + lvt * vt / r, 1e-14);
+    EXPECT_NEAR(d[3], (-lth - 2 * lvr * vt + lvt * vr) / r, 1e-14);
+  }
+  {
+    const Problem p = seed::make_orbit_transfer();
+    const double u = vr, v = vt, lu = lvr, lv = lvt;
+    const auto d = costate_derivative(p, 1.7, std::vector{r, u, v}, std::vector{lr, lu, lv});
+    EXPECT_NEAR(d[0], -lu * (-v * v / (r * r) + 2 / (r * r * r)) - lv * u * v / (r * r), 1e-14);
+    EXPECT_NEAR(d[1], -lr + lv * v / r, 1e-14);
+    EXPECT_NEAR(d[2], -2 * lu * v / r + lv * u / r, 1e-14);
+  }
+  {
+    // (5.60)–(5.67) per player (the source's costates carry the other sign,
+    // which the linear equations do not see).
+    const Problem p = seed::make_orbital_pursuit();
+    const std::vector<double> x{1.01, 0.02, 0.99, 0.3, 1.08, -0.01, 0.96, 0.5};
+    const std::vector<double> l{0.4, -0.3, 0.8, 0.15, -0.4, 0.2, -0.05, -0.15};
+    const auto d = costate_derivative(p, 0.0, x, l);
+    for (int k = 0; k < 2; ++k) {
+      const double ri = x[4 * k], ui = x[4 * k + 1], vi = x[4 * k + 2];
+      const double lri = l[4 * k], lui = l[4 * k + 1], lvi = l[4 * k + 2], lti = l[4 * k + 3];
+      EXPECT_NEAR(d[4 * k],
+                  (lui * (-2 + ri * vi * vi) + ri * vi * (lti - ui * lvi)) / (ri * ri * ri), 1e-14);
+      EXPECT_NEAR(d[4 * k + 1], vi * lvi / ri - lri, 1e-14);
+      EXPECT_NEAR(d[4 * k + 2], (-2 * vi * lui + ui * lvi - lti) / ri, 1e-14);
+      EXPECT_NEAR(d[4 * k + 3], 0.0, 1e-15);
+    }
+  }
+}
+
+TEST(Indirect, OrbitTransferNominalAgreesWithCollocation) {
+  // §5.3 nominal r0 = 1 (Bryson & Ho: t_f ≈ 3.3155). Shooting converges even
+  // from the costates of a poor collocation answer (the naive guess thrusts
+  // backwards); collocation warm-started from the extremal then agrees on t_f
+  // to 1e-6.
+  const Problem p = seed::make_orbit_transfer();
+  CollocationOptions co;
+  co.nodes = {40};
+  const CollocationSolution naive = solve_gauss_collocation(p, std::nullopt, co);
+  const IndirectSolution s = solve_indirect(p, indirect_guess_from(p, naive.trajectory));
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
+  EXPECT_NEAR(s.final_time, 3.3155, 2e-4);
+  // The problem's default mesh (4 segments × 20 nodes): one 40- or 60-node
+  // polynomial is off by 4e-6..1e-5, because the thrust turns fast mid-transfer.
+  const CollocationSolution gpm = solve_gauss_collocation(p, s.trajectory, {});
+  ASSERT_TRUE(gpm.ok()) << gpm.nlp.message;
+  std::printf("naive %.10f gpm tf %.10f indirect tf %.10f iters %d evals %ld res %.3g\n",
+              naive.phase_end[0], gpm.phase_end[0], s.final_time, s.root.iterations,
+              s.root.evaluations, s.root.residual_norm);
+  EXPECT_TRUE(gpm.verified);
+  EXPECT_NEAR(s.final_time, gpm.phase_end[0], 1e-6);
+}
+
+namespace {
+IndirectGuess orbital_game_guess() {
+  // Transversality (5.68)–(5.70) in shape: λ_u = λ_v = 0, λ_rE = −λ_rP,
+  // λ_ϑE = −λ_ϑP; converges from t_f anywhere in [2, 4] and either sign of ν.
+  IndirectGuess g;
+  g.final_time = 3.0;
+  g.multipliers = {1.0, 1.0};
+  g.costate = {1.0, 0, 0, 1.0, -1.0, 0, 0, -1.0};
+  return g;
+}
+}  // namespace
+
+TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
+  // §5.6 nominal: r_P0 = 1, r_E0 = 1.08, ϑ_E0 = 20°. 9 unknowns in the
+  // source (ν eliminated), 11 here (ν kept).
+  const Problem game = seed::make_orbital_pursuit();
+  IndirectOptions fine;
+  fine.output_points = 2001;  // the frozen programs are interpolated linearly
+  const IndirectSolution s = solve_indirect(game, orbital_game_guess(), fine);
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  EXPECT_EQ(s.unknowns, 11);
+  for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
+  EXPECT_LT(s.hamiltonian_drift, 1e-9);
+  // (5.68): λ_rP(t_f) = −λ_rE(t_f), λ_ϑP = −λ_ϑE, λ_u = λ_v = 0.
+  const auto lf = s.trajectory.costate(s.trajectory.size() - 1);
+  EXPECT_NEAR(lf[0], -lf[4], 1e-9);
+  EXPECT_NEAR(lf[3], -lf[7], 1e-9);
+  for (int i : {1, 2, 5, 6}) EXPECT_NEAR(lf[i], 0.0, 1e-9);
+  // Independent check: with E's saddle-point program frozen, P's minimum-time
+  // interception by collocation must capture at the game's value.
+  const Problem response = best_response_problem(game, 0, s.trajectory);
+  CollocationOptions co;
+  co.nodes = {30};
+  const CollocationSolution gpm =
+      solve_gauss_collocation(response, player_trajectory(game, 0, s.trajectory), co);
+  ASSERT_TRUE(gpm.ok()) << gpm.nlp.message;
+  std::printf("game value %.10f, pursuer's best response %.10f\n", s.final_time, gpm.phase_end[0]);
+  EXPECT_NEAR(gpm.phase_end[0], s.final_time, 1e-6);
+  // And E, with P's program frozen, cannot delay capture past it (a local
+  // maximum of the capture time).
+  const Problem evader = best_response_problem(game, 1, s.trajectory);
+  const CollocationSolution ge =
+      solve_gauss_collocation(evader, player_trajectory(game, 1, s.trajectory), co);
+  ASSERT_TRUE(ge.ok()) << ge.nlp.message;
+  std::printf("evader's best response %.10f\n", ge.phase_end[0]);
+  EXPECT_NEAR(ge.phase_end[0], s.final_time, 1e-6);
+}
+
+TEST(Games, BallisticSemiDirectAgreesWithIndirectSaddlePoint) {
+  // §5.5 nominal: P at the origin (v_P = 2), E at (1, 0) (v_E = 1), g = 1.
+  const Problem game = seed::make_ballistic_pursuit();
+  IndirectGuess g;
+  g.final_time = 1.0;
+  g.multipliers = {-1.0, 0.0};
+  g.costate = {-1.0, 0.0, 1.0, 0.0};
+  const IndirectSolution s = solve_indirect(game, g);
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
+  // Semi-direct on collocation, from the seed's NLP guess: states at their
+  // initial values, μ0 = 0, w_E linear from 0 to 1, t_f = 1.
+  const Problem semi = seed::make_ballistic_pursuit_semidirect();
+  Trajectory guess(semi.info().state_names, semi.info().control_names);
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 0.1 * i, w = t;
+    guess.append(0, t, semi.info().initial_state, std::vector{w});
+  }
+  const CollocationSolution c = solve_gauss_collocation(semi, guess, {});
+  ASSERT_TRUE(c.ok()) << c.nlp.message;
+  std::printf("value: indirect %.10f semi-direct %.10f\n", s.final_time, c.phase_end[0]);
+  EXPECT_NEAR(c.phase_end[0], s.final_time, 1e-6);
+  // Both players' initial controls agree: w_P = atan μ0, w_E from the NLP.
+  const double wp0 = std::atan(c.parameters[0]);
+  EXPECT_NEAR(wp0, s.trajectory.control(0)[0], 1e-4);
+  // (the evader's boundary control is extrapolated from the LG nodes)
+  EXPECT_NEAR(c.trajectory.control(1)[0], s.trajectory.control_at(c.trajectory.time(1))[1], 1e-3);
+}
