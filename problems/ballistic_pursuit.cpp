@@ -31,6 +31,10 @@ struct BallisticPursuit {
     i.initial_state = {0.0, 0.0, 1.0, 0.0};
     i.control_player = {0, 1};
     i.state_player = {0, 0, 1, 1};
+    // P heads along +x (λ_xP < 0), E away from P (λ_xE > 0), t_f ≈ 1.
+    i.indirect.costate = {-1.0, 0.0, 1.0, 0.0};
+    i.indirect.multipliers = {-1.0, 0.0};
+    i.indirect.final_time = 1.0;
     i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.5}, {-0.5, 0.0}};
     i.field.box_names = {"x_P", "y_P", "x_E", "y_E"};
     i.field.method = "semi-direct";

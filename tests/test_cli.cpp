@@ -196,3 +196,61 @@ TEST(Cli, GuessFreePipelineFindsTheThreeBurnOptimum) {
   EXPECT_GT(ends[2] - ends[1], 0.5);  // the middle burn is flown: three burns
   EXPECT_TRUE(j["verification"]["verified"].get<bool>());
 }
+
+TEST(Cli, SolveIndirectWritesShootingKeysAndBothPlayersOfAGame) {
+  const fs::path d = temp_dir("indirect");
+  // A one-player problem: costates from collocation, then shooting.
+  CliRun r = run({"solve", "orbit-transfer", "--method", "indirect", "--quiet", "--json",
+                  (d / "ot.json").string(), "--csv", (d / "ot.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  nlohmann::json j = read_json(d / "ot.json");
+  EXPECT_EQ(j["method"], "indirect");
+  EXPECT_EQ(j["shooting"]["unknowns"], 7);  // λ(0), ν, t_f
+  EXPECT_LT(j["shooting"]["residual"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["final_time"].get<double>(), 3.3155, 2e-4);  // Bryson & Ho
+  std::ifstream csv(d / "ot.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("lambda_r"), std::string::npos) << header;
+  // A game: both players' controls in the JSON.
+  r = run({"solve", "orbital-pursuit", "--method", "indirect", "--quiet", "--json",
+           (d / "game.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  j = read_json(d / "game.json");
+  ASSERT_EQ(j["players"].size(), 2u);
+  EXPECT_EQ(j["players"][0]["controls"][0], "alpha_P");
+  EXPECT_EQ(j["players"][1]["controls"][0], "alpha_E");
+  EXPECT_EQ(j["value"], j["final_time"]);
+  // Multiple shooting (interior nodes from the collocation trajectory) finds
+  // the same §3.2 extremal as simple shooting: J_COV = −0.09512.
+  r = run({"solve", "max-energy-orbit", "--method", "indirect", "--quiet", "--json",
+           (d / "me1.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run({"solve", "max-energy-orbit", "--method", "indirect", "--quiet", "--shooting-segments",
+           "4", "--json", (d / "me4.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json m1 = read_json(d / "me1.json"), m4 = read_json(d / "me4.json");
+  EXPECT_EQ(m4["shooting"]["unknowns"], 4 + 3 * 8);
+  EXPECT_NEAR(m4["objective"].get<double>(), m1["objective"].get<double>(), 1e-9);
+  EXPECT_NEAR(m1["objective"].get<double>(), -0.09512, 5e-6);
+}
+
+TEST(Cli, SemiDirectGameAndMethodsAProblemCannotTake) {
+  const fs::path d = temp_dir("semidirect");
+  CliRun r = run({"solve", "ballistic-pursuit", "--method", "semi-direct", "--quiet", "--json",
+                  (d / "s.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json s = read_json(d / "s.json");
+  r = run({"solve", "ballistic-pursuit", "--method", "indirect", "--quiet", "--json",
+           (d / "i.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NEAR(s["final_time"].get<double>(), read_json(d / "i.json")["final_time"].get<double>(),
+              1e-7);
+  // No control law u*(t, x, λ): a clear error naming what is missing, exit 2.
+  r = run({"solve", "solar-sail", "--method", "indirect"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("optimal_control"), std::string::npos) << r.err;
+  r = run({"solve", "orbit-transfer", "--method", "semi-direct"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("semi-direct"), std::string::npos) << r.err;
+}

@@ -246,17 +246,6 @@ TEST(Indirect, OrbitTransferNominalAgreesWithCollocation) {
   EXPECT_NEAR(s.final_time, gpm.phase_end[0], 1e-6);
 }
 
-namespace {
-IndirectGuess orbital_game_guess() {
-  // Transversality (5.68)–(5.70) in shape: λ_u = λ_v = 0, λ_rE = −λ_rP,
-  // λ_ϑE = −λ_ϑP; converges from t_f anywhere in [2, 4] and either sign of ν.
-  IndirectGuess g;
-  g.final_time = 3.0;
-  g.multipliers = {1.0, 1.0};
-  g.costate = {1.0, 0, 0, 1.0, -1.0, 0, 0, -1.0};
-  return g;
-}
-}  // namespace
 
 TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   // §5.6 nominal: r_P0 = 1, r_E0 = 1.08, ϑ_E0 = 20°. 9 unknowns in the
@@ -264,7 +253,7 @@ TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   const Problem game = seed::make_orbital_pursuit();
   IndirectOptions fine;
   fine.output_points = 2001;  // the frozen programs are interpolated linearly
-  const IndirectSolution s = solve_indirect(game, orbital_game_guess(), fine);
+  const IndirectSolution s = solve_indirect(game, problem_guess(game), fine);
   ASSERT_TRUE(s.ok()) << s.root.message;
   EXPECT_EQ(s.unknowns, 11);
   for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
@@ -297,11 +286,7 @@ TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
 TEST(Games, BallisticSemiDirectAgreesWithIndirectSaddlePoint) {
   // §5.5 nominal: P at the origin (v_P = 2), E at (1, 0) (v_E = 1), g = 1.
   const Problem game = seed::make_ballistic_pursuit();
-  IndirectGuess g;
-  g.final_time = 1.0;
-  g.multipliers = {-1.0, 0.0};
-  g.costate = {-1.0, 0.0, 1.0, 0.0};
-  const IndirectSolution s = solve_indirect(game, g);
+  const IndirectSolution s = solve_indirect(game, problem_guess(game));
   ASSERT_TRUE(s.ok()) << s.root.message;
   for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
   // Semi-direct on collocation, from the seed's NLP guess: states at their

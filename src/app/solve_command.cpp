@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
+#include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
@@ -26,6 +27,10 @@ struct SolveArgs {
   int max_nlp_iterations = 1000;
   double nlp_tolerance = 1e-8;
   bool quiet = false, reevaluate = false, clamp = false;
+  // indirect shooting
+  std::vector<double> costate_guess, multiplier_guess;
+  double final_time_guess = 0.0, shooting_tolerance = 1e-10;
+  int shooting_segments = 0, max_shooting_iterations = 200;
 };
 
 seed::Variants parse_variants(const std::vector<std::string>& list) {
@@ -355,6 +360,121 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+int run_indirect(const SolveArgs& a, std::ostream& out, std::ostream& err) {
+  const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
+  const ProblemInfo& info = problem.info();
+  IndirectOptions o;
+  o.segments = a.shooting_segments > 0 ? a.shooting_segments : info.indirect.segments;
+  o.root.tolerance = a.shooting_tolerance;
+  o.root.max_iterations = a.max_shooting_iterations;
+  o.validate(problem);  // before any collocation work
+  IndirectGuess guess;
+  std::string start;
+  nlohmann::json collocation;
+  if (!a.costate_guess.empty() || !a.multiplier_guess.empty() || a.final_time_guess > 0) {
+    guess.costate = a.costate_guess;
+    guess.multipliers = a.multiplier_guess;
+    guess.final_time = a.final_time_guess;
+    start = "given";
+  } else if (!info.indirect.empty()) {
+    guess = problem_guess(problem);
+    start = "problem's guess";
+  } else {
+    if (!a.quiet) err << "  collocation for the starting costates...\n";
+    const CollocationSolution c =
+        solve_gauss_collocation(problem, std::nullopt, collocation_options(a));
+    guess = indirect_guess_from(problem, c.trajectory);
+    guess.trajectory = c.trajectory;
+    start = "collocation costates";
+    collocation = {{"status", to_string(c.nlp.status)},
+                   {"objective", info.reported_objective_scale * c.objective},
+                   {"final_time", c.phase_end.back()}};
+  }
+  if (!a.quiet)
+    o.root.on_iteration = [&err](int it, double r) {
+      err << "  shooting iteration " << it << ": max |F| = " << r << "\n";
+    };
+  const IndirectSolution sol = solve_indirect(problem, guess, o);
+  const double reported = info.reported_objective_scale * sol.objective;
+  const auto last = sol.trajectory.size() - 1;
+  nlohmann::json j = {{"problem", problem.id()},
+                      {"method", "indirect"},
+                      {"variants", a.variants},
+                      {"objective", reported},
+                      {"objective_minimized", sol.objective},
+                      {"final_time", sol.final_time},
+                      {"terminal_residual", sol.terminal_residual},
+                      {"terminal_names", info.terminal_names},
+                      {"costate_initial", sol.costate},
+                      {"multipliers", sol.multipliers},
+                      {"hamiltonian_drift", sol.hamiltonian_drift},
+                      {"start", start},
+                      {"status", to_string(sol.root.status)},
+                      {"message", sol.root.message},
+                      {"wall_seconds", sol.wall_seconds},
+                      {"shooting",
+                       {{"residual", sol.root.residual_norm},
+                        {"iterations", sol.root.iterations},
+                        {"evaluations", sol.root.evaluations},
+                        {"unknowns", sol.unknowns},
+                        {"segments", o.segments},
+                        {"status", to_string(sol.root.status)}}}};
+  if (!collocation.is_null()) j["collocation_start"] = collocation;
+  if (info.is_game()) {
+    nlohmann::json players = nlohmann::json::array();
+    for (int pl = 0; pl < 2; ++pl) {
+      nlohmann::json names = nlohmann::json::array(), u0 = nlohmann::json::array(),
+                     uf = nlohmann::json::array();
+      for (int c = 0; c < problem.sizes().controls; ++c)
+        if (info.control_player[c] == pl) {
+          names.push_back(info.control_names[c]);
+          u0.push_back(sol.trajectory.control(0)[c]);
+          uf.push_back(sol.trajectory.control(last)[c]);
+        }
+      players.push_back({{"role", pl == 0 ? "pursuer (minimizes)" : "evader (maximizes)"},
+                         {"controls", names},
+                         {"initial_controls", u0},
+                         {"final_controls", uf}});
+    }
+    j["players"] = players;
+    j["value"] = reported;
+  }
+  out << "fieldguide solve " << problem.id() << " (indirect shooting"
+      << (o.segments > 1 ? ", " + std::to_string(o.segments) + " segments" : std::string()) << ")\n"
+      << "  status        " << to_string(sol.root.status) << " after " << sol.root.iterations
+      << " iterations (" << sol.root.evaluations << " flights), " << std::setprecision(3)
+      << sol.wall_seconds << " s\n"
+      << std::setprecision(10) << "  objective     " << reported
+      << (info.is_game() ? " (value of the game)" : "") << "\n"
+      << "  final time    " << sol.final_time << "\n"
+      << "  started from  " << start << "\n"
+      << "  max |F|       " << sol.root.residual_norm << " (" << sol.unknowns << " unknowns)\n"
+      << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n";
+  if (sol.hamiltonian_drift >= 0) out << "  H drift       " << sol.hamiltonian_drift << "\n";
+  if (!a.csv.empty()) write_file_atomic(a.csv, trajectory_to_csv(sol.trajectory));
+  if (!a.json.empty()) write_json(a.json, j);
+  if (!sol.ok()) {
+    err << "fieldguide: shooting did not converge: " << sol.root.message << "\n"
+        << "  hint: try --shooting-segments 4, a guess (--costate, --multipliers,\n"
+        << "  --final-time-guess), or --method gpm\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_semi_direct(const SolveArgs& a, std::ostream& out, std::ostream& err) {
+  const std::string companion = a.id + "-semidirect";
+  bool known = false;
+  for (const auto& e : seed::seed_problems()) known = known || e.id == companion;
+  if (!known)
+    throw Error("problem '" + a.id + "' has no semi-direct form ('" + companion + "')",
+                "the semi-direct method needs the game restated with one player's necessary "
+                "conditions (see problems/ballistic_pursuit.cpp); use --method indirect");
+  SolveArgs b = a;
+  b.id = companion;
+  return run_collocation(b, out, err);
+}
+
 }  // namespace
 
 void add_solve_command(CLI::App& app, Action& action) {
@@ -368,9 +488,12 @@ void add_solve_command(CLI::App& app, Action& action) {
   cmd->add_option("--method", a->method,
                   "pso: particle swarm on direct shooting, no guess needed.\n"
                   "gpm: Gauss pseudospectral collocation solved by IPOPT (from --guess, or a\n"
-                  "naive start). pso+gpm: the swarm, then collocation started from its answer.")
+                  "naive start). pso+gpm: the swarm, then collocation started from its answer.\n"
+                  "indirect: shooting on the minimum principle's boundary-value problem (costates\n"
+                  "from collocation, or the problem's guess for games). semi-direct: a game's\n"
+                  "semi-direct form (one player's necessary conditions) on collocation.")
       ->capture_default_str()
-      ->check(CLI::IsMember({"pso", "gpm", "pso+gpm"}));
+      ->check(CLI::IsMember({"pso", "gpm", "pso+gpm", "indirect", "semi-direct"}));
   cmd->add_option("--nodes", a->nodes,
                   "LG nodes per phase for gpm (one value for all phases, or one per phase;\n"
                   "default: the seed's count for the problem).")
@@ -440,10 +563,30 @@ void add_solve_command(CLI::App& app, Action& action) {
   cmd->add_flag("--reevaluate-bests", a->reevaluate,
                 "Re-score personal bests each iteration with the current penalty weight h(j)\n"
                 "(the seed keeps the score from when a best was found) [A].");
+  cmd->add_option("--costate", a->costate_guess,
+                  "indirect: guess of the initial costates lambda(t0), one per state.")
+      ->delimiter(',');
+  cmd->add_option("--multipliers", a->multiplier_guess,
+                  "indirect: guess of the terminal multipliers nu, one per terminal constraint.")
+      ->delimiter(',');
+  cmd->add_option("--final-time-guess", a->final_time_guess,
+                  "indirect: guess of a free final time.");
+  cmd->add_option("--shooting-segments", a->shooting_segments,
+                  "indirect: multiple-shooting segments (default: the problem's, usually 1).")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--max-shooting-iterations", a->max_shooting_iterations,
+                  "indirect: Levenberg-Marquardt iteration limit.")
+      ->capture_default_str();
+  cmd->add_option("--shooting-tolerance", a->shooting_tolerance,
+                  "indirect: stop when every boundary condition holds to this.")
+      ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
-      return a->method == "pso" ? run_swarm(*a, out, err) : run_collocation(*a, out, err);
+      if (a->method == "pso") return run_swarm(*a, out, err);
+      if (a->method == "indirect") return run_indirect(*a, out, err);
+      if (a->method == "semi-direct") return run_semi_direct(*a, out, err);
+      return run_collocation(*a, out, err);
     };
   });
 }

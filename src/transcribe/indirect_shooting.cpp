@@ -299,6 +299,18 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
   return sol;
 }
 
+IndirectGuess problem_guess(const Problem& problem) {
+  const IndirectDefaults& d = problem.info().indirect;
+  if (d.empty())
+    throw Error("indirect: problem '" + problem.id() + "' states no shooting guess",
+                "start from collocation costates (indirect_guess_from) or give one");
+  IndirectGuess g;
+  g.costate = d.costate;
+  g.multipliers = d.multipliers;
+  g.final_time = d.final_time;
+  return g;
+}
+
 IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution) {
   if (!solution.has_costates() || solution.empty())
     throw Error("indirect guess: the trajectory has no costates",

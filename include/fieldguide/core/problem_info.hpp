@@ -74,6 +74,16 @@ struct FieldDefaults {
   int nodes_per_extremal = 0;
 };
 
+/// Starting values for indirect shooting, when the problem has a known good
+/// guess (games, where collocation cannot supply costates). Empty: none.
+struct IndirectDefaults {
+  std::vector<double> costate;      ///< λ(t0)
+  std::vector<double> multipliers;  ///< ν
+  double final_time = 0.0;          ///< free t_f guess (0: none)
+  int segments = 1;                 ///< shooting segments
+  bool empty() const { return costate.empty() && multipliers.empty() && final_time == 0.0; }
+};
+
 /// Kriging feedback-law settings (Tables 5.3, 5.5, 5.8, 5.10, 5.12, 6.5).
 struct KrigingDefaults {
   int regression = 0;                  ///< polynomial degree d
@@ -116,6 +126,7 @@ struct ProblemInfo {
   ShootingDefaults shooting;
   FieldDefaults field;
   KrigingDefaults kriging;
+  IndirectDefaults indirect;
   int collocation_nodes = 0;  ///< LG nodes per phase the seed used (0 = not stated)
   /// Equal collocation mesh segments per phase (each with collocation_nodes).
   int collocation_segments = 1;

@@ -76,6 +76,9 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
 /// transversality condition to λ(t_f).
 IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution);
 
+/// The problem's own starting values (info().indirect); throws Error if it has none.
+IndirectGuess problem_guess(const Problem& problem);
+
 /// The Hamiltonian H = L + λᵀf at one point, with u = u*(t, x, λ).
 double hamiltonian(const Problem& problem, double t, std::span<const double> x,
                    std::span<const double> lambda);
