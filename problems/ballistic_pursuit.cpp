@@ -38,6 +38,9 @@ struct BallisticPursuit {
     i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.5}, {-0.5, 0.0}};
     i.field.box_names = {"x_P", "y_P", "x_E", "y_E"};
     i.field.method = "semi-direct";
+    // [A] the count is not stated; p = 702 = 26 extremals × 27 sites.
+    i.field.extremals = 26;
+    i.field.nodes_per_extremal = 27;
     i.kriging.regression = 0;
     i.kriging.correlation = "spline";
     i.kriging.inputs = {"x_P", "y_P", "x_E", "y_E"};
@@ -45,7 +48,8 @@ struct BallisticPursuit {
     i.kriging.theta_seed = {0.0159, 0.0534, 0.0178, 0.0534};
     i.kriging.p = 702;
     i.references = {{"p", 702, "Table 5.10"}, {"M_kB", 16.78, "Table 5.10"}};
-    i.notes = {"[A] box read as x_E(0) in [1, 1.5], y_E(0) in [-0.5, 0]"};
+    i.notes = {"[A] box read as x_E(0) in [1, 1.5], y_E(0) in [-0.5, 0]",
+               "[A] 26 extremals x 27 sites for the seed's p = 702 (count not stated)"};
     return i;
   }
 

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/open_loop_reference.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
 
@@ -18,7 +19,7 @@ namespace fieldguide::app {
 namespace {
 
 struct FieldArgs {
-  std::string id, out, guess;
+  std::string id, out, guess, method;
   int extremals = 0, nodes = 0, sweeps = 0;
   std::uint64_t seed = 1;
   bool quiet = false;
@@ -27,6 +28,7 @@ struct FieldArgs {
 struct LawArgs {
   std::string field, out, json, correlation = "auto";
   int regression = -1;
+  double theta0 = 0, lower = 0, upper = 0;
 };
 
 struct GuideArgs {
@@ -67,7 +69,8 @@ void add_field_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "field",
       "Generate a field of extremals: maximin Latin hypercube samples of the problem's\n"
-      "uncertain initial box, one collocation solution each (warm-started from the nominal).\n"
+      "uncertain initial box, one optimal trajectory each (collocation warm-started from the\n"
+      "nominal, or indirect shooting continued from it).\n"
       "Each extremal is appended to --out as soon as it is solved; rerun the same command\n"
       "to resume an interrupted field.");
   cmd->add_option("id", a->id, "Problem id.")->required();
@@ -81,12 +84,17 @@ void add_field_command(CLI::App& app, Action& action) {
   cmd->add_option("--guess", a->guess,
                   "Trajectory CSV to start the nominal solve from (e.g. a 'solve --method\n"
                   "pso+gpm' --csv); default: collocation's naive start.");
+  cmd->add_option("--method", a->method,
+                  "gpm (collocation) or indirect (shooting continued from the nominal's\n"
+                  "costates); default: the seed's method for the problem.")
+      ->check(CLI::IsMember({"gpm", "indirect"}));
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
       const Problem problem = seed::make_seed_problem(a->id);
       FieldOptions o;
+      o.method = a->method;
       if (!a->guess.empty())
         o.nominal_guess = trajectory_from_csv(read_csv(a->guess), problem.info().state_names,
                                               problem.info().control_names);
@@ -126,6 +134,10 @@ void add_fit_law_command(CLI::App& app, Action& action) {
                   "auto, seed (the seed's table), or a model name (gaussian, exponential, ...).")
       ->capture_default_str();
   cmd->add_option("--regression", a->regression, "Trend degree (default: the seed's).");
+  cmd->add_option("--theta0", a->theta0,
+                  "Start of the maximum-likelihood search for theta (default 0.02).");
+  cmd->add_option("--lower", a->lower, "Lower bound of every theta (default 1e-4).");
+  cmd->add_option("--upper", a->upper, "Upper bound of every theta (default 1).");
   cmd->add_option("--json", a->json, "Write the model information (p, d, k, nu, theta, ...).");
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream&) {
@@ -140,10 +152,13 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       } else if (a->correlation != "auto") {
         candidates = {correlation_from_string(a->correlation)};
       }
-      if (a->regression >= 0) {
+      if (a->regression >= 0 || a->theta0 > 0 || a->lower > 0 || a->upper > 0) {
         o.from_problem = false;
         o.kriging = law_kriging_defaults(problem);
-        o.kriging.regression = a->regression;
+        if (a->regression >= 0) o.kriging.regression = a->regression;
+        if (a->theta0 > 0) o.kriging.theta0 = {a->theta0};
+        if (a->lower > 0) o.kriging.lower = {a->lower};
+        if (a->upper > 0) o.kriging.upper = {a->upper};
         if (!candidates.empty()) o.kriging.correlation = candidates[0];
       }
       KrigingFitSummary sum;
@@ -159,13 +174,14 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       out << "\n  M = " << m.prediction_memory_bytes() / 1024.0 << " kB, t_pred = " << t_pred * 1e6
           << " us, fit " << sum.seconds << " s\n";
       for (const auto& v : val)
-        out << "  closed-loop validation: " << to_string(v.correlation) << " score " << v.score
-            << "\n";
+        out << "  closed-loop validation: " << to_string(v.correlation) << ", d = " << v.regression
+            << ": score " << v.score << "\n";
       for (const auto& w : sum.warnings) out << "  warning: " << w << "\n";
       if (!a->json.empty()) {
         nlohmann::json vj = nlohmann::json::array();
         for (const auto& v : val)
           vj.push_back({{"correlation", to_string(v.correlation)},
+                        {"regression", v.regression},
                         {"score", std::isfinite(v.score) ? nlohmann::json(v.score) : nullptr}});
         write_json(a->json, {{"problem", f.problem},
                              {"p", m.sites()},
@@ -232,6 +248,7 @@ void add_guide_command(CLI::App& app, Action& action) {
       }
       CollocationOptions ol;
       if (a->nodes) ol.nodes = {a->nodes};
+      const OpenLoopReference reference(problem, ol);
       nlohmann::json trials = nlohmann::json::array();
       int within = 0;
       double worst_psi = 0.0, worst_gap = 0.0, worst_peak = -kInf;
@@ -250,11 +267,9 @@ void add_guide_command(CLI::App& app, Action& action) {
           trials.push_back(row);
           continue;
         }
-        ol.initial_state = x0;
         // The closed-loop flight is a good warm start for the open-loop re-solve.
-        const CollocationSolution s = solve_gauss_collocation(
-            problem,
-            fb.flight.ok() ? std::optional<Trajectory>(fb.flight.trajectory) : std::nullopt, ol);
+        const OpenLoopOptimum s = reference.solve(
+            x0, fb.flight.ok() ? std::optional<Trajectory>(fb.flight.trajectory) : std::nullopt);
         double psi = 0.0;
         for (double v : fb.flight.terminal) psi = std::max(psi, std::abs(v));
         const double gap = std::abs(fb.flight.objective - s.objective);
@@ -269,11 +284,11 @@ void add_guide_command(CLI::App& app, Action& action) {
         row["cost_feedback"] = info.reported_objective_scale * fb.flight.objective;
         row["cost_open_loop"] = info.reported_objective_scale * s.objective;
         row["cost_gap"] = gap;
-        row["open_loop_status"] = to_string(s.nlp.status);
+        row["open_loop_status"] = s.status;
         row["final_time_feedback"] = fb.flight.final_time;
-        row["final_time_open_loop"] = s.phase_end.back();
+        row["final_time_open_loop"] = s.final_time;
         if (std::isfinite(peak)) row["peak_path"] = peak;
-        if (!co.disturbances.empty() && s.ok()) {
+        if (!co.disturbances.empty() && s.ok) {
           const SimulationResult cont = fly_open_loop(problem, s.trajectory, x0, co);
           row["open_loop_continued_residual"] = cont.terminal;
         }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/guidance/open_loop_reference.hpp"
 
 namespace fieldguide {
 
@@ -207,43 +208,75 @@ SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program
              times_of(options.disturbances, t0, tf), options.disturbances, options, nullptr);
 }
 
+namespace {
+// The guidance target |Ψ| ≤ 1e-3 (issue: ≥ 99.9 % of trials), as a validation score.
+constexpr double kValidationTarget = 1e-3;
+constexpr int kValidationStarts = 5;
+}  // namespace
+
 FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field,
                               const FeedbackLawOptions& options,
                               std::vector<Correlation> candidates, KrigingFitSummary* summary,
-                              std::vector<LawValidation>* validation) {
-  FeedbackLawOptions o = options;
+                              std::vector<LawValidation>* validation,
+                              std::vector<int> regressions) {
+  const FeedbackLawOptions o = options;
+  const KrigingOptions base = o.from_problem ? law_kriging_defaults(problem) : o.kriging;
   if (candidates.empty()) {
     const std::string own = problem.info().kriging.correlation;
-    candidates = {own.empty() ? o.kriging.correlation : correlation_from_string(own),
-                  Correlation::Gaussian, Correlation::Exponential};
+    candidates = {own.empty() ? base.correlation : correlation_from_string(own),
+                  Correlation::Gaussian, Correlation::Exponential, Correlation::Spline,
+                  Correlation::Linear};
   }
-  std::vector<Correlation> unique;
-  for (Correlation c : candidates)
-    if (std::find(unique.begin(), unique.end(), c) == unique.end()) unique.push_back(c);
-  std::vector<int> held;
-  for (std::size_t e = 0; e < field.extremals.size(); ++e)
-    if (field.extremals[e].ok && e % 5 == 4) held.push_back(static_cast<int>(e));
-  auto with = [&](Correlation c) {
-    FeedbackLawOptions oc = o;
-    if (oc.from_problem) {  // keep the problem's trend and search, change the model
-      oc.from_problem = false;
-      oc.kriging = law_kriging_defaults(problem);
+  if (regressions.empty()) {
+    regressions = {base.regression};
+    if (o.from_problem)
+      for (int d : {0, 1}) regressions.push_back(d);
+  }
+  std::vector<std::pair<Correlation, int>> unique;
+  for (int d : regressions)
+    for (Correlation c : candidates)
+      if (std::find(unique.begin(), unique.end(), std::pair{c, d}) == unique.end())
+        unique.emplace_back(c, d);
+  // Validation starts nobody solved for: a second maximin design of the box.
+  // Their open-loop optima are solved once; every candidate law is fitted on
+  // the whole field and flown from them.
+  struct Check {
+    std::vector<double> x0;
+    double objective;
+  };
+  std::vector<Check> checks;
+  if (unique.size() > 1 && field.extremals.size() >= 5) {
+    FieldOptions fo;
+    fo.extremals = kValidationStarts;
+    fo.seed = 0x5eed + field.extremals.size();
+    const OpenLoopReference reference(problem, {});
+    for (const auto& sample : field_samples(problem, fo)) {
+      const std::vector<double> x0 = problem.initial_state_from(sample);
+      const OpenLoopOptimum ol = reference.solve(x0, std::nullopt);
+      if (ol.ok) checks.push_back({x0, ol.objective});
     }
-    oc.kriging.correlation = c;
+  }
+  auto with = [&](std::pair<Correlation, int> cd) {
+    FeedbackLawOptions oc = o;
+    oc.from_problem = false;
+    oc.kriging = base;
+    oc.kriging.correlation = cd.first;
+    oc.kriging.regression = cd.second;
     return oc;
   };
-  if (unique.size() > 1 && !held.empty()) {
+  if (unique.size() > 1 && !checks.empty()) {
     double best = kInf;
-    Correlation chosen = unique[0];
-    for (Correlation c : unique) {
+    auto chosen = unique[0];
+    for (std::size_t k = 0; k < unique.size(); ++k) {
+      const auto& cd = unique[k];
+      // Other trend degrees only when no model with the first degree (the
+      // seed's) meets the guidance target on the held-out flights.
+      if (cd.second != unique[0].second && best <= kValidationTarget) break;
       double score = 0.0;
       try {
-        FeedbackLawOptions oc = with(c);
-        oc.only_extremal = [](int e) { return e % 5 != 4; };
-        const FeedbackLaw law = FeedbackLaw::fit(problem, field, oc);
-        for (int e : held) {
-          const Extremal& x = field.extremals[e];
-          const ClosedLoopResult r = fly_closed_loop(problem, law, x.initial_state);
+        const FeedbackLaw law = FeedbackLaw::fit(problem, field, with(cd));
+        for (const Check& x : checks) {
+          const ClosedLoopResult r = fly_closed_loop(problem, law, x.x0);
           if (!r.ok()) {
             score = kInf;
             break;
@@ -252,17 +285,17 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
           for (double v : r.flight.terminal) psi = std::max(psi, std::abs(v));
           score +=
               (psi + std::abs(r.flight.objective - x.objective) / (1 + std::abs(x.objective))) /
-              held.size();
+              checks.size();
         }
       } catch (const Error&) {
         score = kInf;
       }
-      if (validation) validation->push_back({c, score});
-      if (score < best) best = score, chosen = c;
+      if (validation) validation->push_back({cd.first, cd.second, score});
+      if (score < best) best = score, chosen = cd;
     }
     return FeedbackLaw::fit(problem, field, with(chosen), summary);
   }
-  return FeedbackLaw::fit(problem, field, unique.size() == 1 ? with(unique[0]) : o, summary);
+  return FeedbackLaw::fit(problem, field, with(unique[0]), summary);
 }
 
 }  // namespace fieldguide

@@ -64,10 +64,28 @@ Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
   return e;
 }
 
+std::string field_method(const Problem& p, const FieldOptions& o) {
+  std::string m = o.method;
+  if (m.empty()) {
+    // The seed's own method: its collocation variants (Chebyshev, GPM) are
+    // all solved by our Gauss collocation; a game's semi-direct extremals by
+    // indirect shooting (the same saddle point, tests/test_indirect.cpp).
+    const std::string& seed = p.info().field.method;
+    m = seed == "indirect" || seed == "semi-direct" ? "indirect" : "gpm";
+  }
+  if (m != "gpm" && m != "indirect")
+    throw Error("field: unknown method '" + m + "'", "use gpm or indirect");
+  if (m == "indirect" && !p.has_optimal_control())
+    throw Error("field: indirect extremals need optimal_control(t, x, λ) in '" + p.id() + "'",
+                "use --method gpm");
+  return m;
+}
+
 nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   return {{"format", "fieldguide-field"},
           {"version", 1},
           {"problem", p.id()},
+          {"method", field_method(p, o)},
           {"extremals", n},
           {"seed", o.seed},
           {"candidates", o.candidates},
@@ -202,37 +220,90 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
     }
   }
 
-  // Nominal extremal, the warm start of every other one.
-  CollocationSolution nominal = solve_gauss_collocation(problem, options.nominal_guess, copt);
-  if (!nominal.ok())
-    throw Error("field: the nominal problem did not converge (" + nominal.nlp.message + ")",
-                "check the problem, or give more collocation nodes");
+  // Each extremal is tried from several starts in a fixed order, so the
+  // field does not depend on timing: the nominal's, the previous
+  // extremal's, and (collocation only) the naive start.
+  std::function<void(Extremal&)> solve_one;
+  std::optional<CollocationSolution> nominal;
+  std::optional<Trajectory> last_good;
+  std::optional<IndirectGuess> nominal_unknowns, last_unknowns;
+  IndirectOptions iopt = options.indirect;
+  if (field_method(problem, options) == "gpm") {
+    nominal = solve_gauss_collocation(problem, options.nominal_guess, copt);
+    if (!nominal->ok())
+      throw Error("field: the nominal problem did not converge (" + nominal->nlp.message + ")",
+                  "check the problem, or give more collocation nodes");
+    last_good = nominal->trajectory;
+    solve_one = [&](Extremal& e) {
+      CollocationOptions o = copt;
+      o.initial_state = e.initial_state;
+      const std::vector<std::pair<std::string, std::optional<Trajectory>>> starts = {
+          {"nominal", nominal->trajectory}, {"neighbour", last_good}, {"naive", std::nullopt}};
+      for (const auto& [name, guess] : starts) {
+        const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
+        e.status = to_string(s.nlp.status) + (s.verified ? "" : " (re-flight disagrees)");
+        e.start = name;
+        if (s.ok() && s.verified) {
+          e.ok = true;
+          e.objective = s.objective;
+          e.final_time = s.phase_end.back();
+          e.trajectory = s.trajectory;
+          last_good = s.trajectory;
+          return;
+        }
+      }
+    };
+  } else {
+    if (problem.info().field.nodes_per_extremal > 1 && options.indirect.output_points == 201)
+      iopt.output_points = problem.info().field.nodes_per_extremal;
+    IndirectGuess g;
+    if (!problem.info().indirect.empty()) {
+      g = problem_guess(problem);
+    } else {
+      const CollocationSolution c = solve_gauss_collocation(problem, options.nominal_guess, copt);
+      g = indirect_guess_from(problem, c.trajectory);
+    }
+    const IndirectSolution s = solve_indirect(problem, g, iopt);
+    if (!s.ok())
+      throw Error(
+          "field: the nominal extremal did not converge by shooting (" + s.root.message + ")",
+          "give the problem a shooting guess (info().indirect) or use --method gpm");
+    auto unknowns_of = [](const IndirectSolution& r) {
+      IndirectGuess u;
+      u.costate = r.costate;
+      u.multipliers = r.multipliers;
+      u.final_time = r.final_time;
+      return u;
+    };
+    nominal_unknowns = last_unknowns = unknowns_of(s);
+    solve_one = [&, unknowns_of](Extremal& e) {
+      IndirectOptions o = iopt;
+      o.initial_state = e.initial_state;
+      const std::vector<std::pair<std::string, IndirectGuess>> starts = {
+          {"nominal", *nominal_unknowns}, {"neighbour", *last_unknowns}};
+      for (const auto& [name, guess] : starts) {
+        const IndirectSolution r = solve_indirect(problem, guess, o);
+        e.status = std::string("shooting ") + to_string(r.root.status);
+        e.start = name;
+        if (r.ok()) {
+          e.ok = true;
+          e.objective = r.objective;
+          e.final_time = r.final_time;
+          e.trajectory = r.trajectory;
+          last_unknowns = unknowns_of(r);
+          return;
+        }
+      }
+    };
+  }
   int finished = field.resumed;
-  std::optional<Trajectory> last_good = nominal.trajectory;
   for (int i = 0; i < n; ++i) {
     if (done[i]) continue;
     Extremal e;
     e.index = i;
     e.sample = samples[i];
     e.initial_state = problem.initial_state_from(samples[i]);
-    CollocationOptions o = copt;
-    o.initial_state = e.initial_state;
-    // Starts in order: the nominal, the previous extremal, collocation's naive start.
-    const std::vector<std::pair<std::string, std::optional<Trajectory>>> starts = {
-        {"nominal", nominal.trajectory}, {"neighbour", last_good}, {"naive", std::nullopt}};
-    for (const auto& [name, guess] : starts) {
-      const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
-      e.status = to_string(s.nlp.status) + (s.verified ? "" : " (re-flight disagrees)");
-      e.start = name;
-      if (s.ok() && s.verified) {
-        e.ok = true;
-        e.objective = s.objective;
-        e.final_time = s.phase_end.back();
-        e.trajectory = s.trajectory;
-        last_good = s.trajectory;
-        break;
-      }
-    }
+    solve_one(e);
     if (!options.path.empty()) append_line(options.path, to_json(e).dump());
     field.extremals[i] = std::move(e);
     ++finished;

@@ -49,21 +49,38 @@ SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program
 
 namespace fieldguide {
 
-/// How a candidate correlation flew the held-out extremals.
+/// How a candidate model flew the held-out extremals.
 struct LawValidation {
   Correlation correlation;
-  double score;  ///< mean of max|Ψ| + |J_fb − J*|/(1 + |J*|) over held-out starts; ∞ if any failed
+  int regression = 0;  ///< trend degree d
+  double score;  ///< mean of max|Ψ| + |J_fb − J*|/(1 + |J*|) over the starts; ∞ if any failed
 };
 
-/// Fits the law with the correlation chosen in closed loop: every fifth
-/// extremal is held out, a law per candidate is fitted on the rest and flown
-/// from the held-out initial states, and the best candidate is refitted on the
-/// whole field. Candidates default to the problem's correlation, Gaussian and
-/// exponential; with one candidate (or fewer than 5 extremals) no validation runs.
+/// Fits the law with the model chosen in closed loop: a law per candidate
+/// (correlation × trend degree) is fitted on the whole field and flown from 5
+/// starts of a second maximin design of the box, whose open-loop optima are
+/// re-solved once (OpenLoopReference); the candidate with the smallest mean
+/// max|Ψ| + |J_fb − J*|/(1 + |J*|) wins. (Holding extremals out instead
+/// punishes the holes it makes: §5.2's Gaussian law fails there yet flies the
+/// full field's Table 5.1 to 7e-4.)
+///
+/// Why the trend degree is a candidate too: the sites of a field lie on a
+/// low-dimensional manifold (n_box + 1 dimensions in the n-dimensional input
+/// space), so a quadratic trend is poorly determined across it and the law
+/// can swing wildly a hair off the manifold — exactly where a closed-loop
+/// flight goes (§5.3 flies with d = 0 and the spline, not the seed's d = 2).
+///
+/// Candidates default to the problem's correlation, Gaussian, exponential,
+/// spline and linear; regressions to the problem's degree, then 0 and 1 —
+/// tried only when no model of the problem's degree scores ≤ 1e-3 (the
+/// guidance target), so the seed's choice stands wherever it flies. Only the
+/// given degree when options.from_problem is false. With one candidate (or
+/// fewer than 5 extremals) no validation runs.
 FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field,
                               const FeedbackLawOptions& options,
                               std::vector<Correlation> candidates = {},
                               KrigingFitSummary* summary = nullptr,
-                              std::vector<LawValidation>* validation = nullptr);
+                              std::vector<LawValidation>* validation = nullptr,
+                              std::vector<int> regressions = {});
 
 }  // namespace fieldguide

@@ -1,6 +1,7 @@
 // A field of extremals (algorithms.md §7; seed chapters 4–6): maximin Latin
 // hypercube samples of the problem's uncertain initial box, one optimal
-// trajectory per sample by Gauss collocation warm-started from the nominal.
+// trajectory per sample, by Gauss collocation warm-started from the nominal
+// or by indirect shooting continued from the nominal's unknowns.
 //
 // The field file is JSON lines: a header line, then one line per finished
 // extremal, appended and flushed as soon as it is solved, so an interrupted
@@ -16,6 +17,7 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/core/trajectory.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/indirect_shooting.hpp"
 
 namespace fieldguide {
 
@@ -25,7 +27,7 @@ struct Extremal {
   std::vector<double> initial_state;  ///< x0 it implies
   bool ok = false;                    ///< NLP converged and re-flight agreed
   std::string status;                 ///< NLP status, or why it failed
-  std::string start;                  ///< "nominal", "naive", "neighbour"
+  std::string start;                  ///< "nominal", "neighbour", "naive"
   double objective = 0.0;             ///< minimized J
   double final_time = 0.0;
   Trajectory trajectory;  ///< nodes with costates
@@ -40,6 +42,13 @@ struct FieldOptions {
   /// (so each extremal gives that many sites with τ = ±1), else info().collocation_nodes.
   CollocationOptions collocation;
   std::string path;  ///< field file (JSON lines); empty = keep in memory only
+  /// "gpm" or "indirect"; empty: the problem's info().field.method (a game's
+  /// "semi-direct" is solved by indirect shooting: the same saddle point, see
+  /// tests/test_indirect.cpp), else "gpm".
+  std::string method;
+  /// Shooting settings for "indirect"; output_points defaults to
+  /// info().field.nodes_per_extremal (the seed's sites per extremal).
+  IndirectOptions indirect;
   /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
   /// collocation's naive start. Problems with several local optima need one.
   std::optional<Trajectory> nominal_guess;

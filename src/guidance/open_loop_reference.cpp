@@ -1,0 +1,66 @@
+#include "fieldguide/guidance/open_loop_reference.hpp"
+
+#include "fieldguide/core/error.hpp"
+
+namespace fieldguide {
+
+OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions collocation,
+                                     std::string method)
+    : problem_(problem), collocation_(std::move(collocation)), method_(std::move(method)) {
+  if (method_.empty()) {
+    const std::string& seed = problem.info().field.method;
+    method_ = seed == "indirect" || seed == "semi-direct" ? "indirect" : "gpm";
+  }
+  if (method_ != "indirect" || !problem.has_optimal_control()) method_ = "gpm";
+  if (problem.info().is_game() && method_ != "indirect")
+    throw Error("open-loop reference: '" + problem.id() +
+                    "' is a game, whose saddle point collocation cannot find directly",
+                "define optimal_control(t, x, λ) for both players (indirect shooting)");
+  if (method_ == "indirect") {
+    IndirectGuess g;
+    if (!problem.info().indirect.empty()) {
+      g = problem_guess(problem);
+    } else {
+      const CollocationSolution c = solve_gauss_collocation(problem, std::nullopt, collocation_);
+      g = indirect_guess_from(problem, c.trajectory);
+    }
+    const IndirectSolution s = solve_indirect(problem, g);
+    if (s.ok()) {
+      nominal_ = IndirectGuess{s.costate, s.multipliers, s.final_time, std::nullopt};
+    } else if (problem.info().is_game()) {
+      throw Error("open-loop reference: the nominal saddle point of '" + problem.id() +
+                  "' did not converge (" + s.root.message + ")");
+    } else {
+      method_ = "gpm";
+    }
+  }
+}
+
+OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
+                                         const std::optional<Trajectory>& warm) const {
+  OpenLoopOptimum r;
+  if (method_ == "indirect") {
+    IndirectOptions o;
+    o.initial_state.assign(x0.begin(), x0.end());
+    const IndirectSolution s = solve_indirect(problem_, *nominal_, o);
+    r.status = std::string("indirect ") + to_string(s.root.status);
+    if (s.ok() || problem_.info().is_game()) {
+      r.ok = s.ok();
+      r.objective = s.objective;
+      r.final_time = s.final_time;
+      r.trajectory = s.trajectory;
+      return r;
+    }
+  }
+  CollocationOptions o = collocation_;
+  o.initial_state.assign(x0.begin(), x0.end());
+  const CollocationSolution s = solve_gauss_collocation(problem_, warm, o);
+  r.status = (r.status.empty() ? "" : r.status + ", then ") + "gpm " + to_string(s.nlp.status);
+  r.ok = s.ok();
+  r.objective = s.objective;
+  r.final_time = s.phase_end.back();
+  r.trajectory = s.trajectory;
+  return r;
+}
+
+}  // namespace fieldguide

@@ -1,0 +1,104 @@
+// Feedback guidance from fields of indirect extremals: §5.3 (time-varying
+// orbit transfer) and the two pursuit-evasion games of §5.5 and §5.6, flown
+// from the seed's test states (Tables 5.4, 5.9, 5.11) against the open-loop
+// optimum re-solved from the same start.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/open_loop_reference.hpp"
+#include "problems/seed_problems.hpp"
+
+using namespace fieldguide;
+
+namespace {
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+struct Flight {
+  double psi, gap;
+};
+
+Flight fly(const Problem& p, const FeedbackLaw& law, const OpenLoopReference& ref,
+           const std::vector<double>& x0) {
+  const ClosedLoopResult fb = fly_closed_loop(p, law, x0);
+  EXPECT_TRUE(fb.ok()) << fb.flight.message;
+  const OpenLoopOptimum ol = ref.solve(x0, std::nullopt);
+  EXPECT_TRUE(ol.ok) << ol.status;
+  return {max_abs(fb.flight.terminal), std::abs(fb.flight.objective - ol.objective)};
+}
+
+double deg(double d) {
+  return d * std::numbers::pi / 180;
+}
+
+}  // namespace
+
+TEST(IndirectGuidance, OrbitTransferMeetsTable54) {
+  const Problem p = seed::make_orbit_transfer();
+  const ExtremalField field = generate_field(p, {});
+  ASSERT_EQ(field.failed(), 0);
+  // Candidates chosen in closed loop (every model with the seed's quadratic
+  // trend misses by > 2e-3 here; see fit_validated_law).
+  std::vector<LawValidation> val;
+  const FeedbackLaw law = fit_validated_law(p, field, {}, {}, nullptr, &val);
+  EXPECT_EQ(law.model().sites(), 1092);  // Table 5.5: 21 × 52
+  const OpenLoopReference ref(p, {});
+  EXPECT_EQ(ref.method(), "indirect");
+  // Table 5.4 (the seed: |Ψ| ≤ 6.1e-4, |ΔJ| ≤ 6.5e-7).
+  for (double r0 : {1.0815, 1.0599, 1.0423, 1.0278}) {
+    const Flight f = fly(p, law, ref, {r0, 0.0, std::sqrt(1.0 / r0)});
+    EXPECT_LT(f.psi, 2e-3) << "r0 " << r0;
+    EXPECT_LT(f.gap, 4e-3) << "r0 " << r0;
+  }
+}
+
+TEST(IndirectGuidance, BallisticGameMeetsTable59) {
+  const Problem p = seed::make_ballistic_pursuit();
+  const ExtremalField field = generate_field(p, {});
+  ASSERT_EQ(field.failed(), 0);
+  // The seed's model of Table 5.10: spline correlation, constant trend.
+  const FeedbackLaw law =
+      fit_validated_law(p, field, {}, {Correlation::Spline}, nullptr, nullptr, {0});
+  EXPECT_EQ(law.model().sites(), 702);  // Table 5.10
+  EXPECT_EQ(law.model().trend_terms(), 1);
+  const OpenLoopReference ref(p, {});
+  // Table 5.9 (the seed: |Ψ_PE| ≤ 2.5e-4, |ΔJ| ≤ 1.4e-4).
+  for (const auto& e : std::vector<std::array<double, 2>>{
+           {1.3541, -0.0377}, {1.1758, -0.3466}, {1.1082, -0.2393}, {1.4445, -0.2501}}) {
+    const Flight f = fly(p, law, ref, {0, 0, e[0], e[1]});
+    EXPECT_LT(f.psi, 5e-4) << e[0];
+    EXPECT_LT(f.gap, 1e-3) << e[0];
+  }
+}
+
+TEST(IndirectGuidance, OrbitalGameMeetsTable511) {
+  const Problem p = seed::make_orbital_pursuit();
+  const ExtremalField field = generate_field(p, {});
+  ASSERT_EQ(field.failed(), 0);
+  // Spline with a constant trend (the seed: spline, linear trend; both fly),
+  // fitted directly to keep the suite short.
+  FeedbackLawOptions o;
+  o.from_problem = false;
+  o.kriging = law_kriging_defaults(p);
+  o.kriging.correlation = Correlation::Spline;
+  o.kriging.regression = 0;
+  const FeedbackLaw law = FeedbackLaw::fit(p, field, o);
+  EXPECT_EQ(law.model().sites(), 1281);  // Table 5.12: 21 × 61
+  const OpenLoopReference ref(p, {});
+  // Table 5.11 {r_P, ϑ_P, r_E, ϑ_E} (the seed: |Ψ_PE| ≤ 7e-4, |ΔJ| ≤ 4.9e-3).
+  for (const auto& s : std::vector<std::array<double, 2>>{
+           {1.0125, 21.79}, {1.0024, 24.39}, {1.011, 17.3}, {1.0069, 21.6}}) {
+    const std::vector<double> x0 = p.initial_state_from(std::vector{s[0], deg(s[1])});
+    const Flight f = fly(p, law, ref, x0);
+    std::printf("r_P %.4f theta_E %.2f: |Psi| %.3g |dJ| %.3g\n", s[0], s[1], f.psi, f.gap);
+    EXPECT_LT(f.psi, 3e-3) << s[0];
+    EXPECT_LT(f.gap, 1e-2) << s[0];
+  }
+}
