@@ -246,7 +246,6 @@ TEST(Indirect, OrbitTransferNominalAgreesWithCollocation) {
   EXPECT_NEAR(s.final_time, gpm.phase_end[0], 1e-6);
 }
 
-
 TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   // §5.6 nominal: r_P0 = 1, r_E0 = 1.08, ϑ_E0 = 20°. 9 unknowns in the
   // source (ν eliminated), 11 here (ν kept).
@@ -306,4 +305,24 @@ TEST(Games, BallisticSemiDirectAgreesWithIndirectSaddlePoint) {
   EXPECT_NEAR(wp0, s.trajectory.control(0)[0], 1e-4);
   // (the evader's boundary control is extrapolated from the LG nodes)
   EXPECT_NEAR(c.trajectory.control(1)[0], s.trajectory.control_at(c.trajectory.time(1))[1], 1e-3);
+}
+
+TEST(Indirect, OrbitTransferFieldEdgeAgreesWithCollocation) {
+  // The far corner of the §5.3 box, r0 = 1.1, continued from the nominal's
+  // unknowns, as the field does; collocation agrees on t_f to 1e-6.
+  const Problem p = seed::make_orbit_transfer();
+  const CollocationSolution naive = solve_gauss_collocation(p, std::nullopt, {});
+  const IndirectSolution nominal = solve_indirect(p, indirect_guess_from(p, naive.trajectory));
+  ASSERT_TRUE(nominal.ok()) << nominal.root.message;
+  IndirectOptions o;
+  o.initial_state = p.initial_state_from(std::vector{1.1});
+  const IndirectSolution s = solve_indirect(
+      p, {nominal.costate, nominal.multipliers, nominal.final_time, std::nullopt}, o);
+  ASSERT_TRUE(s.ok()) << s.root.message;
+  EXPECT_LT(s.final_time, nominal.final_time);  // a shorter climb
+  CollocationOptions co;
+  co.initial_state = o.initial_state;
+  const CollocationSolution gpm = solve_gauss_collocation(p, s.trajectory, co);
+  ASSERT_TRUE(gpm.ok()) << gpm.nlp.message;
+  EXPECT_NEAR(gpm.phase_end[0], s.final_time, 1e-6);
 }
