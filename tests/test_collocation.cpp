@@ -9,35 +9,12 @@
 #include "fieldguide/transcribe/simulate.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 #include "problems/seed_problems.hpp"
+#include "simple_problems.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::MinimumEnergy;
 
 namespace {
-
-// min ∫ u²/2 dt, x' = u, x(0) = 0, x(1) = 1: u = 1, J = 1/2, costate λ = −1.
-struct MinimumEnergy {
-  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
-  ProblemInfo info() const {
-    ProblemInfo i;
-    i.id = "minimum-energy";
-    i.phases = {{"one", Interval::fixed(1.0), {{-10, 10}}, {}}};
-    i.initial_state = {0.0};
-    return i;
-  }
-  template <typename T>
-  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> dx) const {
-    dx[0] = u[0];
-  }
-  template <typename T>
-  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
-    return 0.5 * u[0] * u[0];
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0] - 1.0;
-  }
-};
 
 // Minimum time to rest for a double integrator, |u| ≤ 1, from (1, 0): t_f = 2.
 struct DoubleIntegratorMinTime {

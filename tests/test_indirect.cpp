@@ -11,40 +11,12 @@
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "problems/seed_problems.hpp"
+#include "simple_problems.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::MinimumEnergy;
 
 namespace {
-
-// min ∫ u²/2, x' = u, x(0) = 0, x(1) = 1: λ ≡ −1, u = 1, J = 1/2.
-struct MinimumEnergy {
-  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
-  ProblemInfo info() const {
-    ProblemInfo i;
-    i.id = "minimum-energy";
-    i.phases = {{"one", Interval::fixed(1.0), {{-10, 10}}, {}}};
-    i.initial_state = {0.0};
-    return i;
-  }
-  template <typename T>
-  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> dx) const {
-    dx[0] = u[0];
-  }
-  template <typename T>
-  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
-    return 0.5 * u[0] * u[0];
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0] - 1.0;
-  }
-  template <typename T>
-  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
-                       std::span<const T>, std::span<T> u) const {
-    u[0] = -lam[0];
-  }
-};
 
 // Zermelo-like free-time problem with a known answer: reach x = 1 with
 // x' = cos u, y' = sin u, y free, min t_f: u = 0, t_f = 1.
@@ -278,7 +250,8 @@ TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   const CollocationSolution ge =
       solve_gauss_collocation(evader, player_trajectory(game, 1, s.trajectory), co);
   ASSERT_TRUE(ge.ok()) << ge.nlp.message;
-  std::printf("evader's best response %.10f\n", ge.phase_end[0]);
+  std::printf("evader's best response %.10f (collocation %.3f s + %.3f s, shooting %.3f s)\n",
+              ge.phase_end[0], gpm.wall_seconds, ge.wall_seconds, s.wall_seconds);
   EXPECT_NEAR(ge.phase_end[0], s.final_time, 1e-6);
 }
 
@@ -316,8 +289,7 @@ TEST(Indirect, OrbitTransferFieldEdgeAgreesWithCollocation) {
   ASSERT_TRUE(nominal.ok()) << nominal.root.message;
   IndirectOptions o;
   o.initial_state = p.initial_state_from(std::vector{1.1});
-  const IndirectSolution s = solve_indirect(
-      p, {nominal.costate, nominal.multipliers, nominal.final_time, std::nullopt}, o);
+  const IndirectSolution s = solve_indirect(p, nominal.as_guess(), o);
   ASSERT_TRUE(s.ok()) << s.root.message;
   EXPECT_LT(s.final_time, nominal.final_time);  // a shorter climb
   CollocationOptions co;

@@ -65,14 +65,7 @@ Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
 }
 
 std::string field_method(const Problem& p, const FieldOptions& o) {
-  std::string m = o.method;
-  if (m.empty()) {
-    // The seed's own method: its collocation variants (Chebyshev, GPM) are
-    // all solved by our Gauss collocation; a game's semi-direct extremals by
-    // indirect shooting (the same saddle point, tests/test_indirect.cpp).
-    const std::string& seed = p.info().field.method;
-    m = seed == "indirect" || seed == "semi-direct" ? "indirect" : "gpm";
-  }
+  const std::string m = o.method.empty() ? extremal_method(p) : o.method;
   if (m != "gpm" && m != "indirect")
     throw Error("field: unknown method '" + m + "'", "use gpm or indirect");
   if (m == "indirect" && !p.has_optimal_control())
@@ -111,6 +104,15 @@ int default_nodes(const Problem& p) {
 }
 
 }  // namespace
+
+std::string extremal_method(const Problem& problem) {
+  // The seed's collocation variants (Chebyshev, GPM) are all solved by our
+  // Gauss collocation; its indirect and a game's semi-direct extremals by
+  // indirect shooting (the same saddle point, tests/test_indirect.cpp).
+  const std::string& seed = problem.info().field.method;
+  return (seed == "indirect" || seed == "semi-direct") && problem.has_optimal_control() ? "indirect"
+                                                                                        : "gpm";
+}
 
 std::vector<std::vector<double>> field_samples(const Problem& problem, const FieldOptions& o) {
   const ProblemInfo& info = problem.info();
@@ -254,29 +256,16 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       }
     };
   } else {
-    if (problem.info().field.nodes_per_extremal > 1 && options.indirect.output_points == 201)
+    if (problem.info().field.nodes_per_extremal > 1 && iopt.output_points == 0)
       iopt.output_points = problem.info().field.nodes_per_extremal;
-    IndirectGuess g;
-    if (!problem.info().indirect.empty()) {
-      g = problem_guess(problem);
-    } else {
-      const CollocationSolution c = solve_gauss_collocation(problem, options.nominal_guess, copt);
-      g = indirect_guess_from(problem, c.trajectory);
-    }
-    const IndirectSolution s = solve_indirect(problem, g, iopt);
+    const IndirectSolution s =
+        solve_indirect(problem, starting_guess(problem, copt, options.nominal_guess), iopt);
     if (!s.ok())
       throw Error(
           "field: the nominal extremal did not converge by shooting (" + s.root.message + ")",
           "give the problem a shooting guess (info().indirect) or use --method gpm");
-    auto unknowns_of = [](const IndirectSolution& r) {
-      IndirectGuess u;
-      u.costate = r.costate;
-      u.multipliers = r.multipliers;
-      u.final_time = r.final_time;
-      return u;
-    };
-    nominal_unknowns = last_unknowns = unknowns_of(s);
-    solve_one = [&, unknowns_of](Extremal& e) {
+    nominal_unknowns = last_unknowns = s.as_guess();
+    solve_one = [&](Extremal& e) {
       IndirectOptions o = iopt;
       o.initial_state = e.initial_state;
       const std::vector<std::pair<std::string, IndirectGuess>> starts = {
@@ -290,7 +279,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
           e.objective = r.objective;
           e.final_time = r.final_time;
           e.trajectory = r.trajectory;
-          last_unknowns = unknowns_of(r);
+          last_unknowns = r.as_guess();
           return;
         }
       }

@@ -1,32 +1,23 @@
 #include "fieldguide/guidance/open_loop_reference.hpp"
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/guidance/extremal_field.hpp"
 
 namespace fieldguide {
 
 OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions collocation,
                                      std::string method)
     : problem_(problem), collocation_(std::move(collocation)), method_(std::move(method)) {
-  if (method_.empty()) {
-    const std::string& seed = problem.info().field.method;
-    method_ = seed == "indirect" || seed == "semi-direct" ? "indirect" : "gpm";
-  }
+  if (method_.empty()) method_ = extremal_method(problem);
   if (method_ != "indirect" || !problem.has_optimal_control()) method_ = "gpm";
   if (problem.info().is_game() && method_ != "indirect")
     throw Error("open-loop reference: '" + problem.id() +
                     "' is a game, whose saddle point collocation cannot find directly",
                 "define optimal_control(t, x, λ) for both players (indirect shooting)");
   if (method_ == "indirect") {
-    IndirectGuess g;
-    if (!problem.info().indirect.empty()) {
-      g = problem_guess(problem);
-    } else {
-      const CollocationSolution c = solve_gauss_collocation(problem, std::nullopt, collocation_);
-      g = indirect_guess_from(problem, c.trajectory);
-    }
-    const IndirectSolution s = solve_indirect(problem, g);
+    const IndirectSolution s = solve_indirect(problem, starting_guess(problem, collocation_));
     if (s.ok()) {
-      nominal_ = IndirectGuess{s.costate, s.multipliers, s.final_time, std::nullopt};
+      nominal_ = s.as_guess();
     } else if (problem.info().is_game()) {
       throw Error("open-loop reference: the nominal saddle point of '" + problem.id() +
                   "' did not converge (" + s.root.message + ")");

@@ -1,12 +1,17 @@
 #include "fieldguide/transcribe/games.hpp"
 
 #include <algorithm>
+#include <array>
 #include <memory>
 
 #include "fieldguide/core/error.hpp"
 
 namespace fieldguide {
 namespace {
+
+// The game's full control vector is assembled on the stack: these functions
+// run at every collocation node with dual numbers.
+constexpr int kMaxGameControls = 16;
 
 /// The frozen controls of the other player as a piecewise-linear function of t.
 struct FrozenProgram {
@@ -51,16 +56,18 @@ struct BestResponse {
   template <typename T>
   void dynamics(int phase, const T& t, std::span<const T> x, std::span<const T> u,
                 std::span<const T> p, std::span<T> dx) const {
-    std::vector<T> all(own.size() + frozen.size());
+    std::array<T, kMaxGameControls> buf;
+    const std::span<T> all(buf.data(), own.size() + frozen.size());
     full_controls<T>(t, u, all);
-    game.dynamics<T>(phase, t, x, all, p, dx);
+    game.dynamics<T>(phase, t, x, std::span<const T>(all), p, dx);
   }
   template <typename T>
   T lagrange(int phase, const T& t, std::span<const T> x, std::span<const T> u,
              std::span<const T> p) const {
-    std::vector<T> all(own.size() + frozen.size());
+    std::array<T, kMaxGameControls> buf;
+    const std::span<T> all(buf.data(), own.size() + frozen.size());
     full_controls<T>(t, u, all);
-    const T l = game.lagrange<T>(phase, t, x, all, p);
+    const T l = game.lagrange<T>(phase, t, x, std::span<const T>(all), p);
     return player == 0 ? l : -l;
   }
   template <typename T>
@@ -80,9 +87,10 @@ struct BestResponse {
   template <typename T>
   void path(int phase, const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p,
             std::span<T> c) const {
-    std::vector<T> all(own.size() + frozen.size());
+    std::array<T, kMaxGameControls> buf;
+    const std::span<T> all(buf.data(), own.size() + frozen.size());
     full_controls<T>(t, u, all);
-    game.path<T>(phase, t, x, all, p, c);
+    game.path<T>(phase, t, x, std::span<const T>(all), p, c);
   }
 };
 
@@ -96,6 +104,8 @@ Problem best_response_problem(const Problem& game, int player, const Trajectory&
   if (program.num_controls() != game.sizes().controls || program.size() < 2)
     throw Error("best response: the program needs all " + std::to_string(game.sizes().controls) +
                 " controls and at least 2 samples");
+  if (game.sizes().controls > kMaxGameControls)
+    throw Error("best response: at most " + std::to_string(kMaxGameControls) + " controls");
   BestResponse br{game, player, {}, {}, nullptr, gi};
   auto prog = std::make_shared<FrozenProgram>();
   prog->t = program.times();

@@ -29,16 +29,17 @@ void IndirectOptions::validate(const Problem& problem) const {
     throw Error("indirect: initial_state has " + std::to_string(initial_state.size()) +
                 " entries, '" + info.id + "' has " + std::to_string(sz.states) + " states");
   if (segments < 1) throw Error("indirect: segments must be >= 1");
-  if (output_points < 2) throw Error("indirect: output_points must be >= 2");
+  if (output_points != 0 && output_points < 2)
+    throw Error("indirect: output_points must be 0 (default) or >= 2");
   root.validate();
 }
 
 namespace {
 
 /// The augmented system y = [x, λ] (and ∫L when y has one more entry) of one problem.
-class Extremal {
+class AugmentedSystem {
  public:
-  explicit Extremal(const Problem& p)
+  explicit AugmentedSystem(const Problem& p)
       : pb_(p),
         nx_(p.sizes().states),
         nu_(p.sizes().controls),
@@ -102,7 +103,7 @@ struct Layout {
 
 double hamiltonian(const Problem& problem, double t, std::span<const double> x,
                    std::span<const double> lambda) {
-  Extremal e(problem);
+  AugmentedSystem e(problem);
   return e.hamiltonian(t, x, lambda);
 }
 
@@ -111,7 +112,7 @@ std::vector<double> costate_derivative(const Problem& problem, double t, std::sp
   const int nx = problem.sizes().states;
   if (static_cast<int>(x.size()) != nx || static_cast<int>(lambda.size()) != nx)
     throw Error("costate_derivative: x and lambda need " + std::to_string(nx) + " entries");
-  Extremal e(problem);
+  AugmentedSystem e(problem);
   std::vector<double> y(x.begin(), x.end()), dy(2 * nx);
   y.insert(y.end(), lambda.begin(), lambda.end());
   e.rhs(t, y, dy);
@@ -139,7 +140,7 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
     throw Error("indirect: guess has " + std::to_string(guess.multipliers.size()) +
                 " multipliers, the problem has " + std::to_string(nq) + " terminal constraints");
 
-  Extremal ex(problem);
+  AugmentedSystem ex(problem);
   auto rhs = [&ex](double t, std::span<const double> y, std::span<double> dy) { ex.rhs(t, y, dy); };
   auto final_time_of = [&](std::span<const double> z) {
     return L.free_tf ? z[L.tf_index()] : fixed_tf;
@@ -239,7 +240,6 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
 
   // The extremal itself: each segment flown from its node, sampled evenly,
   // with the running cost integrated alongside.
-  std::vector<std::string> names = info.state_names;
   sol.trajectory = Trajectory(info.state_names, info.control_names, true);
   const double tf = sol.final_time;
   double lagrange = 0.0, h0 = 0.0;
@@ -247,7 +247,7 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
   bool first = true;
   if (std::isfinite(tf) && tf > t0) {
     int next_sample = 0;
-    const int npts = options.output_points;
+    const int npts = options.output_points > 0 ? options.output_points : 201;
     auto sample_time = [&](int i) { return t0 + (tf - t0) * i / (npts - 1); };
     for (int k = 0; k < K; ++k) {
       std::vector<double> y = start_of(zs, k);
@@ -293,7 +293,6 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
   sol.terminal_residual.assign(nq, 0.0);
   problem.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
   sol.objective = problem.mayer<double>(tf, xfinal, {}) + lagrange;
-  if (!info.autonomous) sol.hamiltonian_drift = -1.0;
   sol.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sol;
@@ -308,6 +307,19 @@ IndirectGuess problem_guess(const Problem& problem) {
   g.costate = d.costate;
   g.multipliers = d.multipliers;
   g.final_time = d.final_time;
+  return g;
+}
+
+IndirectGuess IndirectSolution::as_guess() const {
+  return {costate, multipliers, final_time, std::nullopt};
+}
+
+IndirectGuess starting_guess(const Problem& problem, const CollocationOptions& collocation,
+                             const std::optional<Trajectory>& collocation_guess) {
+  if (!problem.info().indirect.empty()) return problem_guess(problem);
+  const CollocationSolution c = solve_gauss_collocation(problem, collocation_guess, collocation);
+  IndirectGuess g = indirect_guess_from(problem, c.trajectory);
+  g.trajectory = c.trajectory;
   return g;
 }
 

@@ -63,6 +63,11 @@ struct ExtremalField {
   int failed() const;
 };
 
+/// How the problem's extremals are solved by default: "indirect" when the
+/// seed solved them by shooting or semi-direct and the problem states
+/// optimal_control, else "gpm".
+std::string extremal_method(const Problem& problem);
+
 /// The LHS samples of the box (rows), as generate_field draws them.
 std::vector<std::vector<double>> field_samples(const Problem& problem, const FieldOptions& options);
 

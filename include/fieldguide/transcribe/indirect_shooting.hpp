@@ -21,6 +21,7 @@
 #include "fieldguide/core/trajectory.hpp"
 #include "fieldguide/numerics/ode.hpp"
 #include "fieldguide/numerics/root_finding.hpp"
+#include "fieldguide/transcribe/gauss_collocation.hpp"
 
 namespace fieldguide {
 
@@ -45,7 +46,7 @@ struct IndirectOptions {
   /// tame sensitive problems: the unknowns then include states and costates
   /// at the interior nodes, with continuity conditions.
   int segments = 1;
-  int output_points = 201;  ///< equally spaced samples in the solution trajectory
+  int output_points = 0;  ///< equally spaced samples in the solution trajectory (0: 201)
   void validate(const Problem& problem) const;  ///< throws Error naming the option
 };
 
@@ -63,6 +64,8 @@ struct IndirectSolution {
   Trajectory trajectory;  ///< states, controls u*, costates
   double wall_seconds = 0.0;
   bool ok() const { return root.ok(); }
+  /// The converged unknowns as a start for a neighbouring problem (continuation).
+  IndirectGuess as_guess() const;
 };
 
 /// Solves the TPBVP of `problem` from `guess`. Throws Error when the problem
@@ -75,6 +78,12 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
 /// solution): λ(t0), t_f and ν from the least-squares fit of the
 /// transversality condition to λ(t_f).
 IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution);
+
+/// The usual start: the problem's own guess when it states one (games),
+/// otherwise the costates of a collocation solve (from collocation_guess),
+/// whose trajectory also seeds multiple shooting.
+IndirectGuess starting_guess(const Problem& problem, const CollocationOptions& collocation = {},
+                             const std::optional<Trajectory>& collocation_guess = std::nullopt);
 
 /// The problem's own starting values (info().indirect); throws Error if it has none.
 IndirectGuess problem_guess(const Problem& problem);
