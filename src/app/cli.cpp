@@ -1,8 +1,11 @@
 #include "fieldguide/app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <string_view>
 
 #include "commands.hpp"
+#include "config.hpp"
 #include "fieldguide/core/error.hpp"
 
 namespace fieldguide::app {
@@ -24,6 +27,22 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_field_command(app, action);
   add_fit_law_command(app, action);
   add_guide_command(app, action);
+  add_reproduce_command(app, action);
+  // With --config, required options may come from the file: CLI11 must not
+  // insist on them while parsing; they are checked once the file is applied.
+  bool with_config = false;
+  for (int i = 1; i < argc; ++i)
+    with_config = with_config || std::string_view(argv[i]) == "--config" ||
+                  std::string_view(argv[i]).rfind("--config=", 0) == 0;
+  std::vector<CLI::Option*> deferred;
+  if (with_config)
+    for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+      if (sub->get_option_no_throw("--config"))
+        for (CLI::Option* o : sub->get_options())
+          if (o->get_required()) {
+            o->required(false);
+            deferred.push_back(o);
+          }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -41,6 +60,17 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return 2;
   }
   try {
+    for (CLI::App* sub : app.get_subcommands()) {
+      const CLI::Option* config = sub->get_option_no_throw("--config");
+      if (!config || config->count() == 0) continue;
+      const std::string path = config->as<std::string>();
+      apply_config(*sub, path);
+      const std::vector<CLI::Option*> own = sub->get_options();
+      for (const CLI::Option* o : deferred)
+        if (o->count() == 0 && std::find(own.begin(), own.end(), o) != own.end())
+          throw Error("'" + o->get_name() +
+                      "' is required: give it on the command line or as a key in " + path);
+    }
     return action ? action(out, err) : 0;
   } catch (const Error& e) {
     err << "fieldguide: error: " << e.what() << "\n";

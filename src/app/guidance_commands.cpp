@@ -9,16 +9,19 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "config.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
+#include "progress.hpp"
 
 namespace fieldguide::app {
 
 namespace {
 
 struct FieldArgs {
+  std::string config;  // --config: a TOML run file (applied after parsing)
   std::string id, out, guess, method;
   int extremals = 0, nodes = 0, sweeps = 0;
   std::uint64_t seed = 1;
@@ -26,12 +29,14 @@ struct FieldArgs {
 };
 
 struct LawArgs {
+  std::string config;  // --config: a TOML run file (applied after parsing)
   std::string field, out, json, correlation = "auto";
   int regression = -1;
   double theta0 = 0, lower = 0, upper = 0;
 };
 
 struct GuideArgs {
+  std::string config;  // --config: a TOML run file (applied after parsing)
   std::string id, model, json, csv;
   std::vector<double> initial_state;
   std::vector<std::string> disturb;
@@ -90,6 +95,7 @@ void add_field_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"gpm", "indirect"}));
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
+  add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
       const Problem problem = seed::make_seed_problem(a->id);
@@ -103,11 +109,15 @@ void add_field_command(CLI::App& app, Action& action) {
       o.exchange_sweeps = a->sweeps;
       if (a->nodes) o.collocation.nodes = {a->nodes};
       o.path = a->out;
-      if (!a->quiet)
-        o.progress = [&err](int done, int total, const Extremal& e) {
-          err << "  extremal " << done << "/" << total << ": " << (e.ok ? "ok" : "FAILED") << " ("
-              << e.status << ", from " << e.start << ")\n";
-        };
+      const auto bar =
+          std::make_shared<ProgressSlot>(err, progress_mode(err, a->quiet), "extremal");
+      int failed = 0;
+      o.progress = [bar, &failed](int done, int total, const Extremal& e) {
+        failed += e.ok ? 0 : 1;
+        bar->update(done, total,
+                    (e.ok ? "last ok (" : "last FAILED (") + e.status + ", from " + e.start +
+                        "), " + std::to_string(failed) + " failed");
+      };
       const auto t0 = std::chrono::steady_clock::now();
       const ExtremalField f = generate_field(problem, o);
       const double sec =
@@ -139,6 +149,7 @@ void add_fit_law_command(CLI::App& app, Action& action) {
   cmd->add_option("--lower", a->lower, "Lower bound of every theta (default 1e-4).");
   cmd->add_option("--upper", a->upper, "Upper bound of every theta (default 1).");
   cmd->add_option("--json", a->json, "Write the model information (p, d, k, nu, theta, ...).");
+  add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream&) {
       const ExtremalField f = read_field(a->field);
@@ -225,6 +236,7 @@ void add_guide_command(CLI::App& app, Action& action) {
   cmd->add_option("--json", a->json, "Write model info, one row per trial and a summary.");
   cmd->add_option("--csv", a->csv, "Write the first trial's closed-loop trajectory.");
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
+  add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
       const Problem problem = seed::make_seed_problem(a->id);
@@ -250,6 +262,8 @@ void add_guide_command(CLI::App& app, Action& action) {
       if (a->nodes) ol.nodes = {a->nodes};
       const OpenLoopReference reference(problem, ol);
       nlohmann::json trials = nlohmann::json::array();
+      Progress bar(err, progress_mode(err, a->quiet || starts.size() < 2), "trial",
+                   static_cast<int>(starts.size()));
       int within = 0;
       double worst_psi = 0.0, worst_gap = 0.0, worst_peak = -kInf;
       std::vector<double> gaps;
@@ -302,10 +316,10 @@ void add_guide_command(CLI::App& app, Action& action) {
         if (i == 0 && !a->csv.empty())
           write_file_atomic(a->csv, trajectory_to_csv(fb.flight.trajectory));
         trials.push_back(row);
-        if (!a->quiet && starts.size() > 1 &&
-            (i + 1) % std::max<std::size_t>(1, starts.size() / 10) == 0)
-          err << "  trial " << i + 1 << "/" << starts.size() << "\n";
+        if (starts.size() > 1)
+          bar.update(static_cast<int>(i + 1), std::to_string(within) + " within |Psi| <= 1e-3");
       }
+      if (starts.size() > 1) bar.finish(std::to_string(within) + " within |Psi| <= 1e-3");
       std::sort(gaps.begin(), gaps.end());
       const KrigingModel& m = law.model();
       nlohmann::json summary = {{"trials", starts.size()},

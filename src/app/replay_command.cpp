@@ -6,6 +6,7 @@
 #include "fieldguide/transcribe/structure.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
+#include "replay_checks.hpp"
 
 namespace fieldguide::app {
 
@@ -15,26 +16,6 @@ struct ReplayArgs {
   std::string json, csv_dir;
 };
 
-// The seed figure each replay is compared with (the spec's [V] re-simulations).
-struct Check {
-  const char* id;
-  const char* what;
-  const char* reference;
-  double (*ours)(const SimulationResult&);
-};
-const Check kChecks[] = {
-    {"max-energy-orbit", "J1 = final energy", "J1_published_simulated",
-     [](const SimulationResult& r) { return -r.objective; }},
-    {"solar-sail", "r(t_f)", "rf_published_simulated",
-     [](const SimulationResult& r) { return r.final_state[0]; }},
-    {"multiburn-transfer", "delta-V", "J_published_simulated",
-     [](const SimulationResult& r) { return r.objective; }},
-    // t_f is an input of the bang-bang decision; the residual is the real check
-    // (the printed switching times are rounded to 4 digits, problems.md §3.6).
-    {"two-link-arm", "Psi1 = x1(t_f)", "psi1_pso",
-     [](const SimulationResult& r) { return r.terminal[0]; }},
-    {"aotv", "v_s(tau_f)", "vf_pso", [](const SimulationResult& r) { return r.final_state[2]; }},
-};
 }  // namespace
 
 void add_replay_command(CLI::App& app, Action& action) {
@@ -59,18 +40,12 @@ void add_replay_command(CLI::App& app, Action& action) {
       out << line;
       for (const auto& id : ids) {
         const Problem problem = seed::make_seed_problem(id);
-        const auto& decision = problem.info().shooting.published_decision;
-        if (decision.empty())
-          throw Error("'" + id + "' has no published decision vector to replay");
-        const OpenLoopProgram prog = decode_decision(problem, decision);
-        SimulationOptions opt;
-        opt.ode.rtol = 1e-10;
-        opt.ode.atol = 1e-12;
-        const SimulationResult r =
-            simulate(problem, prog.law, prog.phase_end, problem.info().initial_state, {}, opt);
+        const ReplayOutcome outcome = replay_published(problem);
+        const OpenLoopProgram& prog = outcome.program;
+        const SimulationResult& r = outcome.flight;
         nlohmann::json j = simulation_json(problem, r);
         j["structure"] = prog.structure;
-        for (const Check& c : kChecks) {
+        for (const ReplayCheck& c : replay_checks()) {
           if (id != c.id) continue;
           const double seed_value = problem.info().reference(c.reference).value_or(NAN);
           const double ours = r.ok() ? c.ours(r) : NAN;
@@ -93,11 +68,8 @@ void add_replay_command(CLI::App& app, Action& action) {
         }
         runs.push_back(j);
       }
-      out << "notes: two-link-arm - the printed switching times are rounded to 4 digits; the "
-             "spec's\n"
-             "  own re-simulation also gives Psi1 = -0.0042 (problems.md §3.6).\n"
-             "  aotv - the seed does not print the swarm's knot vector, so Table 6.3 cannot be\n"
-             "  replayed faithfully; uniform breakpoints are used (problems.md §6a).\n";
+      out << "notes:\n";
+      for (const auto& n : replay_notes()) out << "  " << n << "\n";
       if (!a->json.empty()) write_json(a->json, {{"command", "replay"}, {"runs", runs}});
       return 0;
     };

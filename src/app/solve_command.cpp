@@ -4,18 +4,21 @@
 #include <map>
 
 #include "commands.hpp"
+#include "config.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
+#include "progress.hpp"
 
 namespace fieldguide::app {
 
 namespace {
 
 struct SolveArgs {
+  std::string config;  // --config: a TOML run file (applied after parsing)
   std::string id, method = "pso", json, csv, inertia, draw = "per-component";
   int swarm = 0, iterations = 0, threads = 1, restarts = 1, structures = 3;
   std::uint64_t seed = 1;
@@ -67,7 +70,9 @@ nlohmann::json structure_json(const OpenLoopProgram& p) {
   return j;
 }
 
-SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std::ostream& err) {
+// The swarm's progress goes to `bar` (closed by the caller after each swarm).
+SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem,
+                                const std::shared_ptr<ProgressSlot>& bar) {
   SwarmSolveOptions opt = swarm_solve_defaults(problem);
   if (a.swarm) opt.swarm.swarm_size = a.swarm;
   if (a.iterations) opt.swarm.iterations = a.iterations;
@@ -92,12 +97,11 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem, std:
     opt.shooting.penalty.validate();
   }
   if (a.reevaluate) opt.swarm.reevaluate_bests = true;
-  const int every = std::max(1, opt.swarm.iterations / 10);
-  if (!a.quiet)
-    opt.swarm.on_iteration = [&err, every, n = opt.swarm.iterations](int j, double best) {
-      if (j % every == 0 || j == n)
-        err << "  swarm iteration " << j << "/" << n << "  best F " << std::setprecision(8) << best
-            << "\n";
+  if (bar)
+    opt.swarm.on_iteration = [bar, n = opt.swarm.iterations](int j, double best) {
+      char text[48];
+      std::snprintf(text, sizeof text, "best F %.8g", best);
+      bar->update(j, n, text);
     };
   return opt;
 }
@@ -179,15 +183,6 @@ void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const Swa
       << (sol.flight.message.empty() ? "" : " (" + sol.flight.message + ")") << "\n";
 }
 
-// Ranks swarm answers like the seed: ones that meet the constraints first, then by cost.
-bool better(const SwarmSolution& a, const SwarmSolution& b) {
-  auto rank = [](const SwarmSolution& s) {
-    return s.status == "converged" ? 0 : s.status == "infeasible" ? 1 : 2;
-  };
-  if (rank(a) != rank(b)) return rank(a) < rank(b);
-  return a.objective < b.objective;
-}
-
 nlohmann::json restart_row(const Problem& problem, std::uint64_t seed, const SwarmSolution& s) {
   return {{"seed", seed},
           {"objective", problem.info().reported_objective_scale * s.objective},
@@ -199,7 +194,8 @@ nlohmann::json restart_row(const Problem& problem, std::uint64_t seed, const Swa
 
 int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
-  SwarmSolveOptions opt = swarm_options(a, problem, err);
+  const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "swarm");
+  SwarmSolveOptions opt = swarm_options(a, problem, bar);
   std::optional<SwarmSolution> best;
   std::uint64_t best_seed = a.seed;
   nlohmann::json rows = nlohmann::json::array();
@@ -208,8 +204,9 @@ int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
     if (a.restarts > 1 && !a.quiet)
       err << "  swarm " << r + 1 << "/" << a.restarts << " (seed " << opt.swarm.seed << ")\n";
     SwarmSolution s = solve_by_swarm(problem, opt);
+    bar->close();
     rows.push_back(restart_row(problem, opt.swarm.seed, s));
-    if (!best || better(s, *best)) {
+    if (!best || swarm_preferred(s, *best)) {
       best = std::move(s);
       best_seed = opt.swarm.seed;
     }
@@ -254,12 +251,14 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
     if (!a.guess.empty())
       throw Error("--guess and --method pso+gpm both give the start", "use one of them");
     GuessFreeOptions g;
-    g.swarm = swarm_options(a, problem, err);
+    const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "swarm");
+    g.swarm = swarm_options(a, problem, bar);
     g.swarm.swarm.seed = a.seed;
     g.collocation = copt;
     g.restarts = a.restarts;
     g.structures = a.structures;
     g.on_swarm = [&](int, const SwarmSolution& s) {
+      bar->close();
       print_swarm(problem, g.swarm, s, a.threads, out);
     };
     if (!a.quiet)
@@ -581,6 +580,7 @@ void add_solve_command(CLI::App& app, Action& action) {
                   "indirect: stop when every boundary condition holds to this.")
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
+  add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
       if (a->method == "pso") return run_swarm(*a, out, err);

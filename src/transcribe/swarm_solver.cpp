@@ -25,8 +25,8 @@ SwarmSolveOptions swarm_solve_defaults(const Problem& problem) {
   return o;
 }
 
-std::vector<std::vector<double>> best_per_structure(const Problem& problem,
-                                                    const PsoSummary& swarm, int count) {
+std::vector<std::vector<double>> best_per_structure(const Problem& problem, const PsoSummary& swarm,
+                                                    int count) {
   std::vector<std::size_t> order(swarm.personal_best_costs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -43,6 +43,14 @@ std::vector<std::vector<double>> best_per_structure(const Problem& problem,
     out.push_back(d);
   }
   return out;
+}
+
+bool swarm_preferred(const SwarmSolution& a, const SwarmSolution& b) {
+  auto rank = [](const SwarmSolution& s) {
+    return s.status == "converged" ? 0 : s.status == "infeasible" ? 1 : 2;
+  };
+  if (rank(a) != rank(b)) return rank(a) < rank(b);
+  return a.objective < b.objective;
 }
 
 SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& options) {

@@ -43,8 +43,12 @@ SwarmSolveOptions swarm_solve_defaults(const Problem& problem);
 /// degrees, burn count, bang-bang start levels and switch counts) the swarm
 /// holds at the end, best first, at most `count`: candidates to hand to
 /// collocation when the swarm's overall best has the wrong structure.
-std::vector<std::vector<double>> best_per_structure(const Problem& problem,
-                                                    const PsoSummary& swarm, int count);
+std::vector<std::vector<double>> best_per_structure(const Problem& problem, const PsoSummary& swarm,
+                                                    int count);
+
+/// Ranks swarm answers as the seed ranks its best of 10: converged before
+/// infeasible before failed, then the lower cost.
+bool swarm_preferred(const SwarmSolution& a, const SwarmSolution& b);
 
 /// Runs the swarm on the direct-shooting fitness. Throws Error only for bad
 /// options or a problem without a shooting setup; numerical trouble is in status.

@@ -1,0 +1,400 @@
+// Reproduction experiments of the seed's chapter 5: field of extremals →
+// kriging feedback law → closed-loop flights from the seed's test states,
+// compared with the open-loop optimum re-solved from the same start; the
+// disturbance tests; and (--full) Monte Carlo flights from random starts.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/open_loop_reference.hpp"
+#include "output.hpp"
+#include "problems/seed_problems.hpp"
+#include "reproduce_support.hpp"
+
+namespace fieldguide::app {
+
+namespace {
+
+struct TestPoint {
+  std::string label;
+  std::vector<double> x0;
+  std::vector<double> seed_psi;  ///< the seed's |Ψ_i|
+  double seed_gap = NAN;         ///< the seed's |J_fb − J*| (5.2: |t_f,fb − t_f,ol|)
+};
+
+struct DisturbanceCase {
+  std::string label;
+  std::vector<double> x0;
+  std::vector<Disturbance> jumps;
+  std::vector<double> seed_feedback, seed_program;  ///< the seed's |Ψ_i|
+};
+
+struct Plane {
+  std::string x, y;  ///< states drawn against each other ("t" allowed)
+  std::string label;
+  bool polar = false;
+};
+
+struct GuidanceSpec {
+  std::string id, problem, title, table, seed_model;
+  std::vector<TestPoint> tests;
+  std::vector<DisturbanceCase> disturbances;
+  std::vector<Plane> planes;        ///< one per player (games) or one
+  std::vector<Correlation> models;  ///< law candidates (empty: chosen in closed loop)
+  std::vector<int> regressions;
+  double seed_predict_ms = NAN;
+  int monte_carlo = 100;  ///< --full trials
+  std::vector<std::string> notes;
+};
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string vec_text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt("%.3g", std::abs(v[i]));
+  return s + "]";
+}
+
+void add_plane(Figure& f, const Trajectory& t, const Plane& p, const std::string& label,
+               const std::string& style = "lines") {
+  if (p.polar)
+    f.series.push_back(polar_series(t, p.x, p.y, label));
+  else
+    f.series.push_back(trajectory_series(t, p.x, p.y, label));
+  f.series.back().style = style;
+}
+
+// References (open loop, continued programs) drawn dashed under the feedback.
+constexpr const char* kDashed = "lines dashtype 2 linewidth 2";
+
+void plane_labels(Figure& f, const GuidanceSpec& s) {
+  const Plane& p = s.planes.front();
+  const bool both = s.planes.size() > 1;  // a game: both players in one picture
+  f.xlabel = p.polar ? (both ? "r cos(theta)" : p.x + " cos " + p.y) : (both ? "x" : p.x);
+  f.ylabel = p.polar ? (both ? "r sin(theta)" : p.x + " sin " + p.y) : (both ? "y" : p.y);
+  f.equal_axes = p.polar;
+}
+
+Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
+  Experiment e;
+  e.id = s.id;
+  e.title = s.title;
+  e.notes = s.notes;
+  e.command = "fieldguide field " + s.problem + " --out field.jsonl && fieldguide fit-law " +
+              "field.jsonl --out law.json && fieldguide guide " + s.problem +
+              " --model law.json --initial-state ...";
+  const Problem problem = seed::make_seed_problem(s.problem);
+  const ProblemInfo& info = problem.info();
+
+  // Field of extremals.
+  FieldOptions fo;
+  ProgressSlot bar(c.err, c.mode, s.id + " extremal");
+  fo.progress = [&bar](int done, int total, const Extremal&) { bar.update(done, total); };
+  const auto t0 = std::chrono::steady_clock::now();
+  const ExtremalField field = generate_field(problem, fo);
+  bar.close();
+  const double field_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (field.failed() > 0)
+    e.notes.push_back(std::to_string(field.failed()) + " extremal(s) failed and were left out");
+
+  // Feedback law.
+  KrigingFitSummary sum;
+  std::vector<LawValidation> val;
+  const FeedbackLaw law =
+      fit_validated_law(problem, field, {}, s.models, &sum, &val, s.regressions);
+  const KrigingModel& m = law.model();
+  const double t_pred = predict_seconds(m, std::vector<double>(m.dims(), 0.0));
+  ReportTable model;
+  model.caption = s.seed_model + ": the kriging feedback law";
+  model.rows.push_back(
+      number_row("extremals", NAN, double(field.extremals.size()),
+                 fmt("field in %.1f s by ", field_seconds) + extremal_method(problem)));
+  model.rows.push_back(number_row(
+      "p (sites)", seed_value(problem, "p"), double(m.sites() + sum.merged_sites),
+      std::to_string(sum.merged_sites) + " coincident terminal sites merged before the fit"));
+  model.rows.push_back(
+      text_row("correlation, trend degree d",
+               info.kriging.correlation + ", d = " + std::to_string(info.kriging.regression),
+               to_string(m.correlation()) + ", d = " + std::to_string(m.regression()),
+               s.models.empty() ? "chosen by closed-loop flights from fresh "
+                                  "starts (fit_validated_law)"
+                                : "the seed's correlation"));
+  std::string theta;
+  for (double v : m.theta()) theta += (theta.empty() ? "" : ", ") + fmt("%.4g", v);
+  model.rows.push_back(text_row("theta", "", "[" + theta + "]"));
+  model.rows.push_back(number_row("M (kB)", seed_value(problem, "M_kB"),
+                                  m.prediction_memory_bytes() / 1024.0,
+                                  "memory of beta and Phi (ours stores what prediction needs)"));
+  model.rows.push_back(number_row("t_pred (ms)", s.seed_predict_ms, 1e3 * t_pred,
+                                  "one prediction, all responses (the seed: MATLAB)"));
+  e.tables.push_back(model);
+
+  // Closed loop from the seed's test states.
+  const OpenLoopReference reference(problem, {});
+  ReportTable tests;
+  tests.caption = s.table + ": closed-loop flights from the seed's test states";
+  std::optional<ClosedLoopResult> first_fb;
+  std::optional<OpenLoopOptimum> first_ol;
+  for (const TestPoint& tp : s.tests) {
+    ClosedLoopResult fb;
+    try {
+      fb = fly_closed_loop(problem, law, tp.x0);
+    } catch (const Error& err) {
+      tests.rows.push_back(text_row(tp.label + ": |Psi|", vec_text(tp.seed_psi),
+                                    std::string("failed: ") + err.what()));
+      continue;
+    }
+    const OpenLoopOptimum ol = reference.solve(tp.x0, std::nullopt);
+    const double psi = max_abs_of(fb.flight.terminal);
+    tests.rows.push_back(number_row(tp.label + ": max |Psi|", max_abs_of(tp.seed_psi), psi,
+                                    "ours " + vec_text(fb.flight.terminal) + ", the seed's " +
+                                        vec_text(tp.seed_psi) +
+                                        (fb.ok() ? "" : "; " + fb.flight.message)));
+    tests.rows.push_back(number_row(
+        tp.label + ": |J_fb - J*|", tp.seed_gap, std::abs(fb.flight.objective - ol.objective),
+        "J* re-solved by " + reference.method() + " (" + ol.status + ")"));
+    if (!first_fb && fb.ok() && ol.ok) {
+      first_fb = fb;
+      first_ol = ol;
+    }
+  }
+  e.tables.push_back(tests);
+
+  // Figures: the field, and feedback against the re-solved optimum.
+  for (const Plane& p : s.planes) {
+    Figure f;
+    f.name = "field-" + p.label;
+    f.title = s.title + ": field of extremals (" + p.label + ")";
+    Series all{"extremals", {}, {}, {}, "lines"};
+    for (const Extremal& ex : field.extremals) {
+      if (!ex.ok) continue;
+      Figure tmp;
+      add_plane(tmp, ex.trajectory, p, "");
+      all.x.insert(all.x.end(), tmp.series[0].x.begin(), tmp.series[0].x.end());
+      all.y.insert(all.y.end(), tmp.series[0].y.begin(), tmp.series[0].y.end());
+      all.x.push_back(NAN);
+      all.y.push_back(NAN);
+    }
+    f.series.push_back(all);
+    GuidanceSpec one = s;
+    one.planes = {p};
+    plane_labels(f, one);
+    add_figure(e, c, f, "Field of extremals (" + p.label + ")");
+  }
+  if (first_fb) {
+    Figure f;
+    f.name = "feedback";
+    f.title = s.title + ": feedback against open loop, " + s.tests.front().label;
+    for (const Plane& p : s.planes) {
+      add_plane(f, first_fb->flight.trajectory, p, p.label + " feedback");
+      add_plane(f, first_ol->trajectory, p, p.label + " open-loop optimum", kDashed);
+    }
+    plane_labels(f, s);
+    add_figure(e, c, f, "Feedback flight and the re-solved open-loop optimum");
+    Figure u;
+    u.name = "feedback-controls";
+    u.title = s.title + ": controls, feedback against open loop";
+    u.xlabel = "t";
+    u.ylabel = "control (rad)";
+    for (const auto& name : info.control_names) {
+      u.series.push_back(
+          trajectory_series(first_fb->flight.trajectory, "t", name, name + " feedback"));
+      u.series.push_back(
+          trajectory_series(first_ol->trajectory, "t", name, name + " open loop", "points"));
+    }
+    add_figure(e, c, u, "Control histories: feedback and open loop");
+  }
+
+  // Disturbances: the law corrects, the continued nominal program does not.
+  for (const DisturbanceCase& d : s.disturbances) {
+    ReportTable t;
+    t.caption = s.table + " disturbance: " + d.label;
+    ClosedLoopOptions co;
+    co.disturbances = d.jumps;
+    const ClosedLoopResult fb = fly_closed_loop(problem, law, d.x0, co);
+    const OpenLoopOptimum ol = reference.solve(d.x0, std::nullopt);
+    SimulationResult cont;
+    if (ol.ok) cont = fly_open_loop(problem, ol.trajectory, d.x0, co);
+    for (std::size_t k = 0; k < fb.flight.terminal.size(); ++k) {
+      t.rows.push_back(number_row("feedback |Psi_" + std::to_string(k + 1) + "|",
+                                  k < d.seed_feedback.size() ? d.seed_feedback[k] : NAN,
+                                  std::abs(fb.flight.terminal[k])));
+      if (!d.seed_program.empty() && k < cont.terminal.size())
+        t.rows.push_back(number_row("program continued |Psi_" + std::to_string(k + 1) + "|",
+                                    k < d.seed_program.size() ? d.seed_program[k] : NAN,
+                                    std::abs(cont.terminal[k])));
+    }
+    e.tables.push_back(t);
+    if (&d == &s.disturbances.front() && fb.ok() && !cont.trajectory.empty()) {
+      Figure f;
+      f.name = "disturbance";
+      f.title = s.title + ": " + d.label;
+      for (const Plane& p : s.planes) {
+        add_plane(f, fb.flight.trajectory, p, p.label + " feedback");
+        add_plane(f, cont.trajectory, p, p.label + " nominal program continued", kDashed);
+      }
+      plane_labels(f, s);
+      add_figure(e, c, f, "Disturbance correction: feedback against the continued program");
+    }
+  }
+
+  // --full: random starts in the box.
+  if (c.full && s.monte_carlo > 0) {
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    int within = 0, flown = 0;
+    double worst = 0, worst_gap = 0;
+    Progress mc(c.err, c.mode, s.id + " Monte Carlo", s.monte_carlo);
+    for (int i = 0; i < s.monte_carlo; ++i) {
+      std::vector<double> sample;
+      for (const Interval& b : info.field.box) sample.push_back(b.lower + U(rng) * b.width());
+      const std::vector<double> x0 = problem.initial_state_from(sample);
+      try {
+        const ClosedLoopResult fb = fly_closed_loop(problem, law, x0);
+        if (!fb.ok()) continue;
+        const OpenLoopOptimum ol = reference.solve(x0, fb.flight.trajectory);
+        ++flown;
+        const double psi = max_abs_of(fb.flight.terminal);
+        within += psi <= 1e-3;
+        worst = std::max(worst, psi);
+        if (ol.ok) worst_gap = std::max(worst_gap, std::abs(fb.flight.objective - ol.objective));
+      } catch (const Error&) {
+      }
+      mc.update(i + 1, std::to_string(within) + " within 1e-3");
+    }
+    mc.finish();
+    ReportTable t;
+    t.caption = "Monte Carlo: " + std::to_string(s.monte_carlo) +
+                " random starts uniform in the box (seed 1)";
+    t.rows.push_back(number_row("flights with max |Psi| <= 1e-3", NAN, double(within),
+                                std::to_string(flown) + " flights completed"));
+    t.rows.push_back(number_row("worst max |Psi|", NAN, worst));
+    t.rows.push_back(number_row("worst |J_fb - J*|", NAN, worst_gap));
+    e.tables.push_back(t);
+  }
+  return e;
+}
+
+double deg(double d) {
+  return d * std::numbers::pi / 180.0;
+}
+
+}  // namespace
+
+std::vector<ExperimentEntry> guidance_experiments() {
+  std::vector<GuidanceSpec> specs;
+  {
+    GuidanceSpec s;
+    s.id = "5.2";
+    s.problem = "orbit-insertion";
+    s.title = "Minimum-time orbit insertion";
+    s.table = "Table 5.1";
+    s.seed_model = "Table 5.3";
+    s.seed_predict_ms = 3.36;
+    s.monte_carlo = 1000;
+    s.tests = {
+        {"{0.1265, 0.0906, 0, 0}", {0.1265, 0.0906, 0, 0}, {4.14e-6, 3.7e-4, 1.54e-4}, 1.75e-7},
+        {"{0.1094, 0.0278, 0, 0}", {0.1094, 0.0278, 0, 0}, {2.44e-5, 4.27e-4, 1.97e-4}, 2.23e-8},
+        {"{0.1941, 0.0485, 0, 0}", {0.1941, 0.0485, 0, 0}, {1.96e-5, 3.72e-4, 2.50e-4}, 3.15e-9},
+        {"{0.0763, 0.0766, 0, 0}", {0.0763, 0.0766, 0, 0}, {9.97e-6, 3.99e-4, 3.98e-4}, 8.06e-8}};
+    s.disturbances = {{"+5 % position, +10 % velocity at 0.6 t_f (Table 5.2)",
+                       {0.1265, 0.0906, 0, 0},
+                       {{0.6, {0.05, 0.05, 0.1, 0.1}}},
+                       {1.54e-5, 1.29e-4, 1.58e-4},
+                       {3.21e-2, 9.81e-2, 3.72e-2}}};
+    s.planes = {{"X", "Y", "X-Y", false}};
+    specs.push_back(s);
+  }
+  {
+    GuidanceSpec s;
+    s.id = "5.3";
+    s.problem = "orbit-transfer";
+    s.title = "Minimum-time low-thrust orbit transfer";
+    s.table = "Table 5.4";
+    s.seed_model = "Table 5.5";
+    s.seed_predict_ms = 2.836;
+    auto start = [](double r0) { return std::vector<double>{r0, 0.0, std::sqrt(1.0 / r0)}; };
+    s.tests = {{"r0 = 1.0815", start(1.0815), {2.05e-4, 4.94e-4, 4.92e-4}, 6.16e-7},
+               {"r0 = 1.0599", start(1.0599), {6.10e-4, 1.05e-4, 4.81e-4}, 4.02e-7},
+               {"r0 = 1.0423", start(1.0423), {3.98e-4, 3.21e-5, 4.52e-4}, 6.48e-7},
+               {"r0 = 1.0278", start(1.0278), {3.33e-4, 5.09e-5, 4.04e-4}, 2.32e-7}};
+    s.planes = {{"t", "r", "r(t)", false}};
+    s.notes = {
+        "the seed's spline law with a quadratic trend misses by more than 2e-3 here; the "
+        "law is chosen by closed-loop flights (docs/benchmarks.md)"};
+    specs.push_back(s);
+  }
+  {
+    GuidanceSpec s;
+    s.id = "5.5";
+    s.problem = "ballistic-pursuit";
+    s.title = "Ballistic pursuit-evasion game";
+    s.table = "Table 5.9";
+    s.seed_model = "Table 5.10";
+    s.seed_predict_ms = 3.695;
+    s.models = {Correlation::Spline};
+    s.regressions = {0};
+    auto start = [](double xe, double ye) { return std::vector<double>{0, 0, xe, ye}; };
+    s.tests = {{"E at {1.3541, -0.0377}", start(1.3541, -0.0377), {3.07e-5, 2.52e-4}, 6.9e-5},
+               {"E at {1.1758, -0.3466}", start(1.1758, -0.3466), {3.30e-5, 1.84e-4}, 2.96e-6},
+               {"E at {1.1082, -0.2393}", start(1.1082, -0.2393), {3.07e-5, 2.17e-4}, 8.51e-6},
+               {"E at {1.4445, -0.2501}", start(1.4445, -0.2501), {8.35e-5, 1.53e-4}, 1.44e-4}};
+    const std::vector<double> x0 =
+        seed::make_seed_problem("ballistic-pursuit").info().initial_state;
+    for (double at : {0.3, 0.5, 0.7})
+      s.disturbances.push_back(
+          {"+2 % in every position component at " + fmt("%.1f", at) + " t_f, nominal start [A]",
+           x0,
+           {{at, {0.02, 0.02, 0.02, 0.02}}},
+           at == 0.3   ? std::vector<double>{3.0e-4, 1.9e-3}
+           : at == 0.5 ? std::vector<double>{1.10e-4, 4.32e-4}
+                       : std::vector<double>{2.0e-4, 1.8e-3},
+           {}});
+    s.planes = {{"x_P", "y_P", "pursuer", false}, {"x_E", "y_E", "evader", false}};
+    s.notes = {"the seed's model (spline, constant trend) is used as printed",
+               "the disturbance tests' start and sign are not printed [A]: the nominal start "
+               "and a +2 % state jump are used; our feedback then misses capture by about the "
+               "size of the jump (3e-2), far more than the seed's 3e-4 to 2e-3; not yet "
+               "understood (the seed may mean a measurement error, not a state jump)"};
+    specs.push_back(s);
+  }
+  {
+    GuidanceSpec s;
+    s.id = "5.6";
+    s.problem = "orbital-pursuit";
+    s.title = "Orbital pursuit-evasion game";
+    s.table = "Table 5.11";
+    s.seed_model = "Table 5.12";
+    s.seed_predict_ms = 7.86;
+    s.models = {Correlation::Spline};
+    s.regressions = {0};
+    const Problem p = seed::make_seed_problem("orbital-pursuit");
+    auto start = [&p](double rp, double te) {
+      return p.initial_state_from(std::vector<double>{rp, deg(te)});
+    };
+    s.tests = {{"{1.0125, 0, 1.08, 21.79 deg}", start(1.0125, 21.79), {5.70e-5, 5.09e-5}, 4.91e-4},
+               {"{1.0024, 0, 1.08, 24.39 deg}", start(1.0024, 24.39), {7.02e-4, 4.28e-4}, 4.9e-3},
+               {"{1.011, 0, 1.08, 17.3 deg}", start(1.011, 17.3), {4.86e-5, 3.05e-5}, 3.77e-4},
+               {"{1.0069, 0, 1.08, 21.6 deg}", start(1.0069, 21.6), {3.70e-4, 3.40e-5}, 1.80e-3}};
+    s.planes = {{"r_P", "theta_P", "pursuer", true}, {"r_E", "theta_E", "evader", true}};
+    s.notes = {
+        "spline correlation with a constant trend (the seed: linear trend; both fly, "
+        "the constant trend is cheaper)"};
+    specs.push_back(s);
+  }
+  std::vector<ExperimentEntry> out;
+  for (const auto& s : specs)
+    out.push_back({s.id, s.title, [s](const ReproduceContext& c) { return run_guidance(s, c); }});
+  return out;
+}
+
+}  // namespace fieldguide::app
