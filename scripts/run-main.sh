@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds the release preset and runs the main job:
-# the seed's published optimal solutions flown through fieldguide's dynamics,
-# compared with the seed's figures (output in out/replay).
+# the reproduction report of the seed's experiments (quick set, about a
+# minute): out/report/index.html (tables and figures) and out/report/report.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release
-mkdir -p out/replay
-./build/release/fieldguide replay --json out/replay/replay.json --csv-dir out/replay
-echo "results: out/replay/replay.json and one trajectory CSV per problem in out/replay/"
+./build/release/fieldguide reproduce --out out/report
+echo "open out/report/index.html (figures as PNG and SVG beside it); numbers in out/report/report.json"

@@ -3,7 +3,7 @@
 # test suite (everything not labelled 'slow'); exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --with-browser
 cmake --preset release
 cmake --build --preset release
 ctest --preset release

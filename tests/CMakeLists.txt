@@ -10,3 +10,15 @@ foreach(name ${FIELDGUIDE_TESTS})
     FIELDGUIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The report as a user sees it: rendered in headless Chromium.
+add_test(NAME Report.RendersInABrowser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:fieldguide_cli>
+          ${CMAKE_CURRENT_BINARY_DIR}/render_report)
+set_tests_properties(Report.RendersInABrowser PROPERTIES LABELS browser TIMEOUT 300)
+
+# The tutorial's program built from its own folder against the installed package.
+add_test(NAME Package.TutorialBuildsAgainstTheInstalledPackage
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/package)
+set_tests_properties(Package.TutorialBuildsAgainstTheInstalledPackage PROPERTIES LABELS package TIMEOUT 600)

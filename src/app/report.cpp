@@ -148,6 +148,17 @@ std::string report_html(const Report& r) {
     }
     h << "</section>\n";
   }
+  // Marks the page once loaded, so a headless browser (tests/render_report.sh)
+  // can tell that every image decoded and count the tables.
+  h << "<script>\nwindow.addEventListener('load', function () {\n"
+       "  var imgs = Array.prototype.slice.call(document.images);\n"
+       "  var broken = imgs.filter(function (i) { return !i.complete || i.naturalWidth === 0; "
+       "});\n"
+       "  document.body.setAttribute('data-images', imgs.length);\n"
+       "  document.body.setAttribute('data-broken', broken.length);\n"
+       "  document.body.setAttribute('data-tables', document.querySelectorAll('table').length);\n"
+       "  document.body.setAttribute('data-loaded', 'yes');\n"
+       "});\n</script>\n";
   h << "</body>\n</html>\n";
   return h.str();
 }

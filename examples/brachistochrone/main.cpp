@@ -1,0 +1,149 @@
+// The brachistochrone with fieldguide: a bead slides without friction from
+// rest to a point below and to the right; find the fastest wire shape, then a
+// feedback law that steers from starts no one solved for.
+//
+// Not one of the dissertation's problems: its exact answer is a cycloid, so
+// every step below is checked against the analytic minimum time.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/core/problem.hpp"
+#include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
+
+namespace fg = fieldguide;
+
+constexpr double kGravity = 1.0;
+constexpr double kTargetX = 1.0, kTargetY = 0.65;  // y grows downwards
+
+// 1. The problem: one struct. Sizes, names and bounds in info(); the physics
+//    as templates, so fieldguide derives exact derivatives from them.
+struct Brachistochrone {
+  static constexpr int kStates = 3;    // x, y, v
+  static constexpr int kControls = 1;  // theta, the wire's angle from the vertical
+  static constexpr int kTerminal = 2;  // reach (x_f, y_f)
+
+  fg::ProblemInfo info() const {
+    using std::numbers::pi;
+    fg::ProblemInfo i;
+    i.id = "brachistochrone";
+    i.title = "Brachistochrone: fastest descent to a point";
+    i.state_names = {"x", "y", "v"};
+    i.control_names = {"theta"};
+    i.terminal_names = {"x - x_f", "y - y_f"};
+    // Free final time searched in [0.1, 5]; theta in [0, pi].
+    i.phases = {{"descent", {0.1, 5.0}, {{0.0, pi}}, {}}};
+    i.initial_state = {0.0, 0.0, 0.0};
+    i.collocation_nodes = 30;
+    // The particle swarm: a B-spline control, its degree chosen by the swarm.
+    i.shooting.control = fg::ControlKind::BSpline;
+    i.shooting.swarm_size = 60;
+    i.shooting.iterations = 60;
+    i.shooting.coefficients_per_control = 5;
+    i.shooting.coefficient_bounds = {{0.0, pi}};
+    i.shooting.time_search = {0.5, 3.0};  // where the swarm looks for t_f
+    // The field of extremals: starts anywhere in this box, from rest.
+    i.field.extremals = 12;
+    i.field.box = {{0.0, 0.1}, {0.0, 0.05}, {0.0, 0.0}};
+    i.field.nodes_per_extremal = 20;
+    // The feedback law: kriging on (x, y, v) for theta and the time to go.
+    i.kriging.regression = 1;
+    i.kriging.correlation = "gaussian";
+    i.kriging.inputs = {"x", "y", "v"};
+    i.kriging.responses = {"theta", "t_go"};
+    return i;
+  }
+  template <class T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fg::math;  // sin, cos for doubles and dual numbers alike
+    dx[0] = x[2] * sin(u[0]);
+    dx[1] = x[2] * cos(u[0]);
+    dx[2] = kGravity * cos(u[0]);
+  }
+  template <class T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;  // minimum time
+  }
+  template <class T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - kTargetX;
+    psi[1] = xf[1] - kTargetY;
+  }
+};
+
+// The exact minimum time from rest at (x0, y0): the cycloid through the
+// target, x = R(phi - sin phi), y = R(1 - cos phi), t_f = phi sqrt(R / g).
+double cycloid_time(double x0, double y0) {
+  const double dx = kTargetX - x0, dy = kTargetY - y0;
+  double lo = 1e-9, hi = 2 * std::numbers::pi - 1e-9;
+  for (int k = 0; k < 200; ++k) {
+    const double phi = 0.5 * (lo + hi);
+    ((phi - std::sin(phi)) / (1 - std::cos(phi)) < dx / dy ? lo : hi) = phi;
+  }
+  const double phi = 0.5 * (lo + hi), radius = dy / (1 - std::cos(phi));
+  return phi * std::sqrt(radius / kGravity);
+}
+
+int run() {
+  const fg::Problem problem{Brachistochrone{}};
+  const double exact = cycloid_time(0.0, 0.0);
+  int failures = 0;
+  auto check = [&failures](const char* what, double ours, double truth, double tol) {
+    const bool ok = std::abs(ours - truth) <= tol;
+    std::printf("%-34s %.8f  (exact %.8f, |diff| %.1e) %s\n", what, ours, truth,
+                std::abs(ours - truth), ok ? "ok" : "FAILED");
+    failures += !ok;
+  };
+
+  // 2. Guess-free: the particle swarm needs nothing but the bounds.
+  fg::SwarmSolveOptions swarm = fg::swarm_solve_defaults(problem);
+  swarm.swarm.seed = 1;
+  swarm.swarm.velocity_limit = 0.2;  // a fifth of each search width per step
+  const fg::SwarmSolution s = fg::solve_by_swarm(problem, swarm);
+  std::printf("swarm: %s, structure '%s', %ld evaluations\n", s.status.c_str(),
+              s.program.structure.c_str(), s.swarm.evaluations);
+  // The swarm's answer is a near-optimal start, not the optimum: here it
+  // lands a few per cent above the exact time (docs/tutorial.md).
+  check("t_f by the swarm", s.flight.final_time, exact, 0.2 * exact);
+  failures += s.status != "converged";  // the terminal point reached to 1e-2
+
+  // 3. The truth: Gauss collocation on IPOPT, started from the swarm's flight.
+  const fg::CollocationSolution c =
+      fg::solve_gauss_collocation(problem, s.flight.trajectory, fg::CollocationOptions{});
+  std::printf("collocation: %s after %d IPOPT iterations\n", fg::to_string(c.nlp.status).c_str(),
+              c.nlp.iterations);
+  check("t_f by collocation", c.phase_end.back(), exact, 1e-5);
+
+  // 4. A field of extremals over the start box, and the kriging feedback law.
+  const fg::ExtremalField field = fg::generate_field(problem, fg::FieldOptions{});
+  const fg::FeedbackLaw law = fg::fit_validated_law(problem, field, fg::FeedbackLawOptions{});
+  std::printf("field: %zu extremals (%d failed); law: %d sites, %s correlation\n",
+              field.extremals.size(), field.failed(), law.model().sites(),
+              fg::to_string(law.model().correlation()).c_str());
+
+  // 5. Closed loop from starts that are not in the field.
+  for (const auto& start : {std::vector<double>{0.03, 0.04, 0.0}, {0.08, 0.01, 0.0}}) {
+    const fg::ClosedLoopResult fb = fg::fly_closed_loop(problem, law, start);
+    double miss = 0;
+    for (double r : fb.flight.terminal) miss = std::max(miss, std::abs(r));
+    std::printf("feedback from (%.2f, %.2f): miss %.1e\n", start[0], start[1], miss);
+    failures += !(fb.ok() && miss < 2e-3);
+    check("  t_f by feedback", fb.flight.final_time, cycloid_time(start[0], start[1]), 2e-3);
+  }
+  std::printf(failures ? "FAILED: %d check(s)\n" : "all checks passed\n", failures);
+  return failures ? 1 : 0;
+}
+
+int main() {
+  try {
+    return run();
+  } catch (const fg::Error& e) {  // bad setup or input: what went wrong and what to try
+    std::fprintf(stderr, "error: %s\n  hint: %s\n", e.what(), e.hint().c_str());
+    return 2;
+  }
+}

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The tutorial as a new user runs it: install fieldguide into a fresh prefix,
+# build examples/brachistochrone from its own folder with find_package, run it
+# (it checks itself against the exact cycloid and exits non-zero on a miss).
+# Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1
+src=$2
+work=$3
+rm -rf "$work"
+mkdir -p "$work"
+cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
+test -f "$work/prefix/lib/cmake/fieldguide/fieldguideConfig.cmake" ||
+  test -f "$work/prefix/lib/x86_64-linux-gnu/cmake/fieldguide/fieldguideConfig.cmake"
+cp -r "$src/examples/brachistochrone" "$work/app"
+cmake -S "$work/app" -B "$work/app/build" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
+cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+"$work/app/build/brachistochrone"
