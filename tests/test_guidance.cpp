@@ -50,7 +50,13 @@ TEST(Guidance, FieldHasTheSeedsSizeAndEveryExtremalConverged) {
   }
   // Table 5.3: p = 21 × 30 = 630 sites before the coincident terminal states merge.
   EXPECT_EQ(p.law.model().sites() + 20, 630);
-  EXPECT_EQ(p.law.model().trend_terms(), 10);  // quadratic in (Y, U, V)
+  // The seed's trend, quadratic in (Y, U, V), has k = 10 terms. (The
+  // validated law may pick another degree: whichever flies best.)
+  FeedbackLawOptions o;
+  o.from_problem = false;
+  o.kriging = law_kriging_defaults(p.problem);
+  o.kriging.regression = 2;
+  EXPECT_EQ(FeedbackLaw::fit(p.problem, p.field, o).model().trend_terms(), 10);
 }
 
 TEST(Guidance, ClosedLoopMeetsTable51) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "fieldguide/core/error.hpp"
 
@@ -151,14 +153,19 @@ void add_config_option(CLI::App& command, std::string& path) {
 }
 
 void apply_config(CLI::App& cmd, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read the config '" + path + "'", "check the path");
+  std::ostringstream text;
+  text << in.rdbuf();
+  apply_config_text(cmd, text.str(), path);
+}
+
+void apply_config_text(CLI::App& cmd, const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse_file(path);
+    root = toml::parse(text, std::string_view(path));
   } catch (const toml::parse_error& e) {
-    const std::string desc(e.description());
-    if (desc.find("File could not be opened") != std::string::npos)
-      throw Error("cannot read the config '" + path + "'", "check the path");
-    throw Error(where(path, e.source()) + ": TOML syntax error: " + desc);
+    throw Error(where(path, e.source()) + ": TOML syntax error: " + std::string(e.description()));
   }
   CLI::App* parent = cmd.get_parent();
   std::vector<Pending> pending;

@@ -27,4 +27,7 @@ void add_config_option(CLI::App& command, std::string& path);
 /// and invalid values; nothing is applied then.
 void apply_config(CLI::App& command, const std::string& path);
 
+/// The same for TOML text; `source` names it in messages.
+void apply_config_text(CLI::App& command, const std::string& text, const std::string& source);
+
 }  // namespace fieldguide::app

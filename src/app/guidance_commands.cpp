@@ -32,7 +32,7 @@ struct LawArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
   std::string field, out, json, correlation = "auto";
   int regression = -1;
-  double theta0 = 0, lower = 0, upper = 0;
+  double theta0 = 0, lower = 0, upper = 0, nugget = -1;
 };
 
 struct GuideArgs {
@@ -148,6 +148,9 @@ void add_fit_law_command(CLI::App& app, Action& action) {
                   "Start of the maximum-likelihood search for theta (default 0.02).");
   cmd->add_option("--lower", a->lower, "Lower bound of every theta (default 1e-4).");
   cmd->add_option("--upper", a->upper, "Upper bound of every theta (default 1).");
+  cmd->add_option("--nugget", a->nugget,
+                  "Added to the correlation matrix's diagonal (default: DACE's (10 + p) eps);\n"
+                  "a larger one regularizes fields with nearly coincident sites.");
   cmd->add_option("--json", a->json, "Write the model information (p, d, k, nu, theta, ...).");
   add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
@@ -163,9 +166,9 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       } else if (a->correlation != "auto") {
         candidates = {correlation_from_string(a->correlation)};
       }
-      if (a->regression >= 0 || a->theta0 > 0 || a->lower > 0 || a->upper > 0) {
+      if (a->regression >= 0 || a->theta0 > 0 || a->lower > 0 || a->upper > 0 || a->nugget >= 0) {
         o.from_problem = false;
-        o.kriging = law_kriging_defaults(problem);
+        o.kriging = law_kriging_defaults(problem, a->nugget);
         if (a->regression >= 0) o.kriging.regression = a->regression;
         if (a->theta0 > 0) o.kriging.theta0 = {a->theta0};
         if (a->lower > 0) o.kriging.lower = {a->lower};

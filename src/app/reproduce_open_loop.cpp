@@ -31,7 +31,7 @@ struct OpenLoopSpec {
   std::vector<std::string> psi_swarm;           ///< reference keys of the swarm's |Ψ_i|
   std::string seed_structure;                   ///< the seed's chosen structure in words
   Picture picture = Picture::Polar;
-  bool collocation_in_quick = true;
+  bool collocate = true;  ///< false: swarm only (collocation is known not to converge)
   std::vector<std::string> notes;
 };
 
@@ -183,7 +183,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   const ProblemInfo& info = problem.info();
   const double scale = info.reported_objective_scale;
   const int runs = c.full ? 10 : 1;
-  const bool collocate = c.full || s.collocation_in_quick;
+  const bool collocate = s.collocate;
   e.command = collocate ? command_for(s, runs) : "fieldguide solve " + s.problem + " --method pso";
 
   GuessFreeOptions g;
@@ -272,7 +272,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
                          fmt("%.2g", ind.root.residual_norm) + "; independent of collocation"));
     }
   } else {
-    e.notes.push_back("collocation runs with --full only here (see the notes on the lift law)");
+    e.notes.push_back("no collocation here: it does not converge on this reading (see below)");
   }
   e.tables.push_back(t);
   const Trajectory* sw = best.flight.trajectory.empty() ? nullptr : &best.flight.trajectory;

@@ -212,6 +212,8 @@ namespace {
 // The guidance target |Ψ| ≤ 1e-3 (issue: ≥ 99.9 % of trials), as a validation score.
 constexpr double kValidationTarget = 1e-3;
 constexpr int kValidationStarts = 5;
+// Relative state jump of the disturbed validation flights, at half the flight.
+constexpr double kValidationJump = 0.03;
 }  // namespace
 
 FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field,
@@ -275,14 +277,21 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
       double score = 0.0;
       try {
         const FeedbackLaw law = FeedbackLaw::fit(problem, field, with(cd));
+        // Each start is flown as is and once more through a mid-flight state
+        // jump: a law that only works on the field's own manifold is useless
+        // as feedback (§5.2's disturbance test).
+        ClosedLoopOptions jump;
+        jump.disturbances = {{0.5, std::vector<double>(problem.sizes().states, kValidationJump)}};
         for (const Check& x : checks) {
           const ClosedLoopResult r = fly_closed_loop(problem, law, x.x0);
-          if (!r.ok()) {
+          const ClosedLoopResult d = fly_closed_loop(problem, law, x.x0, jump);
+          if (!r.ok() || !d.ok()) {
             score = kInf;
             break;
           }
           double psi = 0.0;
           for (double v : r.flight.terminal) psi = std::max(psi, std::abs(v));
+          for (double v : d.flight.terminal) psi = std::max(psi, std::abs(v));
           score +=
               (psi + std::abs(r.flight.objective - x.objective) / (1 + std::abs(x.objective))) /
               checks.size();

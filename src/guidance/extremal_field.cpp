@@ -143,8 +143,15 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
 }
 
 ExtremalField read_field(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read the field file '" + path + "'");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Error("cannot read the field file '" + path + "'");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_field(text.str(), path);
+}
+
+ExtremalField parse_field(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   ExtremalField f;
   int lineno = 0;

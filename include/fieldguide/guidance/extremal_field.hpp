@@ -79,5 +79,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
 /// Reads a field file; validates every line (a truncated last line, as a
 /// kill leaves it, is ignored and reported in resumed/extremals).
 ExtremalField read_field(const std::string& path);
+/// The same for a field file's text; `source` names it in messages. Throws
+/// Error naming source:line for a damaged line, a wrong header or bad values.
+ExtremalField parse_field(const std::string& text, const std::string& source);
 
 }  // namespace fieldguide
