@@ -13,7 +13,14 @@ packages=(
   gnuplot-nox
 )
 # --with-browser: Chromium, for the test that renders the report as a user sees it.
-if [ "${1:-}" = "--with-browser" ]; then packages+=(chromium); fi
+# --with-fuzz: clang and its libFuzzer runtime, for scripts/fuzz-smoke.sh.
+for option in "$@"; do
+  case "$option" in
+    --with-browser) packages+=(chromium) ;;
+    --with-fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+    *) echo "install-deps.sh: unknown option $option" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

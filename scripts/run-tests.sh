@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds the release preset and runs the default
-# test suite (everything not labelled 'slow'); exits non-zero on any failure.
+# test suite (everything not labelled 'slow'), then a one-minute fuzz smoke run
+# per loader (scripts/fuzz-smoke.sh); exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh --with-browser
+bash scripts/install-deps.sh --with-browser --with-fuzz
 cmake --preset release
 cmake --build --preset release
 ctest --preset release
+bash scripts/fuzz-smoke.sh 60

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area; every test is registered with CTest.
-set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli pso collocation swarm kriging surrogate guidance indirect guidance_indirect report)
+set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli pso collocation swarm kriging surrogate guidance indirect guidance_indirect report resume determinism fuzz_regressions)
 foreach(name ${FIELDGUIDE_TESTS})
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE fieldguide_app GTest::gtest_main)
@@ -10,6 +10,10 @@ foreach(name ${FIELDGUIDE_TESTS})
     FIELDGUIDE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+target_compile_definitions(test_fuzz_regressions PRIVATE FIELDGUIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The resume test kills the real command-line tool.
+target_compile_definitions(test_resume PRIVATE FIELDGUIDE_CLI="$<TARGET_FILE:fieldguide_cli>")
+add_dependencies(test_resume fieldguide_cli)
 
 # The report as a user sees it: rendered in headless Chromium.
 add_test(NAME Report.RendersInABrowser

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -143,6 +144,67 @@ void check_table(CLI::App& cmd, const toml::table& table, const std::string& pat
   }
 }
 
+// toml++ 3.3 (Debian 12) reaches __builtin_unreachable when its whitespace
+// test meets many non-ASCII code points (e.g. U+00A1..U+0499, U+FE46..); the
+// fuzzer found it. Non-ASCII text is only valid TOML inside strings and
+// comments, so anything else is refused here, before the parser sees it;
+// multi-line basic strings are refused too because the parser skips
+// whitespace inside them after a line-ending backslash.
+void check_toml_text(const std::string& text, const std::string& path) {
+  enum class In { Code, Comment, Basic, Literal, MultiBasic, MultiLiteral } in = In::Code;
+  int line = 1, column = 0;
+  auto fail = [&](const std::string& what) {
+    throw Error(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what,
+                "non-ASCII text is allowed in one-line strings and in comments");
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    ++column;
+    auto next_is = [&](const char* s) { return text.compare(i, std::strlen(s), s) == 0; };
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      if (in == In::Comment || in == In::Basic || in == In::Literal) in = In::Code;
+      continue;
+    }
+    switch (in) {
+      case In::Code:
+        if (c >= 0x80) fail("non-ASCII character outside a string or comment");
+        if (c == '#')
+          in = In::Comment;
+        else if (next_is("\"\"\""))
+          in = In::MultiBasic, i += 2, column += 2;
+        else if (next_is("'''"))
+          in = In::MultiLiteral, i += 2, column += 2;
+        else if (c == '"')
+          in = In::Basic;
+        else if (c == '\'')
+          in = In::Literal;
+        break;
+      case In::Comment: break;
+      case In::Basic:
+        if (c == '\\')
+          ++i, ++column;  // an escape: the next byte is not a quote
+        else if (c == '"')
+          in = In::Code;
+        break;
+      case In::Literal:
+        if (c == '\'') in = In::Code;
+        break;
+      case In::MultiBasic:
+        if (c >= 0x80) fail("non-ASCII character in a multi-line basic string");
+        if (c == '\\')
+          ++i, ++column;
+        else if (next_is("\"\"\""))
+          in = In::Code, i += 2, column += 2;
+        break;
+      case In::MultiLiteral:
+        if (next_is("'''")) in = In::Code, i += 2, column += 2;
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 void add_config_option(CLI::App& command, std::string& path) {
@@ -161,6 +223,7 @@ void apply_config(CLI::App& cmd, const std::string& path) {
 }
 
 void apply_config_text(CLI::App& cmd, const std::string& text, const std::string& path) {
+  check_toml_text(text, path);
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(path));

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -183,6 +184,34 @@ nlohmann::json trajectory_to_json(const Trajectory& traj) {
   return j;
 }
 
+int json_integer(const nlohmann::json& j, const char* key, int lo, int hi) {
+  const auto it = j.is_object() ? j.find(key) : j.end();
+  if (it == j.end()) throw Error(std::string("'") + key + "' is missing");
+  if (!it->is_number_integer())
+    throw Error(std::string("'") + key + "' is not an integer: " + it->dump().substr(0, 40));
+  const long long v = it->is_number_unsigned()
+                          ? static_cast<long long>(std::min<std::uint64_t>(it->get<std::uint64_t>(),
+                                                                           std::uint64_t(1) << 62))
+                          : it->get<long long>();
+  if (v < lo || v > hi)
+    throw Error(std::string("'") + key + "' = " + std::to_string(v) + " is outside [" +
+                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+namespace {
+// The phase column of data row r (0 without one); a whole number, since it
+// indexes the problem's phases.
+int phase_of(const CsvTable& table, std::size_t r, int iphase) {
+  if (iphase < 0) return 0;
+  const double v = table.rows[r][iphase];
+  if (!(v >= 0 && v <= 1000) || v != std::floor(v))
+    throw Error(table.source + ": data row " + std::to_string(r + 1) + ": phase " +
+                std::to_string(v) + " is not a whole number in [0, 1000]");
+  return static_cast<int>(v);
+}
+}  // namespace
+
 Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::string>& control_names) {
   const int it = table.column("t");
   if (it < 0) throw Error(table.source + ": no column 't' (time) in the header");
@@ -207,7 +236,7 @@ Trajectory controls_from_csv(const CsvTable& table, const std::vector<std::strin
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     for (std::size_t k = 0; k < cols.size(); ++k) u[k] = row[cols[k]];
-    const int ph = iphase >= 0 ? static_cast<int>(row[iphase]) : 0;
+    const int ph = phase_of(table, r, iphase);
     if (row[it] < prev_t)
       throw Error(table.source + ": data row " + std::to_string(r + 1) +
                   ": t = " + std::to_string(row[it]) + " is before the previous row");
@@ -244,7 +273,7 @@ Trajectory trajectory_from_csv(const CsvTable& table, const std::vector<std::str
     const auto& row = table.rows[r];
     for (std::size_t k = 0; k < xc.size(); ++k) x[k] = row[xc[k]];
     for (std::size_t k = 0; k < uc.size(); ++k) u[k] = row[uc[k]];
-    const int ph = iphase >= 0 ? static_cast<int>(row[iphase]) : 0;
+    const int ph = phase_of(table, r, iphase);
     if (row[it] < prev_t)
       throw Error(table.source + ": data row " + std::to_string(r + 1) +
                   ": t = " + std::to_string(row[it]) + " is before the previous row");

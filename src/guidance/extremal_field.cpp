@@ -1,5 +1,6 @@
 #include "fieldguide/guidance/extremal_field.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -45,7 +46,7 @@ nlohmann::json to_json(const Extremal& e) {
 Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
                    const std::vector<std::string>& us) {
   Extremal e;
-  e.index = j.at("index").get<int>();
+  e.index = json_integer(j, "index", 0, 1 << 24);
   e.sample = j.at("sample").get<std::vector<double>>();
   e.initial_state = j.at("initial_state").get<std::vector<double>>();
   e.ok = j.at("ok").get<bool>();
@@ -58,6 +59,8 @@ Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
   for (const auto& row : j.at("samples")) {
     const auto v = row.get<std::vector<double>>();
     if (v.size() != 2 + 2 * nx + nu) throw Error("a trajectory sample has the wrong width");
+    if (!(v[0] >= 0 && v[0] <= 1000) || v[0] != std::floor(v[0]))
+      throw Error("a trajectory sample's phase is not a whole number in [0, 1000]");
     e.trajectory.append(static_cast<int>(v[0]), v[1], std::span(v).subspan(2, nx),
                         std::span(v).subspan(2 + nx, nu), std::span(v).subspan(2 + nx + nu, nx));
   }
@@ -162,14 +165,16 @@ ExtremalField parse_field(const std::string& text, const std::string& path) {
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error&) {
-      if (in.peek() == EOF) break;  // the half-written last line of a killed run
+    } catch (const nlohmann::json::exception&) {  // syntax, or a number out of range
+      if (in.peek() == EOF) break;                // the half-written last line of a killed run
       throw Error(path + ":" + std::to_string(lineno) + ": not a JSON line",
                   "the field file is damaged; remove this line to resume from the rest");
     }
     try {
       if (lineno == 1) {
-        if (j.value("format", "") != "fieldguide-field" || j.value("version", 0) != 1)
+        const auto format = j.find("format");
+        if (format == j.end() || *format != "fieldguide-field" ||
+            json_integer(j, "version", 0, 1 << 30) != 1)
           throw Error(path + ": not a fieldguide field file (format/version)");
         f.problem = j.at("problem").get<std::string>();
         xs = j.at("state_names").get<std::vector<std::string>>();

@@ -159,15 +159,21 @@ FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& te
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, or a number out of range
     throw Error(source + ": not a valid feedback law: " + e.what(),
                 "the file may be truncated; fit the law again");
   }
-  if (!j.is_object() || j.value("format", "") != "fieldguide-feedback-law" ||
-      j.value("version", 0) != 1 || !j.contains("model"))
+  // Fields of the wrong JSON type are as bad as missing ones.
+  auto text_of = [&j](const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
+  const auto version = j.is_object() ? j.find("version") : j.end();
+  if (!j.is_object() || text_of("format") != "fieldguide-feedback-law" || version == j.end() ||
+      !version->is_number_integer() || version->get<long long>() != 1 || !j.contains("model"))
     throw Error(source + ": not a fieldguide feedback-law file (format/version)");
-  if (j.value("problem", "") != problem.id())
-    throw Error(source + ": the law is for '" + j.value("problem", "") + "', not '" + problem.id() +
+  if (text_of("problem") != problem.id())
+    throw Error(source + ": the law is for '" + text_of("problem") + "', not '" + problem.id() +
                 "'");
   FeedbackLaw law;
   law.model_ = KrigingModel::from_json(j.at("model").dump(), source);

@@ -15,6 +15,7 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
+#include "fieldguide/core/io.hpp"
 #include "fieldguide/numerics/cholesky.hpp"
 
 namespace fieldguide {
@@ -778,20 +779,20 @@ KrigingModel KrigingModel::from_json(const std::string& text, const std::string&
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, or a number out of range
     throw bad(std::string("JSON error: ") + e.what());
   }
   try {
     if (!j.is_object() || j.value("format", "") != kFormat)
       throw bad("format is not '" + std::string(kFormat) + "'");
-    if (j.at("version").get<int>() != kVersion)
-      throw bad("version " + std::to_string(j.at("version").get<int>()) + " (this build reads " +
+    const int version = json_integer(j, "version", 0, 1 << 30);
+    if (version != kVersion)
+      throw bad("version " + std::to_string(version) + " (this build reads " +
                 std::to_string(kVersion) + ")");
     KrigingModel M;
-    const int m = j.at("sites").get<int>(), n = j.at("dims").get<int>(),
-              nu = j.at("responses").get<int>();
-    if (m < 2 || n < 1 || n > 64 || nu < 1) throw bad("sizes out of range");
-    M.regression_ = j.at("regression").get<int>();
+    const int m = json_integer(j, "sites", 2, 1 << 24), n = json_integer(j, "dims", 1, 64),
+              nu = json_integer(j, "responses", 1, 1 << 16);
+    M.regression_ = json_integer(j, "regression", 0, 2);
     if (M.regression_ < 0 || M.regression_ > 2) throw bad("regression degree");
     M.correlation_ = correlation_from_string(j.at("correlation").get<std::string>());
     M.nugget_ = j.at("nugget").get<double>();

@@ -30,6 +30,11 @@ struct CsvTable {
 CsvTable parse_csv(const std::string& text, const std::string& source);
 CsvTable read_csv(const std::filesystem::path& path);
 
+/// j[key] as an integer in [lo, hi]. Throws Error naming the key when it is
+/// missing, not an integer (1.5, 1e300, "3") or out of range: file loaders
+/// use it so that damaged numbers never reach an int conversion.
+int json_integer(const nlohmann::json& j, const char* key, int lo, int hi);
+
 std::string trajectory_to_csv(const Trajectory& traj);
 nlohmann::json trajectory_to_json(const Trajectory& traj);
 

@@ -217,8 +217,11 @@ class Problem {
  public:
   /// Wraps a user definition; validates the info against the sizes and throws
   /// fieldguide::Error naming the inconsistent field.
-  template <ProblemDefinition P>
-  explicit Problem(P definition)
+  // Problem itself is excluded first: checking ProblemDefinition<Problem>
+  // would ask whether Problem is copyable while deciding that very question.
+  template <typename P>
+  requires(!std::is_same_v<std::remove_cvref_t<P>, Problem> &&
+           ProblemDefinition<P>) explicit Problem(P definition)
       : impl_(std::make_shared<detail::ProblemModel<P>>(std::move(definition))) {
     finish();
   }

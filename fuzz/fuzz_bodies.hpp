@@ -1,0 +1,87 @@
+// What each fuzz target does with one input, shared by the libFuzzer targets
+// (fuzz/) and by the regression test that replays every input the fuzzers
+// ever crashed on (tests/test_fuzz_regressions.cpp). Bad input must end in
+// fieldguide::Error; anything else (a crash, another exception, undefined
+// behaviour under the sanitizers) is a bug.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/core/io.hpp"
+#include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/guidance/feedback_law.hpp"
+#include "fieldguide/surrogate/kriging.hpp"
+#include "problems/seed_problems.hpp"
+#include "src/app/commands.hpp"
+#include "src/app/config.hpp"
+
+namespace fieldguide::fuzz {
+
+/// The TOML run-config loader against the real commands' options.
+inline void config(const std::string& text) {
+  CLI::App app("fuzz");
+  app::Action action;
+  app::add_solve_command(app, action);
+  app::add_field_command(app, action);
+  app::add_fit_law_command(app, action);
+  app::add_guide_command(app, action);
+  app::add_reproduce_command(app, action);
+  try {
+    app::apply_config_text(*app.get_subcommand("solve"), text, "fuzz.toml");
+  } catch (const Error&) {
+  }
+}
+
+/// The kriging model and feedback-law loaders; what loads must predict.
+inline void model(const std::string& text) {
+  try {
+    const KrigingModel m = KrigingModel::from_json(text, "fuzz.json");
+    std::vector<double> x(m.dims(), 0.1), y(m.responses());
+    auto ws = m.workspace();
+    m.predict(x, y, ws);
+  } catch (const Error&) {
+  }
+  try {
+    static const Problem problem = seed::make_orbit_insertion();
+    const FeedbackLaw law = FeedbackLaw::from_json(problem, text, "law.json");
+    std::vector<double> u(1);
+    double t_go = 0;
+    const std::vector<double> x = {0.1, 0.05, 0.5, 0.1};
+    law.evaluate(0.0, x, u, t_go);
+  } catch (const Error&) {
+  }
+}
+
+/// The field-of-extremals loader (JSON lines).
+inline void field(const std::string& text) {
+  try {
+    const ExtremalField f = parse_field(text, "fuzz.jsonl");
+    for (const auto& e : f.extremals)
+      if (!e.trajectory.empty()) (void)e.trajectory.state_at(e.trajectory.final_time());
+  } catch (const Error&) {
+  }
+}
+
+/// The CSV reader and the trajectory / control-history builders on it.
+inline void csv(const std::string& text) {
+  try {
+    const CsvTable t = parse_csv(text, "fuzz.csv");
+    try {
+      const Trajectory tr = trajectory_from_csv(t, {"r", "theta", "v_r", "v_t"}, {"beta"});
+      if (!tr.empty()) {
+        const double mid = 0.5 * (tr.initial_time() + tr.final_time());
+        (void)tr.state_at(mid);
+        (void)tr.control_at(mid);
+      }
+    } catch (const Error&) {
+    }
+    const Trajectory u = controls_from_csv(t, {"beta"});
+    if (!u.empty()) (void)u.control_at(u.final_time());
+  } catch (const Error&) {
+  }
+}
+
+}  // namespace fieldguide::fuzz

@@ -1,0 +1,110 @@
+// The same seed gives the same files: solve and fit for 1 and 2 threads,
+// field, fit-law and guide run twice. Wall-clock fields (keys ending in
+// "seconds") and the echoed thread count are the only ones allowed to
+// differ; they are removed before comparing the JSON text byte for byte.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fieldguide/app/cli.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+int run(std::vector<std::string> args, int max_code = 0) {
+  args.insert(args.begin(), "fieldguide");
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  EXPECT_TRUE(code >= 0 && code <= max_code) << err.str();
+  return code;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+void drop_timing(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end();) {
+      const std::string& k = it.key();
+      // Wall-clock times, and the thread count itself, echoed as a setting.
+      if ((k.size() >= 7 && k.compare(k.size() - 7, 7, "seconds") == 0) || k == "threads")
+        it = j.erase(it);
+      else
+        drop_timing(*it++);
+    }
+  } else if (j.is_array()) {
+    for (auto& v : j) drop_timing(v);
+  }
+}
+std::string without_timing(const fs::path& p) {
+  nlohmann::json j = nlohmann::json::parse(slurp(p));
+  drop_timing(j);
+  return j.dump(1);
+}
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("fieldguide_det_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST(Determinism, SolveIsIdenticalForOneAndTwoThreads) {
+  const fs::path d = temp_dir("solve");
+  for (const char* method : {"pso", "pso+gpm"}) {
+    for (const char* t : {"1", "2"})
+      run({"solve", "multiburn-transfer", "--method", method, "--swarm", "40", "--iterations", "15",
+           "--seed", "5", "--threads", t, "--max-nlp-iterations", "150", "--quiet", "--json",
+           (d / (std::string(method) + t + ".json")).string(), "--csv",
+           (d / (std::string(method) + t + ".csv")).string()});
+    const std::string a = without_timing(d / (std::string(method) + "1.json"));
+    EXPECT_EQ(a, without_timing(d / (std::string(method) + "2.json"))) << method;
+    EXPECT_NE(a.find("\"decision\""), std::string::npos);
+    EXPECT_EQ(slurp(d / (std::string(method) + "1.csv")),
+              slurp(d / (std::string(method) + "2.csv")))
+        << method;
+  }
+}
+
+TEST(Determinism, KrigingFitIsIdenticalForOneAndTwoThreads) {
+  const fs::path d = temp_dir("fit");
+  {
+    std::ofstream c(d / "data.csv");
+    c << "x1,x2,y\n";
+    for (int i = 0; i < 40; ++i) {
+      const double a = (i * 37 % 41) / 41.0, b = (i * 17 % 43) / 43.0;
+      c << a << "," << b << "," << std::sin(3 * a) + b * b << "\n";
+    }
+  }
+  for (const char* t : {"1", "2"})
+    run({"fit", (d / "data.csv").string(), "--out", (d / (std::string("m") + t + ".json")).string(),
+         "--threads", t, "--json", (d / (std::string("i") + t + ".json")).string()});
+  EXPECT_EQ(slurp(d / "m1.json"), slurp(d / "m2.json"));
+  EXPECT_EQ(without_timing(d / "i1.json"), without_timing(d / "i2.json"));
+}
+
+TEST(Determinism, FieldLawAndGuideRepeatByteForByte) {
+  const fs::path d = temp_dir("pipeline");
+  for (const char* k : {"a", "b"}) {
+    const fs::path field = d / (std::string("field_") + k + ".jsonl");
+    const fs::path law = d / (std::string("law_") + k + ".json");
+    run({"field", "orbit-insertion", "--extremals", "8", "--out", field.string(), "--quiet"});
+    run({"fit-law", field.string(), "--out", law.string(), "--correlation", "gaussian", "--json",
+         (d / (std::string("info_") + k + ".json")).string()});
+    run({"guide", "orbit-insertion", "--model", law.string(), "--trials", "3", "--quiet", "--json",
+         (d / (std::string("guide_") + k + ".json")).string()},
+        1);  // 1: some flight missed 1e-3 (a small field); the files still compare
+  }
+  EXPECT_EQ(slurp(d / "field_a.jsonl"), slurp(d / "field_b.jsonl"));
+  EXPECT_EQ(slurp(d / "law_a.json"), slurp(d / "law_b.json"));
+  EXPECT_EQ(without_timing(d / "info_a.json"), without_timing(d / "info_b.json"));
+  EXPECT_EQ(without_timing(d / "guide_a.json"), without_timing(d / "guide_b.json"));
+}
