@@ -45,6 +45,10 @@ endif()
 target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                         PRIVATE PkgConfig::IPOPT)
 target_compile_options(fieldguide PRIVATE -Wall -Wextra -Wpedantic)
+# The predictor and its exp are repeated operation for operation by the
+# exported C law; a fused multiply-add would make the two differ.
+set_source_files_properties(src/surrogate/kriging_predict.cpp src/numerics/portable_exp.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # ---------------------------------------------------------------- CLI
 file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)

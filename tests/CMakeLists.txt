@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area; every test is registered with CTest.
-set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli pso collocation swarm kriging surrogate guidance indirect guidance_indirect report resume determinism fuzz_regressions)
+set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli pso collocation swarm kriging surrogate guidance indirect guidance_indirect report resume determinism fuzz_regressions c_export)
 foreach(name ${FIELDGUIDE_TESTS})
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE fieldguide_app GTest::gtest_main)
@@ -11,6 +11,9 @@ foreach(name ${FIELDGUIDE_TESTS})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 target_compile_definitions(test_fuzz_regressions PRIVATE FIELDGUIDE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The exported C law is compiled by the system's C compiler.
+find_program(FIELDGUIDE_C_COMPILER NAMES cc gcc clang REQUIRED)
+target_compile_definitions(test_c_export PRIVATE FIELDGUIDE_C_COMPILER="${FIELDGUIDE_C_COMPILER}")
 # The resume test kills the real command-line tool.
 target_compile_definitions(test_resume PRIVATE FIELDGUIDE_CLI="$<TARGET_FILE:fieldguide_cli>")
 add_dependencies(test_resume fieldguide_cli)

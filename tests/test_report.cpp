@@ -127,6 +127,26 @@ TEST(Config, BadFilesNameFileLineAndKeyAndWriteNothing) {
   EXPECT_NE(r.err.find("cannot read the config"), std::string::npos) << r.err;
 }
 
+TEST(Config, NonAsciiInStringsAndCommentsOnly) {
+  // UTF-8 in a string value or a comment is fine; anywhere else it is an
+  // error naming the line (toml++ 3.3 cannot classify every codepoint there).
+  const fs::path d = temp_dir("utf8");
+  write(d / "run.toml",
+        "# r\xc3\xa9duit\nid = \"max-energy-orbit\" # \xc3\xa9\nmethod = \"pso\"\nswarm = 10\n"
+        "iterations = 2\nquiet = true\ncsv = \"" +
+            (d / "caf\xc3\xa9.csv").string() + "\"\n");
+  CliRun r = run({"solve", "--config", (d / "run.toml").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(d / "caf\xc3\xa9.csv"));
+  for (const std::string bad : {"id = 1\"orbit\xc4\xbd\"\n", "id = [1\"\xc4\xbd\"]\n",
+                                "swarm = 1\xc4\xbd\n", "x\xc3\xa9 = 1\n"}) {
+    write(d / "run.toml", bad);
+    r = run({"solve", "--config", (d / "run.toml").string()});
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_NE(r.err.find("run.toml:1:"), std::string::npos) << r.err;
+  }
+}
+
 TEST(Progress, PlainLinesWhenNotATerminalAndNothingWhenQuiet) {
   using namespace fieldguide::app;
   std::ostringstream lines, quiet;

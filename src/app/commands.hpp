@@ -19,6 +19,7 @@ void add_predict_command(CLI::App& app, Action& action);
 void add_field_command(CLI::App& app, Action& action);
 void add_fit_law_command(CLI::App& app, Action& action);
 void add_guide_command(CLI::App& app, Action& action);
+void add_export_command(CLI::App& app, Action& action);
 void add_reproduce_command(CLI::App& app, Action& action);
 
 }  // namespace fieldguide::app

@@ -153,6 +153,10 @@ void check_table(CLI::App& cmd, const toml::table& table, const std::string& pat
 void check_toml_text(const std::string& text, const std::string& path) {
   enum class In { Code, Comment, Basic, Literal, MultiBasic, MultiLiteral } in = In::Code;
   int line = 1, column = 0;
+  // A quote opens a string only where toml++ would parse one: at a line's
+  // start or after '=', '[', ',' or '{'. Elsewhere (as in `x = 1"é"`) toml++
+  // scans the bytes as part of a bare value, and so must we.
+  char prev = '\n';
   auto fail = [&](const std::string& what) {
     throw Error(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what,
                 "non-ASCII text is allowed in one-line strings and in comments");
@@ -165,13 +169,18 @@ void check_toml_text(const std::string& text, const std::string& path) {
       ++line;
       column = 0;
       if (in == In::Comment || in == In::Basic || in == In::Literal) in = In::Code;
+      if (in == In::Code) prev = '\n';
       continue;
     }
     switch (in) {
-      case In::Code:
+      case In::Code: {
         if (c >= 0x80) fail("non-ASCII character outside a string or comment");
+        const bool opens = prev != 0 && std::strchr("\n=[,{", prev) != nullptr;
+        if (c != ' ' && c != '\t') prev = static_cast<char>(c);
         if (c == '#')
           in = In::Comment;
+        else if (!opens)
+          break;
         else if (next_is("\"\"\""))
           in = In::MultiBasic, i += 2, column += 2;
         else if (next_is("'''"))
@@ -181,6 +190,7 @@ void check_toml_text(const std::string& text, const std::string& path) {
         else if (c == '\'')
           in = In::Literal;
         break;
+      }
       case In::Comment: break;
       case In::Basic:
         if (c == '\\')

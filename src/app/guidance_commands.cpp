@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 
 #include "commands.hpp"
 #include "config.hpp"
+#include "fieldguide/guidance/c_export.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "output.hpp"
@@ -356,6 +359,63 @@ void add_guide_command(CLI::App& app, Action& action) {
                              {"trials", trials},
                              {"summary", summary}});
       return within == static_cast<int>(starts.size()) ? 0 : 1;
+    };
+  });
+}
+
+void add_export_command(CLI::App& app, Action& action) {
+  struct ExportArgs {
+    std::string model, dir, name;
+  };
+  auto a = std::make_shared<ExportArgs>();
+  auto* cmd = app.add_subcommand(
+      "export",
+      "Write a feedback law as dependency-free C99 (NAME.h, NAME.c): coefficients embedded,\n"
+      "no allocation, only exp and fabs from libm. Compile NAME.c with any C99 compiler and\n"
+      "call NAME_evaluate(t, x, u, &t_go); it agrees with 'fieldguide guide' to rounding.");
+  cmd->add_option("model", a->model, "Law file from 'fieldguide fit-law'.")->required();
+  cmd->add_option("--c", a->dir, "Directory to write NAME.h and NAME.c into (created).")
+      ->required();
+  cmd->add_option("--name", a->name,
+                  "C identifier prefix of the files and the function (default: law_ + the\n"
+                  "problem id with '-' as '_').");
+  cmd->callback([&action, a] {
+    action = [a](std::ostream& out, std::ostream&) {
+      namespace fs = std::filesystem;
+      const std::string text = read_text_file(a->model);
+      std::string id;
+      try {
+        const nlohmann::json j = nlohmann::json::parse(text);
+        if (j.is_object() && j.contains("problem") && j["problem"].is_string())
+          id = j["problem"].get<std::string>();
+      } catch (const nlohmann::json::exception& e) {
+        throw Error(a->model + ": not a valid feedback law: " + e.what(),
+                    "the file may be truncated; fit the law again");
+      }
+      if (id.empty()) throw Error(a->model + ": not a fieldguide feedback-law file (no problem)");
+      const Problem problem = seed::make_seed_problem(id);
+      const FeedbackLaw law = FeedbackLaw::from_json(problem, text, a->model);
+      const CLawSource c = export_law_c(law, a->name.empty() ? default_c_name(id) : a->name);
+      std::error_code ec;
+      fs::create_directories(a->dir, ec);
+      if (ec)
+        throw Error("export: cannot create '" + a->dir + "': " + ec.message(),
+                    "choose a writable directory");
+      const fs::path h = fs::path(a->dir) / (c.name + ".h"),
+                     src = fs::path(a->dir) / (c.name + ".c");
+      write_file_atomic(src, c.source);
+      try {
+        write_file_atomic(h, c.header);
+      } catch (...) {
+        fs::remove(src, ec);  // both files or neither
+        throw;
+      }
+      const KrigingModel& m = law.model();
+      out << "fieldguide export " << id << ": wrote " << h.string() << " and " << src.string()
+          << " (" << m.sites() << " sites, " << to_string(m.correlation()) << ", "
+          << c.source.size() / 1024 << " kB of source)\n  call " << c.name
+          << "_evaluate(t, x, u, &t_go); link with -lm\n";
+      return 0;
     };
   });
 }

@@ -57,6 +57,8 @@ void FeedbackLaw::bind(const Problem& problem) {
     response_ctrl_.push_back(c);
   }
   bounds_ = info.phases.at(0).control_bounds;
+  state_count_ = static_cast<int>(info.state_names.size());
+  control_count_ = static_cast<int>(info.control_names.size());
   ws_ = model_.workspace();
   xin_.assign(model_.dims(), 0.0);
   yout_.assign(model_.responses(), 0.0);

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <thread>
 
+#include "correlation_factor.hpp"
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
 #include "fieldguide/core/io.hpp"
@@ -46,6 +47,8 @@ Correlation correlation_from_string(const std::string& n) {
 
 namespace {
 
+using detail::factor;
+
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 int theta_count(Correlation c, int dims) {
@@ -58,52 +61,6 @@ std::vector<double> expand(const std::vector<double>& v, int count, const char* 
     throw Error(std::string("kriging: ") + what + " has " + std::to_string(v.size()) +
                 " values, expected 1 or " + std::to_string(count));
   return v;
-}
-
-// One factor φ(θ, d) of the product correlation and its derivative in d.
-inline double factor(Correlation c, double theta, double power, double d, double* dphi) {
-  const double a = std::abs(d), sg = d > 0 ? 1.0 : d < 0 ? -1.0 : 0.0;
-  switch (c) {
-    case Correlation::Exponential: {
-      const double v = std::exp(-theta * a);
-      if (dphi) *dphi = -theta * sg * v;
-      return v;
-    }
-    case Correlation::GeneralExponential: {
-      const double v = std::exp(-theta * std::pow(a, power));
-      if (dphi) *dphi = a > 0 ? -theta * power * std::pow(a, power - 1) * sg * v : 0.0;
-      return v;
-    }
-    case Correlation::Gaussian: {
-      const double v = std::exp(-theta * d * d);
-      if (dphi) *dphi = -2.0 * theta * d * v;
-      return v;
-    }
-    case Correlation::Linear: {
-      const double v = std::max(0.0, 1.0 - theta * a);
-      if (dphi) *dphi = v > 0 ? -theta * sg : 0.0;
-      return v;
-    }
-    case Correlation::Spline: {
-      const double x = theta * a;
-      if (x <= 0.2) {
-        if (dphi) *dphi = (-30.0 * x + 90.0 * x * x) * theta * sg;
-        return 1.0 - 15.0 * x * x + 30.0 * x * x * x;
-      }
-      if (x < 1.0) {
-        if (dphi) *dphi = -3.75 * (1 - x) * (1 - x) * theta * sg;
-        return 1.25 * (1 - x) * (1 - x) * (1 - x);
-      }
-      if (dphi) *dphi = 0.0;
-      return 0.0;
-    }
-    case Correlation::Cubic: {
-      const double x = std::min(1.0, theta * a);
-      if (dphi) *dphi = x < 1.0 ? (-6.0 * x + 6.0 * x * x) * theta * sg : 0.0;
-      return 1.0 - 3.0 * x * x + 2.0 * x * x * x;
-    }
-  }
-  return 0.0;
 }
 
 // Correlation between normalized points a and b (n values each, stride 1 / stride_b).
@@ -639,40 +596,6 @@ KrigingModel::Workspace KrigingModel::workspace() const {
   w.f.resize(trend_terms());
   w.u.resize(responses());
   return w;
-}
-
-void KrigingModel::predict(std::span<const double> x, std::span<double> y, Workspace& ws) const {
-  const int n = dims();
-  double xn[64];
-  for (int k = 0; k < n; ++k) xn[k] = (x[k] - site_mean_[k]) / site_std_[k];
-  regression_row(regression_, std::span<const double>(xn, n),
-                 std::span<double>(ws.f.data(), ws.f.size()));
-  switch (correlation_) {
-    case Correlation::Exponential:
-    case Correlation::Gaussian:
-    case Correlation::GeneralExponential: {
-      ws.acc.setZero();
-      for (int k = 0; k < n; ++k) {
-        if (correlation_ == Correlation::Gaussian)
-          ws.acc += theta_[k] * (sites_.col(k).array() - xn[k]).square();
-        else if (correlation_ == Correlation::Exponential)
-          ws.acc += theta_[k] * (sites_.col(k).array() - xn[k]).abs();
-        else
-          ws.acc += theta_[k] * (sites_.col(k).array() - xn[k]).abs().pow(theta_[n]);
-      }
-      ws.r = (-ws.acc).exp();
-      break;
-    }
-    default: {
-      ws.r.setOnes();
-      for (int i = 0; i < sites(); ++i)
-        for (int k = 0; k < n; ++k)
-          ws.r[i] *= factor(correlation_, theta_[k], 1.0, xn[k] - sites_(i, k), nullptr);
-    }
-  }
-  ws.u.noalias() = beta_.transpose() * ws.f;
-  ws.u.noalias() += gamma_ * ws.r.matrix();
-  for (int j = 0; j < responses(); ++j) y[j] = response_mean_[j] + response_std_[j] * ws.u[j];
 }
 
 std::vector<double> KrigingModel::predict(std::span<const double> x) const {

@@ -51,6 +51,17 @@ class FeedbackLaw {
   const std::vector<std::string>& inputs() const { return model_.input_names; }
   const std::vector<std::string>& responses() const { return model_.response_names; }
 
+  /// The problem this law was bound to and its sizes.
+  const std::string& problem_id() const { return problem_id_; }
+  int state_count() const { return state_count_; }
+  int control_count() const { return control_count_; }
+  /// Per input, the state index it reads (−1: time t).
+  const std::vector<int>& input_states() const { return input_state_; }
+  /// Per response, the control index it sets (−1: time-to-go).
+  const std::vector<int>& response_controls() const { return response_ctrl_; }
+  /// Saturation applied to each predicted control (the phase-0 bounds).
+  const std::vector<Interval>& control_bounds() const { return bounds_; }
+
   std::string to_json() const;  ///< the model plus the problem id and the input/response map
   static FeedbackLaw from_json(const Problem& problem, const std::string& text,
                                const std::string& source);
@@ -62,6 +73,7 @@ class FeedbackLaw {
   std::vector<int> input_state_;    // state index per input, −1 for t
   std::vector<int> response_ctrl_;  // control index per response, −1 for t_go
   int t_go_index_ = -1;
+  int state_count_ = 0, control_count_ = 0;
   std::vector<Interval> bounds_;
   mutable KrigingModel::Workspace ws_;  // one law per thread
   mutable std::vector<double> xin_, yout_;

@@ -91,6 +91,17 @@ class KrigingModel {
   /// β in normalized units (p × ν), σ² unscaled (ν).
   const Eigen::MatrixXd& beta() const { return beta_; }
   const Eigen::VectorXd& sigma2() const { return sigma2_; }
+  /// What prediction evaluates, for code generators (see guidance/c_export.hpp):
+  /// inputs are normalized as (x − site_mean) / site_std, responses
+  /// de-normalized as response_mean + response_std · (βᵀf + γ r).
+  const Eigen::VectorXd& site_mean() const { return site_mean_; }
+  const Eigen::VectorXd& site_std() const { return site_std_; }
+  const Eigen::VectorXd& response_mean() const { return response_mean_; }
+  const Eigen::VectorXd& response_std() const { return response_std_; }
+  /// Normalized sites, m × n.
+  const Eigen::MatrixXd& normalized_sites() const { return sites_; }
+  /// γ = R⁻¹(Y − Fβ) per response, ν × m (normalized units).
+  const Eigen::MatrixXd& gamma() const { return gamma_; }
 
   /// Scratch memory so predict() does not allocate; one per thread.
   struct Workspace {

@@ -1,0 +1,85 @@
+// The kriging predictor, in its own file because it is compiled without
+// fused multiply-add contraction (CMakeLists.txt): the exported C law
+// (guidance/c_export.cpp) repeats these operations in this order, and when R
+// is ill conditioned Σ γᵢ rᵢ amplifies any one-ulp difference in rᵢ by up to
+// κ(R). With the same operations the two agree bit for bit.
+#include <cmath>
+
+#include "correlation_factor.hpp"
+#include "fieldguide/numerics/portable_exp.hpp"
+#include "fieldguide/surrogate/kriging.hpp"
+
+namespace fieldguide {
+
+void KrigingModel::predict(std::span<const double> x, std::span<double> y, Workspace& ws) const {
+  const int n = dims(), m = sites(), nu = responses(), p = trend_terms();
+  double xn[64];
+  for (int k = 0; k < n; ++k) xn[k] = (x[k] - site_mean_[k]) / site_std_[k];
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(xn[k])) {  // no prediction from a non-finite point
+      for (int j = 0; j < nu; ++j) y[j] = std::nan("");
+      return;
+    }
+  double* f = ws.f.data();
+  regression_row(regression_, std::span<const double>(xn, n), std::span<double>(f, p));
+  // r_i, each site's dimensions in ascending order; the loops over sites are
+  // element-wise, so they vectorize without changing any r_i.
+  double* r = ws.r.data();
+  switch (correlation_) {
+    case Correlation::Exponential:
+    case Correlation::Gaussian:
+    case Correlation::GeneralExponential: {
+      double* s = ws.acc.data();
+      for (int i = 0; i < m; ++i) s[i] = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double* col = sites_.col(k).data();
+        const double th = theta_[k], xk = xn[k];
+        if (correlation_ == Correlation::Gaussian) {
+          for (int i = 0; i < m; ++i) {
+            const double d = col[i] - xk;
+            s[i] += th * (d * d);
+          }
+        } else if (correlation_ == Correlation::Exponential) {
+          for (int i = 0; i < m; ++i) s[i] += th * std::fabs(col[i] - xk);
+        } else {
+          const double power = theta_[n];
+          for (int i = 0; i < m; ++i) s[i] += th * std::pow(std::fabs(col[i] - xk), power);
+        }
+      }
+      // s ≥ 0 and not NaN (finite inputs, checked above): clamp with Eigen's
+      // vector max, then the branch-free core, so this loop vectorizes and
+      // gives portable_exp's bits.
+      ws.acc = ws.acc.min(-portable_exp_detail::kLowest);
+      for (int i = 0; i < m; ++i) r[i] = portable_exp_core(-s[i]);
+      break;
+    }
+    default: {
+      for (int i = 0; i < m; ++i) r[i] = 1.0;
+      for (int k = 0; k < n; ++k) {
+        const double* col = sites_.col(k).data();
+        for (int i = 0; i < m; ++i)
+          r[i] *= detail::factor(correlation_, theta_[k], 1.0, xn[k] - col[i], nullptr);
+      }
+    }
+  }
+  // βᵀf + γ r. The sum over sites runs in eight lanes (site i in lane i mod
+  // 8, each lane in ascending i) added pairwise at the end: a fixed order the
+  // exported C repeats, and one that vectorizes, where a single running sum
+  // would wait on every addition.
+  double* u = ws.u.data();
+  const double* g = gamma_.data();  // ν × m, column-major: γ(j, i) at j + i ν
+  for (int j = 0; j < nu; ++j) {
+    double a = 0.0;
+    for (int i = 0; i < p; ++i) a += beta_(i, j) * f[i];
+    double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    int i = 0;
+    for (; i + 8 <= m; i += 8)
+      for (int l = 0; l < 8; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
+    for (int l = 0; i + l < m; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
+    u[j] = a + (((lane[0] + lane[1]) + (lane[2] + lane[3])) +
+                ((lane[4] + lane[5]) + (lane[6] + lane[7])));
+  }
+  for (int j = 0; j < nu; ++j) y[j] = response_mean_[j] + response_std_[j] * u[j];
+}
+
+}  // namespace fieldguide
