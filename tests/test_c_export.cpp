@@ -153,8 +153,8 @@ double compare(const FeedbackLaw& law, const std::string& tag) {
 TEST(CExport, TheFittedLawAgreesWithTheLibrary) {
   const FeedbackLaw law = fit_validated_law(orbit_insertion(), field(), {});
   const double worst = compare(law, "validated");
-  std::cout << "  validated law (" << to_string(law.model().correlation())
-            << "): max relative difference " << worst << "\n";
+  std::cout << "  validated law (" << to_string(law.model().correlation()) << "), "
+            << points().size() << " points: max relative difference " << worst << "\n";
   EXPECT_LT(worst, 1e-12);
 }
 

@@ -219,7 +219,7 @@ TEST(Faults, FullDiskGivesAnErrorAndLeavesNoFile) {
     std::signal(SIGXFSZ, SIG_IGN);
     const rlimit lim{512, 512};
     setrlimit(RLIMIT_FSIZE, &lim);
-    const CliRun r = cli({"solve", "two-link-arm", "--method", "gpm", "--nodes", "10", "--quiet",
+    const CliRun r = cli({"solve", "two-link-arm", "--method", "gpm", "--nodes", "20", "--quiet",
                           "--json", (d / "out.json").string()});
     const std::string msg = std::to_string(r.code) + "\n" + r.err;
     (void)!write(pipe_fd[1], msg.data(), msg.size());
@@ -236,5 +236,6 @@ TEST(Faults, FullDiskGivesAnErrorAndLeavesNoFile) {
   EXPECT_EQ(msg.substr(0, 2), "2\n") << msg;
   EXPECT_NE(msg.find("cannot write"), std::string::npos) << msg;
   EXPECT_NE(msg.find("disk space"), std::string::npos) << msg;
+  std::cout << msg.substr(2);
   EXPECT_TRUE(fs::is_empty(d)) << "a partial or temporary file was left";
 }

@@ -12,9 +12,10 @@ namespace fieldguide {
 /// wrong (and where: file, line, key); hint() says what to try, may be empty.
 class Error : public std::runtime_error {
  public:
+  /// `what`: the one-line message; `hint`: what to try (shown as "hint: ...").
   explicit Error(const std::string& what, std::string hint = {})
       : std::runtime_error(what), hint_(std::move(hint)) {}
-  const std::string& hint() const noexcept { return hint_; }
+  const std::string& hint() const noexcept { return hint_; }  ///< may be empty
 
  private:
   std::string hint_;

@@ -28,6 +28,7 @@ struct CsvTable {
 /// Parses CSV text. Errors name the source, line and column of the first bad
 /// cell ("controls.csv:7: column 'u1': 'abc' is not a number").
 CsvTable parse_csv(const std::string& text, const std::string& source);
+/// The same for a file; a file that cannot be read is an Error naming it.
 CsvTable read_csv(const std::filesystem::path& path);
 
 /// j[key] as an integer in [lo, hi]. Throws Error naming the key when it is
@@ -35,6 +36,8 @@ CsvTable read_csv(const std::filesystem::path& path);
 /// use it so that damaged numbers never reach an int conversion.
 int json_integer(const nlohmann::json& j, const char* key, int lo, int hi);
 
+/// A trajectory as CSV (phase, t, states, controls, costates; 17 digits) and
+/// as JSON (the same columns as arrays).
 std::string trajectory_to_csv(const Trajectory& traj);
 nlohmann::json trajectory_to_json(const Trajectory& traj);
 

@@ -52,6 +52,7 @@ using In = std::span<const T>;
 template <typename T>
 using Out = std::span<T>;
 
+/// Lengths of the vectors a problem's functions take and return.
 struct ProblemSizes {
   int states = 0;
   int controls = 0;
@@ -226,11 +227,18 @@ class Problem {
     finish();
   }
 
+  /// The definition's info() as validated, with default names filled in
+  /// (x1.., u1.. where the definition gave none). Read once at construction.
   const ProblemInfo& info() const { return info_; }
+  /// Vector lengths: states, controls, static parameters, constraint counts.
   const ProblemSizes& sizes() const { return sizes_; }
+  /// The problem's identifier (info().id), used in files and messages.
   const std::string& id() const { return info_.id; }
+  /// True when the definition has a running cost L (J includes ∫ L dt).
   bool has_lagrange() const { return has_lagrange_; }
+  /// True when the definition has an end cost Φ(t_f, x_f, p).
   bool has_mayer() const { return has_mayer_; }
+  /// True for a parameter optimization without dynamics (no states).
   bool is_static() const { return sizes_.states == 0; }
   /// True when the definition states u*(t, x, λ) (needed by indirect methods).
   bool has_optimal_control() const { return has_optimal_control_; }
@@ -242,26 +250,36 @@ class Problem {
   /// A copy with changed data (initial state, bounds, settings); validated like a new problem.
   Problem with_info(ProblemInfo info) const;
 
+  // The user's functions, for T = double and the dual-number types the
+  // derivatives use (numerics/derivatives.hpp). Absent optional members give
+  // zero (costs) or nothing (constraints, whose outputs() is then 0).
+
+  /// ẋ = f(phase, t, x, u, p) into dx (n_x values).
   template <typename T>
   void dynamics(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> dx) const {
     fns<T>().dynamics(phase, t, x, u, p, dx);
   }
+  /// Running cost L(phase, t, x, u, p).
   template <typename T>
   T lagrange(int phase, const T& t, In<T> x, In<T> u, In<T> p) const {
     return fns<T>().lagrange(phase, t, x, u, p);
   }
+  /// End cost Φ(t_f, x_f, p).
   template <typename T>
   T mayer(const T& tf, In<T> xf, In<T> p) const {
     return fns<T>().mayer(tf, xf, p);
   }
+  /// Terminal equality constraints Ψ(t_f, x_f, p) = 0 into psi.
   template <typename T>
   void terminal(const T& tf, In<T> xf, In<T> p, Out<T> psi) const {
     fns<T>().terminal(tf, xf, p, psi);
   }
+  /// Terminal inequality constraints g(t_f, x_f, p) ≤ 0 into g.
   template <typename T>
   void terminal_inequality(const T& tf, In<T> xf, In<T> p, Out<T> g) const {
     fns<T>().terminal_inequality(tf, xf, p, g);
   }
+  /// Path constraints C(phase, t, x, u, p) ≤ 0 into c.
   template <typename T>
   void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const {
     fns<T>().path(phase, t, x, u, p, c);
@@ -276,7 +294,10 @@ class Problem {
   int node_arguments() const { return 1 + sizes_.states + sizes_.controls + sizes_.parameters; }
   /// Length of z for an end-point function: 1 + n_x + n_p.
   int endpoint_arguments() const { return 1 + sizes_.states + sizes_.parameters; }
+  /// Number of values a node function writes (n_x for the dynamics, 1 for
+  /// the running cost, the path-constraint count).
   int outputs(NodeFunction f) const;
+  /// Number of values an end-point function writes (1, Ψ's or g's count).
   int outputs(EndpointFunction f) const;
 
   /// Generic node evaluation with z = [t, x, u, p] (the form derivatives use).

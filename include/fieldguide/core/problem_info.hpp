@@ -101,6 +101,9 @@ struct Reference {
   std::string where;  ///< e.g. "Table 3.2"
 };
 
+/// Everything about a problem that is data rather than code: names, phases
+/// and bounds, initial state and its uncertainty box, and the seed's solver
+/// settings. A definition's info() returns it; Problem validates it.
 struct ProblemInfo {
   std::string id;      ///< CLI id, e.g. "max-energy-orbit"
   std::string title;   ///< one line for `fieldguide list`
@@ -151,6 +154,7 @@ struct ProblemInfo {
     }
     return t;
   }
+  /// True when controls belong to players (a pursuit–evasion game).
   bool is_game() const { return !control_player.empty(); }
 };
 

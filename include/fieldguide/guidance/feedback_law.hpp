@@ -24,6 +24,7 @@ namespace fieldguide {
 /// the field depend on rounding.
 KrigingOptions law_kriging_defaults(const Problem& problem, double nugget = -1.0);
 
+/// What a law is fitted to and how (FeedbackLaw::fit).
 struct FeedbackLawOptions {
   /// Inputs: state names and optionally "t"; responses: control names and
   /// optionally "t_go". Empty: the problem's info().kriging choices, else all
@@ -37,17 +38,26 @@ struct FeedbackLawOptions {
   std::function<bool(int)> only_extremal;
 };
 
+/// u = K(t, x): kriging models of the controls (and time-to-go) over a field
+/// of extremals. Cheap to copy; evaluate() is not thread-safe (it reuses a
+/// workspace): give each thread its own copy.
 class FeedbackLaw {
  public:
+  /// Fits the law (the long step: the θ search over p sites). Throws Error for
+  /// a field of another problem, unknown input or response names, or no
+  /// successful extremal; kriging errors as KrigingModel::fit.
   static FeedbackLaw fit(const Problem& problem, const ExtremalField& field,
                          const FeedbackLawOptions& options, KrigingFitSummary* summary = nullptr);
 
   /// u (the problem's controls, saturated at the phase-0 bounds) and the
   /// predicted time-to-go (NaN when the law has none) at (t, x).
   void evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go) const;
+  /// True when the law predicts the time-to-go (free final time).
   bool has_time_to_go() const { return t_go_index_ >= 0; }
 
+  /// The fitted kriging model (p, d, k, ν, θ for reports).
   const KrigingModel& model() const { return model_; }
+  /// Names of what the law reads (states, "t") and predicts (controls, "t_go").
   const std::vector<std::string>& inputs() const { return model_.input_names; }
   const std::vector<std::string>& responses() const { return model_.response_names; }
 

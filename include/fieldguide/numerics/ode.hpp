@@ -26,6 +26,7 @@
 
 namespace fieldguide {
 
+/// How an integration ended.
 enum class OdeStatus {
   Success,        ///< reached t1
   Event,          ///< an event function crossed zero; t and x are at the crossing
@@ -33,8 +34,10 @@ enum class OdeStatus {
   StepUnderflow,  ///< the step size fell below the round-off limit (stiff or singular)
   NonFinite       ///< the right-hand side returned NaN or Inf
 };
+/// "success", "event", "step_limit", "step_underflow", "non_finite".
 const char* to_string(OdeStatus s);
 
+/// Tolerances and limits of the adaptive integrators.
 struct OdeOptions {
   double rtol = 1e-8;         ///< relative tolerance per component
   double atol = 1e-10;        ///< absolute tolerance per component
@@ -43,6 +46,7 @@ struct OdeOptions {
   long max_steps = 1'000'000;  ///< accepted steps before StepLimit
 };
 
+/// Work done by one integration.
 struct OdeStats {
   long steps = 0;        ///< accepted steps
   long rejected = 0;     ///< rejected steps
@@ -50,6 +54,7 @@ struct OdeStats {
 };
 
 template <typename T>
+/// End state of an integration; `message` says why it stopped early.
 struct OdeResult {
   OdeStatus status = OdeStatus::Success;
   double t = 0.0;    ///< where integration stopped

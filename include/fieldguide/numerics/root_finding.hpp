@@ -22,6 +22,7 @@ using ResidualFunction = std::function<bool(std::span<const double> z, std::span
 /// Optional Jacobian callback: fills the m × n matrix J row-major; false = failure.
 using JacobianFunction = std::function<bool(std::span<const double> z, std::span<double> J)>;
 
+/// Settings of the Levenberg–Marquardt root finder (defaults documented per field).
 struct RootOptions {
   double tolerance = 1e-10;       ///< stop when max |F_i| ≤ tolerance
   double step_tolerance = 1e-15;  ///< stop when ‖Δz‖ ≤ step_tolerance (‖z‖ + step_tolerance)
@@ -35,14 +36,17 @@ struct RootOptions {
   void validate() const;  ///< throws Error naming the bad field
 };
 
+/// How a root search ended.
 enum class RootStatus {
   Converged,        ///< max |F| ≤ tolerance
   StepTooSmall,     ///< no progress possible: a local minimum of ‖F‖ that is not a root
   IterationLimit,   ///< max_iterations reached
   EvaluationFailed  ///< F could not be evaluated at the starting point
 };
+/// The status in words, for messages and JSON.
 const char* to_string(RootStatus s);
 
+/// The root found (or the best point), the residual norm, iterations and status.
 struct RootSummary {
   RootStatus status = RootStatus::IterationLimit;
   std::vector<double> z;         ///< best point found

@@ -9,32 +9,41 @@
 
 namespace fieldguide {
 
+/// The interface a transcription implements for solve_with_ipopt. Pointers
+/// have num_variables() / num_constraints() / pattern-length entries.
 class SparseNlp {
  public:
   virtual ~SparseNlp() = default;
-  virtual int num_variables() const = 0;
-  virtual int num_constraints() const = 0;
+  virtual int num_variables() const = 0;    ///< n = length of x
+  virtual int num_constraints() const = 0;  ///< m = length of g
+  /// Variable and constraint bounds (±1e19 or ±∞ for none; equal for an equality).
   virtual void bounds(std::vector<double>& x_l, std::vector<double>& x_u, std::vector<double>& g_l,
                       std::vector<double>& g_u) const = 0;
-  virtual std::vector<double> starting_point() const = 0;
+  virtual std::vector<double> starting_point() const = 0;  ///< x0, n values
   /// Optional scaling (1 = none); the solver uses them when asked for user scaling.
   virtual std::vector<double> variable_scaling() const { return {}; }
   virtual std::vector<double> constraint_scaling() const { return {}; }
 
   /// Return false when the value is not finite (the solver then backtracks).
   virtual bool objective(const double* x, double& f) = 0;
-  virtual bool gradient(const double* x, double* grad) = 0;
-  virtual bool constraints(const double* x, double* g) = 0;
+  virtual bool gradient(const double* x, double* grad) = 0;  ///< ∇f, n values
+  virtual bool constraints(const double* x, double* g) = 0;  ///< g(x), m values
+  /// Structural nonzeros (row, column) of ∂g/∂x, fixed for the whole solve.
   virtual void jacobian_pattern(std::vector<int>& rows, std::vector<int>& cols) const = 0;
+  /// ∂g/∂x at x, in jacobian_pattern's order.
   virtual bool jacobian(const double* x, double* values) = 0;
   /// Lower triangle (row ≥ col).
   virtual void hessian_pattern(std::vector<int>& rows, std::vector<int>& cols) const = 0;
+  /// ∇²(σ f + Σ λ_i g_i) at x, in hessian_pattern's order.
   virtual bool hessian(const double* x, double sigma, const double* lambda, double* values) = 0;
 };
 
+/// IPOPT's outcome in five classes (Acceptable: the looser acceptable_tol met).
 enum class NlpStatus { Converged, Acceptable, Infeasible, IterationLimit, Failed };
+/// "converged", "acceptable", "infeasible", "iteration limit", "failed".
 std::string to_string(NlpStatus s);
 
+/// IPOPT settings, passed as the IPOPT options of the same names.
 struct NlpOptions {
   double tolerance = 1e-8;             ///< IPOPT tol
   double acceptable_tolerance = 1e-6;  ///< IPOPT acceptable_tol
@@ -50,6 +59,7 @@ struct NlpOptions {
   void validate() const;
 };
 
+/// What IPOPT did (Ceres' Summary in spirit).
 struct NlpSummary {
   NlpStatus status = NlpStatus::Failed;
   std::string message;  ///< IPOPT's return status in words

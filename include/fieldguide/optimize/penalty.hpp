@@ -9,6 +9,8 @@
 
 namespace fieldguide {
 
+/// Settings of the multi-stage exterior penalty (Eqs. 2.50–2.51); h(j) = √j
+/// and the γ powers are fixed as the spec states.
 struct PenaltyOptions {
   /// θ stages υ1 < υ2 < υ3 < υ4 for q < 0.001, q ≤ 0.1, q ≤ 1, q > 1.
   std::array<double, 4> stages = {10.0, 20.0, 100.0, 300.0};

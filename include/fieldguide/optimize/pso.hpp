@@ -22,6 +22,8 @@ namespace fieldguide {
 /// When the ε1, ε2 of Eq. (2.3) are drawn [A]: per component (default) or once per particle.
 enum class PsoDraw { PerComponent, PerParticle };
 
+/// Swarm settings (Eqs. 2.3–2.6); defaults are the seed's. validate() throws
+/// Error naming a bad field.
 struct PsoOptions {
   int swarm_size = 50;                        ///< N
   int iterations = 200;                       ///< n_iter
@@ -53,6 +55,8 @@ struct PsoOptions {
   void validate() const;
 };
 
+/// What the swarm did: best decision and cost, iterations, evaluations, why
+/// it stopped, and the per-iteration history of the best cost and genes.
 struct PsoSummary {
   std::vector<double> best_decision;
   double best_cost = kInf;

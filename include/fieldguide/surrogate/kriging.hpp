@@ -20,6 +20,8 @@
 
 namespace fieldguide {
 
+/// The product correlation models of DACE (correxp, correxpg, corrgauss,
+/// corrlin, corrspline, corrcubic); algorithms.md §8 gives each formula.
 enum class Correlation { Exponential, GeneralExponential, Gaussian, Linear, Spline, Cubic };
 /// "exponential", "general-exponential", "gaussian", "linear", "spline", "cubic".
 std::string to_string(Correlation c);
@@ -36,6 +38,7 @@ enum class DuplicatePolicy {
 /// further starting points spread log-uniformly over [lower, upper].
 enum class ThetaSearch { Fixed, BoxMin, MultiStart };
 
+/// How a model is fitted; the defaults are DACE's.
 struct KrigingOptions {
   int regression = 1;  ///< polynomial degree 0, 1, 2 (DACE regpoly0/1/2)
   Correlation correlation = Correlation::Gaussian;
@@ -61,6 +64,7 @@ struct ThetaTrial {
   double condition = 0.0;  ///< (max/min Cholesky pivot)², a lower bound on κ₂(R)
 };
 
+/// What the fit did: the θ found, ψ there, the search trace, warnings.
 struct KrigingFitSummary {
   std::vector<double> theta;
   double psi = 0.0;
@@ -72,6 +76,9 @@ struct KrigingFitSummary {
   double seconds = 0.0;
 };
 
+/// A fitted universal kriging predictor of ν responses over n inputs. Cheap
+/// to copy (the MSE factors are shared); predict() is const and thread-safe
+/// given one Workspace per thread.
 class KrigingModel {
  public:
   /// Fits to sites (m × n, one row per site) and responses (m × ν).
@@ -81,13 +88,15 @@ class KrigingModel {
   static KrigingModel fit(const Eigen::MatrixXd& sites, const Eigen::MatrixXd& responses,
                           const KrigingOptions& options, KrigingFitSummary* summary = nullptr);
 
-  int dims() const { return static_cast<int>(site_mean_.size()); }
-  int responses() const { return static_cast<int>(response_mean_.size()); }
-  int sites() const { return static_cast<int>(sites_.rows()); }
-  int trend_terms() const { return static_cast<int>(beta_.rows()); }
+  int dims() const { return static_cast<int>(site_mean_.size()); }           ///< n inputs
+  int responses() const { return static_cast<int>(response_mean_.size()); }  ///< ν
+  int sites() const { return static_cast<int>(sites_.rows()); }              ///< p (after merging)
+  int trend_terms() const { return static_cast<int>(beta_.rows()); }         ///< k
+  /// Fitted θ, one per input (general exponential: then the power).
   const std::vector<double>& theta() const { return theta_; }
+  /// The correlation model fitted.
   Correlation correlation() const { return correlation_; }
-  int regression() const { return regression_; }
+  int regression() const { return regression_; }  ///< trend degree d
   /// β in normalized units (p × ν), σ² unscaled (ν).
   const Eigen::MatrixXd& beta() const { return beta_; }
   const Eigen::VectorXd& sigma2() const { return sigma2_; }
@@ -108,10 +117,12 @@ class KrigingModel {
     Eigen::ArrayXd acc, r, tmp;
     Eigen::VectorXd f, u;
   };
-  Workspace workspace() const;
+  Workspace workspace() const;  ///< sized for this model
 
   /// Prediction at one point (n values) into y (ν values).
   void predict(std::span<const double> x, std::span<double> y, Workspace& ws) const;
+  /// The same, allocating (convenient; predict with a workspace in loops).
+  /// A point with a non-finite coordinate predicts NaN.
   std::vector<double> predict(std::span<const double> x) const;
   /// Mean squared error of the predictor at x, per response (DACE's MSE).
   std::vector<double> mse(std::span<const double> x) const;
@@ -148,6 +159,7 @@ class KrigingModel {
 
 /// Regression row f(x) of a DACE polynomial (regpoly0/1/2 term order) for normalized x.
 void regression_row(int degree, std::span<const double> x, std::span<double> f);
+/// k: 1, 1 + n, or (n + 1)(n + 2)/2 terms for degree 0, 1, 2.
 int regression_terms(int degree, int dims);
 
 /// DACE's ψ(θ) = Σ σ̂²(θ) · det R(θ)^(1/m) for data already normalized (sites

@@ -24,6 +24,8 @@ struct Design {
 /// Where a point sits inside its stratum [A]: at random (Eq. 4.50) or at the centre.
 enum class StratumPosition { Random, Centre };
 
+/// A design of `points` samples in [0, 1]^dims: the best maximin design of
+/// `candidates` random ones from `seed`, then optional exchange sweeps.
 struct LhsOptions {
   int points = 10;
   int dims = 2;

@@ -17,6 +17,8 @@
 
 namespace fieldguide {
 
+/// Gauss (LG) collocation settings: nodes per phase or segment, NLP options,
+/// initial-state override and the re-flight check.
 struct CollocationOptions {
   /// LG nodes per phase; one value applies to every phase; empty: the problem's
   /// info().collocation_nodes (20 when it has none).
@@ -38,6 +40,8 @@ struct CollocationOptions {
   void validate(const Problem& problem) const;
 };
 
+/// The collocation result: NLP summary, objective, phase end times, the
+/// trajectory at the nodes with costates, and the re-flight check.
 struct CollocationSolution {
   NlpSummary nlp;
   double objective = 0.0;

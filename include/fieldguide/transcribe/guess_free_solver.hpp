@@ -15,6 +15,8 @@
 
 namespace fieldguide {
 
+/// Settings of `pso+gpm`: swarm restarts, how many structures to hand over,
+/// and the collocation that polishes each.
 struct GuessFreeOptions {
   SwarmSolveOptions swarm;  ///< seeds run from swarm.swarm.seed upwards
   CollocationOptions collocation;
@@ -38,6 +40,8 @@ struct GuessFreeCandidate {
   bool verified = false;
 };
 
+/// The best collocation solution found from the swarm's structures, with
+/// the swarm runs that led to it.
 struct GuessFreeSolution {
   CollocationSolution best;
   std::string start;                   ///< which candidate won

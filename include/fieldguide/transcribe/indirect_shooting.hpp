@@ -36,6 +36,8 @@ struct IndirectGuess {
   std::optional<Trajectory> trajectory;
 };
 
+/// Indirect shooting settings: unknowns' start, multiple-shooting segments,
+/// root-finder options and output sampling.
 struct IndirectOptions {
   std::vector<double> initial_state;  ///< default: the problem's nominal x0
   /// Tight tolerances: the shooting Jacobian is taken by central differences
@@ -50,6 +52,8 @@ struct IndirectOptions {
   void validate(const Problem& problem) const;  ///< throws Error naming the option
 };
 
+/// The shooting result: the unknowns (λ0, t_f, ...), the root summary and
+/// the state–costate trajectory.
 struct IndirectSolution {
   RootSummary root;  ///< status, residual norm, iterations, evaluations, all unknowns
   int unknowns = 0;

@@ -25,8 +25,12 @@ struct GeneSlot {
   int index;
   std::string name;
 };
+/// The categorical genes (structure choices) a problem's parameterization
+/// has, in decision-vector order.
 std::vector<GeneSlot> categorical_genes(const Problem& problem);
 
+/// Direct-shooting fitness settings: integrator tolerances, penalty, and the
+/// cost given to a failed integration.
 struct ShootingOptions {
   PenaltyOptions penalty;  ///< defaults to info().shooting.penalty_stages when given
   OdeOptions ode = {1e-8, 1e-10};

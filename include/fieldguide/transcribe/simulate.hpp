@@ -19,6 +19,7 @@ namespace fieldguide {
 using ControlLaw =
     std::function<void(int phase, double t, std::span<const double> x, std::span<double> u)>;
 
+/// Integrator settings and output sampling of simulate().
 struct SimulationOptions {
   OdeOptions ode;
   /// Spacing of recorded samples; 0 records every accepted integrator step.
@@ -32,6 +33,8 @@ struct SimulationOptions {
   std::function<double(double t, std::span<const double> x)> stop_when;
 };
 
+/// How the flight ended, the objective, the terminal residuals, path peaks
+/// and the sampled trajectory.
 struct SimulationResult {
   OdeStatus status = OdeStatus::Success;
   std::string message;  ///< empty on success

@@ -14,6 +14,8 @@ namespace fieldguide {
 /// info().shooting; everything else keeps PsoOptions' defaults.
 PsoOptions swarm_defaults(const Problem& problem);
 
+/// A swarm solve's best decision decoded: structure in words, trajectory,
+/// objective, residuals, and the PSO summary.
 struct SwarmSolution {
   PsoSummary swarm;                       ///< the search itself (history, evaluations, termination)
   OpenLoopProgram program;                ///< decoded best decision (empty law for static problems)
@@ -26,6 +28,7 @@ struct SwarmSolution {
   std::string status;
 };
 
+/// `solve --method pso` settings; zero fields take the problem's seed settings.
 struct SwarmSolveOptions {
   PsoOptions swarm;
   ShootingOptions shooting;
