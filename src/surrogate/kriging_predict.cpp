@@ -3,6 +3,7 @@
 // (guidance/c_export.cpp) repeats these operations in this order, and when R
 // is ill conditioned Σ γᵢ rᵢ amplifies any one-ulp difference in rᵢ by up to
 // κ(R). With the same operations the two agree bit for bit.
+#include <Eigen/Core>
 #include <cmath>
 
 #include "correlation_factor.hpp"
@@ -54,11 +55,26 @@ void KrigingModel::predict(std::span<const double> x, std::span<double> y, Works
       break;
     }
     default: {
-      for (int i = 0; i < m; ++i) r[i] = 1.0;
+      // The product models as Eigen array expressions (vectorized selects),
+      // each element computed exactly as detail::factor computes it.
+      Eigen::Map<Eigen::ArrayXd> R(r, m);
+      Eigen::ArrayXd &x = ws.tmp, &v = ws.acc;
+      R.setOnes();
       for (int k = 0; k < n; ++k) {
-        const double* col = sites_.col(k).data();
-        for (int i = 0; i < m; ++i)
-          r[i] *= detail::factor(correlation_, theta_[k], 1.0, xn[k] - col[i], nullptr);
+        const Eigen::Map<const Eigen::ArrayXd> col(sites_.col(k).data(), m);
+        x = theta_[k] * (xn[k] - col).abs();
+        switch (correlation_) {
+          case Correlation::Linear: v = (1.0 - x).max(0.0); break;
+          case Correlation::Spline:
+            v = (x <= 0.2).select(1.0 - 15.0 * x * x + 30.0 * x * x * x,
+                                  (x < 1.0).select(1.25 * (1.0 - x) * (1.0 - x) * (1.0 - x),
+                                                   Eigen::ArrayXd::Zero(m)));
+            break;
+          default:  // cubic
+            x = x.min(1.0);
+            v = 1.0 - 3.0 * x * x + 2.0 * x * x * x;
+        }
+        R *= v;
       }
     }
   }
