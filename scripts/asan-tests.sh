@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The sanitizer CI step: installs the dependencies, builds the library and the
+# tests with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: -O3
+# like the release build, every UBSan check fatal) and runs the default suite
+# under them (labels slow and package excluded). Exits non-zero on any
+# failure or sanitizer report. Takes far longer than scripts/run-tests.sh, so
+# it is a separate CI job (docs/reliability.md gives the time).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh --with-browser
+cmake --preset asan
+cmake --build --preset asan
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --preset asan
