@@ -108,3 +108,15 @@ TEST(Determinism, FieldLawAndGuideRepeatByteForByte) {
   EXPECT_EQ(without_timing(d / "info_a.json"), without_timing(d / "info_b.json"));
   EXPECT_EQ(without_timing(d / "guide_a.json"), without_timing(d / "guide_b.json"));
 }
+
+TEST(Determinism, ShootingFieldIsIdenticalForOneAndTwoThreads) {
+  // §5.3 by indirect shooting: extremals solved in parallel give the file
+  // of one thread, byte for byte (design order, the same starts).
+  const fs::path d = temp_dir("field_threads");
+  for (const char* t : {"1", "2"})
+    run({"field", "orbit-transfer", "--extremals", "6", "--threads", t, "--out",
+         (d / (std::string("f") + t + ".jsonl")).string(), "--quiet"});
+  const std::string one = slurp(d / "f1.jsonl");
+  EXPECT_FALSE(one.empty());
+  EXPECT_EQ(one, slurp(d / "f2.jsonl"));
+}

@@ -26,7 +26,7 @@ namespace {
 struct FieldArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
   std::string id, out, guess, method;
-  int extremals = 0, nodes = 0, sweeps = 0;
+  int extremals = 0, nodes = 0, sweeps = 0, threads = 1;
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -97,12 +97,18 @@ void add_field_command(CLI::App& app, Action& action) {
                   "costates); default: the seed's method for the problem.")
       ->check(CLI::IsMember({"gpm", "indirect"}));
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
+  cmd->add_option("--threads", a->threads,
+                  "Extremals solved at once by shooting (the field is the same for any count;\n"
+                  "collocation fields run one at a time: IPOPT with MUMPS is not thread-safe).")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
       const Problem problem = seed::make_seed_problem(a->id);
       FieldOptions o;
+      o.threads = a->threads;
       o.method = a->method;
       if (!a->guess.empty())
         o.nominal_guess = trajectory_from_csv(read_csv(a->guess), problem.info().state_names,

@@ -1,11 +1,15 @@
 #include "fieldguide/guidance/extremal_field.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/io.hpp"
@@ -238,6 +242,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   // field does not depend on timing: the nominal's, the previous
   // extremal's, and (collocation only) the naive start.
   std::function<void(Extremal&)> solve_one;
+  std::function<bool(Extremal&, const IndirectGuess&, const char*, std::optional<IndirectGuess>*)>
+      shoot;
   std::optional<CollocationSolution> nominal;
   std::optional<Trajectory> last_good;
   std::optional<IndirectGuess> nominal_unknowns, last_unknowns;
@@ -277,39 +283,103 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
           "field: the nominal extremal did not converge by shooting (" + s.root.message + ")",
           "give the problem a shooting guess (info().indirect) or use --method gpm");
     nominal_unknowns = last_unknowns = s.as_guess();
-    solve_one = [&](Extremal& e) {
+    // One start; true when it converged (then e holds the extremal).
+    shoot = [&problem, iopt](Extremal& e, const IndirectGuess& guess, const char* name,
+                             std::optional<IndirectGuess>* unknowns) {
       IndirectOptions o = iopt;
       o.initial_state = e.initial_state;
-      const std::vector<std::pair<std::string, IndirectGuess>> starts = {
-          {"nominal", *nominal_unknowns}, {"neighbour", *last_unknowns}};
-      for (const auto& [name, guess] : starts) {
-        const IndirectSolution r = solve_indirect(problem, guess, o);
-        e.status = std::string("shooting ") + to_string(r.root.status);
-        e.start = name;
-        if (r.ok()) {
-          e.ok = true;
-          e.objective = r.objective;
-          e.final_time = r.final_time;
-          e.trajectory = r.trajectory;
-          last_unknowns = r.as_guess();
-          return;
-        }
-      }
+      const IndirectSolution r = solve_indirect(problem, guess, o);
+      e.status = std::string("shooting ") + to_string(r.root.status);
+      e.start = name;
+      if (!r.ok()) return false;
+      e.ok = true;
+      e.objective = r.objective;
+      e.final_time = r.final_time;
+      e.trajectory = r.trajectory;
+      if (unknowns) *unknowns = r.as_guess();
+      return true;
+    };
+    solve_one = [&](Extremal& e) {
+      if (shoot(e, *nominal_unknowns, "nominal", &last_unknowns)) return;
+      shoot(e, *last_unknowns, "neighbour", &last_unknowns);
     };
   }
   int finished = field.resumed;
-  for (int i = 0; i < n; ++i) {
-    if (done[i]) continue;
+  std::mutex mutex;  // guards the file, `finished` and the progress callback
+  auto record = [&](Extremal&& e) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!options.path.empty()) append_line(options.path, to_json(e).dump());
+    const int i = e.index;
+    field.extremals[i] = std::move(e);
+    ++finished;
+    if (options.progress) options.progress(finished, n, field.extremals[i]);
+  };
+  auto fresh = [&](int i) {
     Extremal e;
     e.index = i;
     e.sample = samples[i];
     e.initial_state = problem.initial_state_from(samples[i]);
-    solve_one(e);
-    if (!options.path.empty()) append_line(options.path, to_json(e).dump());
-    field.extremals[i] = std::move(e);
-    ++finished;
-    if (options.progress) options.progress(finished, n, field.extremals[i]);
+    return e;
+  };
+  std::vector<int> pending;
+  for (int i = 0; i < n; ++i)
+    if (!done[i]) pending.push_back(i);
+  // Lines are appended as extremals finish (a kill loses at most the one
+  // being solved); at the end the file is rewritten in design order, so it is
+  // the same for any thread count and after any number of resumes.
+  auto rewrite_in_order = [&] {
+    if (options.path.empty()) return;
+    std::string text = head.dump() + "\n";
+    for (const Extremal& e : field.extremals) text += to_json(e).dump() + "\n";
+    write_file_atomic(options.path, text);
+  };
+  if (!shoot || options.threads <= 1 || pending.size() < 2) {
+    for (int i : pending) {
+      Extremal e = fresh(i);
+      solve_one(e);
+      record(std::move(e));
+    }
+    rewrite_in_order();
+    return field;
   }
+  // Shooting in parallel, with the same field as one thread: every pending
+  // extremal first from the nominal's unknowns (independent of each other);
+  // then, in design order, each that failed from its predecessor's — the
+  // last success before it — exactly as the sequential loop would.
+  std::vector<Extremal> first(n);
+  std::vector<std::optional<IndirectGuess>> found(n);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;  // the first exception of any worker, rethrown here
+  {
+    std::vector<std::jthread> pool;
+    const int workers = std::min<int>(options.threads, static_cast<int>(pending.size()));
+    for (int w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        try {
+          for (std::size_t k; (k = next++) < pending.size();) {
+            const int i = pending[k];
+            first[i] = fresh(i);
+            if (shoot(first[i], *nominal_unknowns, "nominal", &found[i]))
+              record(Extremal(first[i]));
+          }
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          if (!failure) failure = std::current_exception();
+          next = pending.size();  // the others stop after their current extremal
+        }
+      });
+  }
+  if (failure) std::rethrow_exception(failure);
+  for (int i : pending) {
+    if (first[i].ok) {
+      last_unknowns = found[i];
+      continue;
+    }
+    Extremal e = std::move(first[i]);
+    shoot(e, *last_unknowns, "neighbour", &last_unknowns);
+    record(std::move(e));
+  }
+  rewrite_in_order();
   return field;
 }
 

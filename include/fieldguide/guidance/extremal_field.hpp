@@ -52,7 +52,11 @@ struct FieldOptions {
   /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
   /// collocation's naive start. Problems with several local optima need one.
   std::optional<Trajectory> nominal_guess;
-  /// Called after each extremal: (finished, total, the extremal).
+  /// Threads for extremals solved by shooting ("indirect"); the field is the
+  /// same for any count. Collocation fields are solved one extremal at a
+  /// time whatever this says: IPOPT 3.11 with MUMPS is not thread-safe.
+  int threads = 1;
+  /// Called after each extremal (from one thread at a time): (finished, total, the extremal).
   std::function<void(int, int, const Extremal&)> progress;
 };
 
