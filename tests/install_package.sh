@@ -16,4 +16,7 @@ cp -r "$src/examples/brachistochrone" "$work/app"
 cmake -S "$work/app" -B "$work/app/build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
 cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
-"$work/app/build/brachistochrone"
+(cd "$work" && "$work/app/build/brachistochrone")
+# The law it exported compiles as strict C99 on its own.
+cc -std=c99 -pedantic-errors -Wall -Wextra -Werror -O2 -c "$work/brachistochrone_law.c" \
+  -o "$work/brachistochrone_law.o"

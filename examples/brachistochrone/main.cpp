@@ -10,6 +10,7 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/problem.hpp"
+#include "fieldguide/guidance/c_export.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
@@ -135,6 +136,19 @@ int run() {
     failures += !(fb.ok() && miss < 2e-3);
     check("  t_f by feedback", fb.flight.final_time, cycloid_time(start[0], start[1]), 2e-3);
   }
+  // 6. The law for a flight computer: dependency-free C99 that returns the
+  //    same values as law.evaluate, bit for bit.
+  const fg::CLawSource c_law = fg::export_law_c(law, "brachistochrone_law");
+  for (const auto& [name, text] :
+       {std::pair{c_law.name + ".h", &c_law.header}, std::pair{c_law.name + ".c", &c_law.source}}) {
+    std::FILE* f = std::fopen(name.c_str(), "w");
+    if (!f || std::fputs(text->c_str(), f) < 0 || std::fclose(f) != 0) {
+      std::fprintf(stderr, "cannot write %s\n", name.c_str());
+      return 2;
+    }
+  }
+  std::printf("wrote %s.h and %s.c (%zu kB)\n", c_law.name.c_str(), c_law.name.c_str(),
+              c_law.source.size() / 1024);
   std::printf(failures ? "FAILED: %d check(s)\n" : "all checks passed\n", failures);
   return failures ? 1 : 0;
 }
