@@ -34,6 +34,18 @@ const ExtremalField& field() {
   return f;
 }
 
+// A Gaussian law at the fixed θ0 (no likelihood search): quick to fit.
+const FeedbackLaw& quick_law() {
+  static const FeedbackLaw law = [] {
+    FeedbackLawOptions o;
+    o.from_problem = false;
+    o.kriging = law_kriging_defaults(orbit_insertion(), 1e-8);
+    o.kriging.search = ThetaSearch::Fixed;
+    return FeedbackLaw::fit(orbit_insertion(), field(), o);
+  }();
+  return law;
+}
+
 int run(const std::string& command) {
   return std::system((command + " 2>&1").c_str());
 }
@@ -191,11 +203,7 @@ TEST(CExport, EveryCorrelationAndTrendAgreesWithTheLibrary) {
 }
 
 TEST(CExport, NonFiniteInputIsRefusedAndNothingIsWritten) {
-  FeedbackLawOptions o;
-  o.from_problem = false;
-  o.kriging = law_kriging_defaults(orbit_insertion(), 1e-8);
-  o.kriging.search = ThetaSearch::Fixed;
-  const FeedbackLaw law = FeedbackLaw::fit(orbit_insertion(), field(), o);
+  const FeedbackLaw& law = quick_law();
   const CLawSource c = export_law_c(law, "law_nan");
   const auto rows =
       evaluate_in_c(c, fs::path(testing::TempDir()) / "c_export_nan", {{0.1, NAN, NAN, NAN, NAN}},
@@ -207,11 +215,7 @@ TEST(CExport, NonFiniteInputIsRefusedAndNothingIsWritten) {
 }
 
 TEST(CExport, ABadNameIsAClearError) {
-  FeedbackLawOptions o;
-  o.from_problem = false;
-  o.kriging = law_kriging_defaults(orbit_insertion(), 1e-8);
-  o.kriging.search = ThetaSearch::Fixed;
-  const FeedbackLaw law = FeedbackLaw::fit(orbit_insertion(), field(), o);
+  const FeedbackLaw& law = quick_law();
   EXPECT_THROW(export_law_c(law, "2fast"), Error);
   EXPECT_THROW(export_law_c(law, "my-law"), Error);
   EXPECT_EQ(default_c_name("orbit-insertion"), "law_orbit_insertion");
@@ -238,11 +242,7 @@ TEST(PortableExp, IsWithinTwoUlpOfLibmOnTheWholeRange) {
 }
 
 TEST(CExport, CommandLineWritesBothFilesOrNeither) {
-  FeedbackLawOptions o;
-  o.from_problem = false;
-  o.kriging = law_kriging_defaults(orbit_insertion(), 1e-8);
-  o.kriging.search = ThetaSearch::Fixed;
-  const FeedbackLaw law = FeedbackLaw::fit(orbit_insertion(), field(), o);
+  const FeedbackLaw& law = quick_law();
   const fs::path d = fs::path(testing::TempDir()) / "c_export_cli";
   fs::remove_all(d);
   fs::create_directories(d);
