@@ -253,10 +253,14 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
       std::vector<double> y = start_of(zs, k);
       y.push_back(0.0);
       const double ta = node_time(tf, k), tb = node_time(tf, k + 1);
-      std::vector<double> buf(2 * nx + 1);
-      auto record = [&](double t, std::span<const double> yy) {
+      std::vector<double> buf(2 * nx + 1), left(2 * nx + 1);
+      // `yu`: where u* is evaluated (yy itself, except at t_f: see below).
+      auto record = [&](double t, std::span<const double> yy, std::span<const double> yu = {}) {
         const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
-        ex.control(t, x, lam, u);
+        if (yu.empty())
+          ex.control(t, x, lam, u);
+        else
+          ex.control(t, yu.first(nx), yu.subspan(nx, nx), u);
         sol.trajectory.append(0, t, x, u, lam);
         const double h = ex.hamiltonian(t, x, lam);
         if (first) h0 = h, first = false;
@@ -268,7 +272,18 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
           const double ts = std::min(sample_time(next_sample), st.t1());
           if (ts >= st.t0) {
             st.evaluate(ts, buf);
-            record(ts, buf);
+            if (next_sample + 1 == npts) {
+              // At t_f the transversality conditions often zero the costates
+              // u* depends on (the games' velocity costates), leaving u* =
+              // atan2(~1e-13, ~1e-13): noise that differed between builds and
+              // polluted the feedback law's terminal sites. Take u(t_f) as
+              // its limit from inside: u* at t_f − 1e-7 (t_f − t_0).
+              const double tl = std::max(st.t0, ts - 1e-7 * (tf - t0));
+              st.evaluate(tl, left);
+              record(ts, buf, left);
+            } else {
+              record(ts, buf);
+            }
           }
           ++next_sample;
         }
