@@ -98,7 +98,7 @@ TEST(IndirectGuidance, OrbitalGameMeetsTable511) {
     const std::vector<double> x0 = p.initial_state_from(std::vector{s[0], deg(s[1])});
     const Flight f = fly(p, law, ref, x0);
     std::printf("r_P %.4f theta_E %.2f: |Psi| %.3g |dJ| %.3g\n", s[0], s[1], f.psi, f.gap);
-    EXPECT_LT(f.psi, 3e-3) << s[0];
-    EXPECT_LT(f.gap, 1e-2) << s[0];
+    EXPECT_LT(f.psi, 1e-3) << s[0];  // measured ≤ 2e-4
+    EXPECT_LT(f.gap, 2e-3) << s[0];  // measured ≤ 6.4e-4
   }
 }
