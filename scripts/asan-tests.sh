@@ -3,8 +3,8 @@
 # tests with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: -O3
 # like the release build, every UBSan check fatal) and runs the default suite
 # under them (labels slow and package excluded). Exits non-zero on any
-# failure or sanitizer report. Takes far longer than scripts/run-tests.sh, so
-# it is a separate CI job (docs/reliability.md gives the time).
+# failure or sanitizer report. The last stage of scripts/run-tests.sh; run it
+# alone to check just this (docs/reliability.md gives the times).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --with-browser
