@@ -84,16 +84,28 @@ void KrigingModel::predict(std::span<const double> x, std::span<double> y, Works
   // would wait on every addition.
   double* u = ws.u.data();
   const double* g = gamma_.data();  // ν × m, column-major: γ(j, i) at j + i ν
-  for (int j = 0; j < nu; ++j) {
+  auto finish = [&](int j, const double* lane) {
     double a = 0.0;
     for (int i = 0; i < p; ++i) a += beta_(i, j) * f[i];
+    u[j] = a + (((lane[0] + lane[1]) + (lane[2] + lane[3])) +
+                ((lane[4] + lane[5]) + (lane[6] + lane[7])));
+  };
+  if (nu == 1) {
     double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     int i = 0;
     for (; i + 8 <= m; i += 8)
-      for (int l = 0; l < 8; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
-    for (int l = 0; i + l < m; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
-    u[j] = a + (((lane[0] + lane[1]) + (lane[2] + lane[3])) +
-                ((lane[4] + lane[5]) + (lane[6] + lane[7])));
+      for (int l = 0; l < 8; ++l) lane[l] += g[i + l] * r[i + l];
+    for (int l = 0; i + l < m; ++l) lane[l] += g[i + l] * r[i + l];
+    finish(0, lane);
+  } else {
+    for (int j = 0; j < nu; ++j) {
+      double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      int i = 0;
+      for (; i + 8 <= m; i += 8)
+        for (int l = 0; l < 8; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
+      for (int l = 0; i + l < m; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
+      finish(j, lane);
+    }
   }
   for (int j = 0; j < nu; ++j) y[j] = response_mean_[j] + response_std_[j] * u[j];
 }
