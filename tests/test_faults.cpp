@@ -116,7 +116,7 @@ TEST(Faults, InfeasibleTerminalConstraintIsReportedAsInfeasible) {
 }
 
 TEST(Faults, StepSizeUnderflowAtASingularity) {
-  // x' = −1/(1 − t)²·sign: the right-hand side grows without bound at t = 1.
+  // x' = 1/(1 − t)²: the right-hand side grows without bound at t = 1.
   auto rhs = [](double t, std::span<const double>, std::span<double> dx) {
     dx[0] = 1.0 / ((1.0 - t) * (1.0 - t));
   };

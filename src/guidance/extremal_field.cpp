@@ -325,15 +325,17 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   for (int i = 0; i < n; ++i)
     if (!done[i]) pending.push_back(i);
   // Lines are appended as extremals finish (a kill loses at most the one
-  // being solved); at the end the file is rewritten in design order, so it is
-  // the same for any thread count and after any number of resumes.
+  // being solved). A parallel or resumed run may append out of design order;
+  // it then rewrites the file in design order, so the file is the same for
+  // any thread count and after any number of resumes.
+  const bool parallel = shoot && options.threads > 1 && pending.size() >= 2;
   auto rewrite_in_order = [&] {
-    if (options.path.empty()) return;
+    if (options.path.empty() || (field.resumed == 0 && !parallel)) return;
     std::string text = head.dump() + "\n";
     for (const Extremal& e : field.extremals) text += to_json(e).dump() + "\n";
     write_file_atomic(options.path, text);
   };
-  if (!shoot || options.threads <= 1 || pending.size() < 2) {
+  if (!parallel) {
     for (int i : pending) {
       Extremal e = fresh(i);
       solve_one(e);

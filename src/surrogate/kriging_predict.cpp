@@ -6,7 +6,6 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "correlation_factor.hpp"
 #include "fieldguide/numerics/portable_exp.hpp"
 #include "fieldguide/surrogate/kriging.hpp"
 
@@ -56,7 +55,8 @@ void KrigingModel::predict(std::span<const double> x, std::span<double> y, Works
     }
     default: {
       // The product models as Eigen array expressions (vectorized selects),
-      // each element computed exactly as detail::factor computes it.
+      // each element computed exactly as the fit's factor() (kriging.cpp) and the
+      // exported C compute it.
       Eigen::Map<Eigen::ArrayXd> R(r, m);
       Eigen::ArrayXd &x = ws.tmp, &v = ws.acc;
       R.setOnes();
