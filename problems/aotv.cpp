@@ -75,6 +75,12 @@ struct Aotv {
     i.field.box_names = {"delta_v1 (m/s)", "psi0 (rad)"};
     i.field.method = "gpm";
     i.field.nodes_per_extremal = 56;
+    // A 3 % jump would be 240 m/s of speed and 3 km of altitude: the seed flies
+    // the AOTV law without disturbances, and so does the model choice.
+    i.field.validation_jump = 0.0;
+    // The vehicle has left the atmosphere when it climbs back through h0
+    // (Ψ1 = h − h0): `guide --end manifold` ends flights there.
+    i.terminal_event = {0, +1};
     i.kriging.regression = 1;
     i.kriging.correlation = "exponential";
     i.kriging.inputs = {"h", "phi", "v", "gamma", "psi"};

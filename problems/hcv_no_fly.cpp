@@ -45,6 +45,14 @@ struct HcvNoFly {
                    {-dms(2), dms(2)}};
     i.field.box_names = {"x", "y", "v", "psi"};
     i.field.method = "gpm";
+    // [A] The extremal count is not printed; p = 1386 = 21 × 66 fits the
+    // seed's usual 21 extremals with 64 LG nodes plus both end points.
+    i.field.extremals = 21;
+    i.collocation_nodes = 40;  // not printed; 40 and 60 agree to 1.5e-4
+    i.field.nodes_per_extremal = 66;
+    // The seed flies this law from undisturbed starts only; a 3 % jump of
+    // longitude (2.4°) mid-flight is not among its tests.
+    i.field.validation_jump = 0.0;
     i.kriging.regression = 0;
     i.kriging.correlation = "gaussian";
     i.kriging.inputs = {"x", "y", "v", "psi"};
@@ -54,7 +62,8 @@ struct HcvNoFly {
     i.references = {
         {"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"}, {"M_kB", 22.19, "Table 5.8"}};
     i.notes = {"[R] x, y = longitude, latitude in radians",
-               "[A] the speed floor V_min is never active and not imposed"};
+               "[A] the speed floor V_min is never active and not imposed",
+               "[A] field size not printed: 21 extremals x 66 sites (p = 1386)"};
     return i;
   }
 

@@ -40,7 +40,7 @@ struct LawArgs {
 
 struct GuideArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, model, json, csv;
+  std::string id, model, json, csv, end = "t_go", field;
   std::vector<double> initial_state;
   std::vector<std::string> disturb;
   int trials = 0, nodes = 0;
@@ -150,7 +150,8 @@ void add_fit_law_command(CLI::App& app, Action& action) {
   cmd->add_option("field", a->field, "Field file from 'fieldguide field'.")->required();
   cmd->add_option("--out", a->out, "Law file to write (JSON).")->required();
   cmd->add_option("--correlation", a->correlation,
-                  "auto, seed (the seed's table), or a model name (gaussian, exponential, ...).")
+                  "auto, seed (the seed's table: its correlation, degree and theta, no search),\n"
+                  "or a model name (gaussian, exponential, ...).")
       ->capture_default_str();
   cmd->add_option("--regression", a->regression, "Trend degree (default: the seed's).");
   cmd->add_option("--theta0", a->theta0,
@@ -168,10 +169,10 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       const Problem problem = seed::make_seed_problem(f.problem);
       FeedbackLawOptions o;
       std::vector<Correlation> candidates;
+      const KrigingDefaults& seed = problem.info().kriging;
       if (a->correlation == "seed") {
-        candidates = {correlation_from_string(problem.info().kriging.correlation.empty()
-                                                  ? "gaussian"
-                                                  : problem.info().kriging.correlation)};
+        candidates = {
+            correlation_from_string(seed.correlation.empty() ? "gaussian" : seed.correlation)};
       } else if (a->correlation != "auto") {
         candidates = {correlation_from_string(a->correlation)};
       }
@@ -183,6 +184,15 @@ void add_fit_law_command(CLI::App& app, Action& action) {
         if (a->lower > 0) o.kriging.lower = {a->lower};
         if (a->upper > 0) o.kriging.upper = {a->upper};
         if (!candidates.empty()) o.kriging.correlation = candidates[0];
+      }
+      if (a->correlation == "seed" && !seed.theta_seed.empty() && a->theta0 <= 0 && a->lower <= 0 &&
+          a->upper <= 0) {
+        // The seed's table exactly: its correlation, degree and θ̂, no search.
+        if (o.from_problem) o.kriging = law_kriging_defaults(problem, a->nugget);
+        o.from_problem = false;
+        o.kriging.correlation = candidates[0];
+        if (a->regression < 0) o.kriging.regression = seed.regression;
+        o.kriging.theta0 = o.kriging.lower = o.kriging.upper = seed.theta_seed;
       }
       KrigingFitSummary sum;
       std::vector<LawValidation> val;
@@ -198,13 +208,14 @@ void add_fit_law_command(CLI::App& app, Action& action) {
           << " us, fit " << sum.seconds << " s\n";
       for (const auto& v : val)
         out << "  closed-loop validation: " << to_string(v.correlation) << ", d = " << v.regression
-            << ": score " << v.score << "\n";
+            << (v.seed_theta ? ", the seed's theta" : "") << ": score " << v.score << "\n";
       for (const auto& w : sum.warnings) out << "  warning: " << w << "\n";
       if (!a->json.empty()) {
         nlohmann::json vj = nlohmann::json::array();
         for (const auto& v : val)
           vj.push_back({{"correlation", to_string(v.correlation)},
                         {"regression", v.regression},
+                        {"seed_theta", v.seed_theta},
                         {"score", std::isfinite(v.score) ? nlohmann::json(v.score) : nullptr}});
         write_json(a->json, {{"problem", f.problem},
                              {"p", m.sites()},
@@ -244,7 +255,18 @@ void add_guide_command(CLI::App& app, Action& action) {
       ->take_all();
   cmd->add_option("--hold-period", a->hold, "Zero-order hold of the control (0 = continuous).")
       ->capture_default_str();
+  cmd->add_option("--end", a->end,
+                  "What ends a free-final-time flight: t_go (the predicted time-to-go reaches\n"
+                  "zero, the seed's rule) or manifold (the problem's terminal event is crossed,\n"
+                  "e.g. the AOTV climbing back through h0: that residual is then zero by\n"
+                  "construction, so judge by the others and the cost).")
+      ->check(CLI::IsMember({"t_go", "manifold"}))
+      ->capture_default_str();
   cmd->add_option("--nodes", a->nodes, "LG nodes of the open-loop re-solves.");
+  cmd->add_option("--field", a->field,
+                  "The law's field file: its extremal nearest each start also warm-starts the\n"
+                  "open-loop re-solve (besides the feedback flight), so a poor flight cannot\n"
+                  "send collocation to a worse local optimum.");
   cmd->add_option("--json", a->json, "Write model info, one row per trial and a summary.");
   cmd->add_option("--csv", a->csv, "Write the first trial's closed-loop trajectory.");
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
@@ -256,6 +278,7 @@ void add_guide_command(CLI::App& app, Action& action) {
       const FeedbackLaw law = FeedbackLaw::from_json(problem, read_text_file(a->model), a->model);
       ClosedLoopOptions co;
       co.hold_period = a->hold;
+      co.end = flight_end_from_string(a->end);
       for (const auto& d : a->disturb)
         co.disturbances.push_back(parse_disturbance(d, problem.sizes().states));
       std::vector<std::vector<double>> starts;
@@ -272,7 +295,17 @@ void add_guide_command(CLI::App& app, Action& action) {
       }
       CollocationOptions ol;
       if (a->nodes) ol.nodes = {a->nodes};
-      const OpenLoopReference reference(problem, ol);
+      OpenLoopReference reference(problem, ol);
+      if (!a->field.empty()) {
+        const ExtremalField f = read_field(a->field);
+        if (f.problem != problem.id())
+          throw Error(a->field + ": the field is of '" + f.problem + "', not '" + problem.id() +
+                      "'");
+        std::vector<std::pair<std::vector<double>, Trajectory>> warm;
+        for (const Extremal& e : f.extremals)
+          if (e.ok) warm.emplace_back(e.initial_state, e.trajectory);
+        reference.use_field(warm);
+      }
       nlohmann::json trials = nlohmann::json::array();
       Progress bar(err, progress_mode(err, a->quiet || starts.size() < 2), "trial",
                    static_cast<int>(starts.size()));
@@ -313,6 +346,7 @@ void add_guide_command(CLI::App& app, Action& action) {
         row["open_loop_status"] = s.status;
         row["final_time_feedback"] = fb.flight.final_time;
         row["final_time_open_loop"] = s.final_time;
+        row["end"] = to_string(fb.end);
         if (std::isfinite(peak)) row["peak_path"] = peak;
         if (!co.disturbances.empty() && s.ok) {
           const SimulationResult cont = fly_open_loop(problem, s.trajectory, x0, co);
@@ -353,17 +387,19 @@ void add_guide_command(CLI::App& app, Action& action) {
               << trials[0]["open_loop_continued_residual"].dump() << "\n";
       }
       if (!a->json.empty())
-        write_json(a->json, {{"problem", problem.id()},
-                             {"model",
-                              {{"p", m.sites()},
-                               {"d", m.regression()},
-                               {"k", m.trend_terms()},
-                               {"nu", m.responses()},
-                               {"correlation", to_string(m.correlation())},
-                               {"theta", m.theta()},
-                               {"memory_bytes", m.prediction_memory_bytes()}}},
-                             {"trials", trials},
-                             {"summary", summary}});
+        write_json(a->json,
+                   {{"problem", problem.id()},
+                    {"model",
+                     {{"p", m.sites()},
+                      {"d", m.regression()},
+                      {"k", m.trend_terms()},
+                      {"nu", m.responses()},
+                      {"correlation", to_string(m.correlation())},
+                      {"theta", m.theta()},
+                      {"memory_bytes", m.prediction_memory_bytes()},
+                      {"predict_seconds", predict_seconds(m, std::vector<double>(m.dims(), 0.0))}}},
+                    {"trials", trials},
+                    {"summary", summary}});
       return within == static_cast<int>(starts.size()) ? 0 : 1;
     };
   });

@@ -63,6 +63,12 @@ void validate_impl(const ProblemInfo& info, const ProblemSizes& s) {
     throw Error("problem '" + id + "': control_player needs one entry per control");
   if (!info.state_player.empty() && static_cast<int>(info.state_player.size()) != s.states)
     throw Error("problem '" + id + "': state_player needs one entry per state");
+  const TerminalEvent& ev = info.terminal_event;
+  if (ev.defined() && (ev.constraint >= s.terminal || (ev.direction != 1 && ev.direction != -1)))
+    throw Error("problem '" + id + "': terminal_event needs a terminal constraint index below " +
+                std::to_string(s.terminal) + " and a direction of +1 or -1");
+  if (!(info.field.validation_jump >= 0.0 && info.field.validation_jump < 1.0))
+    throw Error("problem '" + id + "': field.validation_jump must be in [0, 1)");
 }
 
 void fill_default_names(ProblemInfo& info, const ProblemSizes& s) {

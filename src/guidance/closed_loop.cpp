@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
@@ -70,6 +71,23 @@ SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<co
   return total;
 }
 
+// The terminal event as a stop function: armed once the flight is on the
+// near side (direction·Ψ_k < 0), it then falls through zero where Ψ_k
+// crosses in `direction`; a flight that starts on the manifold (the AOTV
+// enters at h0) is not stopped by leaving it.
+using StopFunction = std::function<double(double, std::span<const double>)>;
+StopFunction manifold_stop(const Problem& problem) {
+  const TerminalEvent ev = problem.info().terminal_event;
+  auto armed = std::make_shared<bool>(false);
+  auto psi = std::make_shared<std::vector<double>>(problem.sizes().terminal);
+  return [&problem, ev, armed, psi](double t, std::span<const double> x) {
+    problem.terminal<double>(t, x, {}, *psi);
+    const double s = ev.direction * (*psi)[ev.constraint];
+    if (s < 0.0) *armed = true;
+    return *armed ? -s : 1.0;
+  };
+}
+
 std::vector<double> times_of(const std::vector<Disturbance>& d, double t0, double tf) {
   std::vector<double> t;
   for (const Disturbance& j : d) {
@@ -85,7 +103,8 @@ std::vector<double> times_of(const std::vector<Disturbance>& d, double t0, doubl
 SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
                              std::span<const double> x0, double t_end,
                              const std::vector<double>& jump_times,
-                             const ClosedLoopOptions& options, bool free_tf) {
+                             const ClosedLoopOptions& options, bool free_tf,
+                             const StopFunction& manifold) {
   const ProblemInfo& info = problem.info();
   const int nu = problem.sizes().controls;
   double t = info.initial_time;
@@ -99,7 +118,7 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
     law.evaluate(t, x, u, tgo);
     double t1 = std::min(t_end, t + options.hold_period);
     bool last = false;
-    if (free_tf) {
+    if (free_tf && !manifold) {
       if (!(tgo > 1e-12)) {
         total.stopped = true;
         break;
@@ -112,6 +131,7 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
     SimulationOptions so;
     so.ode = options.ode;
     so.start_time = t;
+    so.stop_when = manifold;
     const ControlLaw frozen = [held](int, double, std::span<const double>, std::span<double> uu) {
       std::copy(held.begin(), held.end(), uu.begin());
     };
@@ -131,7 +151,11 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
       break;
     }
     x = r.final_state;
-    t = t1;
+    t = r.stopped ? r.final_time : t1;
+    if (r.stopped) {
+      total.stopped = true;
+      break;
+    }
     if (next_jump < jump_times.size() && std::abs(t - jump_times[next_jump]) < 1e-12) {
       const Disturbance& d = options.disturbances[next_jump++];
       for (std::size_t i = 0; i < x.size() && i < d.relative.size(); ++i)
@@ -145,7 +169,8 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
   finish(problem, t, x, lagrange, total);
   if (free_tf && !total.stopped && total.ok()) {
     total.status = OdeStatus::StepLimit;
-    total.message = "the predicted time-to-go never reached zero";
+    total.message = manifold ? "the flight never crossed the terminal manifold"
+                             : "the predicted time-to-go never reached zero";
   }
   return total;
 }
@@ -176,29 +201,55 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
     double tgo;
     law.evaluate(t, x, uu, tgo);
   };
-  std::function<double(double, std::span<const double>)> stop;
-  if (free_tf)
+  out.end = options.end;
+  if (out.end == FlightEnd::Manifold && !info.terminal_event.defined())
+    throw Error("closed loop: '" + problem.id() + "' declares no terminal event to end on",
+                "end the flight on the predicted time-to-go (t_go)");
+  if (!free_tf) out.end = FlightEnd::TimeToGo;  // the fixed final time ends it
+  StopFunction stop, manifold;
+  if (free_tf && out.end == FlightEnd::Manifold) {
+    stop = manifold = manifold_stop(problem);
+  } else if (free_tf) {
     stop = [&law, &u](double t, std::span<const double> x) {
       double tgo;
       law.evaluate(t, x, u, tgo);
       return tgo;
     };
+  }
   const double t_end = free_tf ? t0 + options.max_time_factor * (out.predicted_final_time - t0)
                                : out.predicted_final_time;
   if (options.hold_period > 0) {
     // Zero-order hold: integrate hold interval by hold interval with the
-    // control frozen at the interval's start; stop when t_go ≤ 0 there.
-    out.flight = hold_flight(problem, law, x0, t_end, out.disturbance_times, options, free_tf);
+    // control frozen at the interval's start; stop when t_go ≤ 0 there (or
+    // where the manifold is crossed).
+    out.flight =
+        hold_flight(problem, law, x0, t_end, out.disturbance_times, options, free_tf, manifold);
     return out;
   }
   out.flight =
       fly(problem, cl, x0, t_end, out.disturbance_times, options.disturbances, options, stop);
   if (free_tf && out.flight.ok() && !out.flight.stopped) {
     out.flight.status = OdeStatus::StepLimit;
-    out.flight.message = "the predicted time-to-go never reached zero within " +
-                         std::to_string(options.max_time_factor) + " x the predicted flight time";
+    out.flight.message = std::string(manifold ? "the flight never crossed the terminal manifold"
+                                              : "the predicted time-to-go never reached zero") +
+                         " within " + std::to_string(options.max_time_factor) +
+                         " x the predicted flight time";
   }
   return out;
+}
+
+const char* to_string(FlightEnd end) {
+  switch (end) {
+    case FlightEnd::TimeToGo: return "t_go";
+    case FlightEnd::Manifold: return "manifold";
+  }
+  return "?";
+}
+
+FlightEnd flight_end_from_string(const std::string& text) {
+  for (FlightEnd e : {FlightEnd::TimeToGo, FlightEnd::Manifold})
+    if (text == to_string(e)) return e;
+  throw Error("unknown flight end '" + text + "'", "use t_go or manifold");
 }
 
 SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program,
@@ -212,8 +263,6 @@ namespace {
 // The guidance target |Ψ| ≤ 1e-3 (issue: ≥ 99.9 % of trials), as a validation score.
 constexpr double kValidationTarget = 1e-3;
 constexpr int kValidationStarts = 5;
-// Relative state jump of the disturbed validation flights, at half the flight.
-constexpr double kValidationJump = 0.03;
 }  // namespace
 
 FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field,
@@ -223,6 +272,7 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
                               std::vector<int> regressions) {
   const FeedbackLawOptions o = options;
   const KrigingOptions base = o.from_problem ? law_kriging_defaults(problem) : o.kriging;
+  const bool open_choice = candidates.empty();
   if (candidates.empty()) {
     const std::string own = problem.info().kriging.correlation;
     candidates = {own.empty() ? base.correlation : correlation_from_string(own),
@@ -234,11 +284,28 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
     if (o.from_problem)
       for (int d : {0, 1}) regressions.push_back(d);
   }
-  std::vector<std::pair<Correlation, int>> unique;
+  struct Candidate {
+    Correlation correlation;
+    int regression;
+    bool seed_theta;
+    bool operator==(const Candidate&) const = default;
+  };
+  std::vector<Candidate> unique;
+  // The seed's own model (its table's correlation, degree and θ̂) first,
+  // where the problem prints one and the choice is left to validation.
+  const KrigingDefaults& seed = problem.info().kriging;
+  const std::size_t law_inputs = !o.inputs.empty()      ? o.inputs.size()
+                                 : !seed.inputs.empty() ? seed.inputs.size()
+                                                        : problem.info().state_names.size() +
+                                                              (problem.info().autonomous ? 0 : 1);
+  const bool seed_model = open_choice && o.from_problem && !seed.correlation.empty() &&
+                          seed.theta_seed.size() == law_inputs;
+  if (seed_model)
+    unique.push_back({correlation_from_string(seed.correlation), seed.regression, true});
   for (int d : regressions)
     for (Correlation c : candidates)
-      if (std::find(unique.begin(), unique.end(), std::pair{c, d}) == unique.end())
-        unique.emplace_back(c, d);
+      if (std::find(unique.begin(), unique.end(), Candidate{c, d, false}) == unique.end())
+        unique.push_back({c, d, false});
   // Validation starts nobody solved for: a second maximin design of the box.
   // Their open-loop optima are solved once; every candidate law is fitted on
   // the whole field and flown from them.
@@ -251,19 +318,24 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
     FieldOptions fo;
     fo.extremals = kValidationStarts;
     fo.seed = 0x5eed + field.extremals.size();
-    const OpenLoopReference reference(problem, {});
+    OpenLoopReference reference(problem, {});
+    std::vector<std::pair<std::vector<double>, Trajectory>> warm;
+    for (const Extremal& e : field.extremals)
+      if (e.ok) warm.emplace_back(e.initial_state, e.trajectory);
+    reference.use_field(warm);
     for (const auto& sample : field_samples(problem, fo)) {
       const std::vector<double> x0 = problem.initial_state_from(sample);
       const OpenLoopOptimum ol = reference.solve(x0, std::nullopt);
       if (ol.ok) checks.push_back({x0, ol.objective});
     }
   }
-  auto with = [&](std::pair<Correlation, int> cd) {
+  auto with = [&](const Candidate& cd) {
     FeedbackLawOptions oc = o;
     oc.from_problem = false;
     oc.kriging = base;
-    oc.kriging.correlation = cd.first;
-    oc.kriging.regression = cd.second;
+    oc.kriging.correlation = cd.correlation;
+    oc.kriging.regression = cd.regression;
+    if (cd.seed_theta) oc.kriging.theta0 = oc.kriging.lower = oc.kriging.upper = seed.theta_seed;
     return oc;
   };
   if (unique.size() > 1 && !checks.empty()) {
@@ -273,18 +345,19 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
       const auto& cd = unique[k];
       // Other trend degrees only when no model with the first degree (the
       // seed's) meets the guidance target on the held-out flights.
-      if (cd.second != unique[0].second && best <= kValidationTarget) break;
+      if (cd.regression != base.regression && best <= kValidationTarget) break;
       double score = 0.0;
       try {
         const FeedbackLaw law = FeedbackLaw::fit(problem, field, with(cd));
         // Each start is flown as is and once more through a mid-flight state
         // jump: a law that only works on the field's own manifold is useless
         // as feedback (§5.2's disturbance test).
+        const double size = problem.info().field.validation_jump;
         ClosedLoopOptions jump;
-        jump.disturbances = {{0.5, std::vector<double>(problem.sizes().states, kValidationJump)}};
+        jump.disturbances = {{0.5, std::vector<double>(problem.sizes().states, size)}};
         for (const Check& x : checks) {
           const ClosedLoopResult r = fly_closed_loop(problem, law, x.x0);
-          const ClosedLoopResult d = fly_closed_loop(problem, law, x.x0, jump);
+          const ClosedLoopResult d = size > 0 ? fly_closed_loop(problem, law, x.x0, jump) : r;
           if (!r.ok() || !d.ok()) {
             score = kInf;
             break;
@@ -299,12 +372,13 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
       } catch (const Error&) {
         score = kInf;
       }
-      if (validation) validation->push_back({cd.first, cd.second, score});
+      if (validation) validation->push_back({cd.correlation, cd.regression, score, cd.seed_theta});
       if (score < best) best = score, chosen = cd;
     }
     return FeedbackLaw::fit(problem, field, with(chosen), summary);
   }
-  return FeedbackLaw::fit(problem, field, with(unique[0]), summary);
+  return FeedbackLaw::fit(problem, field, with(unique[seed_model && unique.size() > 1 ? 1 : 0]),
+                          summary);
 }
 
 }  // namespace fieldguide

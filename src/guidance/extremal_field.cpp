@@ -14,6 +14,8 @@
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/surrogate/latin_hypercube.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
+#include "fieldguide/transcribe/structure.hpp"
 
 namespace fieldguide {
 
@@ -126,7 +128,9 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
   const int n = o.extremals > 0 ? o.extremals : info.field.extremals;
   if (info.field.box.empty())
     throw Error("problem '" + problem.id() + "' has no uncertainty box for a field of extremals");
-  if (n < 1) throw Error("field: the number of extremals must be at least 1");
+  if (n < 1)
+    throw Error("field: problem '" + problem.id() + "' states no number of extremals",
+                "give one with --extremals N (FieldOptions::extremals)");
   // Sample only the box's non-degenerate directions; fixed ones keep their value.
   std::vector<int> free_dims;
   for (std::size_t k = 0; k < info.field.box.size(); ++k)
@@ -245,20 +249,69 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   std::function<bool(Extremal&, const IndirectGuess&, const char*, std::optional<IndirectGuess>*)>
       shoot;
   std::optional<CollocationSolution> nominal;
-  std::optional<Trajectory> last_good;
   std::optional<IndirectGuess> nominal_unknowns, last_unknowns;
   IndirectOptions iopt = options.indirect;
   if (field_method(problem, options) == "gpm") {
-    nominal = solve_gauss_collocation(problem, options.nominal_guess, copt);
+    // The nominal first on the problem's own mesh, then on the field's from
+    // it: a start good on a coarse mesh can wander to another local optimum on
+    // a fine one (§5.4 from the naive start: 7.73 at 40 nodes, a loop costing
+    // 14.3 at the field's 64).
+    CollocationOptions coarse = options.collocation;
+    if (coarse.nodes.empty() && problem.info().collocation_nodes > 0)
+      coarse.nodes = {problem.info().collocation_nodes};
+    auto solve_nominal = [&](const std::optional<Trajectory>& start) {
+      std::optional<Trajectory> from = start;
+      bool from_coarse = false;
+      if (!coarse.nodes.empty() && coarse.nodes != copt.nodes) {
+        const CollocationSolution c = solve_gauss_collocation(problem, from, coarse);
+        if (c.ok() && c.verified) from = c.trajectory, from_coarse = true;
+      }
+      CollocationSolution s = solve_gauss_collocation(problem, from, copt);
+      if (!s.ok() && from_coarse) s = solve_gauss_collocation(problem, start, copt);
+      return s;
+    };
+    nominal = solve_nominal(options.nominal_guess);
+    // Without a guess, the problem's published swarm solution flown through
+    // the dynamics is the seed's own start (chapter 6: GPM alone fails on the
+    // AOTV from a naive start).
+    const std::vector<double>& published = problem.info().shooting.published_decision;
+    if (!nominal->ok() && !options.nominal_guess && !published.empty()) {
+      const OpenLoopProgram program = decode_decision(problem, published);
+      const SimulationResult flown =
+          simulate(problem, program.law, program.phase_end, problem.info().initial_state, {});
+      if (flown.ok()) {
+        CollocationSolution s = solve_nominal(flown.trajectory);
+        if (s.ok()) nominal = std::move(s);
+      }
+    }
     if (!nominal->ok())
       throw Error("field: the nominal problem did not converge (" + nominal->nlp.message + ")",
-                  "check the problem, or give more collocation nodes");
-    last_good = nominal->trajectory;
+                  "start it from a guide trajectory: --guess from 'fieldguide solve " +
+                      problem.id() + " --method pso+gpm --csv FILE', or give more nodes");
     solve_one = [&](Extremal& e) {
       CollocationOptions o = copt;
       o.initial_state = e.initial_state;
-      const std::vector<std::pair<std::string, std::optional<Trajectory>>> starts = {
-          {"nominal", nominal->trajectory}, {"neighbour", last_good}, {"naive", std::nullopt}};
+      // The nominal first: continuation from neighbour to neighbour drifts
+      // into other families of local optima (§5.4: six of 21 extremals north
+      // of no-fly zone 1, each costlier than its southern twin from the
+      // nominal start); then the nearest solved extremal (in the box's
+      // normalized coordinates), then the naive start.
+      const Extremal* nearest = nullptr;
+      double best = kInf;
+      for (const Extremal& x : field.extremals) {
+        if (!x.ok || x.index == e.index || x.trajectory.empty()) continue;
+        double d = 0.0;
+        for (std::size_t k = 0; k < e.sample.size(); ++k) {
+          const Interval& b = problem.info().field.box[k];
+          const double w = b.upper > b.lower ? b.upper - b.lower : 1.0;
+          d += std::pow((e.sample[k] - x.sample[k]) / w, 2);
+        }
+        if (d < best) best = d, nearest = &x;
+      }
+      std::vector<std::pair<std::string, std::optional<Trajectory>>> starts;
+      starts.emplace_back("nominal", nominal->trajectory);
+      if (nearest) starts.emplace_back("neighbour", nearest->trajectory);
+      starts.emplace_back("naive", std::nullopt);
       for (const auto& [name, guess] : starts) {
         const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
         e.status = to_string(s.nlp.status) + (s.verified ? "" : " (re-flight disagrees)");
@@ -268,7 +321,6 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
           e.objective = s.objective;
           e.final_time = s.phase_end.back();
           e.trajectory = s.trajectory;
-          last_good = s.trajectory;
           return;
         }
       }

@@ -1,7 +1,11 @@
 #include "fieldguide/guidance/open_loop_reference.hpp"
 
+#include <cmath>
+
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/core/interval.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/transcribe/guess_free_solver.hpp"
 
 namespace fieldguide {
 
@@ -45,7 +49,23 @@ OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
   }
   CollocationOptions o = collocation_;
   o.initial_state.assign(x0.begin(), x0.end());
-  const CollocationSolution s = solve_gauss_collocation(problem_, warm, o);
+  // The field's extremal nearest x0 (relative state differences).
+  const Trajectory* nearest = nullptr;
+  double best = kInf;
+  for (const auto& [xe, tr] : field_) {
+    double d = 0.0;
+    for (std::size_t k = 0; k < xe.size() && k < x0.size(); ++k)
+      d += std::pow((x0[k] - xe[k]) / (1.0 + std::abs(xe[k])), 2);
+    if (d < best) best = d, nearest = &tr;
+  }
+  CollocationSolution s;
+  bool have = false;
+  for (const std::optional<Trajectory>& start :
+       {warm, nearest ? std::optional<Trajectory>(*nearest) : std::nullopt}) {
+    if (!start && (have || warm || nearest)) continue;  // naive only when nothing else
+    CollocationSolution c = solve_gauss_collocation(problem_, start, o);
+    if (!have || preferred(c, s)) s = std::move(c), have = true;
+  }
   r.status = (r.status.empty() ? "" : r.status + ", then ") + "gpm " + to_string(s.nlp.status);
   r.ok = s.ok();
   r.objective = s.objective;

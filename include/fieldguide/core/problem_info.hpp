@@ -72,6 +72,21 @@ struct FieldDefaults {
   std::vector<std::string> box_names;  ///< names of the sampled variables
   std::string method;  ///< how the seed generated the extremals ("gpm", "indirect", ...)
   int nodes_per_extremal = 0;
+  /// Relative state jump (every state, at half the flight) of the disturbed
+  /// flights that choose a law's model in closed loop; 0: undisturbed only
+  /// (a jump of a few per cent is a plausible navigation error for some
+  /// problems and an absurd one for others, e.g. 240 m/s of entry speed).
+  double validation_jump = 0.03;
+};
+
+/// Where a closed-loop flight can tell it has arrived: terminal constraint
+/// `constraint` crossing zero in `direction` (+1: rising), e.g. the AOTV's
+/// exit altitude h − h0 = 0 on the way up. −1: the problem has no such
+/// crossing (a point target), and flights end on the predicted time-to-go.
+struct TerminalEvent {
+  int constraint = -1;
+  int direction = +1;
+  bool defined() const { return constraint >= 0; }
 };
 
 /// Starting values for indirect shooting, when the problem has a known good
@@ -128,6 +143,7 @@ struct ProblemInfo {
 
   ShootingDefaults shooting;
   FieldDefaults field;
+  TerminalEvent terminal_event;
   KrigingDefaults kriging;
   IndirectDefaults indirect;
   int collocation_nodes = 0;  ///< LG nodes per phase the seed used (0 = not stated)

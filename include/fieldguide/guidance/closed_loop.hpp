@@ -1,7 +1,8 @@
 // The feedback law in the loop (seed §4.4, chapters 5–6): the true dynamics
 // integrated with u = law(t, x), from any initial state, with optional state
 // jumps mid-flight; the flight ends when the predicted time-to-go reaches
-// zero (free final time) or at the fixed final time.
+// zero or the terminal manifold is crossed (free final time), or at the
+// fixed final time.
 #pragma once
 
 #include <vector>
@@ -18,8 +19,18 @@ struct Disturbance {
   std::vector<double> relative;
 };
 
+/// What ends a free-final-time flight.
+enum class FlightEnd {
+  TimeToGo,  ///< the predicted time-to-go reaches zero (the seed's rule)
+  /// The problem's terminal event is crossed (e.g. the AOTV climbing back
+  /// through h0; ProblemInfo::terminal_event). That constraint is then met
+  /// by construction, so judge such flights by the others and the cost.
+  Manifold,
+};
+
 struct ClosedLoopOptions {
   std::vector<Disturbance> disturbances;
+  FlightEnd end = FlightEnd::TimeToGo;
   /// 0: the law is evaluated continuously; > 0: zero-order hold: the control
   /// is computed at multiples of this period and held in between.
   double hold_period = 0.0;
@@ -31,8 +42,9 @@ struct ClosedLoopOptions {
 };
 
 struct ClosedLoopResult {
-  SimulationResult flight;            ///< recorded trajectory, terminal residual, cost
-  double predicted_final_time = 0.0;  ///< t0 + t_go(x0)
+  SimulationResult flight;              ///< recorded trajectory, terminal residual, cost
+  double predicted_final_time = 0.0;    ///< t0 + t_go(x0)
+  FlightEnd end = FlightEnd::TimeToGo;  ///< the rule that applied
   std::vector<double> disturbance_times;
   bool ok() const { return flight.ok(); }
 };
@@ -45,6 +57,10 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
 SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program,
                                std::span<const double> x0, const ClosedLoopOptions& options = {});
 
+/// "t_go", "manifold"; flight_end_from_string throws Error naming the choices.
+const char* to_string(FlightEnd end);
+FlightEnd flight_end_from_string(const std::string& text);
+
 }  // namespace fieldguide
 
 namespace fieldguide {
@@ -54,6 +70,7 @@ struct LawValidation {
   Correlation correlation;
   int regression = 0;  ///< trend degree d
   double score;  ///< mean of max|Ψ| + |J_fb − J*|/(1 + |J*|) over the starts; ∞ if any failed
+  bool seed_theta = false;  ///< θ fixed at the seed's θ̂ (no likelihood search)
 };
 
 /// Fits the law with the model chosen in closed loop: a law per candidate

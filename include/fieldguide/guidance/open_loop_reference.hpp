@@ -29,9 +29,16 @@ class OpenLoopReference {
   /// nominal once here; its unknowns start every later solve.
   OpenLoopReference(const Problem& problem, CollocationOptions collocation,
                     std::string method = {});
-  /// Solves from x0; `warm` (e.g. the feedback flight) starts collocation.
+  /// Solves from x0; `warm` (e.g. the feedback flight) starts collocation,
+  /// and so does the extremal of the field (if given) whose initial state is
+  /// nearest x0; the better converged answer wins. With neither, the naive
+  /// start (which can land in a worse local optimum: §5.4's loops).
   /// Indirect falls back to collocation when shooting fails.
   OpenLoopOptimum solve(std::span<const double> x0, const std::optional<Trajectory>& warm) const;
+  /// Extremals (initial state, trajectory) that warm-start later solves.
+  void use_field(const std::vector<std::pair<std::vector<double>, Trajectory>>& extremals) {
+    field_ = extremals;
+  }
   const std::string& method() const { return method_; }
 
  private:
@@ -39,6 +46,7 @@ class OpenLoopReference {
   CollocationOptions collocation_;
   std::string method_;
   std::optional<IndirectGuess> nominal_;
+  std::vector<std::pair<std::vector<double>, Trajectory>> field_;
 };
 
 }  // namespace fieldguide

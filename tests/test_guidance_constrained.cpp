@@ -1,0 +1,307 @@
+// Feedback guidance on the path-constrained problems: §5.4's hypersonic
+// cruise vehicle around two no-fly zones and chapter 6's heat-rate-limited
+// AOTV aeroglide. Truth: the route the seed describes, Table 5.7's test
+// starts, and the AOTV's exit altitude as an event of the true dynamics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "fieldguide/app/cli.hpp"
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/open_loop_reference.hpp"
+#include "problems/seed_problems.hpp"
+
+using namespace fieldguide;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+double deg(double d, double m = 0.0) {
+  return (d + m / 60.0) * kPi / 180.0;
+}
+
+// No-fly zone centres of Table 5.6 in radians (problems.md §5.4).
+constexpr double kZone1X = -0.700052, kZone1Y = 0.600044;
+constexpr double kZone2X = 0.192859, kZone2Y = 0.395317;
+
+// y where the trajectory crosses longitude x (linear between samples).
+double latitude_at(const Trajectory& t, double x) {
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const double a = t.state(i)[0], b = t.state(i + 1)[0];
+    if ((a - x) * (b - x) <= 0 && a != b)
+      return t.state(i)[1] + (x - a) / (b - a) * (t.state(i + 1)[1] - t.state(i)[1]);
+  }
+  return NAN;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+struct Hcv {
+  Problem problem = seed::make_seed_problem("hcv-no-fly");
+  ExtremalField field;
+  FeedbackLaw law;
+  Hcv() {
+    field = generate_field(problem, {});
+    law = fit_validated_law(problem, field, {});
+  }
+};
+
+const Hcv& hcv() {
+  static const Hcv h;
+  return h;
+}
+
+// A terminal event that names a constraint the problem does not have.
+struct Bad {
+  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "bad-event";
+    i.phases = {{"one", {0.1, 2.0}, {{-1, 1}}, {}}};
+    i.initial_state = {0.0};
+    i.terminal_event = {1, +1};  // there is only constraint 0
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+  }
+};
+
+// A ballistic hop: h' = v, v' = u − 1, u ∈ [0, 0.5], from the ground (h = 0)
+// back to it, in minimum time: u* = 0 and t_f = 2 v0. The flight starts on
+// its terminal manifold and must leave it before the event can end it.
+struct Hop {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "hop";
+    i.state_names = {"h", "v"};
+    i.control_names = {"u"};
+    i.phases = {{"flight", {0.5, 5.0}, {{0.0, 0.5}}, {}}};
+    i.initial_state = {0.0, 1.1};
+    i.field.extremals = 5;
+    i.field.box = {{0.0, 0.0}, {1.0, 1.2}};
+    i.field.method = "gpm";
+    i.collocation_nodes = 12;
+    i.kriging.regression = 1;
+    i.kriging.correlation = "gaussian";
+    i.terminal_event = {0, -1};  // h falls through zero
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = x[1];
+    dx[1] = u[0] - 1.0;
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+  }
+};
+
+struct HopWithoutEvent : Hop {
+  ProblemInfo info() const {
+    ProblemInfo i = Hop::info();
+    i.id = "hop-without-event";
+    i.terminal_event = {};
+    return i;
+  }
+};
+
+}  // namespace
+
+TEST(ConstrainedGuidance, ManifoldEndStopsWhereTheTrueStateCrossesIt) {
+  const Problem p{Hop{}};
+  const ExtremalField f = generate_field(p, {});
+  ASSERT_EQ(f.failed(), 0);
+  for (const Extremal& e : f.extremals)
+    EXPECT_NEAR(e.final_time, 2.0 * e.initial_state[1], 1e-6);  // t_f = 2 v0
+  FeedbackLawOptions lo;
+  lo.from_problem = false;
+  lo.kriging = law_kriging_defaults(p);
+  const FeedbackLaw law = FeedbackLaw::fit(p, f, lo);
+  const std::vector<double> x0 = {0.0, 1.13};
+  ClosedLoopOptions o;
+  o.end = FlightEnd::Manifold;
+  const ClosedLoopResult m = fly_closed_loop(p, law, x0, o);
+  ASSERT_TRUE(m.ok()) << m.flight.message;
+  EXPECT_TRUE(m.flight.stopped);
+  EXPECT_EQ(m.end, FlightEnd::Manifold);
+  EXPECT_LT(std::abs(m.flight.terminal[0]), 1e-9);
+  EXPECT_NEAR(m.flight.final_time, 2.26, 1e-6);  // the law's u is the constant 0 exactly
+  EXPECT_LT(m.flight.final_state[1], 0.0);       // coming down, not at the start
+  // The same under zero-order hold.
+  o.hold_period = 0.1;
+  const ClosedLoopResult z = fly_closed_loop(p, law, x0, o);
+  ASSERT_TRUE(z.ok()) << z.flight.message;
+  EXPECT_LT(std::abs(z.flight.terminal[0]), 1e-9);
+  EXPECT_NEAR(z.flight.final_time, 2.26, 1e-6);
+  // The seed's rule ends where the predicted t_go reaches zero: near, not on, the ground.
+  const ClosedLoopResult t = fly_closed_loop(p, law, x0);
+  ASSERT_TRUE(t.ok()) << t.flight.message;
+  EXPECT_EQ(t.end, FlightEnd::TimeToGo);
+  EXPECT_NEAR(t.flight.final_time, 2.26, 1e-2);
+}
+
+TEST(ConstrainedGuidance, HcvFieldKeepsTheSeedsRoute) {
+  // The seed: every extremal skirts the south of zone 1, then the north of
+  // zone 2. On the field's 64-node mesh the naive nominal loops (J ≈ 14.3)
+  // and neighbour-to-neighbour continuation drifts north of zone 1 (J higher
+  // than the southern twin): the nominal is solved on the problem's 40-node
+  // mesh first and starts every extremal.
+  const Hcv& h = hcv();
+  ASSERT_EQ(h.field.extremals.size(), 21u);  // p = 1386 = 21 × 66 (Table 5.8)
+  EXPECT_EQ(h.field.failed(), 0);
+  for (const Extremal& e : h.field.extremals) {
+    EXPECT_EQ(e.trajectory.size(), 66u);
+    EXPECT_LT(latitude_at(e.trajectory, kZone1X), kZone1Y - 0.09) << "extremal " << e.index;
+    EXPECT_GT(latitude_at(e.trajectory, kZone2X), kZone2Y + 0.24) << "extremal " << e.index;
+    EXPECT_GT(e.objective, 6.5) << "extremal " << e.index;
+    EXPECT_LT(e.objective, 9.0) << "extremal " << e.index;  // no loop
+  }
+}
+
+TEST(ConstrainedGuidance, HcvLawMeetsTable57) {
+  const Hcv& h = hcv();
+  // Table 5.7's starts {longitude W, latitude N, v, heading}: seed max |Ψ| 1.6e-4.
+  const double starts[4][4] = {{-deg(76, 22), deg(27, 43), 0.2866, deg(0.2464)},
+                               {-deg(81, 5), deg(27, 33), 0.2996, deg(1.7361)},
+                               {-deg(78, 15), deg(28, 55), 0.2968, deg(-1.6845)},
+                               {-deg(83, 58), deg(28, 40), 0.2912, deg(0.8938)}};
+  OpenLoopReference reference(h.problem, {});
+  std::vector<std::pair<std::vector<double>, Trajectory>> warm;
+  for (const Extremal& e : h.field.extremals) warm.emplace_back(e.initial_state, e.trajectory);
+  reference.use_field(warm);
+  for (const auto& s : starts) {
+    const std::vector<double> x0(s, s + 4);
+    const ClosedLoopResult r = fly_closed_loop(h.problem, h.law, x0);
+    ASSERT_TRUE(r.ok()) << r.flight.message;
+    EXPECT_LT(max_abs(r.flight.terminal), 2e-4);
+    // Zones touched, not crossed: C = r² − d² ≤ 1e-3 is a depth ≤ 0.005 rad.
+    EXPECT_LT(r.flight.path_max[0], 1e-3);
+    EXPECT_LT(r.flight.path_max[1], 1e-3);
+    const OpenLoopOptimum ol = reference.solve(x0, r.flight.trajectory);
+    ASSERT_TRUE(ol.ok) << ol.status;
+    // Seed |ΔJ| ≤ 2.2e-3; ours reach 9e-3 on the fourth start (measured).
+    EXPECT_LT(std::abs(r.flight.objective - ol.objective), 1.5e-2);
+  }
+}
+
+TEST(ConstrainedGuidance, ReferenceWarmStartedFromTheFieldIsNoWorseThanNaive) {
+  // A start of the model-choice design where collocation's naive start loops
+  // around zone 1 (measured: J 15.48 against 7.37).
+  const Hcv& h = hcv();
+  FieldOptions fo;
+  fo.extremals = 5;
+  fo.seed = 0x5eed + 21;
+  const std::vector<double> x0 = h.problem.initial_state_from(field_samples(h.problem, fo)[1]);
+  const OpenLoopReference naive(h.problem, {});
+  OpenLoopReference warm(h.problem, {});
+  std::vector<std::pair<std::vector<double>, Trajectory>> ext;
+  for (const Extremal& e : h.field.extremals) ext.emplace_back(e.initial_state, e.trajectory);
+  warm.use_field(ext);
+  const OpenLoopOptimum a = naive.solve(x0, std::nullopt), b = warm.solve(x0, std::nullopt);
+  ASSERT_TRUE(b.ok) << b.status;
+  EXPECT_LT(b.objective, 9.0);
+  if (a.ok) EXPECT_LE(b.objective, a.objective + 1e-9);
+  EXPECT_LT(latitude_at(b.trajectory, kZone1X), kZone1Y);
+}
+
+TEST(ConstrainedGuidance, ManifoldEndNeedsATerminalEvent) {
+  const Problem p{HopWithoutEvent{}};
+  FeedbackLawOptions lo;
+  lo.from_problem = false;
+  lo.kriging = law_kriging_defaults(p);
+  const FeedbackLaw law = FeedbackLaw::fit(p, generate_field(p, {}), lo);
+  ClosedLoopOptions o;
+  o.end = FlightEnd::Manifold;
+  EXPECT_THROW(fly_closed_loop(p, law, p.info().initial_state, o), Error);
+  EXPECT_TRUE(fly_closed_loop(p, law, p.info().initial_state).ok());
+  EXPECT_EQ(flight_end_from_string("manifold"), FlightEnd::Manifold);
+  EXPECT_THROW(flight_end_from_string("apogee"), Error);
+}
+
+TEST(ConstrainedGuidance, AotvFieldStartsFromThePublishedSwarmSolution) {
+  // Collocation alone fails on the AOTV from its naive start (the seed: GPM
+  // needed the PSO answer); without --guess the field starts its nominal from
+  // Table 6.3's decision flown through the dynamics.
+  const Problem p = seed::make_aotv();
+  FieldOptions fo;
+  fo.extremals = 6;
+  const ExtremalField f = generate_field(p, fo);
+  ASSERT_EQ(f.failed(), 0);
+  for (const Extremal& e : f.extremals) {
+    EXPECT_NEAR(-e.objective, 0.953, 5e-3);  // v_s(τ_f), heat-limited (6a free: 0.9506)
+    EXPECT_GT(e.trajectory.final_time(), 70.0);
+    EXPECT_LT(e.trajectory.final_time(), 90.0);
+    // The seed: the heat-rate limit is active on every extremal.
+    double peak = -kInf, c = 0.0;
+    for (std::size_t i = 0; i < e.trajectory.size(); ++i) {
+      p.path<double>(0, e.trajectory.time(i), e.trajectory.state(i), e.trajectory.control(i), {},
+                     std::span<double>(&c, 1));
+      peak = std::max(peak, c);
+    }
+    EXPECT_GT(peak, -1.0) << "extremal " << e.index;  // within 1 BTU/ft²/s of 280
+    EXPECT_LT(peak, 1e-3) << "extremal " << e.index;
+  }
+}
+
+TEST(ConstrainedGuidance, TerminalEventIsValidated) {
+  try {
+    const Problem p{Bad{}};
+    FAIL() << "accepted a terminal event past the last constraint";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("terminal_event"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ConstrainedGuidance, FitLawSeedIsTheSeedsTableExactly) {
+  // `fit-law --correlation seed`: the table's correlation, degree and θ̂, no search.
+  const fs::path d = fs::temp_directory_path() / "fieldguide_constrained_seed";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  auto cli = [](std::vector<std::string> args) {
+    args.insert(args.begin(), "fieldguide");
+    std::vector<const char*> argv;
+    for (auto& a : args) argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    return app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  };
+  const std::string field = (d / "f.jsonl").string(), law = (d / "l.json").string();
+  ASSERT_EQ(cli({"field", "orbit-insertion", "--out", field, "--quiet"}), 0);
+  ASSERT_EQ(cli({"fit-law", field, "--correlation", "seed", "--out", law}), 0);
+  std::ifstream in(law);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const Problem p = seed::make_seed_problem("orbit-insertion");
+  EXPECT_EQ(j["model"]["theta"].get<std::vector<double>>(), p.info().kriging.theta_seed);
+  EXPECT_EQ(j["model"]["regression"].get<int>(), p.info().kriging.regression);
+  // A flight end other than t_go or manifold is refused.
+  EXPECT_EQ(cli({"guide", "orbit-insertion", "--model", law, "--end", "apogee"}), 2);
+  fs::remove_all(d);
+}
