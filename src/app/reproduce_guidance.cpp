@@ -24,6 +24,10 @@ struct TestPoint {
   std::vector<double> x0;
   std::vector<double> seed_psi;  ///< the seed's |Ψ_i|
   double seed_gap = NAN;         ///< the seed's |J_fb − J*| (5.2: |t_f,fb − t_f,ol|)
+  double seed_peak = NAN;        ///< the seed's path peak of the feedback flight (as printed)
+  /// The seed's nominal open-loop program flown from this start (Table 6.7).
+  std::vector<double> seed_program_psi;
+  double seed_program_peak = NAN;
 };
 
 struct DisturbanceCase {
@@ -49,6 +53,13 @@ struct GuidanceSpec {
   double seed_predict_ms = NAN;
   int monte_carlo = 100;  ///< --full trials
   std::vector<std::string> notes;
+  /// Path peak as printed = max C + peak_offset (AOTV: Q̇ = C + 280); empty
+  /// label: no path rows.
+  std::string peak_label;
+  double peak_offset = 0.0;
+  double peak_limit = NAN;  ///< Monte Carlo: flights whose printed peak is ≤ this
+  /// Each test start also flies the nominal optimum's program (Table 6.7).
+  bool program_contrast = false;
 };
 
 std::string fmt(const char* f, double v) {
@@ -138,8 +149,20 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
                                   "one prediction, all responses (the seed: MATLAB)"));
   e.tables.push_back(model);
 
-  // Closed loop from the seed's test states.
-  const OpenLoopReference reference(problem, {});
+  // Closed loop from the seed's test states. The re-solves start from the
+  // field's nearest extremal too, so a naive start cannot land elsewhere.
+  OpenLoopReference reference(problem, {});
+  std::vector<std::pair<std::vector<double>, Trajectory>> warm;
+  for (const Extremal& ex : field.extremals)
+    if (ex.ok) warm.emplace_back(ex.initial_state, ex.trajectory);
+  reference.use_field(warm);
+  auto peak_of = [&s](const SimulationResult& r) {
+    return r.path_max.empty()
+               ? NAN
+               : *std::max_element(r.path_max.begin(), r.path_max.end()) + s.peak_offset;
+  };
+  std::optional<OpenLoopOptimum> nominal_program;
+  if (s.program_contrast) nominal_program = reference.solve(info.initial_state, std::nullopt);
   ReportTable tests;
   tests.caption = s.table + ": closed-loop flights from the seed's test states";
   std::optional<ClosedLoopResult> first_fb;
@@ -162,6 +185,19 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
     tests.rows.push_back(number_row(
         tp.label + ": |J_fb - J*|", tp.seed_gap, std::abs(fb.flight.objective - ol.objective),
         "J* re-solved by " + reference.method() + " (" + ol.status + ")"));
+    if (!s.peak_label.empty())
+      tests.rows.push_back(number_row(tp.label + ": " + s.peak_label + " of the feedback flight",
+                                      tp.seed_peak, peak_of(fb.flight)));
+    if (nominal_program && nominal_program->ok) {
+      const SimulationResult prog = fly_open_loop(problem, nominal_program->trajectory, tp.x0);
+      tests.rows.push_back(number_row(
+          tp.label + ": nominal program flown, max |Psi|", max_abs_of(tp.seed_program_psi),
+          max_abs_of(prog.terminal),
+          "ours " + vec_text(prog.terminal) + ", the seed's " + vec_text(tp.seed_program_psi)));
+      if (!s.peak_label.empty())
+        tests.rows.push_back(number_row(tp.label + ": nominal program flown, " + s.peak_label,
+                                        tp.seed_program_peak, peak_of(prog)));
+    }
     if (!first_fb && fb.ok() && ol.ok) {
       first_fb = fb;
       first_ol = ol;
@@ -251,8 +287,8 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
   if (c.full && s.monte_carlo > 0) {
     std::mt19937_64 rng(1);
     std::uniform_real_distribution<double> U(0.0, 1.0);
-    int within = 0, flown = 0;
-    double worst = 0, worst_gap = 0;
+    int within = 0, flown = 0, under_limit = 0;
+    double worst = 0, worst_gap = 0, worst_peak = -kInf;
     Progress mc(c.err, c.mode, s.id + " Monte Carlo", s.monte_carlo);
     for (int i = 0; i < s.monte_carlo; ++i) {
       std::vector<double> sample;
@@ -266,6 +302,9 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
         const double psi = max_abs_of(fb.flight.terminal);
         within += psi <= 1e-3;
         worst = std::max(worst, psi);
+        const double peak = peak_of(fb.flight);
+        if (!std::isnan(peak)) worst_peak = std::max(worst_peak, peak);
+        under_limit += peak <= s.peak_limit;
         if (ol.ok) worst_gap = std::max(worst_gap, std::abs(fb.flight.objective - ol.objective));
       } catch (const Error&) {
       }
@@ -279,6 +318,13 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
                                 std::to_string(flown) + " flights completed"));
     t.rows.push_back(number_row("worst max |Psi|", NAN, worst));
     t.rows.push_back(number_row("worst |J_fb - J*|", NAN, worst_gap));
+    if (!s.peak_label.empty()) {
+      t.rows.push_back(number_row("worst " + s.peak_label, NAN, worst_peak));
+      if (!std::isnan(s.peak_limit))
+        t.rows.push_back(
+            number_row("flights with " + s.peak_label + " <= " + fmt("%g", s.peak_limit), NAN,
+                       double(under_limit)));
+    }
     e.tables.push_back(t);
   }
   return e;
@@ -389,6 +435,100 @@ std::vector<ExperimentEntry> guidance_experiments() {
     s.notes = {
         "spline correlation with a constant trend (the seed: linear trend; both fly, "
         "the constant trend is cheaper)"};
+    specs.push_back(s);
+  }
+  {
+    GuidanceSpec s;
+    s.id = "5.4f";
+    s.problem = "hcv-no-fly";
+    s.title = "Hypersonic cruise vehicle around two no-fly zones";
+    s.table = "Table 5.7";
+    s.seed_model = "Table 5.8";
+    s.seed_predict_ms = 2.912;
+    auto start = [](double xd, double xm, double yd, double ym, double v, double psi) {
+      return std::vector<double>{-deg(xd + xm / 60), deg(yd + ym / 60), v, deg(psi)};
+    };
+    s.tests = {{"{76 22' W, 27 43' N, 0.2866, 0.2464 deg}",
+                start(76, 22, 27, 43, 0.2866, 0.2464),
+                {4.98e-5, 9.60e-6},
+                1.0e-4},
+               {"{81 5' W, 27 33' N, 0.2996, 1.7361 deg}",
+                start(81, 5, 27, 33, 0.2996, 1.7361),
+                {1.50e-4, 3.15e-5},
+                7.0e-4},
+               {"{78 15' W, 28 55' N, 0.2968, -1.6845 deg}",
+                start(78, 15, 28, 55, 0.2968, -1.6845),
+                {1.57e-4, 2.86e-5},
+                2.20e-3},
+               {"{83 58' W, 28 40' N, 0.2912, 0.8938 deg}",
+                start(83, 58, 28, 40, 0.2912, 0.8938),
+                {1.68e-5, 3.29e-6},
+                2.0e-3}};
+    s.planes = {{"x", "y", "x-y", false}};
+    s.peak_label = "max C (no-fly zones, r^2 - d^2)";
+    s.notes = {"the extremal count is not printed: 21 x 66 sites gives the seed's p = 1386 [A]",
+               "the nominal is solved on 40 nodes first: from the naive start on the field's 64 "
+               "nodes collocation loops around zone 1 (J 14.3 against 7.73)",
+               "Table 5.7's first start lies 16' east of the box [A]"};
+    specs.push_back(s);
+  }
+  {
+    GuidanceSpec s;
+    s.id = "6c";
+    s.problem = "aotv";
+    s.title = "AOTV aeroglide under a heat-rate limit";
+    s.table = "Table 6.6";
+    s.seed_model = "Table 6.5";
+    s.seed_predict_ms = 4.35;
+    const Problem p = seed::make_seed_problem("aotv");
+    auto start = [&p](double pct, double psi0) {
+      return p.initial_state_from(std::vector<double>{38.4256 * (1 + pct / 100), deg(psi0)});
+    };
+    // Table 6.6 prints Ψ1 in metres (scaled here by l = 111.3 km) and the
+    // cost gap in % of the nominal cost (scaled by J_nom = v_s 0.9494).
+    constexpr double l = 111.3e3, j = 0.9494e-2;
+    s.tests = {{"{+6.9 %, 0.3258 deg}",
+                start(6.9, 0.3258),
+                {34.09 / l, 1.49e-4},
+                0.130 * j,
+                291.95,
+                {7381.3 / l, 0.0203},
+                509.56},
+               {"{-3.7 %, 0.7548 deg}",
+                start(-3.7, 0.7548),
+                {75.52 / l, 1.21e-4},
+                0.095 * j,
+                289.60,
+                {6325.1 / l, 0.0017},
+                213.08},
+               {"{+2.32 %, 0.5830 deg}",
+                start(2.32, 0.5830),
+                {69.10 / l, 1.30e-4},
+                0.099 * j,
+                290.50,
+                {1706.6 / l, 0.0034},
+                347.63},
+               {"{-2.56 %, 0.6260 deg}",
+                start(-2.56, 0.6260),
+                {36.94 / l, 1.13e-4},
+                0.073 * j,
+                290.80,
+                {4521.5 / l, 0.0014},
+                231.57}};
+    s.planes = {{"t", "h", "h-t", false}};
+    s.peak_label = "peak heat rate (BTU/ft^2/s)";
+    s.peak_offset = 280.0;
+    s.peak_limit = 1.05 * 280.0;
+    s.program_contrast = true;
+    s.notes = {
+        "Psi_1 is the exit-altitude error in units of 111.3 km (the seed prints metres) and "
+        "|J_fb - J*| is in v_s (the seed prints % of J_nom; converted with J_nom = 0.9494)",
+        "the field's nominal starts from Table 6.3's swarm decision flown through the "
+        "dynamics (collocation alone fails from its naive start, as in the seed)",
+        "our law misses the exit altitude by about 1e-2 (1 km) where the seed's misses by "
+        "3e-4 to 7e-4: held-out extremals show 40 % errors in c_l at entry, where the "
+        "extremals' entry states differ by 1e-4 in v and gamma (open)",
+        "nominal program: the nominal optimum's controls flown for its own duration"};
     specs.push_back(s);
   }
   std::vector<ExperimentEntry> out;

@@ -349,7 +349,7 @@ Experiment run_hcv(const ReproduceContext& c) {
       "the printed 7.6314 is not reached from the printed constants (R_E and g are not "
       "printed); ours is the 40-node optimum on the seed's route (south of zone 1, north of "
       "zone 2); 60 nodes from the naive start does not converge (open)");
-  e.notes.push_back("the §5.4 feedback law does not fly yet (open issue); not in the report");
+  e.notes.push_back("the §5.4 feedback law: experiment 5.4f");
   if (!sol.ok()) return e;
   const Trajectory& tr = sol.trajectory;
   Figure g;
