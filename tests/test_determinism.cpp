@@ -120,3 +120,17 @@ TEST(Determinism, ShootingFieldIsIdenticalForOneAndTwoThreads) {
   EXPECT_FALSE(one.empty());
   EXPECT_EQ(one, slurp(d / "f2.jsonl"));
 }
+
+TEST(Determinism, CollocationFieldIsIdenticalForOneAndTwoWorkerProcesses) {
+  // §5.4 by collocation: with --threads 2 the extremals are solved in two
+  // forked processes and sent back through pipes; the file is the one a
+  // single process writes, byte for byte.
+  const fs::path d = temp_dir("field_processes");
+  for (const char* t : {"1", "2", "3"})
+    run({"field", "hcv-no-fly", "--extremals", "7", "--threads", t, "--out",
+         (d / (std::string("f") + t + ".jsonl")).string(), "--quiet"});
+  const std::string one = slurp(d / "f1.jsonl");
+  EXPECT_NE(one.find("\"ok\":true"), std::string::npos);
+  EXPECT_EQ(one, slurp(d / "f2.jsonl"));
+  EXPECT_EQ(one, slurp(d / "f3.jsonl"));
+}

@@ -98,8 +98,9 @@ void add_field_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"gpm", "indirect"}));
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
   cmd->add_option("--threads", a->threads,
-                  "Extremals solved at once by shooting (the field is the same for any count;\n"
-                  "collocation fields run one at a time: IPOPT with MUMPS is not thread-safe).")
+                  "Extremals solved at once (the field is the same for any count): threads for\n"
+                  "shooting, worker processes for collocation (IPOPT with MUMPS is not\n"
+                  "thread-safe).")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");

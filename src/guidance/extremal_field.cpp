@@ -1,6 +1,12 @@
 #include "fieldguide/guidance/extremal_field.hpp"
 
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -110,6 +116,100 @@ int default_nodes(const Problem& p) {
   const ProblemInfo& info = p.info();
   if (info.field.nodes_per_extremal > 2) return info.field.nodes_per_extremal - 2;
   return info.collocation_nodes > 0 ? info.collocation_nodes : 20;
+}
+
+// Runs solve(i) for each index in `workers` forked processes, handing each
+// result line to on_line (in this process) as it arrives through a pipe. A
+// worker that dies or throws is reported as an Error after all have ended.
+void solve_in_processes(const std::vector<int>& indices, int workers,
+                        const std::function<std::string(int)>& solve,
+                        const std::function<void(const std::string&)>& on_line) {
+  workers = std::min<int>(workers, static_cast<int>(indices.size()));
+  std::fflush(nullptr);  // no buffered output is written twice
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;
+    std::string buffer;
+  };
+  std::vector<Worker> pool(workers);
+  for (int w = 0; w < workers; ++w) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw Error("field: cannot create a pipe for a worker process");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw Error("field: cannot start a worker process", "use --threads 1");
+    if (pid == 0) {
+      ::close(fds[0]);
+      int code = 0;
+      try {
+        for (std::size_t k = w; k < indices.size(); k += workers) {
+          const std::string line = solve(indices[k]) + "\n";
+          for (std::size_t off = 0; off < line.size();) {
+            const ssize_t m = ::write(fds[1], line.data() + off, line.size() - off);
+            if (m <= 0) ::_exit(3);
+            off += static_cast<std::size_t>(m);
+          }
+        }
+      } catch (const std::exception& e) {
+        const std::string line = std::string("!") + e.what() + "\n";
+        [[maybe_unused]] const ssize_t m = ::write(fds[1], line.data(), line.size());
+        code = 2;
+      }
+      ::close(fds[1]);
+      ::_exit(code);  // no destructors or atexit handlers of the parent's state
+    }
+    ::close(fds[1]);
+    pool[w] = {pid, fds[0], {}};
+  }
+  std::string error;
+  std::vector<pollfd> polls;
+  for (;;) {
+    polls.clear();
+    for (const Worker& w : pool)
+      if (w.fd >= 0) polls.push_back({w.fd, POLLIN, 0});
+    if (polls.empty()) break;
+    if (::poll(polls.data(), polls.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      error = "field: waiting for the worker processes failed";
+      break;
+    }
+    for (Worker& w : pool) {
+      if (w.fd < 0) continue;
+      const auto it =
+          std::find_if(polls.begin(), polls.end(), [&](const pollfd& p) { return p.fd == w.fd; });
+      if (it == polls.end() || !(it->revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char chunk[65536];
+      const ssize_t m = ::read(w.fd, chunk, sizeof chunk);
+      if (m < 0 && errno == EINTR) continue;
+      if (m <= 0) {
+        ::close(w.fd);
+        w.fd = -1;
+        continue;
+      }
+      w.buffer.append(chunk, static_cast<std::size_t>(m));
+      for (std::size_t nl; (nl = w.buffer.find('\n')) != std::string::npos;) {
+        const std::string line = w.buffer.substr(0, nl);
+        w.buffer.erase(0, nl + 1);
+        if (!line.empty() && line[0] == '!') {
+          if (error.empty()) error = "field worker: " + line.substr(1);
+        } else if (error.empty()) {
+          try {
+            on_line(line);
+          } catch (const std::exception& e) {
+            error = e.what();
+          }
+        }
+      }
+    }
+  }
+  for (Worker& w : pool) {
+    if (w.fd >= 0) ::close(w.fd);
+    int status = 0;
+    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (error.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+      error = "field: a worker process ended abnormally (status " + std::to_string(status) + ")";
+  }
+  if (!error.empty()) throw Error(error, "run the field with --threads 1 to see the failure");
 }
 
 }  // namespace
@@ -245,7 +345,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   // Each extremal is tried from several starts in a fixed order, so the
   // field does not depend on timing: the nominal's, the previous
   // extremal's, and (collocation only) the naive start.
-  std::function<void(Extremal&)> solve_one;
+  std::function<void(Extremal&)> solve_one, retry;
+  std::function<bool(Extremal&, const char*, const std::optional<Trajectory>&)> try_start;
   std::function<bool(Extremal&, const IndirectGuess&, const char*, std::optional<IndirectGuess>*)>
       shoot;
   std::optional<CollocationSolution> nominal;
@@ -288,18 +389,32 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       throw Error("field: the nominal problem did not converge (" + nominal->nlp.message + ")",
                   "start it from a guide trajectory: --guess from 'fieldguide solve " +
                       problem.id() + " --method pso+gpm --csv FILE', or give more nodes");
-    solve_one = [&](Extremal& e) {
+    // One start; true when it converged and re-flew (then e holds the extremal).
+    try_start = [&problem, copt](Extremal& e, const char* name,
+                                 const std::optional<Trajectory>& guess) {
       CollocationOptions o = copt;
       o.initial_state = e.initial_state;
-      // The nominal first: continuation from neighbour to neighbour drifts
-      // into other families of local optima (§5.4: six of 21 extremals north
-      // of no-fly zone 1, each costlier than its southern twin from the
-      // nominal start); then the nearest solved extremal (in the box's
-      // normalized coordinates), then the naive start.
+      const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
+      e.status = to_string(s.nlp.status) + (s.verified ? "" : " (re-flight disagrees)");
+      e.start = name;
+      if (!s.ok() || !s.verified) return false;
+      e.ok = true;
+      e.objective = s.objective;
+      e.final_time = s.phase_end.back();
+      e.trajectory = s.trajectory;
+      return true;
+    };
+    // The nominal first: continuation from neighbour to neighbour drifts into
+    // other families of local optima (§5.4: six of 21 extremals north of
+    // no-fly zone 1, each costlier than its southern twin from the nominal
+    // start); then the nearest solved extremal earlier in design order (in
+    // the box's normalized coordinates: the same choice for any number of
+    // workers), then the naive start.
+    retry = [&](Extremal& e) {
       const Extremal* nearest = nullptr;
       double best = kInf;
       for (const Extremal& x : field.extremals) {
-        if (!x.ok || x.index == e.index || x.trajectory.empty()) continue;
+        if (!x.ok || x.index >= e.index || x.trajectory.empty()) continue;
         double d = 0.0;
         for (std::size_t k = 0; k < e.sample.size(); ++k) {
           const Interval& b = problem.info().field.box[k];
@@ -308,22 +423,11 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
         }
         if (d < best) best = d, nearest = &x;
       }
-      std::vector<std::pair<std::string, std::optional<Trajectory>>> starts;
-      starts.emplace_back("nominal", nominal->trajectory);
-      if (nearest) starts.emplace_back("neighbour", nearest->trajectory);
-      starts.emplace_back("naive", std::nullopt);
-      for (const auto& [name, guess] : starts) {
-        const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
-        e.status = to_string(s.nlp.status) + (s.verified ? "" : " (re-flight disagrees)");
-        e.start = name;
-        if (s.ok() && s.verified) {
-          e.ok = true;
-          e.objective = s.objective;
-          e.final_time = s.phase_end.back();
-          e.trajectory = s.trajectory;
-          return;
-        }
-      }
+      if (nearest && try_start(e, "neighbour", nearest->trajectory)) return;
+      try_start(e, "naive", std::nullopt);
+    };
+    solve_one = [&](Extremal& e) {
+      if (!try_start(e, "nominal", nominal->trajectory)) retry(e);
     };
   } else {
     if (problem.info().field.nodes_per_extremal > 1 && iopt.output_points == 0)
@@ -380,7 +484,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   // being solved). A parallel or resumed run may append out of design order;
   // it then rewrites the file in design order, so the file is the same for
   // any thread count and after any number of resumes.
-  const bool parallel = shoot && options.threads > 1 && pending.size() >= 2;
+  const bool parallel = options.threads > 1 && pending.size() >= 2;
   auto rewrite_in_order = [&] {
     if (options.path.empty() || (field.resumed == 0 && !parallel)) return;
     std::string text = head.dump() + "\n";
@@ -391,6 +495,44 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
     for (int i : pending) {
       Extremal e = fresh(i);
       solve_one(e);
+      record(std::move(e));
+    }
+    rewrite_in_order();
+    return field;
+  }
+  if (!shoot) {
+    // Collocation in worker processes (IPOPT with MUMPS is not thread-safe;
+    // processes share nothing), with the same field as one worker: every
+    // pending extremal first from the nominal in parallel, then in design
+    // order each that failed from its other starts, as the sequential loop.
+    std::vector<Extremal> first(n);
+    std::vector<bool> reported(n, false);
+    const auto& xs = problem.info().state_names;
+    const auto& us = problem.info().control_names;
+    solve_in_processes(
+        pending, options.threads,
+        [&](int i) {
+          Extremal e = fresh(i);
+          try_start(e, "nominal", nominal->trajectory);
+          return to_json(e).dump();
+        },
+        [&](const std::string& line) {
+          Extremal e = from_json(nlohmann::json::parse(line), xs, us);
+          const int i = e.index;
+          if (i < 0 || i >= n) throw Error("field worker: extremal index out of range");
+          if (reported[i]) throw Error("field worker: extremal reported twice");
+          reported[i] = true;
+          if (e.ok) record(Extremal(e));
+          first[i] = std::move(e);
+        });
+    for (int i : pending) {
+      if (first[i].ok) continue;
+      Extremal e = reported[i] ? std::move(first[i]) : fresh(i);
+      if (!reported[i]) {
+        solve_one(e);  // never reported (cannot happen unless a worker lied): solve it here
+      } else {
+        retry(e);
+      }
       record(std::move(e));
     }
     rewrite_in_order();

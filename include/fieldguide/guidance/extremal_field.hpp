@@ -52,9 +52,9 @@ struct FieldOptions {
   /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
   /// collocation's naive start. Problems with several local optima need one.
   std::optional<Trajectory> nominal_guess;
-  /// Threads for extremals solved by shooting ("indirect"); the field is the
-  /// same for any count. Collocation fields are solved one extremal at a
-  /// time whatever this says: IPOPT 3.11 with MUMPS is not thread-safe.
+  /// Extremals solved at once; the field is the same for any count. Shooting
+  /// uses threads; collocation uses forked worker processes (IPOPT 3.11 with
+  /// MUMPS is not thread-safe), each result returned through a pipe.
   int threads = 1;
   /// Called after each extremal (from one thread at a time): (finished, total, the extremal).
   std::function<void(int, int, const Extremal&)> progress;
