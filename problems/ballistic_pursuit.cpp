@@ -38,6 +38,9 @@ struct BallisticPursuit {
     i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.5}, {-0.5, 0.0}};
     i.field.box_names = {"x_P", "y_P", "x_E", "y_E"};
     i.field.method = "semi-direct";
+    // P closes on E from behind: capture is where x_P − x_E rises through zero
+    // (`guide --end manifold` ends flights there; y_P − y_E is then the miss).
+    i.terminal_event = {0, +1};
     // [A] the count is not stated; p = 702 = 26 extremals × 27 sites.
     i.field.extremals = 26;
     i.field.nodes_per_extremal = 27;

@@ -76,6 +76,20 @@ TEST(IndirectGuidance, BallisticGameMeetsTable59) {
     EXPECT_LT(f.psi, 5e-4) << e[0];
     EXPECT_LT(f.gap, 1e-3) << e[0];
   }
+  // The disturbance tests (+2 % of every position at 0.3, 0.5, 0.7 t_f from
+  // the nominal start [A]), ended at capture where x_P rises through x_E:
+  // the miss |y_P − y_E| is the seed's order (seed max component 4.3e-4 to
+  // 1.9e-3; ours measured 1.4e-3 to 2.7e-3). Ended on t_go instead, P has
+  // passed E by 3e-2.
+  for (double at : {0.3, 0.5, 0.7}) {
+    ClosedLoopOptions o;
+    o.disturbances = {{at, {0.02, 0.02, 0.02, 0.02}}};
+    o.end = FlightEnd::Manifold;
+    const ClosedLoopResult r = fly_closed_loop(p, law, p.info().initial_state, o);
+    ASSERT_TRUE(r.ok()) << r.flight.message;
+    EXPECT_LT(std::abs(r.flight.terminal[0]), 1e-9);
+    EXPECT_LT(std::abs(r.flight.terminal[1]), 4e-3) << "jump at " << at;
+  }
 }
 
 TEST(IndirectGuidance, OrbitalGameMeetsTable511) {

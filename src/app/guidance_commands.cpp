@@ -145,9 +145,10 @@ void add_fit_law_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand(
       "fit-law",
       "Fit the kriging feedback law to a field: sites are every extremal's samples; inputs\n"
-      "and responses as the seed's tables (controls and time-to-go). --correlation auto tries\n"
-      "the seed's model, Gaussian and exponential and keeps the one that flies held-out\n"
-      "extremals best in closed loop.");
+      "and responses as the seed's tables (controls and time-to-go). --correlation auto fits\n"
+      "the seed's model (with its theta), then the seed's, Gaussian, exponential, spline and\n"
+      "linear correlations by maximum likelihood, and keeps the one that flies fresh starts\n"
+      "best in closed loop.");
   cmd->add_option("field", a->field, "Field file from 'fieldguide field'.")->required();
   cmd->add_option("--out", a->out, "Law file to write (JSON).")->required();
   cmd->add_option("--correlation", a->correlation,

@@ -60,6 +60,8 @@ struct GuidanceSpec {
   double peak_limit = NAN;  ///< Monte Carlo: flights whose printed peak is ≤ this
   /// Each test start also flies the nominal optimum's program (Table 6.7).
   bool program_contrast = false;
+  /// Disturbance flights are also ended on the problem's terminal event.
+  std::string manifold_label;
 };
 
 std::string fmt(const char* f, double v) {
@@ -269,6 +271,16 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
                                     k < d.seed_program.size() ? d.seed_program[k] : NAN,
                                     std::abs(cont.terminal[k])));
     }
+    if (!s.manifold_label.empty()) {
+      ClosedLoopOptions cm = co;
+      cm.end = FlightEnd::Manifold;
+      const ClosedLoopResult m = fly_closed_loop(problem, law, d.x0, cm);
+      for (std::size_t k = 0; k < m.flight.terminal.size(); ++k)
+        t.rows.push_back(number_row(
+            "feedback ending " + s.manifold_label + ", |Psi_" + std::to_string(k + 1) + "|",
+            k < d.seed_feedback.size() ? d.seed_feedback[k] : NAN, std::abs(m.flight.terminal[k]),
+            m.ok() ? "" : m.flight.message));
+    }
     e.tables.push_back(t);
     if (&d == &s.disturbances.front() && fb.ok() && !cont.trajectory.empty()) {
       Figure f;
@@ -406,11 +418,14 @@ std::vector<ExperimentEntry> guidance_experiments() {
                        : std::vector<double>{2.0e-4, 1.8e-3},
            {}});
     s.planes = {{"x_P", "y_P", "pursuer", false}, {"x_E", "y_E", "evader", false}};
+    s.manifold_label = "at capture (x_P = x_E)";
     s.notes = {"the seed's model (spline, constant trend) is used as printed",
                "the disturbance tests' start and sign are not printed [A]: the nominal start "
-               "and a +2 % state jump are used; our feedback then misses capture by about the "
-               "size of the jump (3e-2), far more than the seed's 3e-4 to 2e-3; not yet "
-               "understood (the seed may mean a measurement error, not a state jump)"};
+               "and a +2 % state jump are used; ended where the predicted time-to-go reaches "
+               "zero, our feedback misses capture by 3e-2 (P has passed E: the jump makes the "
+               "law's t_go too long); ended where P draws level with E (x_P = x_E, "
+               "`guide --end manifold`) the miss |y_P - y_E| is 1.4e-3 to 2.7e-3, the seed's "
+               "order (3e-4 to 1.9e-3)"};
     specs.push_back(s);
   }
   {

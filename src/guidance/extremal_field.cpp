@@ -405,7 +405,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       return true;
     };
     // The nominal first: continuation from neighbour to neighbour drifts into
-    // other families of local optima (§5.4: six of 21 extremals north of
+    // other families of local optima (§5.4: seven of 21 extremals north of
     // no-fly zone 1, each costlier than its southern twin from the nominal
     // start); then the nearest solved extremal earlier in design order (in
     // the box's normalized coordinates: the same choice for any number of
