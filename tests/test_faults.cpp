@@ -8,10 +8,12 @@
 
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <type_traits>
 
 #include "fieldguide/app/cli.hpp"
 #include "fieldguide/core/error.hpp"
@@ -49,6 +51,40 @@ struct Unreachable : fieldguide::testing::MinimumEnergy {
     i.id = "unreachable";
     i.phases[0].control_bounds = {{-0.1, 0.1}};
     return i;
+  }
+};
+
+// A ballistic hop (h' = v, v' = u − 1, min t_f back to h = 0) whose user code
+// aborts the process for launch speeds above 1.15: the nominal (1.1) is
+// fine, some extremals of the box v0 ∈ [1, 1.2] kill their worker.
+struct AbortingHop {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "aborting-hop";
+    i.phases = {{"flight", {0.5, 5.0}, {{0.0, 0.5}}, {}}};
+    i.initial_state = {0.0, 1.1};
+    i.field.extremals = 6;
+    i.field.box = {{0.0, 0.0}, {1.0, 1.2}};
+    i.field.method = "gpm";
+    i.collocation_nodes = 10;
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    if constexpr (std::is_same_v<T, double>)
+      if (x[1] > 1.15) std::abort();
+    dx[0] = x[1];
+    dx[1] = u[0] - 1.0;
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
   }
 };
 
@@ -238,4 +274,34 @@ TEST(Faults, FullDiskGivesAnErrorAndLeavesNoFile) {
   EXPECT_NE(msg.find("disk space"), std::string::npos) << msg;
   std::cout << msg.substr(2);
   EXPECT_TRUE(fs::is_empty(d)) << "a partial or temporary file was left";
+}
+
+TEST(Faults, ACollocationWorkerProcessThatDiesIsReportedAndTheFileKeepsTheRest) {
+  // `field --threads 2` solves collocation extremals in forked processes; one
+  // killed by the user's code (SIGABRT) must not take the run down silently
+  // or leave a damaged file: the caller gets an Error and a resumable file.
+  const Problem p{AbortingHop{}};
+  const fs::path d = temp_dir("worker_abort");
+  FieldOptions o;
+  o.threads = 2;
+  o.path = (d / "f.jsonl").string();
+  try {
+    generate_field(p, o);
+    FAIL() << "a worker died and nobody said so";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("worker process was killed by signal 6"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.hint()).find("--threads 1"), std::string::npos) << e.hint();
+  }
+  // Whatever was finished is on disk, whole lines only, each a valid extremal.
+  // (The worker that drew no launch above 1.15 finished all of its share.)
+  const ExtremalField f = read_field(o.path);
+  EXPECT_GE(f.extremals.size(), 1u);
+  EXPECT_LT(f.extremals.size(), 6u);
+  for (const Extremal& e : f.extremals) {
+    EXPECT_TRUE(e.ok);
+    EXPECT_LE(e.initial_state[1], 1.15);
+    EXPECT_NEAR(e.final_time, 2.0 * e.initial_state[1], 1e-6);  // t_f = 2 v0
+  }
 }

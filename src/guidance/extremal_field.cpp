@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -206,8 +207,12 @@ void solve_in_processes(const std::vector<int>& indices, int workers,
     int status = 0;
     while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (error.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-      error = "field: a worker process ended abnormally (status " + std::to_string(status) + ")";
+    if (!error.empty() || (WIFEXITED(status) && WEXITSTATUS(status) == 0)) continue;
+    error =
+        WIFSIGNALED(status)
+            ? "field: a worker process was killed by signal " + std::to_string(WTERMSIG(status)) +
+                  " (" + ::strsignal(WTERMSIG(status)) + ") while solving its extremals"
+            : "field: a worker process ended with exit code " + std::to_string(WEXITSTATUS(status));
   }
   if (!error.empty()) throw Error(error, "run the field with --threads 1 to see the failure");
 }
