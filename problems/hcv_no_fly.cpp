@@ -53,6 +53,10 @@ struct HcvNoFly {
     // The seed flies this law from undisturbed starts only; a 3 % jump of
     // longitude (2.4°) mid-flight is not among its tests.
     i.field.validation_jump = 0.0;
+    // Extremals 20 % past each side of the box: with the box itself 7 % of
+    // random starts near its edges missed (worst |Ψ| 1.5); Table 5.7's first
+    // start lies 16' east of the box [A].
+    i.field.margin = 0.2;
     i.kriging.regression = 0;
     i.kriging.correlation = "gaussian";
     i.kriging.inputs = {"x", "y", "v", "psi"};
@@ -63,7 +67,8 @@ struct HcvNoFly {
         {"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"}, {"M_kB", 22.19, "Table 5.8"}};
     i.notes = {"[R] x, y = longitude, latitude in radians",
                "[A] the speed floor V_min is never active and not imposed",
-               "[A] field size not printed: 21 extremals x 66 sites (p = 1386)"};
+               "[A] field size not printed: 21 extremals x 66 sites (p = 1386)",
+               "extremals sampled 20 % past each side of the box (the law is flown inside it)"};
     return i;
   }
 

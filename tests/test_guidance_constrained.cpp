@@ -220,6 +220,7 @@ TEST(ConstrainedGuidance, ReferenceWarmStartedFromTheFieldIsNoWorseThanNaive) {
   FieldOptions fo;
   fo.extremals = 5;
   fo.seed = 0x5eed + 21;
+  fo.margin = 0.0;
   const std::vector<double> x0 = h.problem.initial_state_from(field_samples(h.problem, fo)[1]);
   const OpenLoopReference naive(h.problem, {});
   OpenLoopReference warm(h.problem, {});
@@ -304,4 +305,28 @@ TEST(ConstrainedGuidance, FitLawSeedIsTheSeedsTableExactly) {
   // A flight end other than t_go or manifold is refused.
   EXPECT_EQ(cli({"guide", "orbit-insertion", "--model", law, "--end", "apogee"}), 2);
   fs::remove_all(d);
+}
+
+TEST(ConstrainedGuidance, MarginSamplesPastTheBoxAndOnlyThere) {
+  const Problem p = seed::make_seed_problem("hcv-no-fly");
+  const auto& box = p.info().field.box;
+  EXPECT_DOUBLE_EQ(p.info().field.margin, 0.2);
+  FieldOptions fo;  // margin −1: the problem's 0.2
+  int outside = 0;
+  for (const auto& s : field_samples(p, fo))
+    for (std::size_t k = 0; k < box.size(); ++k) {
+      const double w = box[k].upper - box[k].lower;
+      EXPECT_GE(s[k], box[k].lower - 0.2 * w - 1e-12);
+      EXPECT_LE(s[k], box[k].upper + 0.2 * w + 1e-12);
+      outside += s[k] < box[k].lower || s[k] > box[k].upper;
+    }
+  EXPECT_GT(outside, 0);
+  fo.margin = 0.0;
+  for (const auto& s : field_samples(p, fo))
+    for (std::size_t k = 0; k < box.size(); ++k) {
+      EXPECT_GE(s[k], box[k].lower);
+      EXPECT_LE(s[k], box[k].upper);
+    }
+  fo.margin = 1.5;
+  EXPECT_THROW(field_samples(p, fo), Error);
 }

@@ -27,6 +27,7 @@ struct FieldArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
   std::string id, out, guess, method;
   int extremals = 0, nodes = 0, sweeps = 0, threads = 1;
+  double margin = -1.0;
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -89,6 +90,11 @@ void add_field_command(CLI::App& app, Action& action) {
   cmd->add_option("--exchange-sweeps", a->sweeps,
                   "Improve the best-of-100 maximin design by coordinate exchanges.")
       ->capture_default_str();
+  cmd->add_option(
+         "--margin", a->margin,
+         "Sample extremals this fraction of each side's width past the box (default:\n"
+         "the problem's, 0 except hcv-no-fly's 0.2): a law is weakest at its field's edge.")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--guess", a->guess,
                   "Trajectory CSV to start the nominal solve from (e.g. a 'solve --method\n"
                   "pso+gpm' --csv); default: collocation's naive start.");
@@ -117,6 +123,7 @@ void add_field_command(CLI::App& app, Action& action) {
       o.extremals = a->extremals;
       o.seed = a->seed;
       o.exchange_sweeps = a->sweeps;
+      if (a->margin >= 0) o.margin = a->margin;
       if (a->nodes) o.collocation.nodes = {a->nodes};
       o.path = a->out;
       const auto bar =

@@ -318,6 +318,7 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
     FieldOptions fo;
     fo.extremals = kValidationStarts;
     fo.seed = 0x5eed + field.extremals.size();
+    fo.margin = 0.0;  // flown inside the box, whatever the field sampled
     OpenLoopReference reference(problem, {});
     std::vector<std::pair<std::vector<double>, Trajectory>> warm;
     for (const Extremal& e : field.extremals)

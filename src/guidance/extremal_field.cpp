@@ -91,16 +91,20 @@ std::string field_method(const Problem& p, const FieldOptions& o) {
 }
 
 nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
-  return {{"format", "fieldguide-field"},
-          {"version", 1},
-          {"problem", p.id()},
-          {"method", field_method(p, o)},
-          {"extremals", n},
-          {"seed", o.seed},
-          {"candidates", o.candidates},
-          {"exchange_sweeps", o.exchange_sweeps},
-          {"state_names", p.info().state_names},
-          {"control_names", p.info().control_names}};
+  nlohmann::json h = {{"format", "fieldguide-field"},
+                      {"version", 1},
+                      {"problem", p.id()},
+                      {"method", field_method(p, o)},
+                      {"extremals", n},
+                      {"seed", o.seed},
+                      {"candidates", o.candidates},
+                      {"exchange_sweeps", o.exchange_sweeps},
+                      {"state_names", p.info().state_names},
+                      {"control_names", p.info().control_names}};
+  // Only when used, so files of the seed's box keep their header.
+  const double margin = o.margin < 0 ? p.info().field.margin : o.margin;
+  if (margin > 0) h["margin"] = margin;
+  return h;
 }
 
 // Appends one line and flushes it to the disk before returning.
@@ -233,6 +237,9 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
   const int n = o.extremals > 0 ? o.extremals : info.field.extremals;
   if (info.field.box.empty())
     throw Error("problem '" + problem.id() + "' has no uncertainty box for a field of extremals");
+  const double margin = o.margin < 0 ? info.field.margin : o.margin;
+  if (!(margin >= 0.0 && margin <= 1.0))
+    throw Error("field: the box margin must be in [0, 1] (a fraction of each side's width)");
   if (n < 1)
     throw Error("field: problem '" + problem.id() + "' states no number of extremals",
                 "give one with --extremals N (FieldOptions::extremals)");
@@ -252,7 +259,8 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
     for (const Interval& b : info.field.box) out[i].push_back(b.lower);
     for (std::size_t f = 0; f < free_dims.size(); ++f) {
       const Interval& b = info.field.box[free_dims[f]];
-      out[i][free_dims[f]] = b.lower + d.at(i, static_cast<int>(f)) * (b.upper - b.lower);
+      const double w = b.upper - b.lower, lo_edge = b.lower - margin * w;
+      out[i][free_dims[f]] = lo_edge + d.at(i, static_cast<int>(f)) * (1.0 + 2.0 * margin) * w;
     }
   }
   return out;

@@ -72,6 +72,9 @@ struct FieldDefaults {
   std::vector<std::string> box_names;  ///< names of the sampled variables
   std::string method;  ///< how the seed generated the extremals ("gpm", "indirect", ...)
   int nodes_per_extremal = 0;
+  /// Extremals are sampled this fraction of each side's width past the box
+  /// (0: the box itself); the law is flown inside the box.
+  double margin = 0.0;
   /// Relative state jump (every state, at half the flight) of the disturbed
   /// flights that choose a law's model in closed loop; 0: undisturbed only
   /// (a jump of a few per cent is a plausible navigation error for some

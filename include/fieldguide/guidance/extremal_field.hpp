@@ -38,6 +38,11 @@ struct FieldOptions {
   std::uint64_t seed = 1;   ///< LHS seed
   int candidates = 100;     ///< best-of-P maximin designs
   int exchange_sweeps = 0;  ///< maximin exchange improvement sweeps
+  /// Widen every side of the box by this fraction of its width (negative:
+  /// the problem's info().field.margin, 0 for most): a law is least accurate
+  /// at the edge of its field, so extremals a little past the box the law is
+  /// flown in help there.
+  double margin = -1.0;
   /// Collocation settings; nodes default to info().field.nodes_per_extremal − 2
   /// (so each extremal gives that many sites with τ = ±1), else info().collocation_nodes.
   CollocationOptions collocation;
