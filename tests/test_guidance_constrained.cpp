@@ -330,3 +330,39 @@ TEST(ConstrainedGuidance, MarginSamplesPastTheBoxAndOnlyThere) {
   fo.margin = 1.5;
   EXPECT_THROW(field_samples(p, fo), Error);
 }
+
+TEST(ConstrainedGuidance, AotvLawMeetsTable66HeatRateAndPlaneChange) {
+  // The full §6b field (26 heat-limited extremals, two worker processes) and
+  // the law chosen in closed loop (the seed's Table 6.5 model), flown from
+  // Table 6.6's entries {δΔV1, ψ0}. The seed: peak heat 289.6–292.0, |Ψ2|
+  // ≤ 1.5e-4, cost within 0.13 % of J_nom; exit altitude within 80 m. Ours
+  // (measured): peaks 288.8–290.4, |Ψ2| ≤ 2.0e-4, cost within 1.3e-3, but
+  // the exit altitude off by up to 1.1e-2 (1.2 km): open, docs/benchmarks.md.
+  const Problem p = seed::make_aotv();
+  FieldOptions fo;
+  fo.threads = 2;
+  const ExtremalField f = generate_field(p, fo);
+  ASSERT_EQ(f.failed(), 0);
+  const FeedbackLaw law = fit_validated_law(p, f, {});
+  EXPECT_EQ(law.model().sites(), 1456);  // Table 6.5
+  EXPECT_EQ(law.model().correlation(), Correlation::Exponential);
+  OpenLoopReference reference(p, {});
+  std::vector<std::pair<std::vector<double>, Trajectory>> warm;
+  for (const Extremal& e : f.extremals) warm.emplace_back(e.initial_state, e.trajectory);
+  reference.use_field(warm);
+  const double entries[4][2] = {{6.9, 0.3258}, {-3.7, 0.7548}, {2.32, 0.5830}, {-2.56, 0.6260}};
+  for (const auto& en : entries) {
+    const std::vector<double> x0 =
+        p.initial_state_from(std::vector<double>{38.4256 * (1 + en[0] / 100), deg(en[1])});
+    const ClosedLoopResult r = fly_closed_loop(p, law, x0);
+    ASSERT_TRUE(r.ok()) << r.flight.message;
+    EXPECT_LT(r.flight.path_max[0] + 280.0, 1.05 * 280.0) << en[0];  // near-admissible
+    EXPECT_GT(r.flight.path_max[0] + 280.0, 280.0) << en[0];         // and the limit binds
+    EXPECT_LT(std::abs(r.flight.terminal[1]), 5e-4) << en[0];
+    EXPECT_LT(std::abs(r.flight.terminal[0]), 2e-2) << en[0];
+    const OpenLoopOptimum ol = reference.solve(x0, r.flight.trajectory);
+    ASSERT_TRUE(ol.ok) << ol.status;
+    EXPECT_LT(ol.final_time, 100.0);  // not the τ_f = 150 optimum of the naive start
+    EXPECT_LT(std::abs(r.flight.objective - ol.objective), 3e-3) << en[0];
+  }
+}
