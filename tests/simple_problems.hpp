@@ -38,4 +38,42 @@ struct MinimumEnergy {
   }
 };
 
+// A ballistic hop: h' = v, v' = u − 1, u ∈ [0, 0.5], from the ground (h = 0)
+// back to it in minimum time: u* = 0 and t_f = 2 v0. A field over v0 ∈
+// [1, 1.2]; the flight starts on its terminal manifold (h = 0, falling
+// through zero is the terminal event) and must leave it first.
+struct BallisticHop {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 1;
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i;
+    i.id = "hop";
+    i.state_names = {"h", "v"};
+    i.control_names = {"u"};
+    i.phases = {{"flight", {0.5, 5.0}, {{0.0, 0.5}}, {}}};
+    i.initial_state = {0.0, 1.1};
+    i.field.extremals = 5;
+    i.field.box = {{0.0, 0.0}, {1.0, 1.2}};
+    i.field.method = "gpm";
+    i.collocation_nodes = 12;
+    i.kriging.regression = 1;
+    i.kriging.correlation = "gaussian";
+    i.terminal_event = {0, -1};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = x[1];
+    dx[1] = u[0] - 1.0;
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+  }
+};
+
 }  // namespace fieldguide::testing

@@ -54,37 +54,23 @@ struct Unreachable : fieldguide::testing::MinimumEnergy {
   }
 };
 
-// A ballistic hop (h' = v, v' = u − 1, min t_f back to h = 0) whose user code
-// aborts the process for launch speeds above 1.15: the nominal (1.1) is
-// fine, some extremals of the box v0 ∈ [1, 1.2] kill their worker.
-struct AbortingHop {
-  static constexpr int kStates = 2, kControls = 1, kTerminal = 1;
+// The ballistic hop whose user code aborts the process for launch speeds
+// above 1.15: the nominal (1.1) is fine, some extremals of the box v0 ∈
+// [1, 1.2] kill their worker.
+struct AbortingHop : fieldguide::testing::BallisticHop {
   ProblemInfo info() const {
-    ProblemInfo i;
+    ProblemInfo i = BallisticHop::info();
     i.id = "aborting-hop";
-    i.phases = {{"flight", {0.5, 5.0}, {{0.0, 0.5}}, {}}};
-    i.initial_state = {0.0, 1.1};
     i.field.extremals = 6;
-    i.field.box = {{0.0, 0.0}, {1.0, 1.2}};
-    i.field.method = "gpm";
     i.collocation_nodes = 10;
     return i;
   }
   template <typename T>
-  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+  void dynamics(int k, const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p,
                 std::span<T> dx) const {
     if constexpr (std::is_same_v<T, double>)
       if (x[1] > 1.15) std::abort();
-    dx[0] = x[1];
-    dx[1] = u[0] - 1.0;
-  }
-  template <typename T>
-  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
-    return tf;
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0];
+    BallisticHop::dynamics<T>(k, t, x, u, p, dx);
   }
 };
 

@@ -16,6 +16,7 @@
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "problems/seed_problems.hpp"
+#include "simple_problems.hpp"
 
 using namespace fieldguide;
 namespace fs = std::filesystem;
@@ -88,42 +89,7 @@ struct Bad {
   }
 };
 
-// A ballistic hop: h' = v, v' = u − 1, u ∈ [0, 0.5], from the ground (h = 0)
-// back to it, in minimum time: u* = 0 and t_f = 2 v0. The flight starts on
-// its terminal manifold and must leave it before the event can end it.
-struct Hop {
-  static constexpr int kStates = 2, kControls = 1, kTerminal = 1;
-  ProblemInfo info() const {
-    ProblemInfo i;
-    i.id = "hop";
-    i.state_names = {"h", "v"};
-    i.control_names = {"u"};
-    i.phases = {{"flight", {0.5, 5.0}, {{0.0, 0.5}}, {}}};
-    i.initial_state = {0.0, 1.1};
-    i.field.extremals = 5;
-    i.field.box = {{0.0, 0.0}, {1.0, 1.2}};
-    i.field.method = "gpm";
-    i.collocation_nodes = 12;
-    i.kriging.regression = 1;
-    i.kriging.correlation = "gaussian";
-    i.terminal_event = {0, -1};  // h falls through zero
-    return i;
-  }
-  template <typename T>
-  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
-                std::span<T> dx) const {
-    dx[0] = x[1];
-    dx[1] = u[0] - 1.0;
-  }
-  template <typename T>
-  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
-    return tf;
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0];
-  }
-};
+using Hop = fieldguide::testing::BallisticHop;
 
 struct HopWithoutEvent : Hop {
   ProblemInfo info() const {
@@ -195,9 +161,7 @@ TEST(ConstrainedGuidance, HcvLawMeetsTable57) {
                                {-deg(78, 15), deg(28, 55), 0.2968, deg(-1.6845)},
                                {-deg(83, 58), deg(28, 40), 0.2912, deg(0.8938)}};
   OpenLoopReference reference(h.problem, {});
-  std::vector<std::pair<std::vector<double>, Trajectory>> warm;
-  for (const Extremal& e : h.field.extremals) warm.emplace_back(e.initial_state, e.trajectory);
-  reference.use_field(warm);
+  reference.use_field(h.field);
   for (const auto& s : starts) {
     const std::vector<double> x0(s, s + 4);
     const ClosedLoopResult r = fly_closed_loop(h.problem, h.law, x0);
@@ -224,9 +188,7 @@ TEST(ConstrainedGuidance, ReferenceWarmStartedFromTheFieldIsNoWorseThanNaive) {
   const std::vector<double> x0 = h.problem.initial_state_from(field_samples(h.problem, fo)[1]);
   const OpenLoopReference naive(h.problem, {});
   OpenLoopReference warm(h.problem, {});
-  std::vector<std::pair<std::vector<double>, Trajectory>> ext;
-  for (const Extremal& e : h.field.extremals) ext.emplace_back(e.initial_state, e.trajectory);
-  warm.use_field(ext);
+  warm.use_field(h.field);
   const OpenLoopOptimum a = naive.solve(x0, std::nullopt), b = warm.solve(x0, std::nullopt);
   ASSERT_TRUE(b.ok) << b.status;
   EXPECT_LT(b.objective, 9.0);
@@ -347,9 +309,7 @@ TEST(ConstrainedGuidance, AotvLawMeetsTable66HeatRateAndPlaneChange) {
   EXPECT_EQ(law.model().sites(), 1456);  // Table 6.5
   EXPECT_EQ(law.model().correlation(), Correlation::Exponential);
   OpenLoopReference reference(p, {});
-  std::vector<std::pair<std::vector<double>, Trajectory>> warm;
-  for (const Extremal& e : f.extremals) warm.emplace_back(e.initial_state, e.trajectory);
-  reference.use_field(warm);
+  reference.use_field(f);
   const double entries[4][2] = {{6.9, 0.3258}, {-3.7, 0.7548}, {2.32, 0.5830}, {-2.56, 0.6260}};
   for (const auto& en : entries) {
     const std::vector<double> x0 =

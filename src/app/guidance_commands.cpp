@@ -50,6 +50,18 @@ struct GuideArgs {
   bool quiet = false;
 };
 
+// The model keys: p, d, k, ν, correlation, θ, M, t_pred.
+nlohmann::json model_info(const KrigingModel& m, double predict_seconds) {
+  return {{"p", m.sites()},
+          {"d", m.regression()},
+          {"k", m.trend_terms()},
+          {"nu", m.responses()},
+          {"correlation", to_string(m.correlation())},
+          {"theta", m.theta()},
+          {"memory_bytes", m.prediction_memory_bytes()},
+          {"predict_seconds", predict_seconds}};
+}
+
 Disturbance parse_disturbance(const std::string& text, int nx) {
   // FRACTION:r1,r2,...  (relative jumps per state)
   const auto colon = text.find(':');
@@ -226,17 +238,11 @@ void add_fit_law_command(CLI::App& app, Action& action) {
                         {"regression", v.regression},
                         {"seed_theta", v.seed_theta},
                         {"score", std::isfinite(v.score) ? nlohmann::json(v.score) : nullptr}});
-        write_json(a->json, {{"problem", f.problem},
-                             {"p", m.sites()},
-                             {"d", m.regression()},
-                             {"k", m.trend_terms()},
-                             {"nu", m.responses()},
-                             {"correlation", to_string(m.correlation())},
-                             {"theta", m.theta()},
-                             {"memory_bytes", m.prediction_memory_bytes()},
-                             {"predict_seconds", t_pred},
-                             {"merged_sites", sum.merged_sites},
-                             {"validation", vj}});
+        nlohmann::json j = model_info(m, t_pred);
+        j["problem"] = f.problem;
+        j["merged_sites"] = sum.merged_sites;
+        j["validation"] = vj;
+        write_json(a->json, j);
       }
       return 0;
     };
@@ -310,10 +316,7 @@ void add_guide_command(CLI::App& app, Action& action) {
         if (f.problem != problem.id())
           throw Error(a->field + ": the field is of '" + f.problem + "', not '" + problem.id() +
                       "'");
-        std::vector<std::pair<std::vector<double>, Trajectory>> warm;
-        for (const Extremal& e : f.extremals)
-          if (e.ok) warm.emplace_back(e.initial_state, e.trajectory);
-        reference.use_field(warm);
+        reference.use_field(f);
       }
       nlohmann::json trials = nlohmann::json::array();
       Progress bar(err, progress_mode(err, a->quiet || starts.size() < 2), "trial",
@@ -396,19 +399,12 @@ void add_guide_command(CLI::App& app, Action& action) {
               << trials[0]["open_loop_continued_residual"].dump() << "\n";
       }
       if (!a->json.empty())
-        write_json(a->json,
-                   {{"problem", problem.id()},
-                    {"model",
-                     {{"p", m.sites()},
-                      {"d", m.regression()},
-                      {"k", m.trend_terms()},
-                      {"nu", m.responses()},
-                      {"correlation", to_string(m.correlation())},
-                      {"theta", m.theta()},
-                      {"memory_bytes", m.prediction_memory_bytes()},
-                      {"predict_seconds", predict_seconds(m, std::vector<double>(m.dims(), 0.0))}}},
-                    {"trials", trials},
-                    {"summary", summary}});
+        write_json(
+            a->json,
+            {{"problem", problem.id()},
+             {"model", model_info(m, predict_seconds(m, std::vector<double>(m.dims(), 0.0)))},
+             {"trials", trials},
+             {"summary", summary}});
       return within == static_cast<int>(starts.size()) ? 0 : 1;
     };
   });

@@ -154,10 +154,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
   // Closed loop from the seed's test states. The re-solves start from the
   // field's nearest extremal too, so a naive start cannot land elsewhere.
   OpenLoopReference reference(problem, {});
-  std::vector<std::pair<std::vector<double>, Trajectory>> warm;
-  for (const Extremal& ex : field.extremals)
-    if (ex.ok) warm.emplace_back(ex.initial_state, ex.trajectory);
-  reference.use_field(warm);
+  reference.use_field(field);
   auto peak_of = [&s](const SimulationResult& r) {
     return r.path_max.empty()
                ? NAN

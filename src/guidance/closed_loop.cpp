@@ -320,10 +320,7 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
     fo.seed = 0x5eed + field.extremals.size();
     fo.margin = 0.0;  // flown inside the box, whatever the field sampled
     OpenLoopReference reference(problem, {});
-    std::vector<std::pair<std::vector<double>, Trajectory>> warm;
-    for (const Extremal& e : field.extremals)
-      if (e.ok) warm.emplace_back(e.initial_state, e.trajectory);
-    reference.use_field(warm);
+    reference.use_field(field);
     for (const auto& sample : field_samples(problem, fo)) {
       const std::vector<double> x0 = problem.initial_state_from(sample);
       const OpenLoopOptimum ol = reference.solve(x0, std::nullopt);

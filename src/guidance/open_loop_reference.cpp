@@ -31,6 +31,12 @@ OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions 
   }
 }
 
+void OpenLoopReference::use_field(const ExtremalField& field) {
+  field_.clear();
+  for (const Extremal& e : field.extremals)
+    if (e.ok) field_.emplace_back(e.initial_state, e.trajectory);
+}
+
 OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
                                          const std::optional<Trajectory>& warm) const {
   OpenLoopOptimum r;

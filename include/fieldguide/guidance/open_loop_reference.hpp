@@ -9,6 +9,7 @@
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/core/trajectory.hpp"
+#include "fieldguide/guidance/extremal_field.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 
@@ -35,10 +36,8 @@ class OpenLoopReference {
   /// start (which can land in a worse local optimum: §5.4's loops).
   /// Indirect falls back to collocation when shooting fails.
   OpenLoopOptimum solve(std::span<const double> x0, const std::optional<Trajectory>& warm) const;
-  /// Extremals (initial state, trajectory) that warm-start later solves.
-  void use_field(const std::vector<std::pair<std::vector<double>, Trajectory>>& extremals) {
-    field_ = extremals;
-  }
+  /// The field's successful extremals warm-start later solves.
+  void use_field(const ExtremalField& field);
   const std::string& method() const { return method_; }
 
  private:
