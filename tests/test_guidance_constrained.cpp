@@ -58,11 +58,6 @@ struct Hcv {
   }
 };
 
-const Hcv& hcv() {
-  static const Hcv h;
-  return h;
-}
-
 // A terminal event that names a constraint the problem does not have.
 struct Bad {
   static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
@@ -135,13 +130,14 @@ TEST(ConstrainedGuidance, ManifoldEndStopsWhereTheTrueStateCrossesIt) {
   EXPECT_NEAR(t.flight.final_time, 2.26, 1e-2);
 }
 
-TEST(ConstrainedGuidance, HcvFieldKeepsTheSeedsRoute) {
+namespace {
+
+void hcv_field_keeps_the_seeds_route(const Hcv& h) {
   // The seed: every extremal skirts the south of zone 1, then the north of
   // zone 2. On the field's 64-node mesh the naive nominal loops (J ≈ 14.3)
   // and neighbour-to-neighbour continuation drifts north of zone 1 (J higher
   // than the southern twin): the nominal is solved on the problem's 40-node
   // mesh first and starts every extremal.
-  const Hcv& h = hcv();
   ASSERT_EQ(h.field.extremals.size(), 21u);  // p = 1386 = 21 × 66 (Table 5.8)
   EXPECT_EQ(h.field.failed(), 0);
   for (const Extremal& e : h.field.extremals) {
@@ -153,8 +149,7 @@ TEST(ConstrainedGuidance, HcvFieldKeepsTheSeedsRoute) {
   }
 }
 
-TEST(ConstrainedGuidance, HcvLawMeetsTable57) {
-  const Hcv& h = hcv();
+void hcv_law_meets_table_57(const Hcv& h) {
   // Table 5.7's starts {longitude W, latitude N, v, heading}: seed max |Ψ| 1.6e-4.
   const double starts[4][4] = {{-deg(76, 22), deg(27, 43), 0.2866, deg(0.2464)},
                                {-deg(81, 5), deg(27, 33), 0.2996, deg(1.7361)},
@@ -177,10 +172,9 @@ TEST(ConstrainedGuidance, HcvLawMeetsTable57) {
   }
 }
 
-TEST(ConstrainedGuidance, ReferenceWarmStartedFromTheFieldIsNoWorseThanNaive) {
+void reference_warm_started_from_the_field_is_no_worse_than_naive(const Hcv& h) {
   // A start of the model-choice design where collocation's naive start loops
   // around zone 1 (measured: J 15.48 against 7.37).
-  const Hcv& h = hcv();
   FieldOptions fo;
   fo.extremals = 5;
   fo.seed = 0x5eed + 21;
@@ -194,6 +188,26 @@ TEST(ConstrainedGuidance, ReferenceWarmStartedFromTheFieldIsNoWorseThanNaive) {
   EXPECT_LT(b.objective, 9.0);
   if (a.ok) EXPECT_LE(b.objective, a.objective + 1e-9);
   EXPECT_LT(latitude_at(b.trajectory, kZone1X), kZone1Y);
+}
+
+}  // namespace
+
+TEST(ConstrainedGuidance, HcvFieldLawAndReferences) {
+  // One field and law for the three checks: building them takes 17 s (5 min
+  // under the sanitizers), and each TEST runs in its own process.
+  const Hcv h;
+  {
+    SCOPED_TRACE("the field keeps the seed's route");
+    hcv_field_keeps_the_seeds_route(h);
+  }
+  {
+    SCOPED_TRACE("Table 5.7");
+    hcv_law_meets_table_57(h);
+  }
+  {
+    SCOPED_TRACE("re-solves warm-started from the field");
+    reference_warm_started_from_the_field_is_no_worse_than_naive(h);
+  }
 }
 
 TEST(ConstrainedGuidance, ManifoldEndNeedsATerminalEvent) {
