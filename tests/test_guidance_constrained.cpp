@@ -324,10 +324,7 @@ TEST(ConstrainedGuidance, AotvLawMeetsTable66HeatRateAndPlaneChange) {
   // choice itself is not repeated: its diverging candidates are slow).
   FeedbackLawOptions lo;
   lo.from_problem = false;
-  lo.kriging = law_kriging_defaults(p);
-  lo.kriging.correlation = Correlation::Exponential;
-  lo.kriging.regression = 1;
-  lo.kriging.theta0 = lo.kriging.lower = lo.kriging.upper = p.info().kriging.theta_seed;
+  lo.kriging = seed_table_kriging(p);  // exponential, d 1, Table 6.5's θ̂
   const FeedbackLaw law = FeedbackLaw::fit(p, f, lo);
   EXPECT_EQ(law.model().sites(), 1456);  // Table 6.5
   OpenLoopReference reference(p, {});

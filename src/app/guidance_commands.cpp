@@ -209,11 +209,10 @@ void add_fit_law_command(CLI::App& app, Action& action) {
       if (a->correlation == "seed" && !seed.theta_seed.empty() && a->theta0 <= 0 && a->lower <= 0 &&
           a->upper <= 0) {
         // The seed's table exactly: its correlation, degree and θ̂, no search.
-        if (o.from_problem) o.kriging = law_kriging_defaults(problem, a->nugget);
         o.from_problem = false;
+        o.kriging = seed_table_kriging(problem, a->nugget);
         o.kriging.correlation = candidates[0];
-        if (a->regression < 0) o.kriging.regression = seed.regression;
-        o.kriging.theta0 = o.kriging.lower = o.kriging.upper = seed.theta_seed;
+        if (a->regression >= 0) o.kriging.regression = a->regression;
       }
       KrigingFitSummary sum;
       std::vector<LawValidation> val;

@@ -293,13 +293,10 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
   std::vector<Candidate> unique;
   // The seed's own model (its table's correlation, degree and θ̂) first,
   // where the problem prints one and the choice is left to validation.
+  // (A θ̂ of the wrong size fails its fit and scores ∞.)
   const KrigingDefaults& seed = problem.info().kriging;
-  const std::size_t law_inputs = !o.inputs.empty()      ? o.inputs.size()
-                                 : !seed.inputs.empty() ? seed.inputs.size()
-                                                        : problem.info().state_names.size() +
-                                                              (problem.info().autonomous ? 0 : 1);
-  const bool seed_model = open_choice && o.from_problem && !seed.correlation.empty() &&
-                          seed.theta_seed.size() == law_inputs;
+  const bool seed_model =
+      open_choice && o.from_problem && !seed.correlation.empty() && !seed.theta_seed.empty();
   if (seed_model)
     unique.push_back({correlation_from_string(seed.correlation), seed.regression, true});
   for (int d : regressions)
@@ -330,10 +327,9 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
   auto with = [&](const Candidate& cd) {
     FeedbackLawOptions oc = o;
     oc.from_problem = false;
-    oc.kriging = base;
+    oc.kriging = cd.seed_theta ? seed_table_kriging(problem, base.nugget) : base;
     oc.kriging.correlation = cd.correlation;
     oc.kriging.regression = cd.regression;
-    if (cd.seed_theta) oc.kriging.theta0 = oc.kriging.lower = oc.kriging.upper = seed.theta_seed;
     return oc;
   };
   if (unique.size() > 1 && !checks.empty()) {
@@ -375,8 +371,10 @@ FeedbackLaw fit_validated_law(const Problem& problem, const ExtremalField& field
     }
     return FeedbackLaw::fit(problem, field, with(chosen), summary);
   }
-  return FeedbackLaw::fit(problem, field, with(unique[seed_model && unique.size() > 1 ? 1 : 0]),
-                          summary);
+  // Without validation, the first maximum-likelihood candidate.
+  const auto first_ml =
+      std::find_if(unique.begin(), unique.end(), [](const Candidate& c) { return !c.seed_theta; });
+  return FeedbackLaw::fit(problem, field, with(*first_ml), summary);
 }
 
 }  // namespace fieldguide

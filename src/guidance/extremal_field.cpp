@@ -90,6 +90,10 @@ std::string field_method(const Problem& p, const FieldOptions& o) {
   return m;
 }
 
+double box_margin(const Problem& p, const FieldOptions& o) {
+  return o.margin < 0 ? p.info().field.margin : o.margin;
+}
+
 nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   nlohmann::json h = {{"format", "fieldguide-field"},
                       {"version", 1},
@@ -102,8 +106,7 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
                       {"state_names", p.info().state_names},
                       {"control_names", p.info().control_names}};
   // Only when used, so files of the seed's box keep their header.
-  const double margin = o.margin < 0 ? p.info().field.margin : o.margin;
-  if (margin > 0) h["margin"] = margin;
+  if (const double margin = box_margin(p, o); margin > 0) h["margin"] = margin;
   return h;
 }
 
@@ -237,7 +240,7 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
   const int n = o.extremals > 0 ? o.extremals : info.field.extremals;
   if (info.field.box.empty())
     throw Error("problem '" + problem.id() + "' has no uncertainty box for a field of extremals");
-  const double margin = o.margin < 0 ? info.field.margin : o.margin;
+  const double margin = box_margin(problem, o);
   if (!(margin >= 0.0 && margin <= 1.0))
     throw Error("field: the box margin must be in [0, 1] (a fraction of each side's width)");
   if (n < 1)
@@ -356,8 +359,9 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   }
 
   // Each extremal is tried from several starts in a fixed order, so the
-  // field does not depend on timing: the nominal's, the previous
-  // extremal's, and (collocation only) the naive start.
+  // field does not depend on timing: the nominal's, then (shooting) the last
+  // success before it or (collocation) the nearest success before it in
+  // design order and the naive start.
   std::function<void(Extremal&)> solve_one, retry;
   std::function<bool(Extremal&, const char*, const std::optional<Trajectory>&)> try_start;
   std::function<bool(Extremal&, const IndirectGuess&, const char*, std::optional<IndirectGuess>*)>
@@ -539,13 +543,11 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
           first[i] = std::move(e);
         });
     for (int i : pending) {
+      // A worker that ended without reporting all of its share has thrown.
+      if (!reported[i]) throw Error("field worker: extremal " + std::to_string(i) + " missing");
       if (first[i].ok) continue;
-      Extremal e = reported[i] ? std::move(first[i]) : fresh(i);
-      if (!reported[i]) {
-        solve_one(e);  // never reported (cannot happen unless a worker lied): solve it here
-      } else {
-        retry(e);
-      }
+      Extremal e = std::move(first[i]);
+      retry(e);
       record(std::move(e));
     }
     rewrite_in_order();

@@ -32,6 +32,16 @@ KrigingOptions law_kriging_defaults(const Problem& problem, double nugget) {
   return k;
 }
 
+KrigingOptions seed_table_kriging(const Problem& problem, double nugget) {
+  const std::vector<double>& theta = problem.info().kriging.theta_seed;
+  if (theta.empty())
+    throw Error("feedback law: '" + problem.id() + "' prints no theta for its kriging model",
+                "fit theta by maximum likelihood (fit-law --correlation auto or a model name)");
+  KrigingOptions k = law_kriging_defaults(problem, nugget);
+  k.theta0 = k.lower = k.upper = theta;
+  return k;
+}
+
 void FeedbackLaw::bind(const Problem& problem) {
   const ProblemInfo& info = problem.info();
   problem_id_ = problem.id();

@@ -64,13 +64,17 @@ OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
       d += std::pow((x0[k] - xe[k]) / (1.0 + std::abs(xe[k])), 2);
     if (d < best) best = d, nearest = &tr;
   }
-  CollocationSolution s;
-  bool have = false;
-  for (const std::optional<Trajectory>& start :
-       {warm, nearest ? std::optional<Trajectory>(*nearest) : std::nullopt}) {
-    if (!start && (have || warm || nearest)) continue;  // naive only when nothing else
-    CollocationSolution c = solve_gauss_collocation(problem_, start, o);
-    if (!have || preferred(c, s)) s = std::move(c), have = true;
+  // The naive start only when there is nothing better.
+  std::vector<const std::optional<Trajectory>*> starts;
+  const std::optional<Trajectory> from_field =
+      nearest ? std::optional<Trajectory>(*nearest) : std::nullopt;
+  if (warm) starts.push_back(&warm);
+  if (from_field) starts.push_back(&from_field);
+  if (starts.empty()) starts.push_back(&from_field);
+  CollocationSolution s = solve_gauss_collocation(problem_, *starts[0], o);
+  for (std::size_t k = 1; k < starts.size(); ++k) {
+    CollocationSolution c = solve_gauss_collocation(problem_, *starts[k], o);
+    if (preferred(c, s)) s = std::move(c);
   }
   r.status = (r.status.empty() ? "" : r.status + ", then ") + "gpm " + to_string(s.nlp.status);
   r.ok = s.ok();

@@ -24,6 +24,11 @@ namespace fieldguide {
 /// the field depend on rounding.
 KrigingOptions law_kriging_defaults(const Problem& problem, double nugget = -1.0);
 
+/// The seed's table exactly: law_kriging_defaults with θ fixed at the seed's
+/// θ̂ (info().kriging.theta_seed; no likelihood search). Throws Error when the
+/// problem prints no θ̂.
+KrigingOptions seed_table_kriging(const Problem& problem, double nugget = -1.0);
+
 /// What a law is fitted to and how (FeedbackLaw::fit).
 struct FeedbackLawOptions {
   /// Inputs: state names and optionally "t"; responses: control names and
