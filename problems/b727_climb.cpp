@@ -43,6 +43,11 @@ struct B727Climb {
     s.coefficient_bounds = {{-kPi / 2, kPi / 2}, {0.0, kPi}};
     s.degree_gene = {-2.0, 1.0};
     s.knots[3] = {0, 0, 0, 0, 0.25, 0.5, 1, 1, 1, 1};
+    // V → 0 and γ → ±90° are singular in the point-mass model: abandon such
+    // flights at once (half of the random first swarm stalls).
+    s.state_domain = {{0.05, fieldguide::kInf},     {-1.5, 1.5},
+                      fieldguide::Interval::free(), fieldguide::Interval::free(),
+                      fieldguide::Interval::free(), fieldguide::Interval::free()};
     i.collocation_nodes = 40;
     i.references = {{"J_pso", -0.5128, "Table 3.6"},
                     {"J_snopt", -0.5131, "Table 3.6"},

@@ -32,7 +32,8 @@ struct TwoLinkArm {
     s.inertia = fieldguide::InertiaKind::Random;
     s.penalty_stages = std::array<double, 4>{100, 200, 400, 800};
     s.max_switches = 3;
-    s.time_search = {1.0, 4.0};
+    s.time_search = {2.0, 4.0};
+    s.switch_search = {0.0, 4.0};  // Table 3.9 switches u2 at 0.945
     // Table 3.9 ordered [| s_val1, n_s1, s_val2, n_s2 | u1 t_sw1..3, u2 t_sw1..3, t_f];
     // unused switching times stored as 0.
     s.published_decision = {0.08749, -0.9684, 0.1145, 0.6152, 1.490, 0.0,

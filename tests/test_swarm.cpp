@@ -69,3 +69,123 @@ TEST(SwarmSolve, GeneHistoryNamesEveryCategoricalGene) {
   ASSERT_EQ(arm.size(), 4u);
   EXPECT_EQ(arm[3].name, "switches u2");
 }
+
+namespace {
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+}  // namespace
+
+TEST(SwarmSolve, TwoLinkArmChoosesTheSeedsSwitchingStructure) {
+  // Table 3.9: u1 +1 with one switch, u2 +1 with two (Lee's SGRA and Luus's
+  // IDP agree). Collocation's optimum is t_f = 2.98174 (50 LG nodes; seed
+  // 2.982). A 200-particle swarm with a tighter velocity clamp finds the
+  // structure from bounds alone (at this seed; 10 seeds: docs/benchmarks.md).
+  const Problem p = seed::make_two_link_arm();
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.swarm_size = 200;
+  o.swarm.velocity_limit = 0.2;
+  o.swarm.seed = 4;
+  o.swarm.threads = 2;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  EXPECT_EQ(s.status, "converged");
+  ASSERT_EQ(s.program.chosen.kind, ControlKind::BangBang);
+  EXPECT_EQ(s.program.chosen.start_levels, (std::vector<int>{1, 1}));
+  ASSERT_EQ(s.program.chosen.switch_times.size(), 2u);
+  EXPECT_EQ(s.program.chosen.switch_times[0].size(), 1u);
+  EXPECT_EQ(s.program.chosen.switch_times[1].size(), 2u);
+  EXPECT_NEAR(s.objective, 2.98174, 0.005 * 2.98174);
+  EXPECT_LT(max_abs(s.terminal_residual), 5e-3);  // the seed's own: 2.7e-3
+  // u2's first switch precedes the earliest final time searched (t_sw 0.945).
+  EXPECT_LT(s.program.chosen.switch_times[1][0], p.info().shooting.time_search.lower);
+}
+
+TEST(SwarmSolve, MultiburnTransferChoosesThreeBurns) {
+  // The seed's swarm picks 3 burns; collocation's 3-burn optimum is
+  // J = 0.395494 at t_f 19.4539 (seed 0.3955). A 50-particle swarm picks 3
+  // burns too and lands within 15 % of it, feasible to the seed's tolerance.
+  const Problem p = seed::make_multiburn_transfer();
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.swarm_size = 50;
+  o.swarm.velocity_limit = 0.2;
+  o.swarm.seed = 4;
+  o.swarm.threads = 2;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  EXPECT_EQ(s.status, "converged");
+  ASSERT_EQ(s.program.chosen.kind, ControlKind::BurnCoast);
+  EXPECT_EQ(s.program.structure.substr(0, 7), "3 burns");
+  EXPECT_GT(s.objective, 0.395494 - 1e-3);  // no shooting answer beats the optimum
+  EXPECT_LT(s.objective, 1.15 * 0.395494);
+}
+
+TEST(SwarmSolve, AFlightThatLeavesTheStateDomainIsAbandonedAsFailed) {
+  // The B-727 declares V ≥ 0.05 and |γ| ≤ 1.5 as where its point-mass model
+  // means something: a flight that leaves it fails at the crossing instead of
+  // integrating on into the singularity. α = 0.8 rad at σ = 1.5 rad is one.
+  const Problem p = seed::make_b727_climb();
+  std::vector<double> d(14, 0.0);
+  for (int i = 0; i < 6; ++i) d[i] = 0.8;   // α coefficients
+  for (int i = 6; i < 12; ++i) d[i] = 1.5;  // σ coefficients
+  d[12] = d[13] = 0.5;                      // cubic degree genes
+  const ShootingOptions so = shooting_defaults(p);
+  EXPECT_EQ(shooting_fitness(p, d, 1, so), kInf);
+  // The same flight without the domain runs on until the step size underflows.
+  const OpenLoopProgram prog = decode_decision(p, d);
+  SimulationOptions sim;
+  sim.ode = so.ode;
+  const SimulationResult r = simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, sim);
+  EXPECT_FALSE(r.ok()) << r.message;
+  const std::vector<Interval>& domain = p.info().shooting.state_domain;
+  bool outside = false;
+  for (std::size_t i = 0; i < domain.size(); ++i)
+    outside = outside || !domain[i].contains(r.final_state[i]);
+  EXPECT_TRUE(outside) << "V " << r.final_state[0] << ", gamma " << r.final_state[1];
+}
+
+namespace {
+// A one-state problem whose swarm domain is given per test.
+struct DomainProblem {
+  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
+  std::vector<Interval> domain;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "domain-check";
+    i.phases = {{"one", Interval::fixed(1.0), {{-1, 1}}, {}}};
+    i.initial_state = {0.0};
+    i.shooting.state_domain = domain;
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0];
+  }
+  template <typename T>
+  T mayer(const T&, std::span<const T> xf, std::span<const T>) const {
+    return xf[0];
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+  }
+};
+
+std::string construction_error(std::vector<Interval> domain) {
+  try {
+    const Problem p{DomainProblem{std::move(domain)}};
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(SwarmSolve, StateDomainIsValidatedWithTheProblem) {
+  EXPECT_EQ(construction_error({{-1.0, 1.0}}), "");
+  EXPECT_NE(construction_error({{-1.0, 1.0}, {0.0, 1.0}}).find("shooting.state_domain has 2"),
+            std::string::npos);
+  EXPECT_NE(construction_error({{0.5, 1.0}}).find("initial_state[0] lies outside"),
+            std::string::npos);
+}

@@ -55,6 +55,12 @@ void validate_impl(const ProblemInfo& info, const ProblemSizes& s) {
       throw Error(where + ".duration must satisfy 0 <= lower <= upper");
   }
   check_bounds(info.parameter_bounds, s.parameters, "problem '" + id + "': parameter_bounds");
+  check_bounds(info.shooting.state_domain, s.states, "problem '" + id + "': shooting.state_domain");
+  for (std::size_t i = 0; i < info.shooting.state_domain.size() && i < info.initial_state.size();
+       ++i)
+    if (!info.shooting.state_domain[i].contains(info.initial_state[i]))
+      throw Error("problem '" + id + "': initial_state[" + std::to_string(i) +
+                  "] lies outside shooting.state_domain");
   if (!info.field.box_names.empty() && info.field.box_names.size() != info.field.box.size())
     throw Error("problem '" + id + "': field.box_names and field.box differ in length");
   check_bounds(info.field.box, static_cast<int>(info.field.box.size()),

@@ -49,8 +49,10 @@ std::vector<Interval> shooting_bounds(const Problem& problem) {
         b.push_back({-1.0, 1.0});  // start level (Eq. 3.45)
         b.push_back({-1.0, 2.0});  // switch count (Eq. 3.46)
       }
-      for (int i = 0; i < nu * s.max_switches + 1; ++i)
-        b.push_back(need(s.time_search, "switching times and t_f", problem));
+      for (int i = 0; i < nu * s.max_switches; ++i)
+        b.push_back(need(s.switch_search.is_bounded() ? s.switch_search : s.time_search,
+                         "switching times", problem));
+      b.push_back(need(s.time_search, "the final time", problem));
       break;
   }
   return b;
@@ -118,10 +120,19 @@ double shooting_fitness(const Problem& problem, std::span<const double> decision
   SimulationOptions sim;
   sim.ode = options.ode;
   sim.record = false;
+  const std::vector<Interval>& domain = problem.info().shooting.state_domain;
+  if (!domain.empty())
+    sim.stop_when = [&domain](double, std::span<const double> x) {
+      // Signed distance to the nearest side: continuous, so the crossing is located.
+      double inside = kInf;
+      for (std::size_t i = 0; i < domain.size(); ++i)
+        inside = std::min({inside, x[i] - domain[i].lower, domain[i].upper - x[i]});
+      return inside;
+    };
   const SimulationResult r =
       simulate(problem, options.clamp_controls ? saturated(problem, prog.law) : prog.law,
                prog.phase_end, problem.info().initial_state, {}, sim);
-  if (!r.ok()) return kInf;
+  if (!r.ok() || r.stopped) return kInf;  // stopped: the flight left the state domain
   constraint_violations(r.terminal_inequality, r.terminal, q);
   return r.objective + multistage_penalty(q, iteration, options.penalty);
 }

@@ -52,7 +52,17 @@ struct ShootingDefaults {
   std::map<int, std::vector<double>> knots;
   int fixed_degree = 0;                     ///< > 0: degree fixed (no degree gene), as for the AOTV
   Interval time_search = Interval::free();  ///< search range for free times (t_f, switches)
-  int max_switches = 0;                     ///< bang-bang: most switches per control
+  /// Bang-bang only: search range of the switching times, when it differs
+  /// from t_f's (a switch may come before the earliest final time worth
+  /// searching); free = use time_search.
+  Interval switch_search = Interval::free();
+  int max_switches = 0;  ///< bang-bang: most switches per control
+  /// Where the dynamics mean something (one interval per state; empty = the
+  /// whole space). A swarm flight that leaves it is abandoned at the crossing
+  /// and scored as a failed integration, rather than integrated on into a
+  /// singularity (e.g. an aircraft's speed through zero) until the step size
+  /// underflows. Collocation does not use it: state bounds belong in phases.
+  std::vector<Interval> state_domain;
   /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
   /// categorical genes, times); empty if not printed or not reproducible.
   /// Max |Ψ| at which a swarm answer counts as meeting the terminal
