@@ -14,6 +14,23 @@ constexpr double kThrustAngle = 2.0 * kPi / 180.0;  // ε: thrust axis vs zero-l
 constexpr double kAlphaBreak = 12.0 * kPi / 180.0;  // lift curve break
 constexpr double kFinalTime = 2.4;
 
+// Eqs. (3.21)–(3.28) for a given lift coefficient (forces in units of W).
+template <typename T>
+void point_mass(std::span<const T> x, const T &alpha, const T &sigma, const T &cl,
+                std::span<T> dx) {
+  using namespace fieldguide::math;
+  const T &V = x[0], &gam = x[1], &psi = x[2];
+  const T thrust = 0.2476 - 0.04312 * V + 0.008392 * V * V;
+  const T drag = (0.07351 - 0.08617 * alpha + 1.996 * alpha * alpha) * V * V;
+  const T normal = thrust * sin(alpha + kThrustAngle) + cl * V * V;
+  dx[0] = thrust * cos(alpha + kThrustAngle) - drag - sin(gam);
+  dx[1] = (normal * cos(sigma) - cos(gam)) / V;
+  dx[2] = normal * sin(sigma) / (V * cos(gam));
+  dx[3] = V * sin(gam);
+  dx[4] = V * cos(gam) * cos(psi);
+  dx[5] = V * cos(gam) * sin(psi);
+}
+
 struct B727Climb {
   LiftLaw lift = LiftLaw::Linear;
   double smoothing = 0.0;  // rad; > 0 rounds the linear law's kink (softplus)
@@ -67,10 +84,7 @@ struct B727Climb {
   void dynamics(int, const T &, std::span<const T> x, std::span<const T> u, std::span<const T>,
                 std::span<T> dx) const {
     using namespace fieldguide::math;
-    const T &V = x[0], &gam = x[1], &psi = x[2];
-    const T &alpha = u[0], &sigma = u[1];
-    const T thrust = 0.2476 - 0.04312 * V + 0.008392 * V * V;
-    const T drag = (0.07351 - 0.08617 * alpha + 1.996 * alpha * alpha) * V * V;
+    const T &alpha = u[0];
     T cl = 0.1667 + 6.231 * alpha;
     if (lift == LiftLaw::Linear && smoothing > 0) {
       // softplus: ε log(1 + e^{(α − 12°)/ε}) → max(0, α − 12°) as ε → 0, C∞ for
@@ -82,14 +96,7 @@ struct B727Climb {
       const T excess = alpha - kAlphaBreak;
       cl = cl - 21.65 * (lift == LiftLaw::Linear ? excess : excess * excess);
     }
-    const T liftf = cl * V * V;
-    const T normal = thrust * sin(alpha + kThrustAngle) + liftf;
-    dx[0] = thrust * cos(alpha + kThrustAngle) - drag - sin(gam);
-    dx[1] = (normal * cos(sigma) - cos(gam)) / V;
-    dx[2] = normal * sin(sigma) / (V * cos(gam));
-    dx[3] = V * sin(gam);
-    dx[4] = V * cos(gam) * cos(psi);
-    dx[5] = V * cos(gam) * sin(psi);
+    point_mass(x, alpha, u[1], cl, dx);
   }
   template <typename T>
   T mayer(const T &, std::span<const T> xf, std::span<const T>) const {
@@ -102,9 +109,49 @@ struct B727Climb {
   }
 };
 
+// The printed linear law for collocation, exactly: C_L = min(ℓ1(α), ℓ2(α))
+// (concave, kinked at 12°) becomes a third control c_L with c_L ≤ ℓ1(α) and
+// c_L ≤ ℓ2(α) as path constraints. Where a bound is active the dynamics are
+// the printed law's; an optimum that gave away lift would show an inactive
+// bound (the path peak below zero), and the re-flight through B727Climb
+// checks the answer independently.
+struct B727ClimbEpigraph : B727Climb {
+  static constexpr int kControls = 3;
+  static constexpr int kPath = 2;
+
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i = B727Climb::info();
+    i.title += ", lift as its epigraph";
+    i.control_names = {"alpha", "sigma", "c_l"};
+    i.phases[0].control_bounds.push_back({-2.0, 3.0});
+    i.path_names = {"c_l - (0.1667 + 6.231 alpha)",
+                    "c_l - (0.1667 + 6.231 alpha - 21.65 (alpha - 12 deg))"};
+    i.shooting = {};  // collocation only: the swarm flies B727Climb itself
+    i.notes.push_back("lift form: epigraph (collocation only)");
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T &, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    point_mass(x, u[0], u[1], u[2], dx);
+  }
+  template <typename T>
+  void path(int, const T &, std::span<const T>, std::span<const T> u, std::span<const T>,
+            std::span<T> c) const {
+    const T below = 0.1667 + 6.231 * u[0];
+    c[0] = u[2] - below;
+    c[1] = u[2] - (below - 21.65 * (u[0] - kAlphaBreak));
+  }
+};
 }  // namespace
 
 fieldguide::Problem make_b727_climb(B727Options options) {
+  if (options.form == LiftForm::Epigraph) {
+    if (options.lift != LiftLaw::Linear || options.lift_smoothing > 0)
+      throw fieldguide::Error("b727-climb: lift-form=epigraph is the printed linear law exactly",
+                              "drop lift=quadratic and lift-smoothing, or use lift-form=kinked");
+    return fieldguide::Problem{B727ClimbEpigraph{}};
+  }
   return fieldguide::Problem{B727Climb{options.lift, options.lift_smoothing}};
 }
 

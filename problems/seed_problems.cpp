@@ -90,6 +90,14 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
         else
           bad_value(id, "lift", l, "linear, quadratic");
       }
+      if (auto f = take(v, "lift-form"); !f.empty()) {
+        if (f == "kinked")
+          o.form = LiftForm::Kinked;
+        else if (f == "epigraph")
+          o.form = LiftForm::Epigraph;
+        else
+          bad_value(id, "lift-form", f, "kinked, epigraph");
+      }
       if (auto e = take(v, "lift-smoothing"); !e.empty()) {
         o.lift_smoothing = number(id, "lift-smoothing", e);
         if (o.lift_smoothing < 0) bad_value(id, "lift-smoothing", e, "a non-negative number");
@@ -129,7 +137,8 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
 }
 
 std::string variants_help() {
-  return "variants: ackley dimension=D; b727-climb lift=linear|quadratic, lift-smoothing=rad; "
+  return "variants: ackley dimension=D; b727-climb lift=linear|quadratic, lift-smoothing=rad, "
+         "lift-form=kinked|epigraph; "
          "multiburn-transfer "
          "exhaust-velocity=c; aotv heat-rate-limit=true|false, entry=increment|absolute";
 }

@@ -20,8 +20,14 @@ namespace seed {
 /// 3.4 lift above 12°: the printed law is linear in (α − 12°); Bryson's own
 /// code uses the square.
 enum class LiftLaw { Linear, Quadratic };
+/// How collocation sees the linear law's kink at 12° [A]: as printed
+/// (nonsmooth: IPOPT stalls where the optimum rides the kink), or exactly as
+/// its epigraph, with the lift coefficient a third control bounded by both
+/// lines (smooth; exact wherever the bound is active, which the solution shows).
+enum class LiftForm { Kinked, Epigraph };
 struct B727Options {
   LiftLaw lift = LiftLaw::Linear;
+  LiftForm form = LiftForm::Kinked;
   /// > 0 rounds the linear law's kink at 12° over this width (rad), so that
   /// collocation converges; decrease it towards 0 by continuation.
   double lift_smoothing = 0.0;
@@ -85,7 +91,7 @@ fieldguide::Problem make_seed_problem(const std::string& id);
 
 /// The spec's [A] alternatives by name, e.g. {"lift", "quadratic"} for
 /// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic,
-/// lift-smoothing=radians;
+/// lift-smoothing=radians, lift-form=kinked|epigraph;
 /// multiburn-transfer exhaust-velocity=c; aotv heat-rate-limit=true|false,
 /// entry=increment|absolute. An unknown key or value throws Error naming it.
 using Variants = std::map<std::string, std::string>;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
@@ -102,6 +103,65 @@ TEST(GaussCollocation, TwoLinkArmMatchesSeedAndPsoptMesh) {
   const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
   ASSERT_TRUE(s.ok()) << s.nlp.message;
   EXPECT_NEAR(s.phase_end.back(), 2.982, 1e-3);
+}
+
+TEST(GaussCollocation, TwoLinkArmEqualsPsoptAtItsNodeCount) {
+  // PSOPT's Gauss method at "60 nodes" gave t_f = 2.983220 (issue #4). Its N
+  // nodes are our N − 1 LG points: the same NLP, so the same optimum.
+  const Problem p = seed::make_two_link_arm();
+  CollocationOptions o;
+  o.nodes = {59};
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.phase_end.back(), 2.983220, 1e-6);
+  EXPECT_EQ(s.presolved_nodes, 0);  // 59 ≤ 60 nodes: solved directly
+}
+
+TEST(GaussCollocation, HighDegreeNaiveStartIsPresolvedOnACoarseMesh) {
+  // From the naive start, 119 LG points land in a worse local optimum
+  // (t_f 3.2086); a 20-node solve first leads to PSOPT's 120-node 2.982507.
+  const Problem p = seed::make_two_link_arm();
+  CollocationOptions o;
+  o.nodes = {119};
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_EQ(s.presolved_nodes, 20);
+  EXPECT_NEAR(s.phase_end.back(), 2.982507, 2e-6);
+  o.presolve_nodes = 0;
+  const CollocationSolution direct = solve_gauss_collocation(p, std::nullopt, o);
+  EXPECT_EQ(direct.presolved_nodes, 0);
+  EXPECT_GT(direct.phase_end.back(), 3.0);  // why the presolve is on by default
+}
+
+TEST(GaussCollocation, B727PrintedLinearLiftSolvedExactlyAsItsEpigraph) {
+  // The printed lift law is kinked at 12° and the optimum rides the kink, so
+  // IPOPT stalls on it as written. Its epigraph (c_L a control, c_L ≤ both
+  // lines) is smooth and exact where a bound is active. Independent checks:
+  // the bound is active at every node, and α, σ flown through the printed
+  // (kinked) law reach the same altitude. 20 to 80 nodes agree to 6e-6.
+  const Problem epi = seed::make_b727_climb({.form = seed::LiftForm::Epigraph});
+  const CollocationSolution s = solve_gauss_collocation(epi, std::nullopt, {});  // 40 nodes
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_NEAR(s.objective, -0.50606, 5e-5);
+  const double kink = 12.0 * std::numbers::pi / 180.0;
+  int on_kink = 0;
+  for (std::size_t i = 1; i + 1 < s.trajectory.size(); ++i) {  // the LG nodes
+    const auto u = s.trajectory.control(i);
+    const double below = 0.1667 + 6.231 * u[0],
+                 lift = std::min(below, below - 21.65 * (u[0] - kink));
+    EXPECT_NEAR(u[2], lift, 1e-4) << "node " << i;  // no lift given away
+    on_kink += std::abs(u[0] - kink) < 1e-4;
+  }
+  EXPECT_GT(on_kink, 5);  // the nonsmooth arc IPOPT cannot converge on as printed
+  const Problem printed = seed::make_b727_climb();
+  Trajectory ctrl({"V", "gamma", "psi", "h", "x", "y"}, {"alpha", "sigma"});
+  for (std::size_t i = 0; i < s.trajectory.size(); ++i)
+    ctrl.append(0, s.trajectory.time(i), s.trajectory.state(i), s.trajectory.control(i).first(2));
+  const SimulationResult r = simulate(printed, control_from_trajectory(ctrl), s.phase_end,
+                                      printed.info().initial_state, {}, {});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_NEAR(r.objective, s.objective, 1e-3);  // linear interpolation of 40 nodes
+  for (double psi : r.terminal) EXPECT_LT(std::abs(psi), 5e-3);
 }
 
 TEST(GaussCollocation, MultiburnThreeBurnsFromPublishedStructure) {

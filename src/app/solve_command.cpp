@@ -25,6 +25,7 @@ struct SolveArgs {
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
   std::vector<std::string> variants;
   std::vector<int> nodes, segments;
+  int presolve_nodes = CollocationOptions{}.presolve_nodes;
   std::vector<double> penalty_stages;
   std::string guess, hessian = "exact", scaling = "gradient-based";
   int max_nlp_iterations = 1000;
@@ -233,6 +234,7 @@ CollocationOptions collocation_options(const SolveArgs& a) {
   CollocationOptions o;
   o.nodes = a.nodes;
   o.segments = a.segments;
+  o.presolve_nodes = a.presolve_nodes;
   o.nlp.exact_hessian = a.hessian == "exact";
   o.nlp.scaling = a.scaling;
   o.nlp.max_iterations = a.max_nlp_iterations;
@@ -331,12 +333,16 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   }
   if (a.method == "pso+gpm") j["restarts"] = rows;  // every collocation start and its outcome
   j["start"] = winner;
+  j["nlp"]["presolve_nodes"] = sol.presolved_nodes;  // 0: the mesh was solved directly
+  const std::string via = sol.presolved_nodes > 0
+                              ? " (via a " + std::to_string(sol.presolved_nodes) + "-node presolve)"
+                              : std::string();
   out << "fieldguide solve " << problem.id() << " (Gauss pseudospectral collocation, IPOPT)\n"
       << "  status        " << to_string(sol.nlp.status) << " (" << sol.nlp.message << ") after "
       << sol.nlp.iterations << " iterations, " << std::setprecision(3) << sol.wall_seconds << " s\n"
       << std::setprecision(10) << "  objective     " << reported << "\n"
       << "  final time    " << sol.phase_end.back() << "\n"
-      << "  started from  " << winner << "\n"
+      << "  started from  " << winner << via << "\n"
       << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n"
       << "  constraint violation " << sol.nlp.constraint_violation << ", dual infeasibility "
       << sol.nlp.dual_infeasibility << "\n";
@@ -501,6 +507,10 @@ void add_solve_command(CLI::App& app, Action& action) {
                   "Equal mesh segments per phase, each with --nodes LG nodes (one value for\n"
                   "all phases, or one per phase; default 1).")
       ->expected(1, 16);
+  cmd->add_option("--presolve-nodes", a->presolve_nodes,
+                  "Without --guess, a mesh of more than 60 nodes per segment is first solved\n"
+                  "with this many from the naive start, and that solution starts it (0: off).")
+      ->capture_default_str();
   cmd->add_option("--guess", a->guess,
                   "Trajectory CSV to start collocation from (e.g. the --csv of an earlier solve).");
   cmd->add_option("--hessian", a->hessian,

@@ -29,6 +29,8 @@ void CollocationOptions::validate(const Problem& problem) const {
   if (!initial_state.empty() && static_cast<int>(initial_state.size()) != problem.sizes().states)
     throw Error("collocation: initial state has " + std::to_string(initial_state.size()) +
                 " values, the problem has " + std::to_string(problem.sizes().states) + " states");
+  if (presolve_nodes < 0 || (presolve_nodes > 0 && presolve_nodes < 2))
+    throw Error("collocation: presolve_nodes must be 0 (off) or at least 2");
   nlp.validate();
 }
 
@@ -499,6 +501,28 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
   for (int P = 0; P < K; ++P)
     for (int s2 = 0; s2 < segs[P]; ++s2) seg_nodes.push_back(nodes[P]), seg_phase.push_back(P);
   const int NS = static_cast<int>(seg_nodes.size());
+  if (!guess && options.presolve_nodes > 0 &&
+      *std::max_element(seg_nodes.begin(), seg_nodes.end()) > options.presolve_above) {
+    CollocationOptions coarse = options;
+    coarse.presolve_nodes = 0;
+    coarse.verify = false;
+    coarse.nodes.clear();
+    for (int P = 0; P < K; ++P) coarse.nodes.push_back(std::min(nodes[P], options.presolve_nodes));
+    coarse.segments = segs;
+    const CollocationSolution c = solve_gauss_collocation(problem, std::nullopt, coarse);
+    if (c.ok()) {
+      CollocationOptions fine = options;
+      fine.presolve_nodes = 0;
+      CollocationSolution s = solve_gauss_collocation(problem, c.trajectory, fine);
+      if (s.ok()) {
+        s.presolved_nodes = options.presolve_nodes;
+        s.wall_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return s;
+      }
+    }
+    // Neither helped: the fine mesh from the naive start, as without a presolve.
+  }
   std::vector<double> x0 =
       options.initial_state.empty() ? info.initial_state : options.initial_state;
   if (guess) {

@@ -28,6 +28,9 @@ std::vector<Interval> shooting_bounds(const Problem& problem) {
   };
   switch (s.control) {
     case ControlKind::None:
+      if (!problem.is_static())
+        throw Error("problem '" + problem.id() + "' has no swarm parameterization of its controls",
+                    "set info().shooting.control, or solve it by collocation (--method gpm)");
       for (const auto& pb : info.parameter_bounds) b.push_back(need(pb, "parameters", problem));
       break;
     case ControlKind::BSpline:

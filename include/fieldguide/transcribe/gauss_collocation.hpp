@@ -37,6 +37,14 @@ struct CollocationOptions {
   /// the solution (a spurious optimum of the discretization).
   bool verify = true;
   double verify_tolerance = 1e-2;  ///< max |x_sim(t_f) − x_nlp(t_f)| / (1 + |x|)
+  /// Without a guess, a mesh with more than `presolve_above` nodes in a
+  /// segment is first solved from the naive start with `presolve_nodes` per
+  /// segment, and that solution starts the fine mesh (a naive start on a
+  /// high-degree mesh can land in a worse local optimum: the arm at 120
+  /// nodes). Falls back to the naive start when the coarse solve fails;
+  /// presolve_nodes = 0 disables it.
+  int presolve_nodes = 20;
+  int presolve_above = 60;
   void validate(const Problem& problem) const;
 };
 
@@ -57,6 +65,9 @@ struct CollocationSolution {
   double verified_objective = 0.0;
   bool verified = false;
   double wall_seconds = 0.0;
+  /// > 0: the fine mesh started from a converged solve with this many nodes
+  /// per segment (see CollocationOptions::presolve_nodes); wall_seconds includes it.
+  int presolved_nodes = 0;
   bool ok() const { return nlp.ok(); }
 };
 
