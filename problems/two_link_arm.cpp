@@ -32,8 +32,11 @@ struct TwoLinkArm {
     s.inertia = fieldguide::InertiaKind::Random;
     s.penalty_stages = std::array<double, 4>{100, 200, 400, 800};
     s.max_switches = 3;
+    // Not given by the seed [A]. Switches anywhere in the flight (Table 3.9
+    // switches u2 at 0.945); t_f from 2: below it the arm hardly moves, and a
+    // swarm searching t_f from 1 collapses onto that cheap, infeasible corner.
     s.time_search = {2.0, 4.0};
-    s.switch_search = {0.0, 4.0};  // Table 3.9 switches u2 at 0.945
+    s.switch_search = {0.0, 4.0};
     // Table 3.9 ordered [| s_val1, n_s1, s_val2, n_s2 | u1 t_sw1..3, u2 t_sw1..3, t_f];
     // unused switching times stored as 0.
     s.published_decision = {0.08749, -0.9684, 0.1145, 0.6152, 1.490, 0.0,
@@ -42,7 +45,7 @@ struct TwoLinkArm {
     i.references = {{"tf_pso", 2.993, "Table 3.10"},        {"tf_snopt", 2.982, "Table 3.10"},
                     {"psi1_pso", 0.002697, "Table 3.10"},   {"psi2_pso", 0.0009684, "Table 3.10"},
                     {"psi3_pso", 0.00002178, "Table 3.10"}, {"psi4_pso", 0.0006451, "Table 3.10"}};
-    i.notes = {"search bounds for switching times and t_f are not given (chosen here)"};
+    i.notes = {"search bounds for switching times and t_f are not given: [0, 4] and [2, 4] chosen"};
     return i;
   }
 
