@@ -33,6 +33,9 @@ struct OpenLoopSpec {
   Picture picture = Picture::Polar;
   bool collocate = true;  ///< false: swarm only (collocation is known not to converge)
   std::vector<std::string> notes;
+  /// With collocate = false: an equivalent form for collocation (naive start),
+  /// re-flown through the swarm's problem with its own controls.
+  seed::Variants truth_variants = {};
 };
 
 std::string fmt(const char* f, double v) {
@@ -185,6 +188,10 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   const int runs = c.full ? 10 : 1;
   const bool collocate = s.collocate;
   e.command = collocate ? command_for(s, runs) : "fieldguide solve " + s.problem + " --method pso";
+  if (!collocate && !s.truth_variants.empty()) {
+    e.command += "; fieldguide solve " + s.problem + " --method gpm";
+    for (const auto& [k, v] : s.truth_variants) e.command += " --variant " + k + "=" + v;
+  }
 
   GuessFreeOptions g;
   g.swarm = swarm_solve_defaults(problem);
@@ -270,6 +277,30 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
           number_row("J, indirect shooting", seed_value(problem, s.j_truth), scale * ind.objective,
                      std::string(to_string(ind.root.status)) + ", max |F| " +
                          fmt("%.2g", ind.root.residual_norm) + "; independent of collocation"));
+    }
+  } else if (!s.truth_variants.empty()) {
+    seed::Variants tv = s.variants;
+    tv.insert(s.truth_variants.begin(), s.truth_variants.end());
+    const Problem form = seed::make_seed_problem(s.problem, tv);
+    const CollocationSolution b = solve_gauss_collocation(form, std::nullopt, {});
+    std::string how = "IPOPT " + std::string(to_string(b.nlp.status)) + " from the naive start";
+    for (const auto& [k, v] : s.truth_variants) how += ", " + k + "=" + v;
+    t.rows.push_back(
+        number_row(s.j_truth_label, seed_value(problem, s.j_truth), scale * b.objective, how));
+    if (b.ok()) {
+      // Independent check: its controls flown through the problem as printed.
+      const int nu = problem.sizes().controls;
+      Trajectory ctrl(info.state_names, info.control_names);
+      for (std::size_t i = 0; i < b.trajectory.size(); ++i)
+        ctrl.append(b.trajectory.phase(i), b.trajectory.time(i), b.trajectory.state(i),
+                    b.trajectory.control(i).first(nu));
+      const SimulationResult r = simulate(problem, control_from_trajectory(ctrl), b.phase_end,
+                                          info.initial_state, b.parameters, {});
+      t.rows.push_back(number_row("J, those controls flown through the printed law", NAN,
+                                  scale * r.objective,
+                                  r.ok() ? "max |Psi| " + fmt("%.2g", max_abs_of(r.terminal)) +
+                                               " (controls linear between the nodes)"
+                                         : r.message));
     }
   } else {
     e.notes.push_back("no collocation here: it does not converge on this reading (see below)");
@@ -426,8 +457,10 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    Picture::ThreeD,
                    false,
                    {"the printed lift law has a kink at 12 deg where the optimum sits; "
-                    "collocation does not converge on it (docs/benchmarks.md), so the "
-                    "quadratic reading is the next experiment"}});
+                    "collocation does not converge on it as written, but does on its epigraph "
+                    "(c_l a third control bounded by both lines: exact where a bound is "
+                    "active, docs/benchmarks.md); the quadratic reading is the next experiment"},
+                   {{"lift-form", "epigraph"}}});
   specs.push_back({"3.4q",
                    "b727-climb",
                    "B-727 climbing turn, quadratic lift (Bryson's code)",
