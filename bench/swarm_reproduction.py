@@ -76,8 +76,9 @@ def main():
             ap.error(f"unknown config '{c}'")
     rows, summary = [], []
     print("| problem | config | seed J | best J | median J | worst J | best max|Psi| | best t_f |"
-          " structure of best | runs with seed's structure | mean wall s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          " structure of best | runs with seed's structure | best F(n_iter) | lowest F(n_iter) |"
+          " mean wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for case in CASES:
         if a.only and case[0] not in a.only.split(","):
             continue
@@ -97,10 +98,15 @@ def main():
             structures = [r["structure"].get("text", "") for r in results]
             match = sum(1 for s in structures if s == best["structure"].get("text", ""))
             wall = statistics.mean(r["wall_seconds"] for r in results)
+            # The penalized fitness with the last iteration's weight: what the
+            # swarm itself minimizes (compare with `fieldguide replay`'s F for
+            # the seed's printed decision).
+            fit = [r.get("fitness_last_iteration", float("nan")) for r in results]
             name = case[0] + (" (" + ",".join(case[1]) + ")" if case[1] else "")
             print(f"| {name} | {cfg} | {case[2]:.6g} | {J[0]:.6g} | {J[len(J) // 2]:.6g} | "
                   f"{J[-1]:.6g} | {viol:.2e} | {best['final_time']:.6g} | "
-                  f"{best['structure'].get('text', '')} | {match}/{len(J)} same as best | {wall:.2f} |")
+                  f"{best['structure'].get('text', '')} | {match}/{len(J)} same as best | "
+                  f"{fit[0]:.6g} | {min(fit):.6g} | {wall:.2f} |")
             sys.stdout.flush()
             summary.append({"problem": case[0], "variants": case[1], "config": cfg,
                             "seed_objective": case[2], "seed_final_time": case[3],

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "fieldguide/transcribe/shooting.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
@@ -35,8 +36,8 @@ void add_replay_command(CLI::App& app, Action& action) {
           if (!e.make().info().shooting.published_decision.empty()) ids.push_back(e.id);
       nlohmann::json runs = nlohmann::json::array();
       char line[512];
-      std::snprintf(line, sizeof line, "%-20s %-12s %14s %14s %10s %10s  %s\n", "problem",
-                    "quantity", "seed", "ours", "rel.diff", "max|Psi|", "structure");
+      std::snprintf(line, sizeof line, "%-20s %-12s %14s %14s %10s %10s %12s  %s\n", "problem",
+                    "quantity", "seed", "ours", "rel.diff", "max|Psi|", "F(n_iter)", "structure");
       out << line;
       for (const auto& id : ids) {
         const Problem problem = seed::make_seed_problem(id);
@@ -45,13 +46,21 @@ void add_replay_command(CLI::App& app, Action& action) {
         const SimulationResult& r = outcome.flight;
         nlohmann::json j = simulation_json(problem, r);
         j["structure"] = prog.structure;
+        // The penalized fitness (Eq. 2.50) this decision has at the seed's last
+        // swarm iteration: what the swarm compared it with.
+        const ShootingDefaults& sd = problem.info().shooting;
+        const double fitness = sd.iterations > 0
+                                   ? shooting_fitness(problem, sd.published_decision, sd.iterations,
+                                                      shooting_defaults(problem))
+                                   : NAN;
+        j["fitness_last_iteration"] = fitness;
         for (const ReplayCheck& c : replay_checks()) {
           if (id != c.id) continue;
           const double seed_value = problem.info().reference(c.reference).value_or(NAN);
           const double ours = r.ok() ? c.ours(r) : NAN;
           const double rel = std::abs(ours - seed_value) / std::abs(seed_value);
-          std::snprintf(line, sizeof line, "%-20s %-12s %14.6g %14.6g %10.2e %10.2e  %s\n",
-                        id.c_str(), c.what, seed_value, ours, rel, max_abs(r.terminal),
+          std::snprintf(line, sizeof line, "%-20s %-12s %14.6g %14.6g %10.2e %10.2e %12.6g  %s\n",
+                        id.c_str(), c.what, seed_value, ours, rel, max_abs(r.terminal), fitness,
                         prog.structure.c_str());
           out << line;
           j["check"] = {{"quantity", c.what},
