@@ -28,6 +28,9 @@ struct OrbitTransfer {
     i.state_names = {"r", "u", "v"};
     i.control_names = {"alpha"};
     i.terminal_names = {"r - r_f", "u", "v - sqrt(mu/r)"};
+    // The radial speed climbs from 0 and returns to 0 at t_f, falling: a
+    // transversal crossing (r only touches r_f, it does not cross it).
+    i.terminal_event = {1, -1};
     // The thrust turns from outward (≈ 25°) through inward to ≈ 310°: bounds
     // [0, 2π] keep that one smooth arc (with ±π it would jump by 2π, which
     // neither a collocation polynomial nor a kriging model can follow).
@@ -43,6 +46,9 @@ struct OrbitTransfer {
     i.field.box_names = {"r0"};
     i.field.method = "indirect";
     i.field.nodes_per_extremal = 52;
+    // Extremals from 20 % past the box [A]: 300 random flights in the box
+    // within |Ψ| ≤ 1e-3: 187 against 143 from the box alone.
+    i.field.margin = 0.2;
     i.kriging.regression = 2;
     i.kriging.correlation = "linear";
     i.kriging.inputs = {"r", "u", "v", "t"};
