@@ -120,6 +120,23 @@ TEST(SwarmSolve, MultiburnTransferChoosesThreeBurns) {
   EXPECT_LT(s.objective, 1.15 * 0.395494);
 }
 
+TEST(SwarmSolve, SolarSailLandsNearTheCollocationOptimum) {
+  // Collocation's optimum is r(t_f) = 1.523784 (40 nodes; seed GPM 1.525).
+  // The swarm is a start for collocation, not the optimum: a 100-particle
+  // swarm meets the constraints and lands within 15 % (seed's best of 10 at
+  // 200 × 50: 17 %, docs/benchmarks.md).
+  const Problem p = seed::make_solar_sail();
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.swarm_size = 100;
+  o.swarm.velocity_limit = 0.2;
+  o.swarm.threads = 2;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  EXPECT_EQ(s.status, "converged");
+  EXPECT_LT(max_abs(s.terminal_residual), 2e-3);
+  EXPECT_LT(-s.objective, 1.523784 + 2e-3);  // no shooting answer beats the optimum
+  EXPECT_GT(-s.objective, 0.85 * 1.523784);
+}
+
 TEST(SwarmSolve, AFlightThatLeavesTheStateDomainIsAbandonedAsFailed) {
   // The B-727 declares V ≥ 0.05 and |γ| ≤ 1.5 as where its point-mass model
   // means something: a flight that leaves it fails at the crossing instead of
