@@ -46,8 +46,14 @@ struct OrbitTransfer {
     i.field.box_names = {"r0"};
     i.field.method = "indirect";
     i.field.nodes_per_extremal = 52;
-    // Extremals from 20 % past the box [A]: 300 random flights in the box
-    // within |Ψ| ≤ 1e-3: 187 against 143 from the box alone.
+    // The thrust swings by 2.9 rad in 15 % of the flight: 52 sites evenly in
+    // time leave it so coarse that an extremal's own sites, flown open loop,
+    // miss r_f by 1.3e-3 (and every law by as much). Evenly along the (t, α)
+    // curve [A]: 300 random flights all within 7.5e-5 (time: 187 of 300
+    // within 1e-3).
+    i.field.sites_by_control_arc_length = true;
+    // Extremals from 20 % past the box [A]: of 300 random flights in the box
+    // the worst misses by 7.5e-5, against 1.2e-4 from the box alone.
     i.field.margin = 0.2;
     i.kriging.regression = 2;
     i.kriging.correlation = "linear";

@@ -9,6 +9,7 @@
 
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
 #include "problems/seed_problems.hpp"
 
 using namespace fieldguide;
@@ -51,12 +52,40 @@ TEST(IndirectGuidance, OrbitTransferMeetsTable54) {
   EXPECT_EQ(law.model().sites(), 1092);  // Table 5.5: 21 × 52
   const OpenLoopReference ref(p, {});
   EXPECT_EQ(ref.method(), "indirect");
-  // Table 5.4 (the seed: |Ψ| ≤ 6.1e-4, |ΔJ| ≤ 6.5e-7).
+  // Table 5.4 (the seed: |Ψ| ≤ 6.1e-4, |ΔJ| ≤ 6.5e-7). Sites evenly along
+  // the (t, α) curve: measured |Ψ| 6.1e-5 / 2.7e-5 / 1.0e-5 / 1.3e-5 (evenly
+  // in time: up to 1.6e-3). Our flights stop on the law's t_go, so |ΔJ| is
+  // the t_go error (measured ≤ 2.3e-4), not the seed's 1e-7.
   for (double r0 : {1.0815, 1.0599, 1.0423, 1.0278}) {
     const Flight f = fly(p, law, ref, {r0, 0.0, std::sqrt(1.0 / r0)});
-    EXPECT_LT(f.psi, 2e-3) << "r0 " << r0;
-    EXPECT_LT(f.gap, 4e-3) << "r0 " << r0;
+    EXPECT_LT(f.psi, 2e-4) << "r0 " << r0;
+    EXPECT_LT(f.gap, 1e-3) << "r0 " << r0;
   }
+}
+
+TEST(IndirectGuidance, OrbitTransferSitesFollowTheThrustSwing) {
+  // An extremal's own sites, flown open loop with the control linear between
+  // them, show how well they describe it: the thrust swings by 2.9 rad in
+  // 15 % of the flight, which 52 sites evenly in time do not resolve.
+  const Problem p = seed::make_orbit_transfer();
+  auto replay_miss = [&](SiteSpacing sites) {
+    FieldOptions o;
+    o.extremals = 1;
+    o.sites = sites;
+    const ExtremalField f = generate_field(p, o);
+    const Extremal& e = f.extremals.at(0);
+    EXPECT_EQ(e.trajectory.size(), 52u);
+    const std::vector<double> end = {e.final_time};
+    const SimulationResult r =
+        simulate(p, control_from_trajectory(e.trajectory), end, e.initial_state, {}, {});
+    double miss = 0.0;
+    for (double psi : r.terminal) miss = std::max(miss, std::abs(psi));
+    return miss;
+  };
+  const double by_time = replay_miss(SiteSpacing::Time);
+  const double by_arc = replay_miss(SiteSpacing::ControlArcLength);
+  EXPECT_GT(by_time, 1e-3);          // measured 1.5e-3
+  EXPECT_LT(by_arc, 0.5 * by_time);  // measured 5.7e-4
 }
 
 TEST(IndirectGuidance, BallisticGameMeetsTable59) {

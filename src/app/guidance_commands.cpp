@@ -25,7 +25,7 @@ namespace {
 
 struct FieldArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, out, guess, method;
+  std::string id, out, guess, method, sites = "problem";
   int extremals = 0, nodes = 0, sweeps = 0, threads = 1;
   double margin = -1.0;
   std::uint64_t seed = 1;
@@ -107,6 +107,12 @@ void add_field_command(CLI::App& app, Action& action) {
          "Sample extremals this fraction of each side's width past the box (default:\n"
          "the problem's, 0 except hcv-no-fly's 0.2): a law is weakest at its field's edge.")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--sites", a->sites,
+                  "Where an indirect extremal's sites go: time (evenly in time), arc-length\n"
+                  "(evenly along the curve of t and the controls: more where the control turns\n"
+                  "fast), or problem (the problem's choice: arc-length for orbit-transfer) [A].")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"problem", "arc-length", "time"}));
   cmd->add_option("--guess", a->guess,
                   "Trajectory CSV to start the nominal solve from (e.g. a 'solve --method\n"
                   "pso+gpm' --csv); default: collocation's naive start.");
@@ -136,6 +142,8 @@ void add_field_command(CLI::App& app, Action& action) {
       o.seed = a->seed;
       o.exchange_sweeps = a->sweeps;
       if (a->margin >= 0) o.margin = a->margin;
+      if (a->sites == "time") o.sites = SiteSpacing::Time;
+      if (a->sites == "arc-length") o.sites = SiteSpacing::ControlArcLength;
       if (a->nodes) o.collocation.nodes = {a->nodes};
       o.path = a->out;
       const auto bar =

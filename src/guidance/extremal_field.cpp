@@ -94,6 +94,12 @@ double box_margin(const Problem& p, const FieldOptions& o) {
   return o.margin < 0 ? p.info().field.margin : o.margin;
 }
 
+SiteSpacing site_spacing(const Problem& p, const FieldOptions& o) {
+  if (o.sites) return *o.sites;
+  return p.info().field.sites_by_control_arc_length ? SiteSpacing::ControlArcLength
+                                                    : SiteSpacing::Time;
+}
+
 nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   nlohmann::json h = {{"format", "fieldguide-field"},
                       {"version", 1},
@@ -107,7 +113,50 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
                       {"control_names", p.info().control_names}};
   // Only when used, so files of the seed's box keep their header.
   if (const double margin = box_margin(p, o); margin > 0) h["margin"] = margin;
+  if (field_method(p, o) != "gpm" && site_spacing(p, o) == SiteSpacing::ControlArcLength)
+    h["sites"] = "control-arc-length";
   return h;
+}
+
+// `n` samples of a densely sampled extremal, evenly spaced in arc length of
+// (t / duration, u_k / range_k), always keeping both ends.
+Trajectory resample_by_control_arc_length(const Trajectory& dense, int n) {
+  const std::size_t m = dense.size();
+  if (m <= static_cast<std::size_t>(n) || n < 2) return dense;
+  const int nu = dense.num_controls();
+  std::vector<double> range(nu, 0.0);
+  for (int k = 0; k < nu; ++k) {
+    double lo = kInf, hi = -kInf;
+    for (std::size_t i = 0; i < m; ++i) {
+      lo = std::min(lo, dense.control(i)[k]);
+      hi = std::max(hi, dense.control(i)[k]);
+    }
+    range[k] = hi - lo;
+  }
+  const double span = dense.final_time() - dense.initial_time();
+  std::vector<double> s(m, 0.0);
+  for (std::size_t i = 1; i < m; ++i) {
+    double d2 = span > 0 ? std::pow((dense.time(i) - dense.time(i - 1)) / span, 2) : 0.0;
+    for (int k = 0; k < nu; ++k)
+      if (range[k] > 1e-12)
+        d2 += std::pow((dense.control(i)[k] - dense.control(i - 1)[k]) / range[k], 2);
+    s[i] = s[i - 1] + std::sqrt(d2);
+  }
+  Trajectory out(dense.state_names(), dense.control_names(), dense.has_costates());
+  std::size_t last = 0;
+  out.append(dense.phase(0), dense.time(0), dense.state(0), dense.control(0), dense.costate(0));
+  for (int j = 1; j < n; ++j) {
+    const double target = s.back() * j / (n - 1);
+    std::size_t i = std::lower_bound(s.begin() + last + 1, s.end(), target) - s.begin();
+    if (i >= m) i = m - 1;
+    if (i > last + 1 && target - s[i - 1] < s[i] - target) --i;
+    // Leave room for the samples still to come, and end on the last one.
+    i = std::min(i, m - static_cast<std::size_t>(n - j));
+    if (j == n - 1) i = m - 1;
+    out.append(dense.phase(i), dense.time(i), dense.state(i), dense.control(i), dense.costate(i));
+    last = i;
+  }
+  return out;
 }
 
 // Appends one line and flushes it to the disk before returning.
@@ -449,6 +498,10 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   } else {
     if (problem.info().field.nodes_per_extremal > 1 && iopt.output_points == 0)
       iopt.output_points = problem.info().field.nodes_per_extremal;
+    // Arc-length sites are picked from a trajectory sampled 8 times as densely.
+    const int sites = iopt.output_points > 0 ? iopt.output_points : 201;
+    const bool by_arc = site_spacing(problem, options) == SiteSpacing::ControlArcLength;
+    if (by_arc) iopt.output_points = 8 * sites;
     const IndirectSolution s =
         solve_indirect(problem, starting_guess(problem, copt, options.nominal_guess), iopt);
     if (!s.ok())
@@ -457,8 +510,9 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
           "give the problem a shooting guess (info().indirect) or use --method gpm");
     nominal_unknowns = last_unknowns = s.as_guess();
     // One start; true when it converged (then e holds the extremal).
-    shoot = [&problem, iopt](Extremal& e, const IndirectGuess& guess, const char* name,
-                             std::optional<IndirectGuess>* unknowns) {
+    shoot = [&problem, iopt, by_arc, sites](Extremal& e, const IndirectGuess& guess,
+                                            const char* name,
+                                            std::optional<IndirectGuess>* unknowns) {
       IndirectOptions o = iopt;
       o.initial_state = e.initial_state;
       const IndirectSolution r = solve_indirect(problem, guess, o);
@@ -468,7 +522,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       e.ok = true;
       e.objective = r.objective;
       e.final_time = r.final_time;
-      e.trajectory = r.trajectory;
+      e.trajectory = by_arc ? resample_by_control_arc_length(r.trajectory, sites) : r.trajectory;
       if (unknowns) *unknowns = r.as_guess();
       return true;
     };
