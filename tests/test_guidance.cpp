@@ -8,6 +8,8 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
 #include "problems/seed_problems.hpp"
 
 using namespace fieldguide;
@@ -144,4 +146,37 @@ TEST(Guidance, LawFileRoundTripsAndIsValidated) {
   EXPECT_EQ(g1, g2);
   EXPECT_THROW(FeedbackLaw::from_json(p.problem, text.substr(0, 100), "t.json"), Error);
   EXPECT_THROW(FeedbackLaw::from_json(seed::make_two_link_arm(), text, "law.json"), Error);
+}
+
+TEST(Field, CollocationSitesAlongTheControlCurveDescribeTheExtremalBetter) {
+  // Flown open loop with the control linear between its sites, an extremal
+  // shows how well its sites describe it. Sites evenly along the (t, u)
+  // curve, taken from the flown control polynomial, against the LG nodes
+  // themselves (§5.2, 30 sites each; measured 3.1e-4 / 4.8e-4 against
+  // 6.4e-4 / 9.1e-4).
+  const Problem p = seed::make_orbit_insertion();
+  auto misses = [&](SiteSpacing sites) {
+    FieldOptions o;
+    o.extremals = 2;
+    o.sites = sites;
+    const ExtremalField f = generate_field(p, o);
+    std::vector<double> m;
+    for (const Extremal& e : f.extremals) {
+      EXPECT_TRUE(e.ok) << e.status;
+      EXPECT_EQ(e.trajectory.size(), 30u);
+      EXPECT_TRUE(e.trajectory.has_costates());
+      const std::vector<double> end = {e.final_time};
+      const SimulationResult r =
+          simulate(p, control_from_trajectory(e.trajectory), end, e.initial_state, {}, {});
+      double miss = 0.0;
+      for (double psi : r.terminal) miss = std::max(miss, std::abs(psi));
+      m.push_back(miss);
+    }
+    return m;
+  };
+  const std::vector<double> nodes = misses(SiteSpacing::Time);
+  const std::vector<double> arc = misses(SiteSpacing::ControlArcLength);
+  ASSERT_EQ(nodes.size(), 2u);
+  ASSERT_EQ(arc.size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_LT(arc[i], 0.7 * nodes[i]) << "extremal " << i;
 }

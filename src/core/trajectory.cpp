@@ -67,6 +67,11 @@ std::vector<double> Trajectory::control_at(double t) const {
   return interpolate(u_, num_controls(), t);
 }
 
+std::vector<double> Trajectory::costate_at(double t) const {
+  if (!with_costates_) return {};
+  return interpolate(lambda_, num_states(), t);
+}
+
 std::vector<double> Trajectory::phase_boundaries() const {
   std::vector<double> b;
   for (std::size_t i = 1; i < t_.size(); ++i)

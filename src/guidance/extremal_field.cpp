@@ -113,8 +113,7 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
                       {"control_names", p.info().control_names}};
   // Only when used, so files of the seed's box keep their header.
   if (const double margin = box_margin(p, o); margin > 0) h["margin"] = margin;
-  if (field_method(p, o) != "gpm" && site_spacing(p, o) == SiteSpacing::ControlArcLength)
-    h["sites"] = "control-arc-length";
+  if (site_spacing(p, o) == SiteSpacing::ControlArcLength) h["sites"] = "control-arc-length";
   return h;
 }
 
@@ -456,8 +455,9 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
                   "start it from a guide trajectory: --guess from 'fieldguide solve " +
                       problem.id() + " --method pso+gpm --csv FILE', or give more nodes");
     // One start; true when it converged and re-flew (then e holds the extremal).
-    try_start = [&problem, copt](Extremal& e, const char* name,
-                                 const std::optional<Trajectory>& guess) {
+    const bool by_arc = site_spacing(problem, options) == SiteSpacing::ControlArcLength;
+    try_start = [&problem, copt, by_arc](Extremal& e, const char* name,
+                                         const std::optional<Trajectory>& guess) {
       CollocationOptions o = copt;
       o.initial_state = e.initial_state;
       const CollocationSolution s = solve_gauss_collocation(problem, guess, o);
@@ -468,6 +468,27 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       e.objective = s.objective;
       e.final_time = s.phase_end.back();
       e.trajectory = s.trajectory;
+      if (by_arc && s.control_law) {
+        // The control polynomial flown through the dynamics, sampled 8 times
+        // as densely as the nodes, then as many sites evenly along its curve:
+        // a flown trajectory, consistent between sites, not the node values.
+        SimulationOptions so;
+        so.ode = {1e-10, 1e-12};
+        so.output_step = (e.final_time - problem.info().initial_time) /
+                         (8.0 * static_cast<double>(s.trajectory.size()));
+        const SimulationResult r =
+            simulate(problem, s.control_law, s.phase_end, e.initial_state, s.parameters, so);
+        if (r.ok()) {
+          const Trajectory sites =
+              resample_by_control_arc_length(r.trajectory, static_cast<int>(s.trajectory.size()));
+          // Costates interpolated from the nodes' estimates (the file keeps them).
+          Trajectory with(sites.state_names(), sites.control_names(), true);
+          for (std::size_t i = 0; i < sites.size(); ++i)
+            with.append(sites.phase(i), sites.time(i), sites.state(i), sites.control(i),
+                        s.trajectory.costate_at(sites.time(i)));
+          e.trajectory = std::move(with);
+        }
+      }
       return true;
     };
     // The nominal first: continuation from neighbour to neighbour drifts into

@@ -719,6 +719,7 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
           u[c] = std::clamp(u[c], pc->bounds[c].lower, pc->bounds[c].upper);
       }
     };
+    sol.control_law = law;
     SimulationOptions so;
     so.ode = {1e-10, 1e-12};
     so.record = false;

@@ -47,6 +47,8 @@ class Trajectory {
   std::vector<double> state_at(double t) const;
   /// The same for the controls.
   std::vector<double> control_at(double t) const;
+  /// The same for the costates (empty without them).
+  std::vector<double> costate_at(double t) const;
   /// Times at which the phase changes.
   std::vector<double> phase_boundaries() const;
 

@@ -14,6 +14,7 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/core/trajectory.hpp"
 #include "fieldguide/optimize/nlp.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide {
 
@@ -68,6 +69,9 @@ struct CollocationSolution {
   /// > 0: the fine mesh started from a converged solve with this many nodes
   /// per segment (see CollocationOptions::presolve_nodes); wall_seconds includes it.
   int presolved_nodes = 0;
+  /// The control polynomial of each segment, saturated at the control bounds
+  /// (what the re-flight check flies); empty when verify was off.
+  ControlLaw control_law;
   bool ok() const { return nlp.ok(); }
 };
 
