@@ -107,10 +107,12 @@ void add_field_command(CLI::App& app, Action& action) {
          "Sample extremals this fraction of each side's width past the box (default:\n"
          "the problem's, 0 except hcv-no-fly's 0.2): a law is weakest at its field's edge.")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--sites", a->sites,
-                  "Where an indirect extremal's sites go: time (evenly in time), arc-length\n"
-                  "(evenly along the curve of t and the controls: more where the control turns\n"
-                  "fast), or problem (the problem's choice: arc-length for orbit-transfer) [A].")
+  cmd->add_option(
+         "--sites", a->sites,
+         "Where an extremal's sites go: time (shooting: evenly in time; collocation:\n"
+         "its LG nodes), arc-length (evenly along the curve of t and the controls, more\n"
+         "where the control turns fast; collocation: along its flown control\n"
+         "polynomial), or problem (the problem's choice: arc-length for orbit-transfer) [A].")
       ->capture_default_str()
       ->check(CLI::IsMember({"problem", "arc-length", "time"}));
   cmd->add_option("--guess", a->guess,

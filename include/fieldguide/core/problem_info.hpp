@@ -82,8 +82,8 @@ struct FieldDefaults {
   std::vector<std::string> box_names;  ///< names of the sampled variables
   std::string method;  ///< how the seed generated the extremals ("gpm", "indirect", ...)
   int nodes_per_extremal = 0;
-  /// Indirect extremals: place the sites evenly in arc length of the
-  /// (t, control) curve instead of evenly in time [A] (FieldOptions::sites).
+  /// Place each extremal's sites evenly in arc length of the (t, control)
+  /// curve instead of evenly in time or at the LG nodes [A] (FieldOptions::sites).
   bool sites_by_control_arc_length = false;
   /// Extremals are sampled this fraction of each side's width past the box
   /// (0: the box itself); the law is flown inside the box.

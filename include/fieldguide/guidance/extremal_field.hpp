@@ -33,9 +33,11 @@ struct Extremal {
   Trajectory trajectory;  ///< nodes with costates
 };
 
-/// Where an indirect extremal's observation sites go [A] (the seed gives
-/// only their number): evenly in time, or evenly in arc length of the curve
-/// (t/t_f, u_k/range_k), which moves sites to where the control turns fast.
+/// Where an extremal's observation sites go [A] (the seed gives only their
+/// number): evenly in time (collocation: the LG nodes), or evenly in arc
+/// length of the curve (t/t_f, u_k/range_k), which moves sites to where the
+/// control turns fast (collocation: taken from its control polynomial flown
+/// through the dynamics, costates interpolated from the nodes).
 /// §5.3's thrust swings by 2.9 rad in 15 % of the flight: evenly in time, the
 /// extremal's own sites flown open loop miss r_f by 1.3e-3.
 enum class SiteSpacing { Time, ControlArcLength };
@@ -61,8 +63,7 @@ struct FieldOptions {
   /// Shooting settings for "indirect"; output_points defaults to
   /// info().field.nodes_per_extremal (the seed's sites per extremal).
   IndirectOptions indirect;
-  /// Indirect extremals only; empty: the problem's
-  /// info().field.sites_by_control_arc_length.
+  /// Empty: the problem's info().field.sites_by_control_arc_length.
   std::optional<SiteSpacing> sites;
   /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
   /// collocation's naive start. Problems with several local optima need one.
