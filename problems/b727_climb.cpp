@@ -14,6 +14,9 @@ constexpr double kThrustAngle = 2.0 * kPi / 180.0;  // ε: thrust axis vs zero-l
 constexpr double kAlphaBreak = 12.0 * kPi / 180.0;  // lift curve break
 constexpr double kFinalTime = 2.4;
 
+// Lift coefficient below the break (Eq. 3.28) and the slope it loses above it (3.29).
+constexpr double kCl0 = 0.1667, kClAlpha = 6.231, kClStall = 21.65;
+
 // Eqs. (3.21)–(3.28) for a given lift coefficient (forces in units of W).
 template <typename T>
 void point_mass(std::span<const T> x, const T &alpha, const T &sigma, const T &cl,
@@ -85,16 +88,16 @@ struct B727Climb {
                 std::span<T> dx) const {
     using namespace fieldguide::math;
     const T &alpha = u[0];
-    T cl = 0.1667 + 6.231 * alpha;
+    T cl = kCl0 + kClAlpha * alpha;
     if (lift == LiftLaw::Linear && smoothing > 0) {
       // softplus: ε log(1 + e^{(α − 12°)/ε}) → max(0, α − 12°) as ε → 0, C∞ for
       // Newton-type solvers (continuation in ε recovers the kinked optimum).
       const T z = (alpha - kAlphaBreak) / smoothing;
       const T excess = smoothing * (z > 0.0 ? z + log(1.0 + exp(-z)) : log(1.0 + exp(z)));
-      cl = cl - 21.65 * excess;
+      cl = cl - kClStall * excess;
     } else if (alpha > kAlphaBreak) {
       const T excess = alpha - kAlphaBreak;
-      cl = cl - 21.65 * (lift == LiftLaw::Linear ? excess : excess * excess);
+      cl = cl - kClStall * (lift == LiftLaw::Linear ? excess : excess * excess);
     }
     point_mass(x, alpha, u[1], cl, dx);
   }
@@ -138,9 +141,9 @@ struct B727ClimbEpigraph : B727Climb {
   template <typename T>
   void path(int, const T &, std::span<const T>, std::span<const T> u, std::span<const T>,
             std::span<T> c) const {
-    const T below = 0.1667 + 6.231 * u[0];
+    const T below = kCl0 + kClAlpha * u[0];
     c[0] = u[2] - below;
-    c[1] = u[2] - (below - 21.65 * (u[0] - kAlphaBreak));
+    c[1] = u[2] - (below - kClStall * (u[0] - kAlphaBreak));
   }
 };
 }  // namespace

@@ -138,7 +138,7 @@ TEST(GaussCollocation, B727PrintedLinearLiftSolvedExactlyAsItsEpigraph) {
   // IPOPT stalls on it as written. Its epigraph (c_L a control, c_L ≤ both
   // lines) is smooth and exact where a bound is active. Independent checks:
   // the bound is active at every node, and α, σ flown through the printed
-  // (kinked) law reach the same altitude. 20 to 80 nodes agree to 6e-6.
+  // (kinked) law reach the same altitude. 20 to 80 nodes agree to 7e-6.
   const Problem epi = seed::make_b727_climb({.form = seed::LiftForm::Epigraph});
   const CollocationSolution s = solve_gauss_collocation(epi, std::nullopt, {});  // 40 nodes
   ASSERT_TRUE(s.ok()) << s.nlp.message;

@@ -8,11 +8,12 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
-#include "fieldguide/guidance/extremal_field.hpp"
-#include "fieldguide/transcribe/simulate.hpp"
 #include "problems/seed_problems.hpp"
+#include "test_support.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::flown_sites_miss;
+using fieldguide::testing::max_abs;
 namespace fs = std::filesystem;
 
 namespace {
@@ -30,12 +31,6 @@ struct Pipeline {
 const Pipeline& pipeline() {
   static const Pipeline p;
   return p;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
 }
 
 }  // namespace
@@ -165,12 +160,7 @@ TEST(Field, CollocationSitesAlongTheControlCurveDescribeTheExtremalBetter) {
       EXPECT_TRUE(e.ok) << e.status;
       EXPECT_EQ(e.trajectory.size(), 30u);
       EXPECT_TRUE(e.trajectory.has_costates());
-      const std::vector<double> end = {e.final_time};
-      const SimulationResult r =
-          simulate(p, control_from_trajectory(e.trajectory), end, e.initial_state, {}, {});
-      double miss = 0.0;
-      for (double psi : r.terminal) miss = std::max(miss, std::abs(psi));
-      m.push_back(miss);
+      m.push_back(flown_sites_miss(p, e));
     }
     return m;
   };

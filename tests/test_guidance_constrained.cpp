@@ -17,8 +17,10 @@
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
+#include "test_support.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::max_abs;
 namespace fs = std::filesystem;
 
 namespace {
@@ -40,12 +42,6 @@ double latitude_at(const Trajectory& t, double x) {
       return t.state(i)[1] + (x - a) / (b - a) * (t.state(i + 1)[1] - t.state(i)[1]);
   }
   return NAN;
-}
-
-double max_abs(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
 }
 
 struct Hcv {

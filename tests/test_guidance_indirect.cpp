@@ -9,18 +9,14 @@
 
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
-#include "fieldguide/transcribe/simulate.hpp"
 #include "problems/seed_problems.hpp"
+#include "test_support.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::flown_sites_miss;
+using fieldguide::testing::max_abs;
 
 namespace {
-
-double max_abs(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
 
 struct Flight {
   double psi, gap;
@@ -75,12 +71,7 @@ TEST(IndirectGuidance, OrbitTransferSitesFollowTheThrustSwing) {
     const ExtremalField f = generate_field(p, o);
     const Extremal& e = f.extremals.at(0);
     EXPECT_EQ(e.trajectory.size(), 52u);
-    const std::vector<double> end = {e.final_time};
-    const SimulationResult r =
-        simulate(p, control_from_trajectory(e.trajectory), end, e.initial_state, {}, {});
-    double miss = 0.0;
-    for (double psi : r.terminal) miss = std::max(miss, std::abs(psi));
-    return miss;
+    return flown_sites_miss(p, e);
   };
   const double by_time = replay_miss(SiteSpacing::Time);
   const double by_arc = replay_miss(SiteSpacing::ControlArcLength);

@@ -5,8 +5,11 @@
 
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "problems/seed_problems.hpp"
+#include "simple_problems.hpp"
+#include "test_support.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::max_abs;
 
 TEST(SwarmSolve, MaxEnergyOrbitNearCalculusOfVariations) {
   // J_COV = −0.09512 (seed §3.2). The seed's N × n_iter = 200 × 50 with a
@@ -71,10 +74,14 @@ TEST(SwarmSolve, GeneHistoryNamesEveryCategoricalGene) {
 }
 
 namespace {
-double max_abs(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
+// A reduced swarm with the tighter velocity clamp of docs/benchmarks.md's "tuned" rows.
+SwarmSolveOptions tuned_swarm(const Problem& p, int size, std::uint64_t seed) {
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.swarm_size = size;
+  o.swarm.velocity_limit = 0.2;
+  o.swarm.seed = seed;
+  o.swarm.threads = 2;
+  return o;
 }
 }  // namespace
 
@@ -84,12 +91,7 @@ TEST(SwarmSolve, TwoLinkArmChoosesTheSeedsSwitchingStructure) {
   // 2.982). A 200-particle swarm with a tighter velocity clamp finds the
   // structure from bounds alone (at this seed; 10 seeds: docs/benchmarks.md).
   const Problem p = seed::make_two_link_arm();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
-  o.swarm.swarm_size = 200;
-  o.swarm.velocity_limit = 0.2;
-  o.swarm.seed = 4;
-  o.swarm.threads = 2;
-  const SwarmSolution s = solve_by_swarm(p, o);
+  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(p, 200, 4));
   EXPECT_EQ(s.status, "converged");
   ASSERT_EQ(s.program.chosen.kind, ControlKind::BangBang);
   EXPECT_EQ(s.program.chosen.start_levels, (std::vector<int>{1, 1}));
@@ -107,12 +109,7 @@ TEST(SwarmSolve, MultiburnTransferChoosesThreeBurns) {
   // J = 0.395494 at t_f 19.4539 (seed 0.3955). A 50-particle swarm picks 3
   // burns too and lands within 15 % of it, feasible to the seed's tolerance.
   const Problem p = seed::make_multiburn_transfer();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
-  o.swarm.swarm_size = 50;
-  o.swarm.velocity_limit = 0.2;
-  o.swarm.seed = 4;
-  o.swarm.threads = 2;
-  const SwarmSolution s = solve_by_swarm(p, o);
+  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(p, 50, 4));
   EXPECT_EQ(s.status, "converged");
   ASSERT_EQ(s.program.chosen.kind, ControlKind::BurnCoast);
   EXPECT_EQ(s.program.structure.substr(0, 7), "3 burns");
@@ -126,11 +123,7 @@ TEST(SwarmSolve, SolarSailLandsNearTheCollocationOptimum) {
   // swarm meets the constraints and lands within 15 % (seed's best of 10 at
   // 200 × 50: 17 %, docs/benchmarks.md).
   const Problem p = seed::make_solar_sail();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
-  o.swarm.swarm_size = 100;
-  o.swarm.velocity_limit = 0.2;
-  o.swarm.threads = 2;
-  const SwarmSolution s = solve_by_swarm(p, o);
+  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(p, 100, 1));
   EXPECT_EQ(s.status, "converged");
   EXPECT_LT(max_abs(s.terminal_residual), 2e-3);
   EXPECT_LT(-s.objective, 1.523784 + 2e-3);  // no shooting answer beats the optimum
@@ -162,36 +155,20 @@ TEST(SwarmSolve, AFlightThatLeavesTheStateDomainIsAbandonedAsFailed) {
 }
 
 namespace {
-// A one-state problem whose swarm domain is given per test.
-struct DomainProblem {
-  static constexpr int kStates = 1, kControls = 1, kTerminal = 1;
+// The one-state minimum-energy problem (x(0) = 0) with a swarm domain per test.
+struct DomainProblem : fieldguide::testing::MinimumEnergy {
   std::vector<Interval> domain;
   ProblemInfo info() const {
-    ProblemInfo i;
+    ProblemInfo i = MinimumEnergy::info();
     i.id = "domain-check";
-    i.phases = {{"one", Interval::fixed(1.0), {{-1, 1}}, {}}};
-    i.initial_state = {0.0};
     i.shooting.state_domain = domain;
     return i;
-  }
-  template <typename T>
-  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> dx) const {
-    dx[0] = u[0];
-  }
-  template <typename T>
-  T mayer(const T&, std::span<const T> xf, std::span<const T>) const {
-    return xf[0];
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0];
   }
 };
 
 std::string construction_error(std::vector<Interval> domain) {
   try {
-    const Problem p{DomainProblem{std::move(domain)}};
+    const Problem p{DomainProblem{{}, std::move(domain)}};
   } catch (const Error& e) {
     return e.what();
   }

@@ -519,10 +519,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   } else {
     if (problem.info().field.nodes_per_extremal > 1 && iopt.output_points == 0)
       iopt.output_points = problem.info().field.nodes_per_extremal;
-    // Arc-length sites are picked from a trajectory sampled 8 times as densely.
     const int sites = iopt.output_points > 0 ? iopt.output_points : 201;
     const bool by_arc = site_spacing(problem, options) == SiteSpacing::ControlArcLength;
-    if (by_arc) iopt.output_points = 8 * sites;
     const IndirectSolution s =
         solve_indirect(problem, starting_guess(problem, copt, options.nominal_guess), iopt);
     if (!s.ok())
@@ -536,6 +534,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
                                             std::optional<IndirectGuess>* unknowns) {
       IndirectOptions o = iopt;
       o.initial_state = e.initial_state;
+      // Arc-length sites are picked from a trajectory sampled 8 times as densely.
+      if (by_arc) o.output_points = 8 * sites;
       const IndirectSolution r = solve_indirect(problem, guess, o);
       e.status = std::string("shooting ") + to_string(r.root.status);
       e.start = name;

@@ -1,0 +1,28 @@
+// Small helpers shared by the test files.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/transcribe/simulate.hpp"
+
+namespace fieldguide::testing {
+
+inline double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// An extremal's own sites flown open loop, the control linear between them:
+// max |Ψ| at its final time says how well the sites describe the extremal.
+inline double flown_sites_miss(const Problem& problem, const Extremal& e) {
+  const std::vector<double> end = {e.final_time};
+  const SimulationResult r =
+      simulate(problem, control_from_trajectory(e.trajectory), end, e.initial_state, {}, {});
+  return max_abs(r.terminal);
+}
+
+}  // namespace fieldguide::testing
