@@ -2,13 +2,21 @@
 // a LEO-to-LEO plane change, steered by lift coefficient and bank angle,
 // maximizing the exit speed under a stagnation-point heat-rate limit.
 // Non-dimensional form of problems.md §6: l̄ = h0 = 111.3 km, t̄ = 14.1832 s.
+#include <charconv>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "problems/seed_problems.hpp"
 
 namespace seed {
 namespace {
+
+std::string shortest_text(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
 
 constexpr double kPi = std::numbers::pi;
 // Table 6.1 (SI units).
@@ -45,6 +53,8 @@ struct Aotv {
   static constexpr int kControls = 2;
   static constexpr int kTerminal = 2;
   int num_path() const { return options.heat_rate_limit ? 1 : 0; }
+  bool has_exit_floor() const { return !std::isnan(options.exit_gamma_min); }
+  int num_terminal_inequality() const { return has_exit_floor() ? 1 : 0; }
 
   fieldguide::ProblemInfo info() const {
     fieldguide::ProblemInfo i;
@@ -55,6 +65,7 @@ struct Aotv {
     i.control_names = {"c_l", "sigma"};
     i.terminal_names = {"h - h0", "cos(phi)cos(psi) - cos(i_f)"};
     if (options.heat_rate_limit) i.path_names = {"Qdot - Qdot_max"};
+    if (has_exit_floor()) i.terminal_inequality_names = {"gamma_min - gamma"};
     i.phases = {{"aeroglide", {0.0, 150.0}, {{0.0, kClMax}, {0.0, 2.0 * kPi}}, {}}};
     i.initial_state = {1.0, 0.0, kEntrySpeed / kSpeed, kEntryGamma, 0.0, 0.0};
     auto &s = i.shooting;
@@ -81,6 +92,10 @@ struct Aotv {
     // The vehicle has left the atmosphere when it climbs back through h0
     // (Ψ1 = h − h0): `guide --end manifold` ends flights there.
     i.terminal_event = {0, +1};
+    // With an exit floor every extremal climbs through h0, and so should a
+    // flight: it ends there (the free problem's grazing exit makes t_go and
+    // the crossing both uncertain).
+    i.terminal_event.ends_flight = has_exit_floor();
     i.kriging.regression = 1;
     i.kriging.correlation = "exponential";
     i.kriging.inputs = {"h", "phi", "v", "gamma", "psi"};
@@ -106,8 +121,27 @@ struct Aotv {
     // plane change leaves only 0.0038.
     i.shooting.feasibility_tolerance = 1e-4;
     if (!options.heat_rate_limit) i.notes.push_back("heat-rate limit removed (§6a)");
+    i.variant = variant_text();
+    if (options.heat_rate_limit && options.heat_rate_max != kHeatRateLimit)
+      i.notes.push_back("[A] heat-rate limit " + shortest_text(options.heat_rate_max) +
+                        " BTU/ft^2/s instead of Table 6.2's 280: a design margin");
+    if (has_exit_floor())
+      i.notes.push_back("[A] exit flight-path angle at least " +
+                        shortest_text(options.exit_gamma_min) + " rad (not the seed's problem)");
     i.reported_objective_scale = -1.0;  // the seed reports v_s(τ_f) = −J
     return i;
+  }
+
+  /// The options that differ from the seed's problem, as make_seed_problem reads them.
+  std::string variant_text() const {
+    std::string v;
+    auto add = [&v](const std::string &kv) { v += (v.empty() ? "" : ",") + kv; };
+    if (!options.heat_rate_limit) add("heat-rate-limit=false");
+    if (options.entry == EntryMode::Absolute) add("entry=absolute");
+    if (options.heat_rate_max != kHeatRateLimit)
+      add("heat-rate-max=" + shortest_text(options.heat_rate_max));
+    if (has_exit_floor()) add("exit-gamma-min=" + shortest_text(options.exit_gamma_min));
+    return v;
   }
 
   /// Entry state for a sampled (ΔV1, ψ0), per the chosen EntryMode.
@@ -150,13 +184,18 @@ struct Aotv {
     psi[0] = xf[0] - 1.0;
     psi[1] = cos(xf[1]) * cos(xf[4]) - std::cos(kFinalInclination);
   }
+  template <typename T>
+  void terminal_inequality(const T &, std::span<const T> xf, std::span<const T>,
+                           std::span<T> g) const {
+    if (has_exit_floor()) g[0] = options.exit_gamma_min - xf[3];
+  }
   /// Stagnation-point heat rate Q̇ = 17600 √(ρ/ρ0) (v/√(μ/R⊕))^3.15 in BTU/ft²/s.
   template <typename T>
   void path(int, const T &, std::span<const T> x, std::span<const T>, std::span<const T>,
             std::span<T> c) const {
     using namespace fieldguide::math;
     if (!options.heat_rate_limit) return;
-    c[0] = 17600.0 * exp(-0.5 * kHs * x[0]) * pow(kHeatSpeed * x[2], 3.15) - kHeatRateLimit;
+    c[0] = 17600.0 * exp(-0.5 * kHs * x[0]) * pow(kHeatSpeed * x[2], 3.15) - options.heat_rate_max;
   }
 };
 

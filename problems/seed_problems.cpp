@@ -126,6 +126,15 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
         else
           bad_value(id, "entry", e, "increment, absolute");
       }
+      if (auto q = take(v, "heat-rate-max"); !q.empty()) {
+        o.heat_rate_max = number(id, "heat-rate-max", q);
+        if (!(o.heat_rate_max > 0)) bad_value(id, "heat-rate-max", q, "a positive heat rate");
+      }
+      if (auto g = take(v, "exit-gamma-min"); !g.empty()) {
+        o.exit_gamma_min = number(id, "exit-gamma-min", g);
+        if (std::abs(o.exit_gamma_min) >= 0.5)
+          bad_value(id, "exit-gamma-min", g, "an angle in radians, |angle| < 0.5");
+      }
       return make_aotv(o);
     }
     return make_seed_problem(id);
@@ -136,11 +145,40 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
   return p;
 }
 
+Variants parse_variant_text(const std::string& text) {
+  Variants v;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find(',', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string kv = text.substr(begin, end - begin);
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw fieldguide::Error("variant '" + text + "': '" + kv + "' is not KEY=VALUE",
+                              variants_help());
+    v[kv.substr(0, eq)] = kv.substr(eq + 1);
+    begin = end + 1;
+  }
+  return v;
+}
+
+Variants parse_variant_list(const std::vector<std::string>& list) {
+  Variants v;
+  for (const auto& kv : list) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw fieldguide::Error("--variant '" + kv + "' is not KEY=VALUE", variants_help());
+    v[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return v;
+}
+
 std::string variants_help() {
   return "variants: ackley dimension=D; b727-climb lift=linear|quadratic, lift-smoothing=rad, "
          "lift-form=kinked|epigraph; "
          "multiburn-transfer "
-         "exhaust-velocity=c; aotv heat-rate-limit=true|false, entry=increment|absolute";
+         "exhaust-velocity=c; aotv heat-rate-limit=true|false, entry=increment|absolute, "
+         "heat-rate-max=BTU/ft^2/s, exit-gamma-min=rad";
 }
 
 }  // namespace seed

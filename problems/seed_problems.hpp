@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -47,6 +48,15 @@ enum class EntryMode {
 struct AotvOptions {
   bool heat_rate_limit = true;  ///< false: the unconstrained problem of §6a
   EntryMode entry = EntryMode::Increment;
+  /// Lowest flight-path angle at the exit (rad), as the terminal inequality
+  /// γ_min − γ(t_f) ≤ 0; NaN (the seed's problem) leaves γ(t_f) free [A].
+  /// The free problem's optimum grazes h0, so half its extremals climb
+  /// above h0 and sink back, and a flight with a slightly low apogee never
+  /// leaves the atmosphere: a floor gives the exit a margin.
+  double exit_gamma_min = std::numeric_limits<double>::quiet_NaN();
+  /// The limit the extremals are solved under (BTU/ft²/s; Table 6.2: 280).
+  /// A lower one leaves a margin for the law's error at the heat peak.
+  double heat_rate_max = 280.0;
 };
 
 struct AckleyOptions {
@@ -93,9 +103,15 @@ fieldguide::Problem make_seed_problem(const std::string& id);
 /// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic,
 /// lift-smoothing=radians, lift-form=kinked|epigraph;
 /// multiburn-transfer exhaust-velocity=c; aotv heat-rate-limit=true|false,
-/// entry=increment|absolute. An unknown key or value throws Error naming it.
+/// entry=increment|absolute, heat-rate-max=BTU/ft²/s, exit-gamma-min=radians. An unknown key or
+/// value throws Error naming it.
 using Variants = std::map<std::string, std::string>;
 fieldguide::Problem make_seed_problem(const std::string& id, const Variants& variants);
+/// Reads "KEY=VALUE[,KEY=VALUE]" (a ProblemInfo::variant, as field and law
+/// files record it; empty: none).
+Variants parse_variant_text(const std::string& text);
+/// Reads command-line --variant values, one "KEY=VALUE" each.
+Variants parse_variant_list(const std::vector<std::string>& list);
 /// Text listing the variant keys (for --help).
 std::string variants_help();
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "fieldguide/app/cli.hpp"
@@ -340,4 +341,95 @@ TEST(ConstrainedGuidance, AotvLawMeetsTable66HeatRateAndPlaneChange) {
     EXPECT_LT(ol.final_time, 100.0);  // not the τ_f = 150 optimum of the naive start
     EXPECT_LT(std::abs(r.flight.objective - ol.objective), 3e-3) << en[0];
   }
+}
+
+TEST(ConstrainedGuidance, AotvWithExitAndHeatMarginsEveryFlightLeavesTheAtmosphere) {
+  // The free problem's optimum grazes h0 at the exit (half of its extremals
+  // climb past h0 and sink back to it), so a law a few hundred metres low at
+  // apogee never leaves the atmosphere. With an exit floor γ(t_f) ≥ 0.01 rad
+  // and extremals solved under 270 BTU/ft²/s, every flight climbs through h0
+  // and the heat peak stays under the 1.05 × 280 target. Measured (1000
+  // random starts): docs/benchmarks.md.
+  const Problem p =
+      seed::make_seed_problem("aotv", {{"exit-gamma-min", "0.01"}, {"heat-rate-max", "270"}});
+  FieldOptions fo;
+  fo.threads = 2;
+  const ExtremalField f = generate_field(p, fo);
+  ASSERT_EQ(f.failed(), 0);
+  EXPECT_EQ(f.variant, p.info().variant);
+  for (const Extremal& e : f.extremals)
+    EXPECT_GE(e.trajectory.state(e.trajectory.size() - 1)[3], 0.01 - 1e-6)
+        << "extremal " << e.index;
+  // What fit-law chooses in closed loop (measured: score 3.4e-4, against 8.4e-4
+  // for the linear correlation and ∞ for the seed's θ̂): exponential, d 1,
+  // maximum-likelihood θ.
+  FeedbackLawOptions lo;
+  lo.from_problem = false;
+  lo.kriging = law_kriging_defaults(p);
+  lo.kriging.correlation = Correlation::Exponential;
+  lo.kriging.regression = 1;
+  const FeedbackLaw law = FeedbackLaw::fit(p, f, lo);
+  // The law file records the variant and refuses the problem as stated.
+  EXPECT_THROW(FeedbackLaw::from_json(seed::make_aotv(), law.to_json(), "law"), Error);
+  EXPECT_THROW(FeedbackLaw::fit(seed::make_aotv(), f, lo), Error);
+  const FeedbackLaw back = FeedbackLaw::from_json(p, law.to_json(), "law");
+  EXPECT_EQ(back.problem_variant(), p.info().variant);
+
+  OpenLoopReference reference(p, {});
+  reference.use_field(f);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const auto& box = p.info().field.box;
+  for (int trial = 0; trial < 8; ++trial) {
+    std::vector<double> sample;
+    for (const auto& b : box) sample.push_back(b.lower + U(rng) * (b.upper - b.lower));
+    const std::vector<double> x0 = p.initial_state_from(sample);
+    const ClosedLoopResult r = fly_closed_loop(p, law, x0);  // the problem's end: at h0
+    ASSERT_TRUE(r.ok()) << r.flight.message;
+    EXPECT_EQ(r.end, FlightEnd::Manifold);
+    EXPECT_LT(std::abs(r.flight.terminal[0]), 1e-9) << trial;  // climbed through h0
+    EXPECT_LT(std::abs(r.flight.terminal[1]), 1e-3) << trial;  // the plane change
+    EXPECT_LT(r.flight.path_max[0] + 270.0, 1.05 * 280.0) << trial;
+    const OpenLoopOptimum ol = reference.solve(x0, r.flight.trajectory);
+    ASSERT_TRUE(ol.ok) << ol.status;
+    EXPECT_LT(std::abs(r.flight.objective - ol.objective), 2e-3) << trial;
+  }
+}
+
+TEST(ConstrainedGuidance, FieldVariantIsRecordedAndRebuiltByFitLawGuideAndExport) {
+  const fs::path d = fs::temp_directory_path() / "fieldguide_constrained_variant";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  auto cli = [](std::vector<std::string> args) {
+    args.insert(args.begin(), "fieldguide");
+    std::vector<const char*> argv;
+    for (auto& a : args) argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    return app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  };
+  const std::string field = (d / "f.jsonl").string(), law = (d / "l.json").string(),
+                    flights = (d / "g.json").string();
+  ASSERT_EQ(cli({"field", "aotv", "--variant", "exit-gamma-min=0.01", "--extremals", "3", "--out",
+                 field, "--quiet"}),
+            0);
+  std::ifstream in(field);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(nlohmann::json::parse(header)["variant"], "exit-gamma-min=0.01");
+  // Too few extremals to validate: the first maximum-likelihood model.
+  ASSERT_EQ(cli({"fit-law", field, "--out", law}), 0);
+  std::ifstream lin(law);
+  EXPECT_EQ(nlohmann::json::parse(lin)["variant"], "exit-gamma-min=0.01");
+  // guide rebuilds the variant from the law, so its flights end at h0.
+  cli({"guide", "aotv", "--model", law, "--json", flights, "--quiet"});
+  std::ifstream gin(flights);
+  const nlohmann::json g = nlohmann::json::parse(gin);
+  EXPECT_EQ(g["trials"][0]["end"], "manifold");
+  EXPECT_EQ(cli({"export", law, "--c", (d / "c").string()}), 0);
+  // Defaults as variants are refused: the field would not record them.
+  EXPECT_EQ(cli({"field", "aotv", "--variant", "entry=increment", "--out", (d / "x.jsonl").string(),
+                 "--quiet"}),
+            2);
+  EXPECT_FALSE(fs::exists(d / "x.jsonl"));
+  fs::remove_all(d);
 }

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <random>
 
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
@@ -110,6 +112,52 @@ TEST(IndirectGuidance, BallisticGameMeetsTable59) {
     EXPECT_LT(std::abs(r.flight.terminal[0]), 1e-9);
     EXPECT_LT(std::abs(r.flight.terminal[1]), 4e-3) << "jump at " << at;
   }
+}
+
+TEST(IndirectGuidance, BallisticGameDenserFieldPastTheBoxCapturesEveryRandomStart) {
+  // Monte Carlo at capture (x_P rising through x_E): the seed-sized field (26
+  // extremals inside the box) misses by more than 1e-3 near the box's edges
+  // (measured 965 of 1000 within); 52 extremals sampled 30 % past each side
+  // capture all 1000 (worst 8.5e-4; docs/benchmarks.md). Reduced: 150 starts
+  // (measured: 146 and 150 within 1e-3, dense worst 7.8e-4).
+  const Problem p = seed::make_ballistic_pursuit();
+  auto law_for = [&p](int extremals, double margin) {
+    FieldOptions fo;
+    fo.extremals = extremals;
+    fo.margin = margin;
+    const ExtremalField field = generate_field(p, fo);
+    EXPECT_EQ(field.failed(), 0);
+    FeedbackLawOptions o;
+    o.from_problem = false;
+    o.kriging = law_kriging_defaults(p);
+    o.kriging.correlation = Correlation::Spline;  // Table 5.10's model
+    o.kriging.regression = 0;
+    return FeedbackLaw::fit(p, field, o);
+  };
+  const FeedbackLaw seed_sized = law_for(26, 0.0), dense = law_for(52, 0.3);
+  EXPECT_EQ(dense.model().sites(), 52 * 27);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const auto& box = p.info().field.box;
+  ClosedLoopOptions o;
+  o.end = FlightEnd::Manifold;
+  int seed_sized_within = 0, dense_within = 0;
+  double dense_worst = 0.0;
+  const int trials = 150;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<double> x0;
+    for (const auto& b : box) x0.push_back(b.lower + U(rng) * (b.upper - b.lower));
+    const ClosedLoopResult a = fly_closed_loop(p, seed_sized, x0, o);
+    const ClosedLoopResult b = fly_closed_loop(p, dense, x0, o);
+    ASSERT_TRUE(b.ok()) << b.flight.message;
+    seed_sized_within += a.ok() && max_abs(a.flight.terminal) <= 1e-3;
+    dense_within += max_abs(b.flight.terminal) <= 1e-3;
+    dense_worst = std::max(dense_worst, max_abs(b.flight.terminal));
+  }
+  std::printf("within 1e-3: seed-sized %d, dense %d of %d (dense worst %.3g)\n", seed_sized_within,
+              dense_within, trials, dense_worst);
+  EXPECT_EQ(dense_within, trials) << "worst " << dense_worst;
+  EXPECT_LT(seed_sized_within, trials);  // the edges the denser field covers
 }
 
 TEST(IndirectGuidance, OrbitalGameMeetsTable511) {

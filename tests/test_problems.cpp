@@ -27,11 +27,20 @@ void expect_vec(const std::vector<double>& got, const std::vector<double>& want,
 }  // namespace
 
 TEST(SeedProblems, RegistryHasEveryProblemOnce) {
-  const std::vector<std::string> ids = {"ackley",       "ackley-constrained", "max-energy-orbit",
-                                        "solar-sail",   "b727-climb",         "multiburn-transfer",
-                                        "two-link-arm", "orbit-insertion",    "orbit-transfer",
-                                        "hcv-no-fly",   "ballistic-pursuit",  "ballistic-pursuit-semidirect",
-                                        "orbital-pursuit", "aotv"};
+  const std::vector<std::string> ids = {"ackley",
+                                        "ackley-constrained",
+                                        "max-energy-orbit",
+                                        "solar-sail",
+                                        "b727-climb",
+                                        "multiburn-transfer",
+                                        "two-link-arm",
+                                        "orbit-insertion",
+                                        "orbit-transfer",
+                                        "hcv-no-fly",
+                                        "ballistic-pursuit",
+                                        "ballistic-pursuit-semidirect",
+                                        "orbital-pursuit",
+                                        "aotv"};
   const auto entries = seed::seed_problems();
   ASSERT_EQ(entries.size(), ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -209,6 +218,37 @@ TEST(SeedProblems, AotvScaledConstantsAndHeating) {
   const Problem absolute = seed::make_aotv({true, seed::EntryMode::Absolute});
   EXPECT_NEAR(absolute.initial_state_from(nominal)[3] * 180 / pi, -0.5568, 1e-4);
   EXPECT_EQ(seed::make_aotv({false}).sizes().path, 0);
+}
+
+TEST(SeedProblems, AotvExitAndHeatMarginsAreVariantsItRecords) {
+  // As stated (Table 6.2): γ(t_f) free, 280 BTU/ft²/s, no variant text.
+  const Problem plain = seed::make_aotv();
+  EXPECT_EQ(plain.sizes().terminal_inequality, 0);
+  EXPECT_TRUE(plain.info().variant.empty());
+  EXPECT_FALSE(plain.info().terminal_event.ends_flight);
+  const Problem p = seed::make_seed_problem(
+      "aotv", seed::parse_variant_list({"exit-gamma-min=0.01", "heat-rate-max=270"}));
+  ASSERT_EQ(p.sizes().terminal_inequality, 1);
+  EXPECT_TRUE(p.info().terminal_event.ends_flight);  // every extremal climbs through h0
+  // g = γ_min − γ(t_f) ≤ 0.
+  std::vector<double> xf{1, 0, 0.95, 0.004, 0, 0}, g(1);
+  p.terminal_inequality<double>(80.0, xf, {}, g);
+  EXPECT_NEAR(g[0], 0.006, 1e-15);
+  // The limit moves by 10: the same state heats 10 closer to it.
+  std::vector<double> c0(1), c1(1), u{0.1, 0};
+  std::vector<double> deep{59.0 / 111.3, 0, 7600 / 7847.312, 0, 0, 0};
+  plain.path<double>(0, 0, deep, u, {}, c0);
+  p.path<double>(0, 0, deep, u, {}, c1);
+  EXPECT_NEAR(c1[0] - c0[0], 10.0, 1e-9);
+  // The text field and law files record rebuilds the same problem.
+  const std::string v = p.info().variant;
+  EXPECT_EQ(v, "heat-rate-max=270,exit-gamma-min=0.01");
+  const Problem again = seed::make_seed_problem("aotv", seed::parse_variant_text(v));
+  EXPECT_EQ(again.info().variant, v);
+  EXPECT_TRUE(seed::parse_variant_text("").empty());
+  EXPECT_THROW(seed::parse_variant_text("exit-gamma-min"), Error);
+  EXPECT_THROW(seed::make_seed_problem("aotv", {{"exit-gamma-min", "1.2"}}), Error);
+  EXPECT_THROW(seed::make_seed_problem("aotv", {{"heat-rate-max", "-5"}}), Error);
 }
 
 namespace {

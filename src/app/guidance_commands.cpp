@@ -26,6 +26,7 @@ namespace {
 struct FieldArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
   std::string id, out, guess, method, sites = "problem";
+  std::vector<std::string> variants;
   int extremals = 0, nodes = 0, sweeps = 0, threads = 1;
   double margin = -1.0;
   std::uint64_t seed = 1;
@@ -41,7 +42,7 @@ struct LawArgs {
 
 struct GuideArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, model, json, csv, end = "t_go", field;
+  std::string id, model, json, csv, end = "problem", field;
   std::vector<double> initial_state;
   std::vector<std::string> disturb;
   int trials = 0, nodes = 0;
@@ -83,6 +84,24 @@ Disturbance parse_disturbance(const std::string& text, int nx) {
   return d;
 }
 
+// A law file's problem id and variant, read before the law itself so the
+// problem can be built as the law was fitted.
+std::pair<std::string, std::string> law_problem(const std::string& path, const std::string& text) {
+  std::string id, variant;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.is_object() && j.contains("problem") && j["problem"].is_string())
+      id = j["problem"].get<std::string>();
+    if (j.is_object() && j.contains("variant") && j["variant"].is_string())
+      variant = j["variant"].get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": not a valid feedback law: " + e.what(),
+                "the file may be truncated; fit the law again");
+  }
+  if (id.empty()) throw Error(path + ": not a fieldguide feedback-law file (no problem)");
+  return {id, variant};
+}
+
 }  // namespace
 
 void add_field_command(CLI::App& app, Action& action) {
@@ -122,6 +141,12 @@ void add_field_command(CLI::App& app, Action& action) {
                   "gpm (collocation) or indirect (shooting continued from the nominal's\n"
                   "costates); default: the seed's method for the problem.")
       ->check(CLI::IsMember({"gpm", "indirect"}));
+  cmd->add_option("--variant", a->variants,
+                  "KEY=VALUE: build the problem with one of its alternative readings (the field\n"
+                  "file records it, and fit-law, guide and export rebuild the same problem). " +
+                      seed::variants_help())
+      ->expected(1)
+      ->take_all();
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
   cmd->add_option("--threads", a->threads,
                   "Extremals solved at once (the field is the same for any count): threads for\n"
@@ -133,7 +158,11 @@ void add_field_command(CLI::App& app, Action& action) {
   add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
-      const Problem problem = seed::make_seed_problem(a->id);
+      const Problem problem = seed::make_seed_problem(a->id, seed::parse_variant_list(a->variants));
+      if (!a->variants.empty() && problem.info().variant.empty())
+        throw Error("field: '" + a->id + "' records no variant for these --variant values",
+                    "they are the problem's defaults, or its variants are not kept in field "
+                    "files (fit-law and guide would rebuild the problem as stated): drop them");
       FieldOptions o;
       o.threads = a->threads;
       o.method = a->method;
@@ -197,7 +226,8 @@ void add_fit_law_command(CLI::App& app, Action& action) {
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream&) {
       const ExtremalField f = read_field(a->field);
-      const Problem problem = seed::make_seed_problem(f.problem);
+      const Problem problem =
+          seed::make_seed_problem(f.problem, seed::parse_variant_text(f.variant));
       FeedbackLawOptions o;
       std::vector<Correlation> candidates;
       const KrigingDefaults& seed = problem.info().kriging;
@@ -249,6 +279,7 @@ void add_fit_law_command(CLI::App& app, Action& action) {
                         {"score", std::isfinite(v.score) ? nlohmann::json(v.score) : nullptr}});
         nlohmann::json j = model_info(m, t_pred);
         j["problem"] = f.problem;
+        if (!f.variant.empty()) j["variant"] = f.variant;
         j["merged_sites"] = sum.merged_sites;
         j["validation"] = vj;
         write_json(a->json, j);
@@ -281,10 +312,12 @@ void add_guide_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--end", a->end,
                   "What ends a free-final-time flight: t_go (the predicted time-to-go reaches\n"
-                  "zero, the seed's rule) or manifold (the problem's terminal event is crossed,\n"
+                  "zero, the seed's rule), manifold (the problem's terminal event is crossed,\n"
                   "e.g. the AOTV climbing back through h0: that residual is then zero by\n"
-                  "construction, so judge by the others and the cost).")
-      ->check(CLI::IsMember({"t_go", "manifold"}))
+                  "construction, so judge by the others and the cost), or problem (manifold\n"
+                  "where the problem says its event ends flights, as the AOTV with\n"
+                  "exit-gamma-min does; else t_go).")
+      ->check(CLI::IsMember({"problem", "t_go", "manifold"}))
       ->capture_default_str();
   cmd->add_option("--nodes", a->nodes, "LG nodes of the open-loop re-solves.");
   cmd->add_option("--field", a->field,
@@ -297,12 +330,17 @@ void add_guide_command(CLI::App& app, Action& action) {
   add_config_option(*cmd, a->config);
   cmd->callback([&action, a] {
     action = [a](std::ostream& out, std::ostream& err) {
-      const Problem problem = seed::make_seed_problem(a->id);
+      const std::string law_text = read_text_file(a->model);
+      const auto [law_id, law_variant] = law_problem(a->model, law_text);
+      if (law_id != a->id)
+        throw Error(a->model + ": the law is for '" + law_id + "', not '" + a->id + "'");
+      // The law records the variant its field was built with.
+      const Problem problem = seed::make_seed_problem(a->id, seed::parse_variant_text(law_variant));
       const ProblemInfo& info = problem.info();
-      const FeedbackLaw law = FeedbackLaw::from_json(problem, read_text_file(a->model), a->model);
+      const FeedbackLaw law = FeedbackLaw::from_json(problem, law_text, a->model);
       ClosedLoopOptions co;
       co.hold_period = a->hold;
-      co.end = flight_end_from_string(a->end);
+      if (a->end != "problem") co.end = flight_end_from_string(a->end);
       for (const auto& d : a->disturb)
         co.disturbances.push_back(parse_disturbance(d, problem.sizes().states));
       std::vector<std::vector<double>> starts;
@@ -439,17 +477,8 @@ void add_export_command(CLI::App& app, Action& action) {
     action = [a](std::ostream& out, std::ostream&) {
       namespace fs = std::filesystem;
       const std::string text = read_text_file(a->model);
-      std::string id;
-      try {
-        const nlohmann::json j = nlohmann::json::parse(text);
-        if (j.is_object() && j.contains("problem") && j["problem"].is_string())
-          id = j["problem"].get<std::string>();
-      } catch (const nlohmann::json::exception& e) {
-        throw Error(a->model + ": not a valid feedback law: " + e.what(),
-                    "the file may be truncated; fit the law again");
-      }
-      if (id.empty()) throw Error(a->model + ": not a fieldguide feedback-law file (no problem)");
-      const Problem problem = seed::make_seed_problem(id);
+      const auto [id, variant] = law_problem(a->model, text);
+      const Problem problem = seed::make_seed_problem(id, seed::parse_variant_text(variant));
       const FeedbackLaw law = FeedbackLaw::from_json(problem, text, a->model);
       const CLawSource c = export_law_c(law, a->name.empty() ? default_c_name(id) : a->name);
       std::error_code ec;

@@ -38,14 +38,7 @@ struct SolveArgs {
 };
 
 seed::Variants parse_variants(const std::vector<std::string>& list) {
-  seed::Variants v;
-  for (const auto& kv : list) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw Error("--variant '" + kv + "' is not KEY=VALUE", seed::variants_help());
-    v[kv.substr(0, eq)] = kv.substr(eq + 1);
-  }
-  return v;
+  return seed::parse_variant_list(list);
 }
 
 nlohmann::json structure_json(const OpenLoopProgram& p) {

@@ -201,7 +201,8 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
     double tgo;
     law.evaluate(t, x, uu, tgo);
   };
-  out.end = options.end;
+  out.end = options.end.value_or(info.terminal_event.ends_flight ? FlightEnd::Manifold
+                                                                 : FlightEnd::TimeToGo);
   if (out.end == FlightEnd::Manifold && !info.terminal_event.defined())
     throw Error("closed loop: '" + problem.id() + "' declares no terminal event to end on",
                 "end the flight on the predicted time-to-go (t_go)");

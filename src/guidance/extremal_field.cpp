@@ -114,6 +114,7 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   // Only when used, so files of the seed's box keep their header.
   if (const double margin = box_margin(p, o); margin > 0) h["margin"] = margin;
   if (site_spacing(p, o) == SiteSpacing::ControlArcLength) h["sites"] = "control-arc-length";
+  if (!p.info().variant.empty()) h["variant"] = p.info().variant;
   return h;
 }
 
@@ -349,6 +350,7 @@ ExtremalField parse_field(const std::string& text, const std::string& path) {
             json_integer(j, "version", 0, 1 << 30) != 1)
           throw Error(path + ": not a fieldguide field file (format/version)");
         f.problem = j.at("problem").get<std::string>();
+        f.variant = j.value("variant", std::string());
         xs = j.at("state_names").get<std::vector<std::string>>();
         us = j.at("control_names").get<std::vector<std::string>>();
         continue;
@@ -373,6 +375,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
 
   ExtremalField field;
   field.problem = problem.id();
+  field.variant = problem.info().variant;
   field.extremals.resize(n);
   std::vector<bool> done(n, false);
   const nlohmann::json head = header(problem, options, n);

@@ -45,6 +45,7 @@ KrigingOptions seed_table_kriging(const Problem& problem, double nugget) {
 void FeedbackLaw::bind(const Problem& problem) {
   const ProblemInfo& info = problem.info();
   problem_id_ = problem.id();
+  problem_variant_ = info.variant;
   input_state_.clear();
   response_ctrl_.clear();
   t_go_index_ = -1;
@@ -111,6 +112,10 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
   if (field.problem != problem.id())
     throw Error("feedback law: the field is of '" + field.problem + "', not '" + problem.id() +
                 "'");
+  if (field.variant != info.variant)
+    throw Error("feedback law: the field is of variant '" + field.variant + "' of '" +
+                    field.problem + "', not '" + info.variant + "'",
+                "build the problem with the variant the field records");
   std::vector<std::string> inputs = options.inputs, responses = options.responses;
   const bool free_tf = !info.phases.back().duration.is_fixed();
   if (inputs.empty()) inputs = info.kriging.inputs;
@@ -163,6 +168,7 @@ std::string FeedbackLaw::to_json() const {
                       {"version", 1},
                       {"problem", problem_id_},
                       {"model", nlohmann::json::parse(model_.to_json())}};
+  if (!problem_variant_.empty()) j["variant"] = problem_variant_;
   return j.dump();
 }
 
@@ -187,6 +193,10 @@ FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& te
   if (text_of("problem") != problem.id())
     throw Error(source + ": the law is for '" + text_of("problem") + "', not '" + problem.id() +
                 "'");
+  if (text_of("variant") != problem.info().variant)
+    throw Error(source + ": the law is for variant '" + text_of("variant") + "' of '" +
+                    problem.id() + "', not '" + problem.info().variant + "'",
+                "build the problem with the variant the law records");
   FeedbackLaw law;
   law.model_ = KrigingModel::from_json(j.at("model").dump(), source);
   law.bind(problem);

@@ -102,6 +102,9 @@ struct FieldDefaults {
 struct TerminalEvent {
   int constraint = -1;
   int direction = +1;
+  /// Closed-loop flights end at this crossing unless told otherwise (the
+  /// seed's rule, the predicted time-to-go reaching zero, otherwise).
+  bool ends_flight = false;
   bool defined() const { return constraint >= 0; }
 };
 
@@ -139,6 +142,10 @@ struct ProblemInfo {
   std::string id;      ///< CLI id, e.g. "max-energy-orbit"
   std::string title;   ///< one line for `fieldguide list`
   std::string source;  ///< where in the seed, e.g. "dissertation §3.2"
+  /// The options this instance was built with, "KEY=VALUE[,KEY=VALUE]";
+  /// empty for the problem as stated. Field and law files record it, so a
+  /// later step rebuilds the same problem and refuses another.
+  std::string variant;
   std::vector<std::string> state_names;
   std::vector<std::string> control_names;
   std::vector<std::string> parameter_names;

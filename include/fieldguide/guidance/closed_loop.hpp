@@ -5,6 +5,7 @@
 // fixed final time.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "fieldguide/guidance/feedback_law.hpp"
@@ -30,7 +31,9 @@ enum class FlightEnd {
 
 struct ClosedLoopOptions {
   std::vector<Disturbance> disturbances;
-  FlightEnd end = FlightEnd::TimeToGo;
+  /// Empty: the problem's choice (Manifold when its terminal_event
+  /// ends_flight, else TimeToGo).
+  std::optional<FlightEnd> end;
   /// 0: the law is evaluated continuously; > 0: zero-order hold: the control
   /// is computed at multiples of this period and held in between.
   double hold_period = 0.0;

@@ -78,6 +78,7 @@ struct FieldOptions {
 
 struct ExtremalField {
   std::string problem;
+  std::string variant;              ///< the problem's info().variant (empty: as stated)
   std::vector<Extremal> extremals;  ///< in design order, successful or not
   int resumed = 0;                  ///< extremals read back from the file
   int failed() const;

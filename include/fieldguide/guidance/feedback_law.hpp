@@ -68,6 +68,8 @@ class FeedbackLaw {
 
   /// The problem this law was bound to and its sizes.
   const std::string& problem_id() const { return problem_id_; }
+  /// The problem's info().variant when fitted (empty: the problem as stated).
+  const std::string& problem_variant() const { return problem_variant_; }
   int state_count() const { return state_count_; }
   int control_count() const { return control_count_; }
   /// Per input, the state index it reads (−1: time t).
@@ -85,6 +87,7 @@ class FeedbackLaw {
   void bind(const Problem& problem);  // resolves names to indices, checks them
   KrigingModel model_;
   std::string problem_id_;
+  std::string problem_variant_;
   std::vector<int> input_state_;    // state index per input, −1 for t
   std::vector<int> response_ctrl_;  // control index per response, −1 for t_go
   int t_go_index_ = -1;
