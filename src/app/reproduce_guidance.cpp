@@ -45,6 +45,7 @@ struct Plane {
 
 struct GuidanceSpec {
   std::string id, problem, title, table, seed_model;
+  seed::Variants variants;  ///< the problem's variant (empty: as stated)
   std::vector<TestPoint> tests;
   std::vector<DisturbanceCase> disturbances;
   std::vector<Plane> planes;        ///< one per player (games) or one
@@ -101,10 +102,13 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
   e.id = s.id;
   e.title = s.title;
   e.notes = s.notes;
-  e.command = "fieldguide field " + s.problem + " --out field.jsonl && fieldguide fit-law " +
+  std::string variant_flags;
+  for (const auto& [k, v] : s.variants) variant_flags += " --variant " + k + "=" + v;
+  e.command = "fieldguide field " + s.problem + variant_flags +
+              " --out field.jsonl && fieldguide fit-law " +
               "field.jsonl --out law.json && fieldguide guide " + s.problem +
               " --model law.json --initial-state ...";
-  const Problem problem = seed::make_seed_problem(s.problem);
+  const Problem problem = seed::make_seed_problem(s.problem, s.variants);
   const ProblemInfo& info = problem.info();
 
   // Field of extremals.
@@ -542,6 +546,25 @@ std::vector<ExperimentEntry> guidance_experiments() {
         "extremals' entry states differ by 1e-4 in v and gamma (open)",
         "nominal program: the nominal optimum's controls flown for its own duration"};
     specs.push_back(s);
+    // The same starts with two guidance margins [A, not the seed's problem].
+    GuidanceSpec m = s;
+    m.id = "6d";
+    m.title = "AOTV with guidance margins: exit climb and heat-rate margin";
+    m.variants = {{"exit-gamma-min", "0.01"}, {"heat-rate-max", "270"}};
+    m.models = {Correlation::Exponential};  // what fit-law's closed-loop choice takes
+    m.regressions = {1};
+    m.peak_offset = 270.0;  // C = Q̇ − 270
+    m.program_contrast = false;
+    m.notes = {
+        "not the seed's problem: gamma(t_f) >= 0.01 rad and extremals solved under 270 "
+        "BTU/ft^2/s; the stated optimum grazes h0 (half its extremals climb past h0 and "
+        "sink back), so a law a few hundred metres low at apogee never exits",
+        "flights end where h climbs through h0 (the problem's terminal event): Psi_1 = 0 "
+        "by construction; judge by Psi_2, the heat peak and the cost",
+        "|J_fb - J*| is against the margined problem's optimum; the margins cost 2.6e-3 of "
+        "v_s (0.27 %) against the stated problem's optimum",
+        "the seed's columns are its law on the stated problem (Table 6.6)"};
+    specs.push_back(m);
   }
   std::vector<ExperimentEntry> out;
   for (const auto& s : specs)
