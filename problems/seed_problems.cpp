@@ -1,5 +1,6 @@
 #include "problems/seed_problems.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -146,20 +147,13 @@ fieldguide::Problem make_seed_problem(const std::string& id, const Variants& var
 }
 
 Variants parse_variant_text(const std::string& text) {
-  Variants v;
-  std::size_t begin = 0;
-  while (begin < text.size()) {
-    std::size_t end = text.find(',', begin);
-    if (end == std::string::npos) end = text.size();
-    const std::string kv = text.substr(begin, end - begin);
-    const std::size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw fieldguide::Error("variant '" + text + "': '" + kv + "' is not KEY=VALUE",
-                              variants_help());
-    v[kv.substr(0, eq)] = kv.substr(eq + 1);
+  std::vector<std::string> list;
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    list.push_back(text.substr(begin, end - begin));
     begin = end + 1;
   }
-  return v;
+  return parse_variant_list(list);
 }
 
 Variants parse_variant_list(const std::vector<std::string>& list) {
@@ -167,7 +161,7 @@ Variants parse_variant_list(const std::vector<std::string>& list) {
   for (const auto& kv : list) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw fieldguide::Error("--variant '" + kv + "' is not KEY=VALUE", variants_help());
+      throw fieldguide::Error("variant '" + kv + "' is not KEY=VALUE", variants_help());
     v[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   return v;

@@ -21,10 +21,19 @@
 #include "test_support.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::fixed_model;
 using fieldguide::testing::max_abs;
 namespace fs = std::filesystem;
 
 namespace {
+// `fieldguide ARGS...` in process; the exit code.
+int cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "fieldguide");
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  return app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+}
 
 constexpr double kPi = std::numbers::pi;
 double deg(double d, double m = 0.0) {
@@ -260,13 +269,6 @@ TEST(ConstrainedGuidance, FitLawSeedIsTheSeedsTableExactly) {
   const fs::path d = fs::temp_directory_path() / "fieldguide_constrained_seed";
   fs::remove_all(d);
   fs::create_directories(d);
-  auto cli = [](std::vector<std::string> args) {
-    args.insert(args.begin(), "fieldguide");
-    std::vector<const char*> argv;
-    for (auto& a : args) argv.push_back(a.c_str());
-    std::ostringstream out, err;
-    return app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  };
   const std::string field = (d / "f.jsonl").string(), law = (d / "l.json").string();
   ASSERT_EQ(cli({"field", "orbit-insertion", "--out", field, "--quiet"}), 0);
   ASSERT_EQ(cli({"fit-law", field, "--correlation", "seed", "--out", law}), 0);
@@ -363,11 +365,7 @@ TEST(ConstrainedGuidance, AotvWithExitAndHeatMarginsEveryFlightLeavesTheAtmosphe
   // What fit-law chooses in closed loop (measured: score 3.4e-4, against 8.4e-4
   // for the linear correlation and ∞ for the seed's θ̂): exponential, d 1,
   // maximum-likelihood θ.
-  FeedbackLawOptions lo;
-  lo.from_problem = false;
-  lo.kriging = law_kriging_defaults(p);
-  lo.kriging.correlation = Correlation::Exponential;
-  lo.kriging.regression = 1;
+  const FeedbackLawOptions lo = fixed_model(p, Correlation::Exponential, 1);
   const FeedbackLaw law = FeedbackLaw::fit(p, f, lo);
   // The law file records the variant and refuses the problem as stated.
   EXPECT_THROW(FeedbackLaw::from_json(seed::make_aotv(), law.to_json(), "law"), Error);
@@ -400,13 +398,6 @@ TEST(ConstrainedGuidance, FieldVariantIsRecordedAndRebuiltByFitLawGuideAndExport
   const fs::path d = fs::temp_directory_path() / "fieldguide_constrained_variant";
   fs::remove_all(d);
   fs::create_directories(d);
-  auto cli = [](std::vector<std::string> args) {
-    args.insert(args.begin(), "fieldguide");
-    std::vector<const char*> argv;
-    for (auto& a : args) argv.push_back(a.c_str());
-    std::ostringstream out, err;
-    return app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  };
   const std::string field = (d / "f.jsonl").string(), law = (d / "l.json").string(),
                     flights = (d / "g.json").string();
   ASSERT_EQ(cli({"field", "aotv", "--variant", "exit-gamma-min=0.01", "--extremals", "3", "--out",

@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 
 using namespace fieldguide;
+using fieldguide::testing::fixed_model;
 using fieldguide::testing::flown_sites_miss;
 using fieldguide::testing::max_abs;
 
@@ -127,12 +128,8 @@ TEST(IndirectGuidance, BallisticGameDenserFieldPastTheBoxCapturesEveryRandomStar
     fo.margin = margin;
     const ExtremalField field = generate_field(p, fo);
     EXPECT_EQ(field.failed(), 0);
-    FeedbackLawOptions o;
-    o.from_problem = false;
-    o.kriging = law_kriging_defaults(p);
-    o.kriging.correlation = Correlation::Spline;  // Table 5.10's model
-    o.kriging.regression = 0;
-    return FeedbackLaw::fit(p, field, o);
+    // Table 5.10's model: spline correlation, constant trend.
+    return FeedbackLaw::fit(p, field, fixed_model(p, Correlation::Spline, 0));
   };
   const FeedbackLaw seed_sized = law_for(26, 0.0), dense = law_for(52, 0.3);
   EXPECT_EQ(dense.model().sites(), 52 * 27);
@@ -166,12 +163,7 @@ TEST(IndirectGuidance, OrbitalGameMeetsTable511) {
   ASSERT_EQ(field.failed(), 0);
   // Spline with a constant trend (the seed: spline, linear trend; both fly),
   // fitted directly to keep the suite short.
-  FeedbackLawOptions o;
-  o.from_problem = false;
-  o.kriging = law_kriging_defaults(p);
-  o.kriging.correlation = Correlation::Spline;
-  o.kriging.regression = 0;
-  const FeedbackLaw law = FeedbackLaw::fit(p, field, o);
+  const FeedbackLaw law = FeedbackLaw::fit(p, field, fixed_model(p, Correlation::Spline, 0));
   EXPECT_EQ(law.model().sites(), 1281);  // Table 5.12: 21 × 61
   const OpenLoopReference ref(p, {});
   // Table 5.11 {r_P, ϑ_P, r_E, ϑ_E} (the seed: |Ψ_PE| ≤ 7e-4, |ΔJ| ≤ 4.9e-3).

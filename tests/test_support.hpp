@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fieldguide/guidance/extremal_field.hpp"
+#include "fieldguide/guidance/feedback_law.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide::testing {
@@ -23,6 +24,18 @@ inline double flown_sites_miss(const Problem& problem, const Extremal& e) {
   const SimulationResult r =
       simulate(problem, control_from_trajectory(e.trajectory), end, e.initial_state, {}, {});
   return max_abs(r.terminal);
+}
+
+// A law of one kriging model, no closed-loop choice: the problem's defaults
+// with this correlation and trend degree, θ by maximum likelihood.
+inline FeedbackLawOptions fixed_model(const Problem& problem, Correlation correlation,
+                                      int regression) {
+  FeedbackLawOptions o;
+  o.from_problem = false;
+  o.kriging = law_kriging_defaults(problem);
+  o.kriging.correlation = correlation;
+  o.kriging.regression = regression;
+  return o;
 }
 
 }  // namespace fieldguide::testing

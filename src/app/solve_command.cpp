@@ -37,10 +37,6 @@ struct SolveArgs {
   int shooting_segments = 0, max_shooting_iterations = 200;
 };
 
-seed::Variants parse_variants(const std::vector<std::string>& list) {
-  return seed::parse_variant_list(list);
-}
-
 nlohmann::json structure_json(const OpenLoopProgram& p) {
   const ControlStructure& c = p.chosen;
   nlohmann::json j = {{"text", p.structure}, {"phase_end", p.phase_end}};
@@ -192,7 +188,7 @@ nlohmann::json restart_row(const Problem& problem, std::uint64_t seed, const Swa
 }
 
 int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
-  const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
+  const Problem problem = seed::make_seed_problem(a.id, seed::parse_variant_list(a.variants));
   const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "swarm");
   SwarmSolveOptions opt = swarm_options(a, problem, bar);
   std::optional<SwarmSolution> best;
@@ -241,7 +237,7 @@ CollocationOptions collocation_options(const SolveArgs& a) {
 }
 
 int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
-  const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
+  const Problem problem = seed::make_seed_problem(a.id, seed::parse_variant_list(a.variants));
   const ProblemInfo& info = problem.info();
   const CollocationOptions copt = collocation_options(a);
   nlohmann::json swarm, rows = nlohmann::json::array();
@@ -364,7 +360,7 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
 }
 
 int run_indirect(const SolveArgs& a, std::ostream& out, std::ostream& err) {
-  const Problem problem = seed::make_seed_problem(a.id, parse_variants(a.variants));
+  const Problem problem = seed::make_seed_problem(a.id, seed::parse_variant_list(a.variants));
   const ProblemInfo& info = problem.info();
   IndirectOptions o;
   o.segments = a.shooting_segments > 0 ? a.shooting_segments : info.indirect.segments;
