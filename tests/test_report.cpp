@@ -112,6 +112,7 @@ TEST(Config, BadFilesNameFileLineAndKeyAndWriteNothing) {
       {"id = \"max-energy-orbit\"\n[field]\nextremal = 3\n",
        "run.toml:3:1: unknown key 'extremal' for 'fieldguide field'"},
       {"method = \"pso\"\n", "'id' is required"},
+      {"id = \"max-energy-orbit\"\n[!]\n", "run.toml:2:2: TOML syntax error"},  // asserted in Debug
   };
   for (const Case& c : cases) {
     write(d / "run.toml", c.text);
@@ -128,22 +129,41 @@ TEST(Config, BadFilesNameFileLineAndKeyAndWriteNothing) {
 }
 
 TEST(Config, NonAsciiInStringsAndCommentsOnly) {
-  // UTF-8 in a string value or a comment is fine; anywhere else it is an
-  // error naming the line (toml++ 3.3 cannot classify every codepoint there).
+  // UTF-8 in any string or comment is fine; anywhere else it is an error
+  // naming the line and quoting the character. toml++ 3.3 never sees the
+  // code points it cannot classify (Greek letters among them): they reach
+  // undefined behaviour in its whitespace test.
   const fs::path d = temp_dir("utf8");
-  write(d / "run.toml",
-        "# r\xc3\xa9duit\nid = \"max-energy-orbit\" # \xc3\xa9\nmethod = \"pso\"\nswarm = 10\n"
-        "iterations = 2\nquiet = true\ncsv = \"" +
-            (d / "caf\xc3\xa9.csv").string() + "\"\n");
+  const std::string theta = "\xce\xb8", varpi = "\xcf\x96";
+  write(d / "run.toml", "# r\xc3\xa9duit, " + theta +
+                            "\nid = \"max-energy-orbit\" # \xc3\xa9\nmethod = \"pso\"\n"
+                            "swarm = 10\niterations = 2\nquiet = true\ncsv = \"" +
+                            (d / ("caf\xc3\xa9" + theta + ".csv")).string() + "\"\njson = '" +
+                            (d / (varpi + ".json")).string() + "'\n");
   CliRun r = run({"solve", "--config", (d / "run.toml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(d / "caf\xc3\xa9.csv"));
-  for (const std::string bad : {"id = 1\"orbit\xc4\xbd\"\n", "id = [1\"\xc4\xbd\"]\n",
-                                "swarm = 1\xc4\xbd\n", "x\xc3\xa9 = 1\n"}) {
-    write(d / "run.toml", bad);
+  EXPECT_TRUE(fs::exists(d / ("caf\xc3\xa9" + theta + ".csv")));
+  EXPECT_TRUE(fs::exists(d / (varpi + ".json")));
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases = {
+      {"id = 1\"orbit\xc4\xbd\"\n", "run.toml:1:"},
+      {"id = [1\"\xc4\xbd\"]\n", "run.toml:1:"},
+      {"x\xc3\xa9 = 1\n", "run.toml:1:"},
+      {"swarm = 1" + theta + "\n", "run.toml:1:10: TOML syntax error: " /* names the digit */},
+      {"swarm = 1" + theta + "\n", "saw '" + theta + "'"},
+      {"ihelpdarm=47thod=\"p" + varpi + "ons\n", "run.toml:1:11: TOML syntax error"},
+      {"\"" + theta + "\" = 1\n", "run.toml:1:1: unknown key '" + theta + "'"},
+      {"id = \"max-energy-orbit\"\nmethod = \"\"\"\\\n    " + theta + "\"\"\"\n",
+       "key 'method': " /* the value reached the option, restored */},
+  };
+  for (const Case& c : cases) {
+    write(d / "run.toml", c.text);
     r = run({"solve", "--config", (d / "run.toml").string()});
-    EXPECT_EQ(r.code, 2) << bad;
-    EXPECT_NE(r.err.find("run.toml:1:"), std::string::npos) << r.err;
+    EXPECT_EQ(r.code, 2) << c.text;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("\xf4\x8f\xbf\xbd"), std::string::npos) << r.err;  // no placeholder
   }
 }
 

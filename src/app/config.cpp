@@ -1,7 +1,5 @@
 #include "config.hpp"
 
-#include <toml++/toml.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -9,14 +7,11 @@
 #include <sstream>
 
 #include "fieldguide/core/error.hpp"
+#include "toml_document.hpp"
 
 namespace fieldguide::app {
 
 namespace {
-
-std::string where(const std::string& path, const toml::source_region& r) {
-  return path + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column);
-}
 
 std::string normalized(std::string key) {
   std::replace(key.begin(), key.end(), '_', '-');
@@ -87,12 +82,12 @@ struct Pending {
 };
 
 // Checks the entries of one table against `cmd`; collects what to apply.
-void check_table(CLI::App& cmd, const toml::table& table, const std::string& path,
+void check_table(CLI::App& cmd, const toml::table& table, const TomlDocument& doc,
                  std::vector<Pending>* pending, bool skip_tables = false) {
   for (const auto& [k, node] : table) {
-    const std::string key = normalized(std::string(k.str()));
+    const std::string key = normalized(doc.key_text(k));
     if (skip_tables && node.is_table() && key != "variant") continue;  // a command's table
-    const std::string at = where(path, k.source());
+    const std::string at = doc.where(k.source());
     if (key == "config")
       throw Error(at + ": key 'config': a config file cannot name another config file");
     // variant = { KEY = "VALUE" } for --variant KEY=VALUE
@@ -109,9 +104,9 @@ void check_table(CLI::App& cmd, const toml::table& table, const std::string& pat
         else if (auto b = vn.value_exact<bool>())
           text = *b ? "true" : "false";
         else
-          throw Error(where(path, vk.source()) + ": key 'variant." + std::string(vk.str()) +
+          throw Error(doc.where(vk.source()) + ": key 'variant." + doc.key_text(vk) +
                       "' must be a string, number or boolean");
-        p.values.push_back(std::string(vk.str()) + "=" + text);
+        p.values.push_back(doc.key_text(vk) + "=" + text);
       }
       if (pending) pending->push_back(p);
       continue;
@@ -127,7 +122,7 @@ void check_table(CLI::App& cmd, const toml::table& table, const std::string& pat
       bool ok = false;
       std::string text = scalar_text(n, kind, ok);
       if (!ok)
-        throw Error(where(path, n.source()) + ": key '" + key + "' must be " + kind_name(kind) +
+        throw Error(doc.where(n.source()) + ": key '" + key + "' must be " + kind_name(kind) +
                     (many ? " (or an array of them)" : "") + "; the file gives " +
                     std::string(toml::impl::node_type_friendly_names[static_cast<int>(n.type())]));
       p.values.push_back(std::move(text));
@@ -141,77 +136,6 @@ void check_table(CLI::App& cmd, const toml::table& table, const std::string& pat
       add(node);
     }
     if (pending) pending->push_back(std::move(p));
-  }
-}
-
-// toml++ 3.3 (Debian 12) reaches __builtin_unreachable when its whitespace
-// test meets many non-ASCII code points (e.g. U+00A1..U+0499, U+FE46..); the
-// fuzzer found it. Non-ASCII text is only valid TOML inside strings and
-// comments, so anything else is refused here, before the parser sees it;
-// multi-line basic strings are refused too because the parser skips
-// whitespace inside them after a line-ending backslash.
-void check_toml_text(const std::string& text, const std::string& path) {
-  enum class In { Code, Comment, Basic, Literal, MultiBasic, MultiLiteral } in = In::Code;
-  int line = 1, column = 0;
-  // A quote opens a string only where toml++ would parse one: at a line's
-  // start or after '=', '[', ',' or '{'. Elsewhere (as in `x = 1"é"`) toml++
-  // scans the bytes as part of a bare value, and so must we.
-  char prev = '\n';
-  auto fail = [&](const std::string& what) {
-    throw Error(path + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what,
-                "non-ASCII text is allowed in one-line strings and in comments");
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    ++column;
-    auto next_is = [&](const char* s) { return text.compare(i, std::strlen(s), s) == 0; };
-    if (c == '\n') {
-      ++line;
-      column = 0;
-      if (in == In::Comment || in == In::Basic || in == In::Literal) in = In::Code;
-      if (in == In::Code) prev = '\n';
-      continue;
-    }
-    switch (in) {
-      case In::Code: {
-        if (c >= 0x80) fail("non-ASCII character outside a string or comment");
-        const bool opens = prev != 0 && std::strchr("\n=[,{", prev) != nullptr;
-        if (c != ' ' && c != '\t') prev = static_cast<char>(c);
-        if (c == '#')
-          in = In::Comment;
-        else if (!opens)
-          break;
-        else if (next_is("\"\"\""))
-          in = In::MultiBasic, i += 2, column += 2;
-        else if (next_is("'''"))
-          in = In::MultiLiteral, i += 2, column += 2;
-        else if (c == '"')
-          in = In::Basic;
-        else if (c == '\'')
-          in = In::Literal;
-        break;
-      }
-      case In::Comment: break;
-      case In::Basic:
-        if (c == '\\')
-          ++i, ++column;  // an escape: the next byte is not a quote
-        else if (c == '"')
-          in = In::Code;
-        break;
-      case In::Literal:
-        if (c == '\'') in = In::Code;
-        break;
-      case In::MultiBasic:
-        if (c >= 0x80) fail("non-ASCII character in a multi-line basic string");
-        if (c == '\\')
-          ++i, ++column;
-        else if (next_is("\"\"\""))
-          in = In::Code, i += 2, column += 2;
-        break;
-      case In::MultiLiteral:
-        if (next_is("'''")) in = In::Code, i += 2, column += 2;
-        break;
-    }
   }
 }
 
@@ -233,29 +157,24 @@ void apply_config(CLI::App& cmd, const std::string& path) {
 }
 
 void apply_config_text(CLI::App& cmd, const std::string& text, const std::string& path) {
-  check_toml_text(text, path);
-  toml::table root;
-  try {
-    root = toml::parse(text, std::string_view(path));
-  } catch (const toml::parse_error& e) {
-    throw Error(where(path, e.source()) + ": TOML syntax error: " + std::string(e.description()));
-  }
+  const TomlDocument doc(text, path);
+  const toml::table& root = doc.root();
   CLI::App* parent = cmd.get_parent();
   std::vector<Pending> pending;
   for (const auto& [k, node] : root) {
-    const std::string key = normalized(std::string(k.str()));
+    const std::string key = normalized(doc.key_text(k));
     if (!node.is_table() || key == "variant") continue;
     CLI::App* other = nullptr;
     if (parent)
       for (CLI::App* s : parent->get_subcommands([](CLI::App*) { return true; }))
         if (s->get_name() == key) other = s;
     if (!other)
-      throw Error(where(path, k.source()) + ": unknown table [" + key + "]",
+      throw Error(doc.where(k.source()) + ": unknown table [" + key + "]",
                   "tables are named after commands: solve, field, fit-law, guide, reproduce");
     // Another command's keys are checked now, so a typo fails early.
-    check_table(*other, *node.as_table(), path, other == &cmd ? &pending : nullptr);
+    check_table(*other, *node.as_table(), doc, other == &cmd ? &pending : nullptr);
   }
-  check_table(cmd, root, path, &pending, true);
+  check_table(cmd, root, doc, &pending, true);
   for (Pending& p : pending) {
     if (p.option->count() > 0) continue;  // given on the command line
     try {
