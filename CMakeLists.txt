@@ -47,8 +47,12 @@ target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_js
 target_compile_options(fieldguide PRIVATE -Wall -Wextra -Wpedantic)
 # The predictor and its exp are repeated operation for operation by the
 # exported C law; a fused multiply-add would make the two differ.
-set_source_files_properties(src/surrogate/kriging_predict.cpp src/numerics/portable_exp.cpp
-  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/numerics/portable_exp.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# -fno-trapping-math lets GCC if-convert the product correlations' selects
+# (both branches are computed anyway) so those loops vectorize; it changes no
+# result, and the C-export tests compare the two bit for bit.
+set_source_files_properties(src/surrogate/kriging_predict.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
 
 # ---------------------------------------------------------------- CLI
 file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)

@@ -594,6 +594,7 @@ KrigingModel KrigingModel::fit(const Eigen::MatrixXd& sites_in, const Eigen::Mat
   M.sites_ = S;  // m × n, column per dimension (contiguous for prediction)
   M.beta_ = fit.beta;
   M.gamma_ = fit.gamma;
+  M.gamma_by_response_ = M.gamma_.transpose();
   M.sigma2_ = (M.response_std_.array().square() * fit.sigma2.array()).matrix();
   M.mse_ = std::make_shared<MseFactors>();
   std::call_once(M.mse_->once, [&] {
@@ -796,6 +797,7 @@ KrigingModel KrigingModel::from_json(const std::string& text, const std::string&
     M.sites_ = mat("normalized_sites", m, n);
     M.beta_ = mat("beta", p, nu);
     M.gamma_ = mat("gamma", nu, m);
+    M.gamma_by_response_ = M.gamma_.transpose();
     M.mse_ = std::make_shared<MseFactors>();
     if (j.contains("input_names")) {
       M.input_names = j.at("input_names").get<std::vector<std::string>>();

@@ -54,27 +54,38 @@ void KrigingModel::predict(std::span<const double> x, std::span<double> y, Works
       break;
     }
     default: {
-      // The product models as Eigen array expressions (vectorized selects),
-      // each element computed exactly as the fit's factor() (kriging.cpp) and the
-      // exported C compute it.
-      Eigen::Map<Eigen::ArrayXd> R(r, m);
-      Eigen::ArrayXd &x = ws.tmp, &v = ws.acc;
-      R.setOnes();
+      // The product models, one pass per dimension; each element computed
+      // exactly as the fit's factor() (kriging.cpp) and the exported C compute
+      // it. Plain loops with both branches evaluated and a select: GCC
+      // vectorizes them (the Eigen select expressions they replace cost about
+      // twice as much).
+      for (int i = 0; i < m; ++i) r[i] = 1.0;
       for (int k = 0; k < n; ++k) {
-        const Eigen::Map<const Eigen::ArrayXd> col(sites_.col(k).data(), m);
-        x = theta_[k] * (xn[k] - col).abs();
+        const double* col = sites_.col(k).data();
+        const double th = theta_[k], xk = xn[k];
         switch (correlation_) {
-          case Correlation::Linear: v = (1.0 - x).max(0.0); break;
+          case Correlation::Linear:
+            for (int i = 0; i < m; ++i) {
+              const double v = 1.0 - th * std::fabs(xk - col[i]);
+              r[i] *= v > 0.0 ? v : 0.0;
+            }
+            break;
           case Correlation::Spline:
-            v = (x <= 0.2).select(1.0 - 15.0 * x * x + 30.0 * x * x * x,
-                                  (x < 1.0).select(1.25 * (1.0 - x) * (1.0 - x) * (1.0 - x),
-                                                   Eigen::ArrayXd::Zero(m)));
+            for (int i = 0; i < m; ++i) {
+              const double x = th * std::fabs(xk - col[i]);
+              const double near = 1.0 - 15.0 * x * x + 30.0 * x * x * x;
+              const double far = 1.25 * (1.0 - x) * (1.0 - x) * (1.0 - x);
+              const double outer = x < 1.0 ? far : 0.0;
+              r[i] *= x <= 0.2 ? near : outer;
+            }
             break;
           default:  // cubic
-            x = x.min(1.0);
-            v = 1.0 - 3.0 * x * x + 2.0 * x * x * x;
+            for (int i = 0; i < m; ++i) {
+              double x = th * std::fabs(xk - col[i]);
+              x = x < 1.0 ? x : 1.0;
+              r[i] *= 1.0 - 3.0 * x * x + 2.0 * x * x * x;
+            }
         }
-        R *= v;
       }
     }
   }
@@ -83,29 +94,17 @@ void KrigingModel::predict(std::span<const double> x, std::span<double> y, Works
   // exported C repeats, and one that vectorizes, where a single running sum
   // would wait on every addition.
   double* u = ws.u.data();
-  const double* g = gamma_.data();  // ν × m, column-major: γ(j, i) at j + i ν
-  auto finish = [&](int j, const double* lane) {
-    double a = 0.0;
-    for (int i = 0; i < p; ++i) a += beta_(i, j) * f[i];
-    u[j] = a + (((lane[0] + lane[1]) + (lane[2] + lane[3])) +
-                ((lane[4] + lane[5]) + (lane[6] + lane[7])));
-  };
-  if (nu == 1) {
+  for (int j = 0; j < nu; ++j) {
+    const double* g = gamma_by_response_.col(j).data();  // γ(j, ·), contiguous
     double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     int i = 0;
     for (; i + 8 <= m; i += 8)
       for (int l = 0; l < 8; ++l) lane[l] += g[i + l] * r[i + l];
     for (int l = 0; i + l < m; ++l) lane[l] += g[i + l] * r[i + l];
-    finish(0, lane);
-  } else {
-    for (int j = 0; j < nu; ++j) {
-      double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-      int i = 0;
-      for (; i + 8 <= m; i += 8)
-        for (int l = 0; l < 8; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
-      for (int l = 0; i + l < m; ++l) lane[l] += g[j + (i + l) * nu] * r[i + l];
-      finish(j, lane);
-    }
+    double a = 0.0;
+    for (int t = 0; t < p; ++t) a += beta_(t, j) * f[t];
+    u[j] = a + (((lane[0] + lane[1]) + (lane[2] + lane[3])) +
+                ((lane[4] + lane[5]) + (lane[6] + lane[7])));
   }
   for (int j = 0; j < nu; ++j) y[j] = response_mean_[j] + response_std_[j] * u[j];
 }
