@@ -15,14 +15,20 @@
 // strings, keys and messages by source position (toml++ counts columns in
 // code points, so the positions agree).
 //
-// Its parser also asserts (in builds without NDEBUG) that a table header
-// starts with a key character, so `[!]` aborts a Debug build; with the
-// assertion compiled out, as in Release, the same input is a parse error.
+// Its parser also states internal checks that input can break: "a table
+// header starts with a key character" is false for `[!]`. Without NDEBUG the
+// check is an assert (a Debug build aborts); with NDEBUG it becomes an
+// optimizer assumption (__builtin_assume under clang: undefined behaviour).
+// Both are no-ops here, as in a GCC Release build, and the parser reports
+// the syntax error it meets next.
 #pragma once
 
 #ifndef TOML_ASSERT
 #define TOML_ASSERT(expr) static_cast<void>(0)
 #endif
+#include <toml++/impl/preprocessor.h>  // defines TOML_ASSERT_ASSUME; toml.h does not again
+#undef TOML_ASSERT_ASSUME
+#define TOML_ASSERT_ASSUME(expr) static_cast<void>(0)
 #include <toml++/toml.h>
 
 #include <string>
