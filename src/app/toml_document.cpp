@@ -26,7 +26,7 @@ bool toml_whitespace(char32_t c) {
 std::size_t decode(std::string_view s, std::size_t i, char32_t& c) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   const unsigned char b = byte(i);
-  std::size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 0;
+  const std::size_t n = b > 0xF4 ? 0 : b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 0;
   if (n == 0 || i + n > s.size()) return 0;
   c = b & (0x7F >> n);
   for (std::size_t k = 1; k < n; ++k) {
@@ -97,14 +97,14 @@ std::string TomlDocument::where(const toml::source_region& r) const {
 }
 
 std::string TomlDocument::key_text(const toml::key& k) const {
-  std::string text = restored(k.str(), k.source());
-  return text.empty() ? std::string(k.str()) : text;
+  return restored(k.str(), k.source()).value_or(std::string(k.str()));
 }
 
 // The placeholders of `masked`, read from region `r`, replaced in order by
 // the characters substituted inside `r`. A placeholder written as an escape
-// (\U0010FFFD) makes the counts differ: then "" is returned.
-std::string TomlDocument::restored(std::string_view masked, const toml::source_region& r) const {
+// (\U0010FFFD) makes the counts differ: then nothing is returned.
+std::optional<std::string> TomlDocument::restored(std::string_view masked,
+                                                  const toml::source_region& r) const {
   if (masked.find(kPlaceholderUtf8) == std::string_view::npos) return std::string(masked);
   std::vector<const Substitution*> inside;
   for (const Substitution& s : substitutions_)
@@ -112,12 +112,12 @@ std::string TomlDocument::restored(std::string_view masked, const toml::source_r
   std::string out;
   std::size_t used = 0, from = 0;
   for (std::size_t k; (k = masked.find(kPlaceholderUtf8, from)) != std::string_view::npos;) {
-    if (used == inside.size()) return {};
+    if (used == inside.size()) return std::nullopt;
     out.append(masked, from, k - from);
     out += inside[used++]->original;
     from = k + kPlaceholderUtf8.size();
   }
-  if (used != inside.size()) return {};
+  if (used != inside.size()) return std::nullopt;
   out.append(masked, from);
   return out;
 }
@@ -129,11 +129,11 @@ void TomlDocument::restore_strings(toml::node& n) {
     for (toml::node& v : *a) restore_strings(v);
   } else if (toml::value<std::string>* s = n.as_string()) {
     if (s->get().find(kPlaceholderUtf8) == std::string::npos) return;
-    std::string original = restored(s->get(), s->source());
-    if (original.empty())
+    std::optional<std::string> original = restored(s->get(), s->source());
+    if (!original)
       throw Error(where(s->source()) + ": the string holds U+10FFFD as an escape",
                   "this reader reserves that code point; write the text without it");
-    s->get() = std::move(original);
+    s->get() = std::move(*original);
   }
 }
 

@@ -31,6 +31,7 @@
 #define TOML_ASSERT_ASSUME(expr) static_cast<void>(0)
 #include <toml++/toml.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,6 @@ class TomlDocument {
   TomlDocument(const std::string& text, std::string path);
 
   const toml::table& root() const { return root_; }
-  const std::string& path() const { return path_; }
 
   /// "path:line:column" of a region's start.
   std::string where(const toml::source_region& r) const;
@@ -56,7 +56,7 @@ class TomlDocument {
     toml::source_position at;
     std::string original;  // its UTF-8 bytes
   };
-  std::string restored(std::string_view masked, const toml::source_region& r) const;
+  std::optional<std::string> restored(std::string_view masked, const toml::source_region& r) const;
   void restore_strings(toml::node& n);
 
   std::string path_;

@@ -593,8 +593,7 @@ KrigingModel KrigingModel::fit(const Eigen::MatrixXd& sites_in, const Eigen::Mat
   M.theta_ = theta;
   M.sites_ = S;  // m × n, column per dimension (contiguous for prediction)
   M.beta_ = fit.beta;
-  M.gamma_ = fit.gamma;
-  M.gamma_by_response_ = M.gamma_.transpose();
+  M.gamma_ = fit.gamma.transpose();
   M.sigma2_ = (M.response_std_.array().square() * fit.sigma2.array()).matrix();
   M.mse_ = std::make_shared<MseFactors>();
   std::call_once(M.mse_->once, [&] {
@@ -636,7 +635,6 @@ KrigingModel::Workspace KrigingModel::workspace() const {
   Workspace w;
   w.acc.resize(sites());
   w.r.resize(sites());
-  w.tmp.resize(sites());
   w.f.resize(trend_terms());
   w.u.resize(responses());
   return w;
@@ -686,8 +684,8 @@ std::vector<double> KrigingModel::gradient(std::span<const double> x) const {
       dr(i, k) = prod;
     }
   }
-  const Eigen::MatrixXd df = regression_jacobian(regression_, xn);  // p × n
-  const Eigen::MatrixXd dy = beta_.transpose() * df + gamma_ * dr;  // ν × n, normalized
+  const Eigen::MatrixXd df = regression_jacobian(regression_, xn);              // p × n
+  const Eigen::MatrixXd dy = beta_.transpose() * df + gamma_.transpose() * dr;  // ν × n, normalized
   std::vector<double> out(static_cast<std::size_t>(nu) * n);
   for (int j = 0; j < nu; ++j)
     for (int k = 0; k < n; ++k) out[j * n + k] = dy(j, k) * response_std_[j] / site_std_[k];
@@ -732,7 +730,7 @@ std::string KrigingModel::to_json() const {
                       {"sigma2", vec(sigma2_)},
                       {"normalized_sites", flat(sites_)},
                       {"beta", flat(beta_)},
-                      {"gamma", flat(gamma_)},
+                      {"gamma", flat(gamma_.transpose())},
                       {"input_names", input_names},
                       {"response_names", response_names}};
   return j.dump();
@@ -796,8 +794,7 @@ KrigingModel KrigingModel::from_json(const std::string& text, const std::string&
       throw bad("standard deviations must be positive");
     M.sites_ = mat("normalized_sites", m, n);
     M.beta_ = mat("beta", p, nu);
-    M.gamma_ = mat("gamma", nu, m);
-    M.gamma_by_response_ = M.gamma_.transpose();
+    M.gamma_ = mat("gamma", nu, m).transpose();
     M.mse_ = std::make_shared<MseFactors>();
     if (j.contains("input_names")) {
       M.input_names = j.at("input_names").get<std::vector<std::string>>();

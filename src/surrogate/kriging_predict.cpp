@@ -95,7 +95,7 @@ void KrigingModel::predict(std::span<const double> x, std::span<double> y, Works
   // would wait on every addition.
   double* u = ws.u.data();
   for (int j = 0; j < nu; ++j) {
-    const double* g = gamma_by_response_.col(j).data();  // γ(j, ·), contiguous
+    const double* g = gamma_.col(j).data();  // γ(j, ·), contiguous
     double lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     int i = 0;
     for (; i + 8 <= m; i += 8)

@@ -110,11 +110,11 @@ class KrigingModel {
   /// Normalized sites, m × n.
   const Eigen::MatrixXd& normalized_sites() const { return sites_; }
   /// γ = R⁻¹(Y − Fβ) per response, ν × m (normalized units).
-  const Eigen::MatrixXd& gamma() const { return gamma_; }
+  Eigen::Transpose<const Eigen::MatrixXd> gamma() const { return gamma_.transpose(); }
 
   /// Scratch memory so predict() does not allocate; one per thread.
   struct Workspace {
-    Eigen::ArrayXd acc, r, tmp;
+    Eigen::ArrayXd acc, r;
     Eigen::VectorXd f, u;
   };
   Workspace workspace() const;  ///< sized for this model
@@ -145,11 +145,10 @@ class KrigingModel {
   Correlation correlation_ = Correlation::Gaussian;
   std::vector<double> theta_;
   Eigen::VectorXd site_mean_, site_std_, response_mean_, response_std_;
-  Eigen::MatrixXd sites_;              ///< normalized, m × n (a contiguous column per input)
-  Eigen::MatrixXd beta_;               ///< p × ν
-  Eigen::MatrixXd gamma_;              ///< ν × m
-  Eigen::MatrixXd gamma_by_response_;  ///< γᵀ, m × ν (predict() reads one response's contiguously)
-  Eigen::VectorXd sigma2_;             ///< ν, unscaled
+  Eigen::MatrixXd sites_;   ///< normalized, m × n (a contiguous column per input)
+  Eigen::MatrixXd beta_;    ///< p × ν
+  Eigen::MatrixXd gamma_;   ///< γᵀ, m × ν: predict() reads each response's contiguously
+  Eigen::VectorXd sigma2_;  ///< ν, unscaled
   double nugget_ = -1.0;
   // For the MSE: lower Cholesky factor of R, C⁻¹F and the QR factor G (p × p);
   // rebuilt from the sites on first use after loading a model file.
