@@ -107,4 +107,92 @@ struct DoubleIntegratorMinTime {
   }
 };
 
+// A static parameter with an interior optimum: x' = p + u, x(0) = 0,
+// x(1) = 1, J = ∫₀¹ u² dt + p², p ∈ [0, 2]. The cheapest u is constant,
+// u = 1 − p, so J(p) = (1 − p)² + p²: p* = 1/2, u* = 1/2, J* = 1/2.
+struct ParameterInTheDynamics {
+  static constexpr int kStates = 1, kControls = 1, kParameters = 1, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "parameter-in-the-dynamics";
+    i.state_names = {"x"};
+    i.control_names = {"u"};
+    i.parameter_names = {"p"};
+    i.phases = {{"only", Interval::fixed(1.0), {{-5.0, 5.0}}, {}}};
+    i.initial_state = {0.0};
+    i.parameter_bounds = {{0.0, 2.0}};
+    i.shooting.control = ControlKind::BSpline;
+    i.shooting.fixed_degree = 1;
+    i.shooting.coefficients_per_control = 2;
+    i.shooting.coefficient_bounds = {{-2.0, 2.0}};
+    i.shooting.swarm_size = 30;
+    i.shooting.iterations = 100;
+    i.collocation_nodes = 10;
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T> p,
+                std::span<T> dx) const {
+    dx[0] = p[0] + u[0];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return u[0] * u[0];
+  }
+  template <typename T>
+  T mayer(const T&, std::span<const T>, std::span<const T> p) const {
+    return p[0] * p[0];
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+  }
+};
+
+// Two phases of one rest-to-rest move: x'' = u from (0, 0) to (1, 0),
+// J = ∫ u² dt + t_f, phase 0 lasting 1, phase 1 free in [0.5, 2]. Over a
+// total time T the cheapest move costs 12/T³, so J(T) = 12/T³ + T:
+// T* = √6 (phase 1 lasts √6 − 1), J* = 8/√6. The optimal u is linear in t,
+// so one linear spline per phase represents it exactly.
+struct TwoPhaseMove {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 2;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "two-phase-move";
+    i.state_names = {"x", "v"};
+    i.control_names = {"u"};
+    i.terminal_names = {"x - 1", "v"};
+    i.phases = {{"first", Interval::fixed(1.0), {{-10.0, 10.0}}, {}},
+                {"second", {0.5, 2.0}, {{-10.0, 10.0}}, {}}};
+    i.initial_state = {0.0, 0.0};
+    i.shooting.control = ControlKind::BSpline;
+    i.shooting.fixed_degree = 1;
+    i.shooting.coefficients_per_control = 2;
+    i.shooting.coefficient_bounds = {{-3.0, 3.0}};
+    i.shooting.swarm_size = 40;
+    i.shooting.iterations = 150;
+    i.collocation_nodes = 10;
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = x[1];
+    dx[1] = u[0];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return u[0] * u[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+    psi[1] = xf[1];
+  }
+};
+
 }  // namespace fieldguide::testing

@@ -298,3 +298,41 @@ TEST(Indirect, OrbitTransferFieldEdgeAgreesWithCollocation) {
   ASSERT_TRUE(gpm.ok()) << gpm.nlp.message;
   EXPECT_NEAR(gpm.phase_end[0], s.final_time, 1e-6);
 }
+
+namespace {
+// MinimumEnergy with a path constraint u ≤ 2 (inactive at u* = 1) or a
+// bound on x: shooting would not enforce either, so it refuses both.
+struct MinimumEnergyWithPathConstraint : MinimumEnergy {
+  static constexpr int kPath = 1;
+  template <typename T>
+  void path(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+            std::span<T> c) const {
+    c[0] = u[0] - 2.0;
+  }
+};
+struct MinimumEnergyWithStateBound : MinimumEnergy {
+  ProblemInfo info() const {
+    ProblemInfo i = MinimumEnergy::info();
+    i.phases[0].state_bounds = {{-1.0, 2.0}};
+    return i;
+  }
+};
+
+std::string refusal_hint(const Problem& p) {
+  try {
+    solve_indirect(p, {});
+  } catch (const Error& e) {
+    return std::string(e.what()) + " | " + e.hint();
+  }
+  return "not refused";
+}
+}  // namespace
+
+TEST(Indirect, PathConstraintsAndStateBoundsAreRefusedNamingCollocation) {
+  const std::string path = refusal_hint(Problem{MinimumEnergyWithPathConstraint{}});
+  EXPECT_NE(path.find("1 path constraint(s)"), std::string::npos) << path;
+  EXPECT_NE(path.find("--method gpm"), std::string::npos) << path;
+  const std::string bound = refusal_hint(Problem{MinimumEnergyWithStateBound{}});
+  EXPECT_NE(bound.find("bounds its states"), std::string::npos) << bound;
+  EXPECT_NE(bound.find("--method gpm"), std::string::npos) << bound;
+}

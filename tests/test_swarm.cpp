@@ -270,3 +270,99 @@ TEST(GuessFree, MoreSwarmsRunOnlyWhileNoStartIsAccurate) {
   g.restarts = 2;
   EXPECT_EQ(solve_guess_free(p, g).swarms, 2);
 }
+
+TEST(SwarmSolve, StaticParametersAreInTheDecisionAndReachCollocation) {
+  // x' = p + u, J = ∫u² + p²: p* = 1/2, J* = 1/2 (simple_problems.hpp).
+  const Problem p{fieldguide::testing::ParameterInTheDynamics{}};
+  const std::vector<Interval> box = shooting_bounds(p);
+  ASSERT_EQ(box.size(), 3u);  // two spline coefficients, then p
+  EXPECT_EQ(box.back().lower, 0.0);
+  EXPECT_EQ(box.back().upper, 2.0);
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.seed = 3;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  ASSERT_EQ(s.status, SwarmStatus::Converged) << s.violation;
+  ASSERT_EQ(s.program.parameters.size(), 1u);
+  EXPECT_NEAR(s.program.parameters[0], 0.5, 0.1);
+  EXPECT_NEAR(s.objective, 0.5, 0.02);
+  // The pipeline hands the swarm's p to collocation, which reaches p*.
+  GuessFreeOptions g;
+  g.swarm = o;
+  g.naive_candidate = false;
+  g.structures = 1;
+  const GuessFreeSolution truth = solve_guess_free(p, g);
+  ASSERT_TRUE(truth.swarm.has_value()) << truth.start;
+  EXPECT_TRUE(truth.best.accurate()) << to_string(truth.best.mesh_status);
+  ASSERT_EQ(truth.best.parameters.size(), 1u);
+  EXPECT_NEAR(truth.best.parameters[0], 0.5, 1e-6);
+  EXPECT_NEAR(truth.best.objective, 0.5, 1e-8);
+}
+
+TEST(SwarmSolve, EveryPhaseHasItsOwnControlAndDuration) {
+  // Two phases of one move, J = ∫u² + t_f: t_f* = √6, J* = 8/√6.
+  const Problem p{fieldguide::testing::TwoPhaseMove{}};
+  // Two coefficients per phase, then phase 1's duration within its bounds.
+  const std::vector<Interval> box = shooting_bounds(p);
+  ASSERT_EQ(box.size(), 5u);
+  EXPECT_EQ(box.back().lower, 0.5);
+  EXPECT_EQ(box.back().upper, 2.0);
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.seed = 1;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  ASSERT_EQ(s.status, SwarmStatus::Converged) << s.violation;
+  ASSERT_EQ(s.program.phase_end.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.program.phase_end[0], 1.0);
+  EXPECT_GE(s.program.phase_end[1] - 1.0, 0.5);
+  EXPECT_LE(s.program.phase_end[1] - 1.0, 2.0);
+  // A feasible flight cannot beat the optimum by more than the slack the
+  // tolerance leaves; this swarm lands well above it (measured J = 9.07 for
+  // seed 1: coefficients on their bounds, issue #23), and collocation from it
+  // still reaches J*.
+  EXPECT_GT(s.objective, 8.0 / std::sqrt(6.0) - 0.05);
+  GuessFreeOptions g;
+  g.swarm = o;
+  g.naive_candidate = false;
+  g.structures = 1;
+  const GuessFreeSolution truth = solve_guess_free(p, g);
+  ASSERT_TRUE(truth.swarm.has_value()) << truth.start;
+  EXPECT_TRUE(truth.best.accurate()) << to_string(truth.best.mesh_status);
+  EXPECT_NEAR(truth.best.phase_end.back(), std::sqrt(6.0), 1e-5);
+  EXPECT_NEAR(truth.best.objective, 8.0 / std::sqrt(6.0), 1e-7);
+}
+
+TEST(SwarmSolve, ASplineWithTooFewCoefficientsIsRefusedBeforeTheSwarmRuns) {
+  // A free degree gene can pick a cubic, which needs four coefficients.
+  struct ThreeCoefficients : fieldguide::testing::ParameterInTheDynamics {
+    ProblemInfo info() const {
+      ProblemInfo i = ParameterInTheDynamics::info();
+      i.shooting.fixed_degree = 0;
+      i.shooting.coefficients_per_control = 3;
+      return i;
+    }
+  };
+  const Problem p{ThreeCoefficients{}};
+  try {
+    shooting_bounds(p);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs at least 4"), std::string::npos) << e.what();
+    EXPECT_NE(e.hint().find("fixed_degree"), std::string::npos) << e.hint();
+  }
+}
+
+TEST(GuessFree, AProblemTheSwarmRefusesFallsBackToTheNaiveStartAndSaysSo) {
+  // Particle steering declares a B-spline but no coefficient bounds: the
+  // swarm refuses, and collocation from its naive start reaches Betts' t_f*.
+  const Problem p = classic::make_particle_steering();
+  GuessFreeOptions g;
+  g.swarm = swarm_solve_defaults(p);
+  g.naive_candidate = false;  // not asked for, but the only start left
+  const GuessFreeSolution s = solve_guess_free(p, g);
+  EXPECT_EQ(s.swarms, 0);
+  ASSERT_EQ(s.candidates.size(), 2u);
+  EXPECT_NE(s.candidates[0].status.find("swarm refused"), std::string::npos);
+  EXPECT_NE(s.candidates[0].status.find("coefficients_per_control"), std::string::npos);
+  EXPECT_EQ(s.start, "naive");
+  EXPECT_TRUE(s.best.accurate());
+  EXPECT_NEAR(s.best.objective, 0.554570879, 1e-6);
+}

@@ -38,8 +38,8 @@ ReplayOutcome replay_published(const Problem& problem) {
   SimulationOptions opt;
   opt.ode.rtol = 1e-10;
   opt.ode.atol = 1e-12;
-  o.flight =
-      simulate(problem, o.program.law, o.program.phase_end, problem.info().initial_state, {}, opt);
+  o.flight = simulate(problem, o.program.law, o.program.phase_end, problem.info().initial_state,
+                      o.program.parameters, opt);
   return o;
 }
 

@@ -446,8 +446,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
     const std::vector<double>& published = problem.info().shooting.published_decision;
     if (!nominal->ok() && !options.nominal_guess && !published.empty()) {
       const OpenLoopProgram program = decode_decision(problem, published);
-      const SimulationResult flown =
-          simulate(problem, program.law, program.phase_end, problem.info().initial_state, {});
+      const SimulationResult flown = simulate(problem, program.law, program.phase_end,
+                                              problem.info().initial_state, program.parameters);
       if (flown.ok()) {
         CollocationSolution s = solve_nominal(flown.trajectory);
         if (s.ok()) nominal = std::move(s);

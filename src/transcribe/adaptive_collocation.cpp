@@ -70,6 +70,7 @@ CollocationSolution solve_gauss_collocation(const Problem& problem,
     }
     mesh = next;
     from = warm_start(problem, *last_good);
+    once.parameter_guess = last_good->parameters;  // the trajectory carries no parameters
   }
   CollocationSolution s = std::move(*last_good);
   s.mesh_history = std::move(history);

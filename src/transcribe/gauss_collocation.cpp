@@ -32,6 +32,11 @@ void CollocationOptions::validate(const Problem& problem) const {
                 " values, the problem has " + std::to_string(problem.sizes().states) + " states");
   if (presolve_nodes < 0 || (presolve_nodes > 0 && presolve_nodes < 2))
     throw Error("collocation: presolve_nodes must be 0 (off) or at least 2");
+  if (!parameter_guess.empty() &&
+      static_cast<int>(parameter_guess.size()) != problem.sizes().parameters)
+    throw Error("collocation: parameter guess has " + std::to_string(parameter_guess.size()) +
+                " values, the problem has " + std::to_string(problem.sizes().parameters) +
+                " parameters");
   if (mesh) mesh->validate(static_cast<int>(K));
   if (!(verify_tolerance > 0.0)) throw Error("collocation: verify_tolerance must be positive");
   refinement.validate();
@@ -548,14 +553,19 @@ std::vector<double> segment_times(const Problem& problem, const std::optional<Tr
 std::vector<double> starting_point(const GaussNlp& nlp, const Problem& problem,
                                    const std::optional<Trajectory>& guess,
                                    const CollocationMesh& mesh, const std::vector<double>& x0,
-                                   NaiveStart& naive) {
+                                   const std::vector<double>& parameter_guess, NaiveStart& naive) {
   const ProblemInfo& info = problem.info();
   const ProblemSizes& sz = problem.sizes();
   const std::vector<double> T = segment_times(problem, guess, mesh);
   std::vector<double> xs(nlp.num_variables(), 0.0);
   for (int b = 0; b <= nlp.phases(); ++b) xs[nlp.time_index(b)] = T[b];
-  std::vector<double> p_mid(sz.parameters);
-  for (int l = 0; l < sz.parameters; ++l) p_mid[l] = mid(info.parameter_bounds[l], 0.0);
+  // The parameters' start: the caller's guess (a swarm's choice, the last
+  // mesh's solution), else the middle of their bounds.
+  std::vector<double> p_mid(sz.parameters, 0.0);
+  for (int l = 0; l < sz.parameters; ++l)
+    if (l < static_cast<int>(info.parameter_bounds.size()))
+      p_mid[l] = mid(info.parameter_bounds[l], 0.0);
+  if (static_cast<int>(parameter_guess.size()) == sz.parameters) p_mid = parameter_guess;
   // Without a guess: x0 held, or a straight line to the nearest final state
   // that meets the terminal constraints.
   const std::vector<double> xf =
@@ -799,7 +809,8 @@ CollocationSolution solve_on_mesh_from(const Problem& problem,
     named = match_names(*guess, info.state_names, info.control_names);
   GaussNlp nlp(problem, mesh, x0);
   NaiveStart naive = options.naive_start;
-  const std::vector<double> xs = starting_point(nlp, problem, named, mesh, x0, naive);
+  const std::vector<double> xs =
+      starting_point(nlp, problem, named, mesh, x0, options.parameter_guess, naive);
   nlp.set_variable_scaling(bound_scaling(nlp));
   nlp.set_start(xs);
 

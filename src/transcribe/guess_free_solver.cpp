@@ -23,9 +23,11 @@ struct Search {
 
   // Solves one candidate start, records it, and keeps it if it is preferred.
   void consider(GuessFreeCandidate c, const std::optional<Trajectory>& guess,
-                const SwarmSolution* swarm) {
+                const std::vector<double>& parameters, const SwarmSolution* swarm) {
     if (options.on_collocation) options.on_collocation(c.start);
-    CollocationSolution g = solve_gauss_collocation(problem, guess, options.collocation);
+    CollocationOptions copt = options.collocation;
+    if (!parameters.empty()) copt.parameter_guess = parameters;
+    CollocationSolution g = solve_gauss_collocation(problem, guess, copt);
     c.status = to_string(g.nlp.status);
     c.objective = g.objective;
     c.verified = g.verified;
@@ -69,14 +71,14 @@ struct Search {
       c.swarm_objective = s.objective;
       SimulationOptions so;
       so.ode = sopt.replay_ode;
-      const SimulationResult fl =
-          simulate(problem, prog.law, prog.phase_end, problem.info().initial_state, {}, so);
+      const SimulationResult fl = simulate(problem, prog.law, prog.phase_end,
+                                           problem.info().initial_state, prog.parameters, so);
       if (!fl.ok()) {
         c.status = "not started: " + fl.message;
         out.candidates.push_back(c);
         continue;
       }
-      consider(c, fl.trajectory, &s);
+      consider(c, fl.trajectory, prog.parameters, &s);
     }
     return true;
   }
@@ -99,13 +101,21 @@ GuessFreeSolution solve_guess_free(const Problem& problem, const GuessFreeOption
     const bool flew = search.swarm_and_its_structures(sopt, r);
     // Collocation's own naive start costs a fraction of a swarm and sometimes
     // lands in a better basin (3.3): tried once, after the first swarm.
-    if (!naive_tried) {
+    // A swarm that refuses the problem leaves the naive start as the only
+    // one, even when it was not asked for.
+    const bool only_start_left = !flew && !search.best;
+    if (!naive_tried || only_start_left) {
       GuessFreeCandidate c;
       c.start = "naive";
-      search.consider(c, std::nullopt, nullptr);
+      search.consider(c, std::nullopt, {}, nullptr);
       naive_tried = true;
     }
     if (!flew) break;
+  }
+  if (!search.best) {  // no swarm answer could be flown: the naive start is left
+    GuessFreeCandidate c;
+    c.start = "naive";
+    search.consider(c, std::nullopt, {}, nullptr);
   }
   if (!search.best)
     throw Error("no swarm answer could be flown, so collocation had no start",

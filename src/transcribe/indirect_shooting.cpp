@@ -25,6 +25,18 @@ void IndirectOptions::validate(const Problem& problem) const {
                     "' has static parameters or terminal inequalities, which indirect shooting "
                     "does not treat",
                 "use --method gpm");
+  // Constrained arcs need their multipliers in the costate equations and
+  // junction conditions, which this shooting does not add: the extremal would
+  // be the unconstrained one, breaking the constraint.
+  if (sz.path > 0)
+    throw Error("indirect: problem '" + info.id + "' has " + std::to_string(sz.path) +
+                    " path constraint(s), which indirect shooting does not enforce",
+                "use --method gpm (collocation enforces them at every node)");
+  for (const Interval& b : info.phases[0].state_bounds)
+    if (b.lower > -kInf || b.upper < kInf)
+      throw Error("indirect: problem '" + info.id +
+                      "' bounds its states, which indirect shooting does not enforce",
+                  "use --method gpm (collocation enforces the bounds at every node)");
   if (!initial_state.empty() && static_cast<int>(initial_state.size()) != sz.states)
     throw Error("indirect: initial_state has " + std::to_string(initial_state.size()) +
                 " entries, '" + info.id + "' has " + std::to_string(sz.states) + " states");

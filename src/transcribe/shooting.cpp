@@ -11,54 +11,126 @@ namespace {
 Interval need(const Interval& b, const std::string& what, const Problem& p) {
   if (!b.is_bounded())
     throw Error("problem '" + p.id() + "': the swarm needs finite bounds for " + what,
-                "set info().shooting (coefficient_bounds, time_search) or the parameter bounds");
+                "set info().shooting (coefficient_bounds, time_search), the phase durations or "
+                "the parameter bounds");
   return b;
 }
+
+// Bounds of the time genes (structure.hpp: time_gene_count): the final time
+// of one phase over time_search, or each free phase's duration over its bounds.
+void append_time_genes(const Problem& problem, std::vector<Interval>& b) {
+  const ProblemInfo& info = problem.info();
+  if (info.phases.size() == 1) {
+    if (time_gene_count(problem) == 1)
+      b.push_back(need(info.shooting.time_search, "the final time", problem));
+    return;
+  }
+  for (const PhaseInfo& ph : info.phases)
+    if (!ph.duration.is_fixed())
+      b.push_back(need(ph.duration, "the duration of phase '" + ph.name + "'", problem));
+}
+
+// Where bang-bang switches are searched: switch_search, time_search, or the
+// whole horizon when every phase's duration is bounded.
+Interval switch_range(const Problem& problem) {
+  const ProblemInfo& info = problem.info();
+  const ShootingDefaults& s = info.shooting;
+  if (s.switch_search.is_bounded()) return s.switch_search;
+  if (s.time_search.is_bounded()) return s.time_search;
+  double horizon = 0.0;
+  for (const PhaseInfo& ph : info.phases) horizon += ph.duration.upper;
+  return need({info.initial_time, info.initial_time + horizon}, "switching times", problem);
+}
+
+// A B-spline needs more coefficients than its degree, for every degree the
+// gene can pick: caught here rather than part way into the swarm.
+void check_spline_coefficients(const Problem& problem) {
+  const ShootingDefaults& s = problem.info().shooting;
+  const int highest = s.fixed_degree > 0 ? s.fixed_degree : 3;
+  if (s.coefficients_per_control <= highest)
+    throw Error("problem '" + problem.id() + "': shooting.coefficients_per_control is " +
+                    std::to_string(s.coefficients_per_control) + ", but a degree-" +
+                    std::to_string(highest) + " spline needs at least " +
+                    std::to_string(highest + 1),
+                s.fixed_degree > 0 ? "raise coefficients_per_control"
+                                   : "raise coefficients_per_control to 4 or more, or fix the "
+                                     "degree with shooting.fixed_degree");
+}
+
+void append_spline_genes(const Problem& problem, std::vector<Interval>& b) {
+  const ShootingDefaults& s = problem.info().shooting;
+  const int nu = problem.sizes().controls;
+  check_spline_coefficients(problem);
+  for (int k = 0; k < nu; ++k)
+    if (static_cast<int>(s.coefficient_bounds.size()) <= k)
+      throw Error(
+          "problem '" + problem.id() + "': no coefficient bounds for control " + std::to_string(k),
+          "set info().shooting.coefficient_bounds, one interval per control");
+  for (std::size_t phase = 0; phase < problem.info().phases.size(); ++phase)
+    for (int k = 0; k < nu; ++k)
+      for (int i = 0; i < s.coefficients_per_control; ++i)
+        b.push_back(need(s.coefficient_bounds[k], "spline coefficients", problem));
+  if (s.fixed_degree == 0)
+    for (int k = 0; k < nu; ++k) b.push_back(s.degree_gene);
+  append_time_genes(problem, b);
+}
+
+void append_burn_coast_genes(const Problem& problem, std::vector<Interval>& b) {
+  const ShootingDefaults& s = problem.info().shooting;
+  // The structure flies burn, coast, burn, coast, burn: five phases, one control.
+  if (problem.info().phases.size() != 5 || problem.sizes().controls != 1)
+    throw Error("problem '" + problem.id() +
+                    "': the burn/coast structure needs five phases (burn, coast, burn, coast, "
+                    "burn) and one control",
+                "use ControlKind::BSpline or BangBang for other problems");
+  if (s.coefficient_bounds.empty())
+    throw Error("problem '" + problem.id() + "': no coefficient bounds for the burns",
+                "set info().shooting.coefficient_bounds");
+  check_spline_coefficients(problem);
+  for (int i = 0; i < 3 * s.coefficients_per_control; ++i)
+    b.push_back(need(s.coefficient_bounds[0], "spline coefficients", problem));
+  b.push_back({-1.0, 1.0});  // burn-count gene (Eq. 3.30)
+  for (int k = 0; k < 3; ++k) b.push_back(s.degree_gene);
+  for (int k = 0; k < 5; ++k) b.push_back(need(s.time_search, "switching times", problem));
+}
+
+void append_bang_bang_genes(const Problem& problem, std::vector<Interval>& b) {
+  const ShootingDefaults& s = problem.info().shooting;
+  const int nu = problem.sizes().controls;
+  if (s.max_switches < 1)
+    throw Error("problem '" + problem.id() + "': a bang-bang structure needs max_switches >= 1",
+                "set info().shooting.max_switches");
+  for (int k = 0; k < nu; ++k) {
+    b.push_back({-1.0, 1.0});  // start level (Eq. 3.45)
+    b.push_back({-1.0, 2.0});  // switch count (Eq. 3.46)
+  }
+  const Interval switches = switch_range(problem);
+  for (int i = 0; i < nu * s.max_switches; ++i) b.push_back(switches);
+  append_time_genes(problem, b);
+}
+
 }  // namespace
 
 std::vector<Interval> shooting_bounds(const Problem& problem) {
   const ProblemInfo& info = problem.info();
-  const ShootingDefaults& s = info.shooting;
-  const int nu = problem.sizes().controls;
   std::vector<Interval> b;
-  auto coefficient = [&](int k) {
-    if (static_cast<int>(s.coefficient_bounds.size()) <= k)
-      throw Error("problem '" + problem.id() + "': no coefficient bounds for control " +
-                  std::to_string(k));
-    return need(s.coefficient_bounds[k], "spline coefficients", problem);
-  };
-  switch (s.control) {
+  switch (info.shooting.control) {
     case ControlKind::None:
       if (!problem.is_static())
         throw Error("problem '" + problem.id() + "' has no swarm parameterization of its controls",
                     "set info().shooting.control, or solve it by collocation (--method gpm)");
-      for (const auto& pb : info.parameter_bounds) b.push_back(need(pb, "parameters", problem));
       break;
-    case ControlKind::BSpline:
-      for (int k = 0; k < nu; ++k)
-        for (int i = 0; i < s.coefficients_per_control; ++i) b.push_back(coefficient(k));
-      if (s.fixed_degree == 0)
-        for (int k = 0; k < nu; ++k) b.push_back(s.degree_gene);
-      if (!info.phases.at(0).duration.is_fixed())
-        b.push_back(need(s.time_search, "the final time", problem));
-      break;
-    case ControlKind::BurnCoast:
-      for (int i = 0; i < 3 * s.coefficients_per_control; ++i) b.push_back(coefficient(0));
-      b.push_back({-1.0, 1.0});  // burn-count gene (Eq. 3.30)
-      for (int k = 0; k < 3; ++k) b.push_back(s.degree_gene);
-      for (int k = 0; k < 5; ++k) b.push_back(need(s.time_search, "switching times", problem));
-      break;
-    case ControlKind::BangBang:
-      for (int k = 0; k < nu; ++k) {
-        b.push_back({-1.0, 1.0});  // start level (Eq. 3.45)
-        b.push_back({-1.0, 2.0});  // switch count (Eq. 3.46)
-      }
-      for (int i = 0; i < nu * s.max_switches; ++i)
-        b.push_back(need(s.switch_search.is_bounded() ? s.switch_search : s.time_search,
-                         "switching times", problem));
-      b.push_back(need(s.time_search, "the final time", problem));
-      break;
+    case ControlKind::BSpline: append_spline_genes(problem, b); break;
+    case ControlKind::BurnCoast: append_burn_coast_genes(problem, b); break;
+    case ControlKind::BangBang: append_bang_bang_genes(problem, b); break;
   }
+  // The static parameters close every layout (decode_decision).
+  for (std::size_t l = 0; l < static_cast<std::size_t>(problem.sizes().parameters); ++l)
+    b.push_back(need(
+        l < info.parameter_bounds.size() ? info.parameter_bounds[l] : Interval::free(),
+        "parameter '" +
+            (l < info.parameter_names.size() ? info.parameter_names[l] : std::to_string(l)) + "'",
+        problem));
   return b;
 }
 
@@ -144,7 +216,7 @@ double shooting_fitness(const Problem& problem, std::span<const double> decision
     };
   const SimulationResult r =
       simulate(problem, options.clamp_controls ? saturated(problem, prog.law) : prog.law,
-               prog.phase_end, problem.info().initial_state, {}, sim);
+               prog.phase_end, problem.info().initial_state, prog.parameters, sim);
   if (!r.ok() || r.stopped) return kInf;  // stopped: the flight left the state domain
   constraint_violations(r.terminal_inequality, r.terminal, q);
   if (options.path_constraints == PathConstraintHandling::Penalized) {

@@ -51,35 +51,47 @@ void expect_length(const Problem& problem, const std::vector<double>& d, std::si
                 "layout: " + layout);
 }
 
+// Start and end of every phase from the time genes (time_gene_count).
+std::vector<double> phase_starts(const Problem& problem, const std::vector<double>& ends) {
+  std::vector<double> starts{problem.info().initial_time};
+  starts.insert(starts.end(), ends.begin(), ends.end() - 1);
+  return starts;
+}
+
 OpenLoopProgram decode_bspline(const Problem& problem, const std::vector<double>& d) {
   const ShootingDefaults& s = problem.info().shooting;
   const int nu = problem.sizes().controls, P = s.coefficients_per_control;
-  const PhaseInfo& phase = problem.info().phases.at(0);
-  const bool free_time = !phase.duration.is_fixed();
+  const int K = static_cast<int>(problem.info().phases.size());
   const bool genes = s.fixed_degree == 0;
-  expect_length(problem, d, nu * P + (genes ? nu : 0) + (free_time ? 1 : 0),
-                "[P coefficients per control | one degree gene per control | t_f if free]");
-  const double t0 = problem.info().initial_time;
-  const double tf = free_time ? d.back() : t0 + phase.duration.lower;
+  const int coefficients = K * nu * P, nt = time_gene_count(problem);
+  expect_length(problem, d, coefficients + (genes ? nu : 0) + nt,
+                "[P coefficients per control, per phase | one degree gene per control | "
+                "time genes]");
+  const std::vector<double> ends =
+      phase_ends_from_genes(problem, std::span<const double>(d).last(nt));
+  const std::vector<double> starts = phase_starts(problem, ends);
   auto bases = std::make_shared<std::vector<BSplineBasis>>();
   std::string structure;
   for (int k = 0; k < nu; ++k) {
-    const int p = genes ? spline_degree_from_gene(d[nu * P + k]) : s.fixed_degree;
+    const int p = genes ? spline_degree_from_gene(d[coefficients + k]) : s.fixed_degree;
     bases->push_back(spline_basis_for(s, p));
     if (k) structure += ", ";
     structure += problem.info().control_names[k] + " " + degree_name(p) + " spline";
   }
-  auto coeffs = std::make_shared<std::vector<double>>(d.begin(), d.begin() + nu * P);
+  auto coeffs = std::make_shared<std::vector<double>>(d.begin(), d.begin() + coefficients);
   OpenLoopProgram prog;
-  prog.phase_end = {tf};
+  prog.phase_end = ends;
   prog.structure = structure;
   prog.chosen.kind = ControlKind::BSpline;
   for (const auto& b : *bases) prog.chosen.degrees.push_back(b.degree());
-  prog.law = [bases, coeffs, nu, P, t0, tf](int, double t, std::span<const double>,
-                                            std::span<double> u) {
-    const double sn = (t - t0) / (tf - t0);
+  // Each phase has its own coefficients, on the phase's normalized time.
+  prog.law = [bases, coeffs, nu, P, starts, ends](int phase, double t, std::span<const double>,
+                                                  std::span<double> u) {
+    const double a = starts[phase], b = ends[phase];
+    const double sn = b > a ? (t - a) / (b - a) : 0.0;
+    const std::span<const double> c(*coeffs);
     for (int k = 0; k < nu; ++k)
-      u[k] = (*bases)[k].evaluate<double>(std::span<const double>(*coeffs).subspan(k * P, P), sn);
+      u[k] = (*bases)[k].evaluate<double>(c.subspan((phase * nu + k) * P, P), sn);
   };
   return prog;
 }
@@ -140,9 +152,11 @@ OpenLoopProgram decode_bang_bang(const Problem& problem, const std::vector<doubl
   // [| s_val, n_s per control | max_switches times per control, t_f].
   const ShootingDefaults& s = problem.info().shooting;
   const int nu = problem.sizes().controls, ns = s.max_switches;
-  expect_length(problem, d, 2 * nu + nu * ns + 1,
-                "[s_val, n_s per control | switching times per control | t_f]");
-  const double tf = d.back();
+  const int nt = time_gene_count(problem);
+  expect_length(problem, d, 2 * nu + nu * ns + nt,
+                "[s_val, n_s per control | switching times per control | time genes]");
+  const std::vector<double> ends =
+      phase_ends_from_genes(problem, std::span<const double>(d).last(nt));
   struct Law {
     int start;
     std::vector<double> switches;
@@ -159,23 +173,25 @@ OpenLoopProgram decode_bang_bang(const Problem& problem, const std::vector<doubl
                  ", " + std::to_string(count) + " switch" + (count == 1 ? "" : "es");
     laws->push_back(std::move(law));
   }
-  const std::vector<Interval>& bounds = problem.info().phases.at(0).control_bounds;
+  std::vector<std::vector<Interval>> bounds;
+  for (const PhaseInfo& ph : problem.info().phases) bounds.push_back(ph.control_bounds);
   OpenLoopProgram prog;
-  prog.phase_end = {tf};
+  prog.phase_end = ends;
   prog.structure = structure;
   prog.chosen.kind = ControlKind::BangBang;
   for (const Law& law : *laws) {
     prog.chosen.start_levels.push_back(law.start);
     prog.chosen.switch_times.push_back(law.switches);
   }
-  prog.law = [laws, bounds](int, double t, std::span<const double>, std::span<double> u) {
+  // The switching times run over the whole horizon; each phase flies its own bounds.
+  prog.law = [laws, bounds](int phase, double t, std::span<const double>, std::span<double> u) {
     for (std::size_t k = 0; k < laws->size(); ++k) {
       const Law& law = (*laws)[k];
       int level = law.start;
       for (double ts : law.switches)
         if (t >= ts) level = -level;
       // Finite bounds on every bang-bang control are checked when the Problem is built.
-      const Interval& b = bounds[k];
+      const Interval& b = bounds[phase][k];
       u[k] = level > 0 ? b.upper : b.lower;
     }
   };
@@ -184,14 +200,48 @@ OpenLoopProgram decode_bang_bang(const Problem& problem, const std::vector<doubl
 
 }  // namespace
 
-OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double>& decision) {
-  switch (problem.info().shooting.control) {
-    case ControlKind::BSpline: return decode_bspline(problem, decision);
-    case ControlKind::BurnCoast: return decode_burn_coast(problem, decision);
-    case ControlKind::BangBang: return decode_bang_bang(problem, decision);
-    case ControlKind::None: break;
+int time_gene_count(const Problem& problem) {
+  const std::vector<PhaseInfo>& phases = problem.info().phases;
+  if (phases.size() == 1) return phases[0].duration.is_fixed() ? 0 : 1;
+  return static_cast<int>(std::count_if(
+      phases.begin(), phases.end(), [](const PhaseInfo& ph) { return !ph.duration.is_fixed(); }));
+}
+
+std::vector<double> phase_ends_from_genes(const Problem& problem, std::span<const double> genes) {
+  const ProblemInfo& info = problem.info();
+  if (static_cast<int>(genes.size()) != time_gene_count(problem))
+    throw Error("problem '" + problem.id() + "': " + std::to_string(genes.size()) +
+                " time genes, expected " + std::to_string(time_gene_count(problem)));
+  // One phase: the gene is its final time (the seed's layout).
+  if (info.phases.size() == 1)
+    return {genes.empty() ? info.initial_time + info.phases[0].duration.lower : genes[0]};
+  std::vector<double> ends;
+  double t = info.initial_time;
+  std::size_t g = 0;
+  for (const PhaseInfo& ph : info.phases) {
+    t += ph.duration.is_fixed() ? ph.duration.lower : std::max(0.0, genes[g++]);
+    ends.push_back(t);
   }
-  throw Error("problem '" + problem.id() + "' has no control parameterization to decode");
+  return ends;
+}
+
+OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double>& decision) {
+  // The static parameters close every layout; the structure decodes the rest.
+  const int np = problem.sizes().parameters;
+  if (static_cast<int>(decision.size()) < np)
+    throw Error("decision for '" + problem.id() + "' has " + std::to_string(decision.size()) +
+                " values, fewer than its " + std::to_string(np) + " parameters");
+  const std::vector<double> head(decision.begin(), decision.end() - np);
+  OpenLoopProgram prog;
+  switch (problem.info().shooting.control) {
+    case ControlKind::BSpline: prog = decode_bspline(problem, head); break;
+    case ControlKind::BurnCoast: prog = decode_burn_coast(problem, head); break;
+    case ControlKind::BangBang: prog = decode_bang_bang(problem, head); break;
+    case ControlKind::None:
+      throw Error("problem '" + problem.id() + "' has no control parameterization to decode");
+  }
+  prog.parameters.assign(decision.end() - np, decision.end());
+  return prog;
 }
 
 }  // namespace fieldguide

@@ -131,7 +131,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     SimulationOptions sim;
     sim.ode = options.replay_ode;
     sol.flight = simulate(problem, sol.program.law, sol.program.phase_end,
-                          problem.info().initial_state, {}, sim);
+                          problem.info().initial_state, sol.program.parameters, sim);
     flown = sol.flight.ok();
     if (flown) {
       g = sol.flight.terminal_inequality;

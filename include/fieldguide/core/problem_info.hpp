@@ -50,11 +50,15 @@ struct ShootingDefaults {
   /// Full clamped knot vectors the seed printed, by spline degree; a degree
   /// without an entry uses equally spaced breakpoints with L = P − p.
   std::map<int, std::vector<double>> knots;
-  int fixed_degree = 0;                     ///< > 0: degree fixed (no degree gene), as for the AOTV
-  Interval time_search = Interval::free();  ///< search range for free times (t_f, switches)
+  int fixed_degree = 0;  ///< > 0: degree fixed (no degree gene), as for the AOTV
+  /// One phase: the search range of a free final time (and of the
+  /// switching times). Several phases: unused for durations, which the swarm
+  /// searches over each free phase's own duration bounds.
+  Interval time_search = Interval::free();
   /// Bang-bang only: search range of the switching times, when it differs
   /// from t_f's (a switch may come before the earliest final time worth
-  /// searching); free = use time_search.
+  /// searching); free = time_search, or else the whole horizon when every
+  /// phase's duration is bounded.
   Interval switch_search = Interval::free();
   int max_switches = 0;  ///< bang-bang: most switches per control
   /// Where the dynamics mean something (one interval per state; empty = the
@@ -63,11 +67,11 @@ struct ShootingDefaults {
   /// singularity (e.g. an aircraft's speed through zero) until the step size
   /// underflows. Collocation does not use it: state bounds belong in phases.
   std::vector<Interval> state_domain;
-  /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
-  /// categorical genes, times); empty if not printed or not reproducible.
   /// Max |Ψ| at which a swarm answer counts as meeting the terminal
   /// constraints (scale it to the constraints' units).
   double feasibility_tolerance = 1e-2;
+  /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
+  /// categorical genes, times); empty if not printed or not reproducible.
   std::vector<double> published_decision;
 };
 

@@ -40,6 +40,9 @@ struct CollocationOptions {
   NlpOptions nlp;
   /// Initial state (default: the problem's nominal x0).
   std::vector<double> initial_state;
+  /// Where the static parameters start (empty: the middle of their bounds);
+  /// the guess-free pipeline passes the swarm's choice here.
+  std::vector<double> parameter_guess;
   /// Re-fly the solution's control polynomials through the true dynamics
   /// (DOPRI5, tolerances 1e-10 / 1e-12) and compare the states over the whole
   /// horizon and the cost with the NLP's: catches meshes too coarse for the

@@ -4,6 +4,7 @@
 // and the decoding of a decision vector [α | m | s] into an open-loop law.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,11 +46,22 @@ struct OpenLoopProgram {
   std::vector<double> phase_end;
   std::string structure;  ///< in words, e.g. "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear"
   ControlStructure chosen;
+  std::vector<double> parameters;  ///< the static parameters chosen (empty without)
 };
 
+/// How many time genes a B-spline or bang-bang decision has: one phase has
+/// one (its final time) when its duration is free; several phases have one
+/// duration per phase whose duration is not fixed.
+int time_gene_count(const Problem& problem);
+/// The end time of every phase from the time genes (a negative duration
+/// flies as zero). Throws Error when the count is not time_gene_count.
+std::vector<double> phase_ends_from_genes(const Problem& problem, std::span<const double> genes);
+
 /// Decodes a decision vector for the problem's ControlKind (BSpline, BurnCoast,
-/// BangBang) with the layout documented in docs/cli.md. Throws Error on a
-/// length mismatch or a problem without a control parameterization.
+/// BangBang) with the layout documented in docs/cli.md: B-spline coefficients
+/// per phase, then the categorical genes, the time genes, and last the static
+/// parameters. Throws Error on a length mismatch or a problem without a
+/// control parameterization.
 OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double>& decision);
 
 /// Name of a spline degree: "linear", "quadratic", "cubic", or "degree p".
