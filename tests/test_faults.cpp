@@ -283,7 +283,7 @@ TEST(Faults, ACollocationWorkerProcessThatDiesIsReportedAndTheFileKeepsTheRest) 
   EXPECT_GE(f.extremals.size(), 1u);
   EXPECT_LT(f.extremals.size(), 6u);
   for (const Extremal& e : f.extremals) {
-    EXPECT_TRUE(e.ok);
+    EXPECT_TRUE(e.ok());
     EXPECT_LE(e.initial_state[1], 1.15);
     EXPECT_NEAR(e.final_time, 2.0 * e.initial_state[1], 1e-6);  // t_f = 2 v0
   }

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/open_loop_reference.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
 #include "temp_dir.hpp"
@@ -161,7 +163,7 @@ TEST(Field, CollocationSitesAlongTheControlCurveDescribeTheExtremalBetter) {
     const ExtremalField f = generate_field(p, o);
     std::vector<double> m;
     for (const Extremal& e : f.extremals) {
-      EXPECT_TRUE(e.ok) << e.status;
+      EXPECT_TRUE(e.ok()) << to_string(e.status) << ": " << e.detail;
       EXPECT_EQ(e.trajectory.size(), 30u);
       EXPECT_TRUE(e.trajectory.has_costates());
       m.push_back(flown_sites_miss(p, e));
@@ -330,7 +332,7 @@ TEST(LawSelection, BangBangMinimumTimeMissesTheTargetAndSaysSo) {
   // (Within 0.2 %: a collocation polynomial cannot jump at the switch;
   // measured up to 9.4e-4 relative, never below the true minimum.)
   for (const Extremal& e : field.extremals) {
-    if (!e.ok) continue;
+    if (!e.ok()) continue;
     const double x = e.initial_state[0], v = e.initial_state[1];
     const double tf = x + v * std::abs(v) / 2 > 0 ? v + 2 * std::sqrt(x + v * v / 2)
                                                   : -v + 2 * std::sqrt(-x + v * v / 2);
@@ -353,4 +355,66 @@ TEST(LawSelection, BangBangMinimumTimeMissesTheTargetAndSaysSo) {
               s.candidates.size());
   // The law is still the best there was, for whoever wants it anyway.
   EXPECT_GT(s.law.model().sites(), 0);
+}
+
+namespace {
+// A field file of the hop problem with one extremal's line replaced.
+std::string field_text_with(const std::string& path, int line_no, const std::string& line) {
+  std::ifstream in(path);
+  std::string text, l;
+  for (int i = 0; std::getline(in, l); ++i) text += (i == line_no ? line : l) + "\n";
+  return text;
+}
+}  // namespace
+
+TEST(Field, StatusesAreWrittenAsNamesAndOlderFilesAreStillRead) {
+  const Problem p{fieldguide::testing::BallisticHop{}};
+  const fieldguide::testing::TempDir dir("field_status");
+  FieldOptions o;
+  o.path = (dir / "hop.jsonl").string();
+  const ExtremalField f = generate_field(p, o);
+  ASSERT_EQ(f.failed(), 0);
+  std::ifstream in(o.path);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  nlohmann::json j = nlohmann::json::parse(first);
+  EXPECT_EQ(j.at("status"), "solved");
+  EXPECT_EQ(j.at("ok"), true);
+  EXPECT_NE(j.at("detail").get<std::string>().find("NLP"), std::string::npos);
+  // A line written before statuses were names: its words become the detail.
+  nlohmann::json legacy = j;
+  legacy.erase("detail");
+  legacy["ok"] = false;
+  legacy["status"] = "failed: re-flight disagrees (states 0.02, cost 0.001)";
+  ExtremalField back = parse_field(field_text_with(o.path, 1, legacy.dump()), "old.jsonl");
+  EXPECT_EQ(back.extremals[0].status, ExtremalStatus::ReflightDisagrees);
+  EXPECT_EQ(back.extremals[0].detail, legacy["status"]);
+  EXPECT_EQ(back.failed(), 1);
+  // An "ok" that contradicts the status is refused with the line.
+  nlohmann::json contradiction = j;
+  contradiction["status"] = "nlp-failed";
+  try {
+    parse_field(field_text_with(o.path, 1, contradiction.dump()), "bad.jsonl");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.jsonl:2:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nlp-failed"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OpenLoopReference, StatusSaysHowFarTheOptimumCanBeTrusted) {
+  // The hop back to the ground: t_f* = 2 v0 (simple_problems.hpp).
+  const Problem p{fieldguide::testing::BallisticHop{}};
+  const std::vector<double> x0 = {0.0, 1.1};
+  const OpenLoopOptimum good = OpenLoopReference(p, {}).solve(x0, std::nullopt);
+  EXPECT_EQ(good.status, OpenLoopStatus::Accurate) << good.describe();
+  EXPECT_NEAR(good.final_time, 2.2, 1e-6);
+  // Two NLP iterations: nothing converges, and the optimum says it failed.
+  CollocationOptions starved;
+  starved.nlp.max_iterations = 2;
+  const OpenLoopOptimum bad = OpenLoopReference(p, starved).solve(x0, std::nullopt);
+  EXPECT_EQ(bad.status, OpenLoopStatus::Failed);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_EQ(bad.describe().rfind("failed (gpm ", 0), 0u) << bad.describe();
 }

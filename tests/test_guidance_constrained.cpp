@@ -173,7 +173,7 @@ void hcv_law_meets_table_57(const Hcv& h) {
     EXPECT_LT(r.flight.path_max[0], 1e-3);
     EXPECT_LT(r.flight.path_max[1], 1e-3);
     const OpenLoopOptimum ol = reference.solve(x0, r.flight.trajectory);
-    ASSERT_TRUE(ol.ok) << ol.status;
+    ASSERT_TRUE(ol.ok()) << ol.describe();
     // Seed |ΔJ| ≤ 2.2e-3; ours reach 9e-3 on the fourth start (measured).
     EXPECT_LT(std::abs(r.flight.objective - ol.objective), 1.5e-2);
   }
@@ -191,9 +191,9 @@ void reference_warm_started_from_the_field_is_no_worse_than_naive(const Hcv& h) 
   OpenLoopReference warm(h.problem, {});
   warm.use_field(h.field);
   const OpenLoopOptimum a = naive.solve(x0, std::nullopt), b = warm.solve(x0, std::nullopt);
-  ASSERT_TRUE(b.ok) << b.status;
+  ASSERT_TRUE(b.ok()) << b.describe();
   EXPECT_LT(b.objective, 9.0);
-  if (a.ok) EXPECT_LE(b.objective, a.objective + 1e-9);
+  if (a.ok()) EXPECT_LE(b.objective, a.objective + 1e-9);
   EXPECT_LT(latitude_at(b.trajectory, kZone1X), kZone1Y);
 }
 
@@ -337,7 +337,7 @@ TEST(ConstrainedGuidance, AotvLawMeetsTable66HeatRateAndPlaneChange) {
     EXPECT_LT(std::abs(r.flight.terminal[1]), 5e-4) << en[0];
     EXPECT_LT(std::abs(r.flight.terminal[0]), 2e-2) << en[0];
     const OpenLoopOptimum ol = reference.solve(x0, r.flight.trajectory);
-    ASSERT_TRUE(ol.ok) << ol.status;
+    ASSERT_TRUE(ol.ok()) << ol.describe();
     EXPECT_LT(ol.final_time, 100.0);  // not the τ_f = 150 optimum of the naive start
     EXPECT_LT(std::abs(r.flight.objective - ol.objective), 3e-3) << en[0];
   }
@@ -387,7 +387,7 @@ TEST(ConstrainedGuidance, AotvWithExitAndHeatMarginsEveryFlightLeavesTheAtmosphe
     EXPECT_LT(std::abs(r.flight.terminal[1]), 1e-3) << trial;  // the plane change
     EXPECT_LT(r.flight.path_max[0] + 270.0, 1.05 * 280.0) << trial;
     const OpenLoopOptimum ol = reference.solve(x0, r.flight.trajectory);
-    ASSERT_TRUE(ol.ok) << ol.status;
+    ASSERT_TRUE(ol.ok()) << ol.describe();
     EXPECT_LT(std::abs(r.flight.objective - ol.objective), 2e-3) << trial;
   }
 }

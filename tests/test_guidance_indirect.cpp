@@ -30,7 +30,7 @@ Flight fly(const Problem& p, const FeedbackLaw& law, const OpenLoopReference& re
   const ClosedLoopResult fb = fly_closed_loop(p, law, x0);
   EXPECT_TRUE(fb.integrated()) << fb.flight.message;
   const OpenLoopOptimum ol = ref.solve(x0, std::nullopt);
-  EXPECT_TRUE(ol.ok) << ol.status;
+  EXPECT_TRUE(ol.ok()) << ol.describe();
   return {max_abs(fb.flight.terminal), std::abs(fb.flight.objective - ol.objective)};
 }
 

@@ -10,6 +10,7 @@
 #include "fieldguide/transcribe/games.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
 
@@ -335,4 +336,60 @@ TEST(Indirect, PathConstraintsAndStateBoundsAreRefusedNamingCollocation) {
   const std::string bound = refusal_hint(Problem{MinimumEnergyWithStateBound{}});
   EXPECT_NE(bound.find("bounds its states"), std::string::npos) << bound;
   EXPECT_NE(bound.find("--method gpm"), std::string::npos) << bound;
+}
+
+namespace {
+// A small linear-quadratic game for the best-response test: x' = u_P + u_E,
+// J = ∫ (x² + u_P² − u_E²), the pursuer (player 0) minimizing, the evader
+// maximizing, with a swarm setup for both controls.
+struct TugOfWar {
+  static constexpr int kStates = 1, kControls = 2;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "tug-of-war";
+    i.state_names = {"x"};
+    i.control_names = {"u_P", "u_E"};
+    i.phases = {{"only", Interval::fixed(1.0), {{-2.0, 2.0}, {-1.0, 1.0}}, {}}};
+    i.initial_state = {1.0};
+    i.control_player = {0, 1};
+    i.shooting.control = ControlKind::BSpline;
+    i.shooting.coefficients_per_control = 4;
+    i.shooting.coefficient_bounds = {{-2.0, 2.0}, {-1.0, 1.0}};
+    i.shooting.swarm_size = 30;
+    i.shooting.iterations = 150;
+    i.collocation_nodes = 16;
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0] + u[1];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>) const {
+    return x[0] * x[0] + u[0] * u[0] - u[1] * u[1];
+  }
+};
+}  // namespace
+
+TEST(Games, ABestResponseKeepsTheSwarmSetupAndAgreesWithCollocation) {
+  const Problem game{TugOfWar{}};
+  // The evader's program frozen at u_E = 0.5; the pursuer responds.
+  Trajectory program({"x"}, {"u_P", "u_E"});
+  const std::vector<double> x{1.0}, u{0.0, 0.5};
+  program.append(0, 0.0, x, u);
+  program.append(0, 1.0, x, u);
+  const Problem response = best_response_problem(game, 0, program);
+  const std::vector<Interval> box = shooting_bounds(response);
+  ASSERT_EQ(box.size(), 5u);  // the pursuer's 4 coefficients and its degree gene
+  EXPECT_EQ(box[0].lower, -2.0);
+  SwarmSolveOptions o = swarm_solve_defaults(response);
+  o.swarm.seed = 1;
+  const SwarmSolution swarm = solve_by_swarm(response, o);
+  ASSERT_EQ(swarm.status, SwarmStatus::Converged) << swarm.violation;
+  const CollocationSolution gpm = solve_gauss_collocation(response, std::nullopt, {});
+  ASSERT_TRUE(gpm.accurate()) << gpm.nlp.message;
+  // The swarm cannot beat the optimum, and lands near it.
+  EXPECT_GT(swarm.objective, gpm.objective - 1e-6);
+  EXPECT_NEAR(swarm.objective, gpm.objective, 1e-2);
 }

@@ -117,7 +117,7 @@ TEST(Resume, FieldKilledAtRandomPointsEqualsAnUninterruptedRun) {
     EXPECT_TRUE(seen.insert(b.index).second) << "extremal " << b.index << " twice";
     EXPECT_EQ(a.index, b.index);
     EXPECT_EQ(a.sample, b.sample);
-    EXPECT_TRUE(b.ok);
+    EXPECT_TRUE(b.ok());
     // Shooting may start from another neighbour after a restart: the same
     // root to the solver's tolerance, not bit for bit.
     EXPECT_NEAR(a.objective, b.objective, 1e-8) << "extremal " << a.index;

@@ -255,7 +255,7 @@ TEST(GuessFree, MoreSwarmsRunOnlyWhileNoStartIsAccurate) {
   GuessFreeSolution s = solve_guess_free(p, g);
   EXPECT_EQ(s.swarms, 1);
   ASSERT_EQ(s.candidates.size(), 1u);
-  EXPECT_TRUE(s.candidates[0].accurate) << s.candidates[0].start;
+  EXPECT_TRUE(s.candidates[0].accurate()) << s.candidates[0].start;
   EXPECT_TRUE(s.best.accurate());
   // With two NLP iterations nothing converges: the whole budget is spent,
   // every start is listed, and the answer says it failed.
@@ -263,7 +263,7 @@ TEST(GuessFree, MoreSwarmsRunOnlyWhileNoStartIsAccurate) {
   s = solve_guess_free(p, g);
   EXPECT_EQ(s.swarms, 3);
   EXPECT_EQ(s.candidates.size(), 3u);  // one structure of each swarm
-  for (const GuessFreeCandidate& c : s.candidates) EXPECT_FALSE(c.accurate) << c.start;
+  for (const GuessFreeCandidate& c : s.candidates) EXPECT_FALSE(c.accurate()) << c.start;
   EXPECT_FALSE(s.best.ok());
   // Asked for, every restart runs even when the first is accurate.
   g.collocation.nlp.max_iterations = 3000;
@@ -360,8 +360,8 @@ TEST(GuessFree, AProblemTheSwarmRefusesFallsBackToTheNaiveStartAndSaysSo) {
   const GuessFreeSolution s = solve_guess_free(p, g);
   EXPECT_EQ(s.swarms, 0);
   ASSERT_EQ(s.candidates.size(), 2u);
-  EXPECT_NE(s.candidates[0].status.find("swarm refused"), std::string::npos);
-  EXPECT_NE(s.candidates[0].status.find("coefficients_per_control"), std::string::npos);
+  EXPECT_EQ(s.candidates[0].status, CandidateStatus::SwarmRefused);
+  EXPECT_NE(s.candidates[0].detail.find("coefficients_per_control"), std::string::npos);
   EXPECT_EQ(s.start, "naive");
   EXPECT_TRUE(s.best.accurate());
   EXPECT_NEAR(s.best.objective, 0.554570879, 1e-6);

@@ -205,7 +205,9 @@ std::vector<std::vector<double>> guide_starts(const GuideArgs& a, const Problem&
 
 // The guide command's running totals over the flights that integrated.
 struct GuideTally {
-  int within = 0;  // flights that reached their target
+  int within = 0;        // flights that reached their target
+  int not_flown = 0;     // flights that threw or did not integrate
+  int no_reference = 0;  // integrated flights whose open-loop re-solve failed
   double worst_psi = 0.0, worst_gap = 0.0, worst_peak = -kInf;
   std::vector<double> gaps;
   std::optional<Trajectory> last_flight;  // the latest trial's, if it flew (for --csv)
@@ -225,6 +227,7 @@ nlohmann::json guide_trial(const Problem& problem, const FeedbackLaw& law,
     fb = fly_closed_loop(problem, law, x0, co);
   } catch (const Error& e) {
     row["status"] = std::string("failed: ") + e.what();
+    ++tally.not_flown;
     return row;
   }
   // The closed-loop flight is a good warm start for the open-loop re-solve.
@@ -246,21 +249,27 @@ nlohmann::json guide_trial(const Problem& problem, const FeedbackLaw& law,
   row["cost_feedback"] = info.reported_objective_scale * fb.flight.objective;
   row["cost_open_loop"] = info.reported_objective_scale * s.objective;
   row["cost_gap"] = gap;
-  row["open_loop_status"] = s.status;
+  row["open_loop_status"] = s.describe();
   row["final_time_feedback"] = fb.flight.final_time;
   row["final_time_open_loop"] = s.final_time;
   row["end"] = to_string(fb.end);
   if (std::isfinite(peak)) row["peak_path"] = peak;
-  if (!co.disturbances.empty() && s.ok) {
+  if (!co.disturbances.empty() && s.ok()) {
     const SimulationResult cont = fly_open_loop(problem, s.trajectory, x0, co);
     row["open_loop_continued_residual"] = cont.terminal;
   }
   tally.within += fb.reached();
+  tally.not_flown += !fb.integrated();
   if (fb.integrated()) {
     tally.worst_psi = std::max(tally.worst_psi, fb.miss);
-    tally.worst_gap = std::max(tally.worst_gap, gap);
-    tally.gaps.push_back(gap);
     tally.worst_peak = std::max(tally.worst_peak, peak);
+    // A J* that did not converge is no yardstick: counted, not compared.
+    if (s.ok()) {
+      tally.worst_gap = std::max(tally.worst_gap, gap);
+      tally.gaps.push_back(gap);
+    } else {
+      ++tally.no_reference;
+    }
   }
   tally.last_flight = std::move(fb.flight.trajectory);
   return row;
@@ -345,10 +354,11 @@ void add_field_command(CLI::App& app, Action& action) {
           std::make_shared<ProgressSlot>(err, progress_mode(err, a->quiet), "extremal");
       int failed = 0;
       o.progress = [bar, &failed](int done, int total, const Extremal& e) {
-        failed += e.ok ? 0 : 1;
+        failed += e.ok() ? 0 : 1;
         bar->update(done, total,
-                    (e.ok ? "last ok (" : "last FAILED (") + e.status + ", from " + e.start +
-                        "), " + std::to_string(failed) + " failed");
+                    (e.ok() ? "last ok (" : "last FAILED (") + std::string(to_string(e.status)) +
+                        ": " + e.detail + ", from " + e.start + "), " + std::to_string(failed) +
+                        " failed");
       };
       const auto t0 = std::chrono::steady_clock::now();
       const ExtremalField f = generate_field(problem, o);
@@ -515,11 +525,18 @@ void add_guide_command(CLI::App& app, Action& action) {
                                 {"tolerance", co.target_tolerance},
                                 {"max_abs_residual", tally.worst_psi},
                                 {"max_cost_gap", tally.worst_gap},
-                                {"median_cost_gap", gaps.empty() ? 0.0 : gaps[gaps.size() / 2]}};
+                                {"median_cost_gap", gaps.empty() ? 0.0 : gaps[gaps.size() / 2]},
+                                {"flights_not_completed", tally.not_flown},
+                                {"flights_without_open_loop_optimum", tally.no_reference}};
       if (std::isfinite(tally.worst_peak)) summary["max_peak_path"] = tally.worst_peak;
       out << "fieldguide guide " << problem.id() << ": " << starts.size() << " flight(s), "
           << within << " with max " << target << "; worst |Psi| " << std::setprecision(3)
           << tally.worst_psi << ", worst |J_fb - J_ol| " << tally.worst_gap << "\n";
+      if (tally.not_flown > 0)
+        out << "  " << tally.not_flown << " flight(s) did not complete (see --json rows)\n";
+      if (tally.no_reference > 0)
+        out << "  " << tally.no_reference
+            << " flight(s) without a converged open-loop optimum: their cost gap is not counted\n";
       if (starts.size() == 1 && trials[0].contains("terminal_residual")) {
         out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
             << std::setprecision(8) << trials[0]["final_time_feedback"].get<double>()

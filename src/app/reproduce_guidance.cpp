@@ -112,7 +112,7 @@ ReportTable monte_carlo(const GuidanceSpec& s, const ReproduceContext& c, const 
                         const FeedbackLaw& law, const OpenLoopReference& reference) {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  int within = 0, flown = 0, under_limit = 0;
+  int within = 0, flown = 0, under_limit = 0, no_reference = 0;
   double worst = 0, worst_gap = 0, worst_peak = -kInf;
   const std::string target = exponent_text(ClosedLoopOptions{}.target_tolerance);
   const bool inequalities = problem.sizes().terminal_inequality > 0;
@@ -132,8 +132,13 @@ ReportTable monte_carlo(const GuidanceSpec& s, const ReproduceContext& c, const 
       const double peak = printed_peak(s, fb.flight);
       if (!std::isnan(peak)) worst_peak = std::max(worst_peak, peak);
       under_limit += peak <= s.peak_limit;
-      if (ol.ok) worst_gap = std::max(worst_gap, std::abs(fb.flight.objective - ol.objective));
+      // A J* that did not converge is no yardstick: counted, not compared.
+      if (ol.ok())
+        worst_gap = std::max(worst_gap, std::abs(fb.flight.objective - ol.objective));
+      else
+        ++no_reference;
     } catch (const Error&) {
+      // Counted below as a flight that did not complete (trials − flown).
     }
     mc.update(i + 1, std::to_string(within) + " within " + target);
   }
@@ -143,9 +148,14 @@ ReportTable monte_carlo(const GuidanceSpec& s, const ReproduceContext& c, const 
               " random starts uniform in the box (seed 1)";
   t.rows.push_back(number_row(
       std::string("flights with max |Psi| ") + (inequalities ? "and max g " : "") + "<= " + target,
-      NAN, double(within), std::to_string(flown) + " flights completed"));
+      NAN, double(within),
+      std::to_string(flown) + " flights completed, " + std::to_string(s.monte_carlo - flown) +
+          " did not"));
   t.rows.push_back(number_row("worst max |Psi|", NAN, worst));
-  t.rows.push_back(number_row("worst |J_fb - J*|", NAN, worst_gap));
+  t.rows.push_back(number_row(
+      "worst |J_fb - J*|", NAN, worst_gap,
+      no_reference == 0 ? std::string("over every completed flight")
+                        : std::to_string(no_reference) + " flight(s) without a converged J*"));
   if (!s.peak_label.empty()) {
     t.rows.push_back(number_row("worst " + s.peak_label, NAN, worst_peak));
     if (!std::isnan(s.peak_limit))
@@ -247,18 +257,19 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
                    "ours " + vec_text(fb.flight.terminal) + ", the seed's " +
                        vec_text(tp.seed_psi) + (fb.integrated() ? "" : "; " + fb.flight.message)),
         kGuidanceTarget));
-    tests.rows.push_back(
-        no_worse_than(number_row(tp.label + ": |J_fb - J*|", tp.seed_gap,
-                                 std::abs(fb.flight.objective - ol.objective),
-                                 "J* re-solved by " + reference.method() + " (" + ol.status + ")"),
-                      kGuidanceTarget));
+    tests.rows.push_back(no_worse_than(
+        number_row(tp.label + ": |J_fb - J*|", tp.seed_gap,
+                   // Without a converged J* there is no gap to judge.
+                   ol.ok() ? std::abs(fb.flight.objective - ol.objective) : NAN,
+                   "J* re-solved by " + reference.method() + " (" + ol.describe() + ")"),
+        kGuidanceTarget));
     if (!s.peak_label.empty())
       tests.rows.push_back(
           with_tolerance(number_row(tp.label + ": " + s.peak_label + " of the feedback flight",
                                     tp.seed_peak, peak_of(fb.flight)),
                          // A variant is not the seed's problem: its peaks are shown, not judged.
                          s.variants.empty() ? kSwarmRowTolerance : NAN));
-    if (nominal_program && nominal_program->ok) {
+    if (nominal_program && nominal_program->ok()) {
       const SimulationResult prog = fly_open_loop(problem, nominal_program->trajectory, tp.x0);
       // The open-loop contrast: it is meant to miss; shown, not judged.
       tests.rows.push_back(with_tolerance(
@@ -273,7 +284,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
                                       tp.seed_program_peak, peak_of(prog)),
                            NAN));
     }
-    if (!first_fb && fb.integrated() && ol.ok) {
+    if (!first_fb && fb.integrated() && ol.ok()) {
       first_fb = fb;
       first_ol = ol;
     }
@@ -287,7 +298,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
     f.title = s.title + ": field of extremals (" + p.label + ")";
     Series all{"extremals", {}, {}, {}, "lines"};
     for (const Extremal& ex : field.extremals) {
-      if (!ex.ok) continue;
+      if (!ex.ok()) continue;
       Figure tmp;
       add_plane(tmp, ex.trajectory, p, "");
       all.x.insert(all.x.end(), tmp.series[0].x.begin(), tmp.series[0].x.end());
@@ -334,7 +345,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
     const ClosedLoopResult fb = fly_closed_loop(problem, law, d.x0, co);
     const OpenLoopOptimum ol = reference.solve(d.x0, std::nullopt);
     SimulationResult cont;
-    if (ol.ok) cont = fly_open_loop(problem, ol.trajectory, d.x0, co);
+    if (ol.ok()) cont = fly_open_loop(problem, ol.trajectory, d.x0, co);
     for (std::size_t k = 0; k < fb.flight.terminal.size(); ++k) {
       t.rows.push_back(
           no_worse_than(number_row("feedback |Psi_" + std::to_string(k + 1) + "|",

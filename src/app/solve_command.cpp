@@ -354,10 +354,11 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
                       {"seed", c.seed},
                       {"structure", c.structure},
                       {"swarm_objective", info.reported_objective_scale * c.swarm_objective},
-                      {"gpm_status", c.status},
+                      {"status", to_string(c.status)},
+                      {"gpm_status", c.detail},
                       {"gpm_objective", info.reported_objective_scale * c.objective},
                       {"gpm_verified", c.verified},
-                      {"gpm_accurate", c.accurate}});
+                      {"gpm_accurate", c.accurate()}});
     winner = gf.start;
     tried = " (best of " + std::to_string(gf.candidates.size()) + " starts from " +
             std::to_string(gf.swarms) + " swarm(s))";

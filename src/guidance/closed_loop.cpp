@@ -357,7 +357,7 @@ std::vector<Check> validation_checks(const Problem& problem, const ExtremalField
   for (const auto& sample : field_samples(problem, fo)) {
     const std::vector<double> x0 = problem.initial_state_from(sample);
     const OpenLoopOptimum ol = reference.solve(x0, std::nullopt);
-    if (ol.ok) checks.push_back({x0, ol.objective});
+    if (ol.ok()) checks.push_back({x0, ol.objective});
   }
   return checks;
 }

@@ -26,9 +26,28 @@
 
 namespace fieldguide {
 
+const char* to_string(ExtremalStatus status) {
+  switch (status) {
+    case ExtremalStatus::Solved: return "solved";
+    case ExtremalStatus::ReflightDisagrees: return "reflight-disagrees";
+    case ExtremalStatus::NlpFailed: return "nlp-failed";
+    case ExtremalStatus::ShootingFailed: return "shooting-failed";
+    case ExtremalStatus::NotSolved: return "not-solved";
+  }
+  return "unknown";
+}
+
+std::optional<ExtremalStatus> extremal_status_from_string(const std::string& text) {
+  for (ExtremalStatus s :
+       {ExtremalStatus::Solved, ExtremalStatus::ReflightDisagrees, ExtremalStatus::NlpFailed,
+        ExtremalStatus::ShootingFailed, ExtremalStatus::NotSolved})
+    if (text == to_string(s)) return s;
+  return std::nullopt;
+}
+
 int ExtremalField::failed() const {
   int n = 0;
-  for (const auto& e : extremals) n += e.ok ? 0 : 1;
+  for (const auto& e : extremals) n += e.ok() ? 0 : 1;
   return n;
 }
 
@@ -48,12 +67,34 @@ nlohmann::json to_json(const Extremal& e) {
   return {{"index", e.index},
           {"sample", e.sample},
           {"initial_state", e.initial_state},
-          {"ok", e.ok},
-          {"status", e.status},
+          {"ok", e.ok()},
+          {"status", to_string(e.status)},
+          {"detail", e.detail},
           {"start", e.start},
           {"objective", e.objective},
           {"final_time", e.final_time},
           {"samples", t}};
+}
+
+// The status of a field file's line. Files written before the status was an
+// enum hold the solver's words under "status" and a separate "ok"; their
+// words become the detail.
+void read_extremal_status(const nlohmann::json& j, Extremal& e) {
+  const bool ok = j.at("ok").get<bool>();
+  const std::string text = j.at("status").get<std::string>();
+  e.detail = j.value("detail", std::string());
+  if (const auto s = extremal_status_from_string(text)) {
+    e.status = *s;
+    if (ok != e.ok())
+      throw Error("extremal " + std::to_string(e.index) + ": \"ok\" is " + (ok ? "true" : "false") +
+                  " but its status is '" + text + "'");
+    return;
+  }
+  e.detail = text;
+  e.status = ok                                            ? ExtremalStatus::Solved
+             : text.find("shooting") != std::string::npos  ? ExtremalStatus::ShootingFailed
+             : text.find("re-flight") != std::string::npos ? ExtremalStatus::ReflightDisagrees
+                                                           : ExtremalStatus::NlpFailed;
 }
 
 Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
@@ -62,8 +103,7 @@ Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
   e.index = json_integer(j, "index", 0, 1 << 24);
   e.sample = j.at("sample").get<std::vector<double>>();
   e.initial_state = j.at("initial_state").get<std::vector<double>>();
-  e.ok = j.at("ok").get<bool>();
-  e.status = j.at("status").get<std::string>();
+  read_extremal_status(j, e);
   e.start = j.at("start").get<std::string>();
   e.objective = j.at("objective").get<double>();
   e.final_time = j.at("final_time").get<double>();
@@ -467,19 +507,20 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       e.start = name;
       // A converged NLP whose re-flight disagrees is a failed extremal, and
       // says so: its status must not read as a success.
+      e.detail = std::string("NLP ") + to_string(s.nlp.status);
       if (!s.ok()) {
-        e.status = "failed: NLP " + to_string(s.nlp.status);
+        e.status = ExtremalStatus::NlpFailed;
         return false;
       }
       if (!s.verified) {
         char why[96];
-        std::snprintf(why, sizeof why, "failed: re-flight disagrees (states %.2g, cost %.2g)",
-                      s.verification_error, s.objective_error);
-        e.status = why;
+        std::snprintf(why, sizeof why, "re-flight states %.2g, cost %.2g", s.verification_error,
+                      s.objective_error);
+        e.status = ExtremalStatus::ReflightDisagrees;
+        e.detail = why;
         return false;
       }
-      e.status = to_string(s.nlp.status);
-      e.ok = true;
+      e.status = ExtremalStatus::Solved;
       e.objective = s.objective;
       e.final_time = s.phase_end.back();
       e.trajectory = s.trajectory;
@@ -516,7 +557,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       const Extremal* nearest = nullptr;
       double best = kInf;
       for (const Extremal& x : field.extremals) {
-        if (!x.ok || x.index >= e.index || x.trajectory.empty()) continue;
+        if (!x.ok() || x.index >= e.index || x.trajectory.empty()) continue;
         double d = 0.0;
         for (std::size_t k = 0; k < e.sample.size(); ++k) {
           const Interval& b = problem.info().field.box[k];
@@ -552,10 +593,13 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
       // Arc-length sites are picked from a trajectory sampled 8 times as densely.
       if (by_arc) o.output_points = 8 * sites;
       const IndirectSolution r = solve_indirect(problem, guess, o);
-      e.status = std::string("shooting ") + to_string(r.root.status);
+      e.detail = std::string("shooting ") + to_string(r.root.status);
       e.start = name;
-      if (!r.ok()) return false;
-      e.ok = true;
+      if (!r.ok()) {
+        e.status = ExtremalStatus::ShootingFailed;
+        return false;
+      }
+      e.status = ExtremalStatus::Solved;
       e.objective = r.objective;
       e.final_time = r.final_time;
       e.trajectory = by_arc ? resample_by_control_arc_length(r.trajectory, sites) : r.trajectory;
@@ -629,13 +673,13 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
           if (i < 0 || i >= n) throw Error("field worker: extremal index out of range");
           if (reported[i]) throw Error("field worker: extremal reported twice");
           reported[i] = true;
-          if (e.ok) record(Extremal(e));
+          if (e.ok()) record(Extremal(e));
           first[i] = std::move(e);
         });
     for (int i : pending) {
       // A worker that ended without reporting all of its share has thrown.
       if (!reported[i]) throw Error("field worker: extremal " + std::to_string(i) + " missing");
-      if (first[i].ok) continue;
+      if (first[i].ok()) continue;
       Extremal e = std::move(first[i]);
       retry(e);
       record(std::move(e));
@@ -672,7 +716,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   }
   if (failure) std::rethrow_exception(failure);
   for (int i : pending) {
-    if (first[i].ok) {
+    if (first[i].ok()) {
       last_unknowns = found[i];
       continue;
     }

@@ -86,13 +86,13 @@ Sites gather(const ExtremalField& field, const std::vector<int>& in_state,
              const std::vector<int>& out_ctrl, const std::function<bool(int)>& use) {
   int rows = 0;
   for (std::size_t e = 0; e < field.extremals.size(); ++e)
-    if (field.extremals[e].ok && use(static_cast<int>(e)))
+    if (field.extremals[e].ok() && use(static_cast<int>(e)))
       rows += static_cast<int>(field.extremals[e].trajectory.size());
   Sites s{Eigen::MatrixXd(rows, in_state.size()), Eigen::MatrixXd(rows, out_ctrl.size())};
   int r = 0;
   for (std::size_t e = 0; e < field.extremals.size(); ++e) {
     const Extremal& x = field.extremals[e];
-    if (!x.ok || !use(static_cast<int>(e))) continue;
+    if (!x.ok() || !use(static_cast<int>(e))) continue;
     const Trajectory& tr = x.trajectory;
     for (std::size_t i = 0; i < tr.size(); ++i, ++r) {
       for (std::size_t k = 0; k < in_state.size(); ++k)

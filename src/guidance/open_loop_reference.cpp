@@ -10,6 +10,19 @@
 
 namespace fieldguide {
 
+const char* to_string(OpenLoopStatus status) {
+  switch (status) {
+    case OpenLoopStatus::Accurate: return "accurate";
+    case OpenLoopStatus::Converged: return "converged";
+    case OpenLoopStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+std::string OpenLoopOptimum::describe() const {
+  return std::string(to_string(status)) + (detail.empty() ? "" : " (" + detail + ")");
+}
+
 OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions collocation,
                                      std::string method)
     : problem_(problem), collocation_(std::move(collocation)), method_(std::move(method)) {
@@ -39,7 +52,7 @@ void OpenLoopReference::use_field(const ExtremalField& field) {
   // whose columns are in another order is reordered.
   const ProblemInfo& info = problem_.info();
   for (const Extremal& e : field.extremals) {
-    if (!e.ok) continue;
+    if (!e.ok()) continue;
     Trajectory t = match_names(e.trajectory, info.state_names, info.control_names);
     // The start, in the same (the problem's) order as the trajectory.
     const auto& names = e.trajectory.state_names();
@@ -59,9 +72,9 @@ OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
     IndirectOptions o;
     o.initial_state.assign(x0.begin(), x0.end());
     const IndirectSolution s = solve_indirect(problem_, *nominal_, o);
-    r.status = std::string("indirect ") + to_string(s.root.status);
+    r.detail = std::string("indirect ") + to_string(s.root.status);
     if (s.ok() || problem_.info().is_game()) {
-      r.ok = s.ok();
+      r.status = s.ok() ? OpenLoopStatus::Accurate : OpenLoopStatus::Failed;
       r.objective = s.objective;
       r.final_time = s.final_time;
       r.trajectory = s.trajectory;
@@ -91,8 +104,10 @@ OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
     CollocationSolution c = solve_gauss_collocation(problem_, *starts[k], o);
     if (preferred(c, s)) s = std::move(c);
   }
-  r.status = (r.status.empty() ? "" : r.status + ", then ") + "gpm " + to_string(s.nlp.status);
-  r.ok = s.ok();
+  r.detail = (r.detail.empty() ? "" : r.detail + ", then ") + "gpm " + to_string(s.nlp.status);
+  r.status = s.accurate() ? OpenLoopStatus::Accurate
+             : s.ok()     ? OpenLoopStatus::Converged
+                          : OpenLoopStatus::Failed;
   r.objective = s.objective;
   r.final_time = s.phase_end.back();
   r.trajectory = s.trajectory;

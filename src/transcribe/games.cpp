@@ -137,7 +137,16 @@ Problem best_response_problem(const Problem& game, int player, const Trajectory&
   info.state_player.clear();
   info.field = {};  // the response is one engagement, not a field
   info.kriging = {};
-  info.shooting = {};
+  // The swarm's setup carries over for the responding player's controls: a
+  // best response is an ordinary problem the swarm can fly.
+  if (!gi.shooting.coefficient_bounds.empty()) {
+    std::vector<Interval> own_bounds;
+    for (int c : br.own)
+      if (static_cast<std::size_t>(c) < gi.shooting.coefficient_bounds.size())
+        own_bounds.push_back(gi.shooting.coefficient_bounds[c]);
+    info.shooting.coefficient_bounds = own_bounds;
+  }
+  info.shooting.published_decision.clear();  // the game's, with both players' genes
   info.autonomous = false;
   info.reported_objective_scale = player == 0 ? 1.0 : -1.0;
   return Problem{std::move(br)};

@@ -12,6 +12,17 @@ bool preferred(const CollocationSolution& a, const CollocationSolution& b) {
   return a.objective < b.objective - 1e-9;
 }
 
+const char* to_string(CandidateStatus status) {
+  switch (status) {
+    case CandidateStatus::Accurate: return "accurate";
+    case CandidateStatus::Converged: return "converged";
+    case CandidateStatus::Failed: return "failed";
+    case CandidateStatus::NotStarted: return "not-started";
+    case CandidateStatus::SwarmRefused: return "swarm-refused";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // The candidates found so far and the preferred solution among them.
@@ -28,10 +39,12 @@ struct Search {
     CollocationOptions copt = options.collocation;
     if (!parameters.empty()) copt.parameter_guess = parameters;
     CollocationSolution g = solve_gauss_collocation(problem, guess, copt);
-    c.status = to_string(g.nlp.status);
+    c.status = g.accurate() ? CandidateStatus::Accurate
+               : g.ok()     ? CandidateStatus::Converged
+                            : CandidateStatus::Failed;
+    c.detail = std::string("NLP ") + to_string(g.nlp.status);
     c.objective = g.objective;
     c.verified = g.verified;
-    c.accurate = g.accurate();
     out.candidates.push_back(c);
     if (!best || preferred(g, *best)) {
       best = std::move(g);
@@ -56,7 +69,8 @@ struct Search {
       GuessFreeCandidate c;
       c.seed = sopt.swarm.seed;
       c.start = "swarm seed " + std::to_string(c.seed);
-      c.status = std::string("swarm refused: ") + e.what();
+      c.status = CandidateStatus::SwarmRefused;
+      c.detail = e.what();
       out.candidates.push_back(c);
       return false;
     }
@@ -74,7 +88,8 @@ struct Search {
       const SimulationResult fl = simulate(problem, prog.law, prog.phase_end,
                                            problem.info().initial_state, prog.parameters, so);
       if (!fl.ok()) {
-        c.status = "not started: " + fl.message;
+        c.status = CandidateStatus::NotStarted;
+        c.detail = "its flight failed: " + fl.message;
         out.candidates.push_back(c);
         continue;
       }

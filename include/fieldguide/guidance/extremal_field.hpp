@@ -21,16 +21,32 @@
 
 namespace fieldguide {
 
+/// What became of one extremal; only Solved ones become sites of a law.
+enum class ExtremalStatus {
+  Solved,             ///< converged (collocation: and its re-flight agreed)
+  ReflightDisagrees,  ///< collocation converged, but its control flown does not reproduce it
+  NlpFailed,          ///< collocation did not converge
+  ShootingFailed,     ///< indirect shooting did not converge
+  NotSolved           ///< not attempted yet
+};
+/// "solved", "reflight-disagrees", "nlp-failed", "shooting-failed", "not-solved".
+const char* to_string(ExtremalStatus status);
+/// The status named by to_string; nullopt for any other text.
+std::optional<ExtremalStatus> extremal_status_from_string(const std::string& text);
+
 struct Extremal {
   int index = 0;                      ///< position in the LHS design
   std::vector<double> sample;         ///< the box sample
   std::vector<double> initial_state;  ///< x0 it implies
-  bool ok = false;                    ///< NLP converged and re-flight agreed
-  std::string status;                 ///< NLP status, or why it failed
-  std::string start;                  ///< "nominal", "neighbour", "naive"
-  double objective = 0.0;             ///< minimized J
+  ExtremalStatus status = ExtremalStatus::NotSolved;
+  /// The solver's own words and numbers, e.g. "NLP converged" or
+  /// "re-flight states 2.1e-02, cost 3.0e-04".
+  std::string detail;
+  std::string start;       ///< "nominal", "neighbour", "naive"
+  double objective = 0.0;  ///< minimized J
   double final_time = 0.0;
   Trajectory trajectory;  ///< nodes with costates
+  bool ok() const { return status == ExtremalStatus::Solved; }
 };
 
 /// Where an extremal's observation sites go [A] (the seed gives only their

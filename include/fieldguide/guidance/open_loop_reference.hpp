@@ -15,12 +15,24 @@
 
 namespace fieldguide {
 
+/// How far an open-loop optimum can be trusted as a yardstick.
+enum class OpenLoopStatus {
+  Accurate,   ///< shooting converged, or collocation met its mesh tolerance and re-flight
+  Converged,  ///< collocation converged, but its mesh or re-flight target was not met
+  Failed      ///< no method converged: objective and trajectory mean nothing
+};
+/// "accurate", "converged", "failed".
+const char* to_string(OpenLoopStatus status);
+
 struct OpenLoopOptimum {
-  bool ok = false;
-  std::string status;  ///< the solver's status (and which start won)
+  OpenLoopStatus status = OpenLoopStatus::Failed;
+  std::string detail;  ///< each solver's status in order, e.g. "indirect converged"
   double objective = 0.0;
   double final_time = 0.0;
   Trajectory trajectory;
+  bool ok() const { return status != OpenLoopStatus::Failed; }
+  /// The status and the detail in one line, e.g. "accurate (gpm converged)".
+  std::string describe() const;
 };
 
 class OpenLoopReference {

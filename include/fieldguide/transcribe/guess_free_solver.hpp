@@ -33,16 +33,28 @@ struct GuessFreeOptions {
   std::function<void(const std::string&)> on_collocation;
 };
 
+/// What became of one start of the guess-free pipeline, best first.
+enum class CandidateStatus {
+  Accurate,      ///< collocation converged, met its mesh tolerance and re-flew
+  Converged,     ///< collocation converged short of CollocationSolution::accurate()
+  Failed,        ///< collocation did not converge
+  NotStarted,    ///< the swarm's answer could not be flown to give a start
+  SwarmRefused,  ///< the swarm cannot parameterize the problem (detail says why)
+};
+/// "accurate", "converged", "failed", "not-started", "swarm-refused".
+const char* to_string(CandidateStatus status);
+
 /// One collocation start and its outcome.
 struct GuessFreeCandidate {
   std::string start;       ///< "swarm seed S, <structure>" or "naive"
   std::uint64_t seed = 0;  ///< swarm seed (0 for the naive start)
   std::string structure;   ///< the handed-off structure in words
   double swarm_objective = 0.0;
-  std::string status;  ///< collocation status, or why it did not start
+  CandidateStatus status = CandidateStatus::NotStarted;
+  std::string detail;  ///< the NLP's status, or why it did not start
   double objective = 0.0;
   bool verified = false;
-  bool accurate = false;  ///< CollocationSolution::accurate()
+  bool accurate() const { return status == CandidateStatus::Accurate; }
 };
 
 /// The best collocation solution found from the swarm's structures, with
