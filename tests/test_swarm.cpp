@@ -271,6 +271,17 @@ TEST(GuessFree, MoreSwarmsRunOnlyWhileNoStartIsAccurate) {
   EXPECT_EQ(solve_guess_free(p, g).swarms, 2);
 }
 
+namespace {
+// The guess-free pipeline from this swarm's best structure alone (no naive start).
+GuessFreeSolution collocation_from_the_swarm(const Problem& p, const SwarmSolveOptions& o) {
+  GuessFreeOptions g;
+  g.swarm = o;
+  g.naive_candidate = false;
+  g.structures = 1;
+  return solve_guess_free(p, g);
+}
+}  // namespace
+
 TEST(SwarmSolve, StaticParametersAreInTheDecisionAndReachCollocation) {
   // x' = p + u, J = ∫u² + p²: p* = 1/2, J* = 1/2 (simple_problems.hpp).
   const Problem p{fieldguide::testing::ParameterInTheDynamics{}};
@@ -286,11 +297,7 @@ TEST(SwarmSolve, StaticParametersAreInTheDecisionAndReachCollocation) {
   EXPECT_NEAR(s.program.parameters[0], 0.5, 0.1);
   EXPECT_NEAR(s.objective, 0.5, 0.02);
   // The pipeline hands the swarm's p to collocation, which reaches p*.
-  GuessFreeOptions g;
-  g.swarm = o;
-  g.naive_candidate = false;
-  g.structures = 1;
-  const GuessFreeSolution truth = solve_guess_free(p, g);
+  const GuessFreeSolution truth = collocation_from_the_swarm(p, o);
   ASSERT_TRUE(truth.swarm.has_value()) << truth.start;
   EXPECT_TRUE(truth.best.accurate()) << to_string(truth.best.mesh_status);
   ASSERT_EQ(truth.best.parameters.size(), 1u);
@@ -319,11 +326,7 @@ TEST(SwarmSolve, EveryPhaseHasItsOwnControlAndDuration) {
   // seed 1: coefficients on their bounds, issue #23), and collocation from it
   // still reaches J*.
   EXPECT_GT(s.objective, 8.0 / std::sqrt(6.0) - 0.05);
-  GuessFreeOptions g;
-  g.swarm = o;
-  g.naive_candidate = false;
-  g.structures = 1;
-  const GuessFreeSolution truth = solve_guess_free(p, g);
+  const GuessFreeSolution truth = collocation_from_the_swarm(p, o);
   ASSERT_TRUE(truth.swarm.has_value()) << truth.start;
   EXPECT_TRUE(truth.best.accurate()) << to_string(truth.best.mesh_status);
   EXPECT_NEAR(truth.best.phase_end.back(), std::sqrt(6.0), 1e-5);
