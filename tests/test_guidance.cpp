@@ -11,6 +11,7 @@
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
@@ -355,6 +356,44 @@ TEST(LawSelection, BangBangMinimumTimeMissesTheTargetAndSaysSo) {
               s.candidates.size());
   // The law is still the best there was, for whoever wants it anyway.
   EXPECT_GT(s.law.model().sites(), 0);
+  // Flown from random starts, its evaluation says the flights missed.
+  LawEvaluationOptions eo;
+  eo.trials = 10;
+  const LawEvaluation ev = evaluate_law(problem, s.law, OpenLoopReference(problem, {}), eo);
+  EXPECT_EQ(ev.status, LawEvaluationStatus::SomeMissed);
+  EXPECT_LT(ev.reached, ev.trials);
+  EXPECT_GT(ev.worst_miss, ev.tolerance);
+  EXPECT_NE(ev.brief_report().find("missed"), std::string::npos) << ev.brief_report();
+  std::printf("  bang-bang law: %s\n", ev.brief_report().c_str());
+}
+
+TEST(LawEvaluation, TheSeedsLawReachesEveryRandomStartAndCountsEveryTrial) {
+  // §5.2 orbit insertion (1000 of 1000 in docs/benchmarks.md); 20 starts here.
+  const Pipeline& p = pipeline();
+  OpenLoopReference reference(p.problem, {});
+  reference.use_field(p.field);
+  LawEvaluationOptions eo;
+  eo.trials = 20;
+  int calls = 0;
+  eo.on_trial = [&](int i, const LawTrial& t) {
+    EXPECT_EQ(i, calls++);
+    EXPECT_TRUE(t.completed());
+    EXPECT_TRUE(t.open_loop.ok()) << t.open_loop.describe();
+  };
+  const LawEvaluation ev = evaluate_law(p.problem, p.law, reference, eo);
+  EXPECT_EQ(calls, 20);
+  EXPECT_EQ(ev.status, LawEvaluationStatus::AllReached) << ev.brief_report();
+  EXPECT_EQ(ev.not_completed, 0);
+  EXPECT_EQ(ev.without_optimum, 0);
+  EXPECT_LE(ev.worst_miss, 1e-3);
+  EXPECT_LE(ev.median_cost_gap, ev.worst_cost_gap);
+  EXPECT_LT(ev.worst_cost_gap, 1e-3);
+  // The starts are the documented ones: uniform in the box, seed 1.
+  EXPECT_EQ(random_starts(p.problem, 20, 1), random_starts(p.problem, 20, 1));
+  EXPECT_NE(random_starts(p.problem, 20, 1), random_starts(p.problem, 20, 2));
+  // A start of the wrong size is refused before anything flies.
+  eo.starts = {{0.1, 0.0}};
+  EXPECT_THROW(evaluate_law(p.problem, p.law, reference, eo), Error);
 }
 
 namespace {

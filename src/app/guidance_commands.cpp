@@ -8,13 +8,13 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <random>
 #include <sstream>
 
 #include "commands.hpp"
 #include "config.hpp"
 #include "fieldguide/guidance/c_export.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
@@ -162,8 +162,12 @@ void report_missed_target(const LawSelection& s, bool written, std::ostream& err
       << (written ? "" : "; --force writes this law anyway") << "\n";
 }
 
+// A number, or null where it is not finite (JSON has no NaN or infinity).
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json law_info_json(const ExtremalField& f, const LawSelection& s, double t_pred) {
-  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
   nlohmann::json vj = nlohmann::json::array();
   for (const auto& v : s.candidates)
     vj.push_back({{"correlation", to_string(v.correlation)},
@@ -184,59 +188,22 @@ nlohmann::json law_info_json(const ExtremalField& f, const LawSelection& s, doub
 // The guide command's starts: --trials random states in the box (seeded),
 // else the one --initial-state (default: the nominal).
 std::vector<std::vector<double>> guide_starts(const GuideArgs& a, const Problem& problem) {
-  const ProblemInfo& info = problem.info();
-  std::vector<std::vector<double>> starts;
-  if (a.trials > 0) {
-    std::mt19937_64 rng(a.seed);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
-    for (int i = 0; i < a.trials; ++i) {
-      std::vector<double> s;
-      for (const Interval& b : info.field.box) s.push_back(b.lower + U(rng) * b.width());
-      starts.push_back(problem.initial_state_from(s));
-    }
-  } else {
-    starts.push_back(a.initial_state.empty() ? info.initial_state : a.initial_state);
-  }
-  for (const auto& x0 : starts)
-    if (static_cast<int>(x0.size()) != problem.sizes().states)
-      throw Error("--initial-state needs " + std::to_string(problem.sizes().states) + " values");
-  return starts;
+  if (a.trials > 0) return random_starts(problem, a.trials, a.seed);
+  if (!a.initial_state.empty() &&
+      static_cast<int>(a.initial_state.size()) != problem.sizes().states)
+    throw Error("--initial-state needs " + std::to_string(problem.sizes().states) + " values");
+  return {a.initial_state.empty() ? problem.info().initial_state : a.initial_state};
 }
 
-// The guide command's running totals over the flights that integrated.
-struct GuideTally {
-  int within = 0;        // flights that reached their target
-  int not_flown = 0;     // flights that threw or did not integrate
-  int no_reference = 0;  // integrated flights whose open-loop re-solve failed
-  double worst_psi = 0.0, worst_gap = 0.0, worst_peak = -kInf;
-  std::vector<double> gaps;
-  std::optional<Trajectory> last_flight;  // the latest trial's, if it flew (for --csv)
-};
-
-// One trial of the guide command: the closed-loop flight from x0 against the
-// open-loop optimum re-solved from it, as a JSON row; `tally` takes its
-// numbers.
-nlohmann::json guide_trial(const Problem& problem, const FeedbackLaw& law,
-                           const OpenLoopReference& reference, const ClosedLoopOptions& co,
-                           const std::vector<double>& x0, GuideTally& tally) {
+// One trial of the guide command as a JSON row.
+nlohmann::json trial_row(const Problem& problem, const ClosedLoopOptions& co, const LawTrial& t) {
   const ProblemInfo& info = problem.info();
-  tally.last_flight.reset();
-  nlohmann::json row = {{"initial_state", x0}};
-  ClosedLoopResult fb;
-  try {
-    fb = fly_closed_loop(problem, law, x0, co);
-  } catch (const Error& e) {
-    row["status"] = std::string("failed: ") + e.what();
-    ++tally.not_flown;
+  nlohmann::json row = {{"initial_state", t.initial_state}};
+  if (t.error) {
+    row["status"] = "failed: " + *t.error;
     return row;
   }
-  // The closed-loop flight is a good warm start for the open-loop re-solve.
-  const OpenLoopOptimum s = reference.solve(
-      x0, fb.integrated() ? std::optional<Trajectory>(fb.flight.trajectory) : std::nullopt);
-  const double gap = std::abs(fb.flight.objective - s.objective);
-  const double peak = fb.flight.path_max.empty()
-                          ? -kInf
-                          : *std::max_element(fb.flight.path_max.begin(), fb.flight.path_max.end());
+  const ClosedLoopResult& fb = t.flight;
   row["status"] = fb.integrated() ? std::string(to_string(fb.status))
                                   : std::string(to_string(fb.status)) + ": " +
                                         to_string(fb.flight.status) + ": " + fb.flight.message;
@@ -247,32 +214,35 @@ nlohmann::json guide_trial(const Problem& problem, const FeedbackLaw& law,
   }
   row["terminal_residual"] = fb.flight.terminal;
   row["cost_feedback"] = info.reported_objective_scale * fb.flight.objective;
-  row["cost_open_loop"] = info.reported_objective_scale * s.objective;
-  row["cost_gap"] = gap;
-  row["open_loop_status"] = s.describe();
+  row["cost_open_loop"] = info.reported_objective_scale * t.open_loop.objective;
+  row["cost_gap"] = number(t.cost_gap);
+  row["open_loop_status"] = t.open_loop.describe();
   row["final_time_feedback"] = fb.flight.final_time;
-  row["final_time_open_loop"] = s.final_time;
+  row["final_time_open_loop"] = t.open_loop.final_time;
   row["end"] = to_string(fb.end);
-  if (std::isfinite(peak)) row["peak_path"] = peak;
-  if (!co.disturbances.empty() && s.ok()) {
-    const SimulationResult cont = fly_open_loop(problem, s.trajectory, x0, co);
+  if (std::isfinite(t.peak_path)) row["peak_path"] = t.peak_path;
+  if (!co.disturbances.empty() && t.open_loop.ok()) {
+    const SimulationResult cont =
+        fly_open_loop(problem, t.open_loop.trajectory, t.initial_state, co);
     row["open_loop_continued_residual"] = cont.terminal;
   }
-  tally.within += fb.reached();
-  tally.not_flown += !fb.integrated();
-  if (fb.integrated()) {
-    tally.worst_psi = std::max(tally.worst_psi, fb.miss);
-    tally.worst_peak = std::max(tally.worst_peak, peak);
-    // A J* that did not converge is no yardstick: counted, not compared.
-    if (s.ok()) {
-      tally.worst_gap = std::max(tally.worst_gap, gap);
-      tally.gaps.push_back(gap);
-    } else {
-      ++tally.no_reference;
-    }
-  }
-  tally.last_flight = std::move(fb.flight.trajectory);
   return row;
+}
+
+// The guide command's summary: the evaluation's statistics as JSON.
+nlohmann::json guide_summary(const LawEvaluation& e) {
+  nlohmann::json j = {{"status", to_string(e.status)},
+                      {"trials", e.trials},
+                      {"within_1e-3", e.reached},
+                      {"fraction_within_1e-3", double(e.reached) / e.trials},
+                      {"tolerance", e.tolerance},
+                      {"max_abs_residual", e.worst_miss},
+                      {"max_cost_gap", e.worst_cost_gap},
+                      {"median_cost_gap", e.median_cost_gap},
+                      {"flights_not_completed", e.not_completed},
+                      {"flights_without_open_loop_optimum", e.without_optimum}};
+  if (std::isfinite(e.worst_peak_path)) j["max_peak_path"] = e.worst_peak_path;
+  return j;
 }
 
 }  // namespace
@@ -506,36 +476,28 @@ void add_guide_command(CLI::App& app, Action& action) {
       nlohmann::json trials = nlohmann::json::array();
       Progress bar(err, progress_mode(err, a->quiet || starts.size() < 2), "trial",
                    static_cast<int>(starts.size()));
-      GuideTally tally;
-      for (std::size_t i = 0; i < starts.size(); ++i) {
-        trials.push_back(guide_trial(problem, law, reference, co, starts[i], tally));
-        if (i == 0 && !a->csv.empty() && tally.last_flight)
-          write_file_atomic(a->csv, trajectory_to_csv(*tally.last_flight));
-        if (starts.size() > 1)
-          bar.update(static_cast<int>(i + 1), std::to_string(tally.within) + " within " + target);
-      }
-      if (starts.size() > 1) bar.finish(std::to_string(tally.within) + " within " + target);
-      const int within = tally.within;
-      std::vector<double>& gaps = tally.gaps;
-      std::sort(gaps.begin(), gaps.end());
+      LawEvaluationOptions eo;
+      eo.starts = starts;
+      eo.flight = co;
+      int within = 0;
+      eo.on_trial = [&](int i, const LawTrial& t) {
+        trials.push_back(trial_row(problem, co, t));
+        if (i == 0 && !a->csv.empty() && !t.error)
+          write_file_atomic(a->csv, trajectory_to_csv(t.flight.flight.trajectory));
+        within += t.flight.reached();
+        if (starts.size() > 1) bar.update(i + 1, std::to_string(within) + " within " + target);
+      };
+      const LawEvaluation ev = evaluate_law(problem, law, reference, eo);
+      if (starts.size() > 1) bar.finish(std::to_string(ev.reached) + " within " + target);
       const KrigingModel& m = law.model();
-      nlohmann::json summary = {{"trials", starts.size()},
-                                {"within_1e-3", within},
-                                {"fraction_within_1e-3", double(within) / starts.size()},
-                                {"tolerance", co.target_tolerance},
-                                {"max_abs_residual", tally.worst_psi},
-                                {"max_cost_gap", tally.worst_gap},
-                                {"median_cost_gap", gaps.empty() ? 0.0 : gaps[gaps.size() / 2]},
-                                {"flights_not_completed", tally.not_flown},
-                                {"flights_without_open_loop_optimum", tally.no_reference}};
-      if (std::isfinite(tally.worst_peak)) summary["max_peak_path"] = tally.worst_peak;
+      const nlohmann::json summary = guide_summary(ev);
       out << "fieldguide guide " << problem.id() << ": " << starts.size() << " flight(s), "
-          << within << " with max " << target << "; worst |Psi| " << std::setprecision(3)
-          << tally.worst_psi << ", worst |J_fb - J_ol| " << tally.worst_gap << "\n";
-      if (tally.not_flown > 0)
-        out << "  " << tally.not_flown << " flight(s) did not complete (see --json rows)\n";
-      if (tally.no_reference > 0)
-        out << "  " << tally.no_reference
+          << ev.reached << " with max " << target << "; worst |Psi| " << std::setprecision(3)
+          << ev.worst_miss << ", worst |J_fb - J_ol| " << ev.worst_cost_gap << "\n";
+      if (ev.not_completed > 0)
+        out << "  " << ev.not_completed << " flight(s) did not complete (see --json rows)\n";
+      if (ev.without_optimum > 0)
+        out << "  " << ev.without_optimum
             << " flight(s) without a converged open-loop optimum: their cost gap is not counted\n";
       if (starts.size() == 1 && trials[0].contains("terminal_residual")) {
         out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
@@ -552,7 +514,7 @@ void add_guide_command(CLI::App& app, Action& action) {
              {"model", model_info(m, predict_seconds(m, std::vector<double>(m.dims(), 0.0)))},
              {"trials", trials},
              {"summary", summary}});
-      return within == static_cast<int>(starts.size()) ? 0 : 1;
+      return ev.all_reached() ? 0 : 1;
     };
   });
 }

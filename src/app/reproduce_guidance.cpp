@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <random>
 
 #include "fieldguide/guidance/closed_loop.hpp"
+#include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "output.hpp"
 #include "problems/seed_problems.hpp"
@@ -110,54 +110,39 @@ double printed_peak(const GuidanceSpec& s, const SimulationResult& r) {
 // within the guidance target).
 ReportTable monte_carlo(const GuidanceSpec& s, const ReproduceContext& c, const Problem& problem,
                         const FeedbackLaw& law, const OpenLoopReference& reference) {
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  int within = 0, flown = 0, under_limit = 0, no_reference = 0;
-  double worst = 0, worst_gap = 0, worst_peak = -kInf;
   const std::string target = exponent_text(ClosedLoopOptions{}.target_tolerance);
   const bool inequalities = problem.sizes().terminal_inequality > 0;
   Progress mc(c.err, c.mode, s.id + " Monte Carlo", s.monte_carlo);
-  for (int i = 0; i < s.monte_carlo; ++i) {
-    std::vector<double> sample;
-    for (const Interval& b : problem.info().field.box)
-      sample.push_back(b.lower + U(rng) * b.width());
-    const std::vector<double> x0 = problem.initial_state_from(sample);
-    try {
-      const ClosedLoopResult fb = fly_closed_loop(problem, law, x0);
-      if (!fb.integrated()) continue;
-      const OpenLoopOptimum ol = reference.solve(x0, fb.flight.trajectory);
-      ++flown;
-      within += fb.reached();
-      worst = std::max(worst, fb.miss);
-      const double peak = printed_peak(s, fb.flight);
-      if (!std::isnan(peak)) worst_peak = std::max(worst_peak, peak);
-      under_limit += peak <= s.peak_limit;
-      // A J* that did not converge is no yardstick: counted, not compared.
-      if (ol.ok())
-        worst_gap = std::max(worst_gap, std::abs(fb.flight.objective - ol.objective));
-      else
-        ++no_reference;
-    } catch (const Error&) {
-      // Counted below as a flight that did not complete (trials − flown).
-    }
+  LawEvaluationOptions eo;
+  eo.trials = s.monte_carlo;
+  eo.seed = 1;
+  int within = 0, under_limit = 0;
+  eo.on_trial = [&](int i, const LawTrial& t) {
+    within += t.flight.reached();
+    // The peak as the seed prints it, over flights that completed.
+    if (t.completed() && !t.flight.flight.path_max.empty())
+      under_limit += printed_peak(s, t.flight.flight) <= s.peak_limit;
     mc.update(i + 1, std::to_string(within) + " within " + target);
-  }
+  };
+  const LawEvaluation ev = evaluate_law(problem, law, reference, eo);
   mc.finish();
   ReportTable t;
   t.caption = "Monte Carlo: " + std::to_string(s.monte_carlo) +
               " random starts uniform in the box (seed 1)";
   t.rows.push_back(number_row(
       std::string("flights with max |Psi| ") + (inequalities ? "and max g " : "") + "<= " + target,
-      NAN, double(within),
-      std::to_string(flown) + " flights completed, " + std::to_string(s.monte_carlo - flown) +
-          " did not"));
-  t.rows.push_back(number_row("worst max |Psi|", NAN, worst));
-  t.rows.push_back(number_row(
-      "worst |J_fb - J*|", NAN, worst_gap,
-      no_reference == 0 ? std::string("over every completed flight")
-                        : std::to_string(no_reference) + " flight(s) without a converged J*"));
+      NAN, double(ev.reached),
+      std::to_string(ev.trials - ev.not_completed) + " flights completed, " +
+          std::to_string(ev.not_completed) + " did not"));
+  t.rows.push_back(number_row("worst max |Psi|", NAN, ev.worst_miss));
+  t.rows.push_back(number_row("worst |J_fb - J*|", NAN, ev.worst_cost_gap,
+                              ev.without_optimum == 0 ? std::string("over every completed flight")
+                                                      : std::to_string(ev.without_optimum) +
+                                                            " flight(s) without a converged J*"));
   if (!s.peak_label.empty()) {
-    t.rows.push_back(number_row("worst " + s.peak_label, NAN, worst_peak));
+    t.rows.push_back(
+        number_row("worst " + s.peak_label, NAN,
+                   std::isfinite(ev.worst_peak_path) ? ev.worst_peak_path + s.peak_offset : NAN));
     if (!std::isnan(s.peak_limit))
       t.rows.push_back(number_row("flights with " + s.peak_label + " <= " + fmt("%g", s.peak_limit),
                                   NAN, double(under_limit)));

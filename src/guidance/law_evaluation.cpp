@@ -1,0 +1,125 @@
+#include "fieldguide/guidance/law_evaluation.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "fieldguide/core/error.hpp"
+
+namespace fieldguide {
+
+const char* to_string(LawEvaluationStatus status) {
+  switch (status) {
+    case LawEvaluationStatus::AllReached: return "all-reached";
+    case LawEvaluationStatus::SomeMissed: return "some-missed";
+  }
+  return "unknown";
+}
+
+void LawEvaluationOptions::validate(const Problem& problem) const {
+  if (starts.empty()) {
+    if (trials < 1)
+      throw Error("law evaluation: trials must be at least 1, got " + std::to_string(trials));
+    if (problem.info().field.box.empty())
+      throw Error("law evaluation: '" + problem.id() + "' has no uncertainty box to sample",
+                  "give the starts explicitly (LawEvaluationOptions::starts)");
+  }
+  for (const auto& x0 : starts)
+    if (static_cast<int>(x0.size()) != problem.sizes().states)
+      throw Error("law evaluation: a start has " + std::to_string(x0.size()) + " values, '" +
+                  problem.id() + "' has " + std::to_string(problem.sizes().states) + " states");
+  if (!(flight.target_tolerance > 0.0))
+    throw Error("law evaluation: the flights' target tolerance must be positive");
+}
+
+std::string LawEvaluation::brief_report() const {
+  char b[256];
+  std::snprintf(b, sizeof b,
+                "%d of %d flights within %.0e; worst |Psi| %.2g, worst |J_fb - J*| %.2g", reached,
+                trials, tolerance, worst_miss, worst_cost_gap);
+  std::string s = b;
+  if (trials - reached - not_completed > 0)
+    s += "; " + std::to_string(trials - reached - not_completed) + " missed";
+  if (not_completed > 0) s += "; " + std::to_string(not_completed) + " did not complete";
+  if (without_optimum > 0)
+    s += "; " + std::to_string(without_optimum) + " without a converged optimum (gap not counted)";
+  return s;
+}
+
+std::vector<std::vector<double>> random_starts(const Problem& problem, int trials,
+                                               std::uint64_t seed) {
+  const std::vector<Interval>& box = problem.info().field.box;
+  if (box.empty())
+    throw Error("random starts: '" + problem.id() + "' has no uncertainty box (info().field.box)");
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  std::vector<std::vector<double>> starts;
+  for (int i = 0; i < trials; ++i) {
+    std::vector<double> sample;
+    for (const Interval& b : box) sample.push_back(b.lower + U(rng) * b.width());
+    starts.push_back(problem.initial_state_from(sample));
+  }
+  return starts;
+}
+
+namespace {
+
+// One trial from x0: the flight, then J* warm-started by it.
+LawTrial fly_trial(const Problem& problem, const FeedbackLaw& law,
+                   const OpenLoopReference& reference, const ClosedLoopOptions& options,
+                   const std::vector<double>& x0) {
+  LawTrial t;
+  t.initial_state = x0;
+  try {
+    t.flight = fly_closed_loop(problem, law, x0, options);
+  } catch (const Error& e) {
+    t.error = e.what();
+    return t;
+  }
+  const SimulationResult& f = t.flight.flight;
+  t.open_loop = reference.solve(
+      x0, t.flight.integrated() ? std::optional<Trajectory>(f.trajectory) : std::nullopt);
+  if (!f.path_max.empty()) t.peak_path = *std::max_element(f.path_max.begin(), f.path_max.end());
+  if (t.completed() && t.open_loop.ok()) t.cost_gap = std::abs(f.objective - t.open_loop.objective);
+  return t;
+}
+
+}  // namespace
+
+LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
+                           const OpenLoopReference& reference,
+                           const LawEvaluationOptions& options) {
+  options.validate(problem);
+  const std::vector<std::vector<double>> starts =
+      options.starts.empty() ? random_starts(problem, options.trials, options.seed)
+                             : options.starts;
+  LawEvaluation out;
+  out.tolerance = options.flight.target_tolerance;
+  out.trials = static_cast<int>(starts.size());
+  std::vector<double> gaps;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const LawTrial t = fly_trial(problem, law, reference, options.flight, starts[i]);
+    out.reached += t.flight.reached();
+    if (!t.completed()) {
+      ++out.not_completed;
+    } else {
+      out.worst_miss = std::max(out.worst_miss, t.flight.miss);
+      out.worst_peak_path = std::max(out.worst_peak_path, t.peak_path);
+      if (std::isnan(t.cost_gap))
+        ++out.without_optimum;
+      else
+        gaps.push_back(t.cost_gap);
+    }
+    if (options.on_trial) options.on_trial(static_cast<int>(i), t);
+  }
+  std::sort(gaps.begin(), gaps.end());
+  if (!gaps.empty()) {
+    out.worst_cost_gap = gaps.back();
+    out.median_cost_gap = gaps[gaps.size() / 2];
+  }
+  out.status =
+      out.reached == out.trials ? LawEvaluationStatus::AllReached : LawEvaluationStatus::SomeMissed;
+  return out;
+}
+
+}  // namespace fieldguide
