@@ -59,6 +59,8 @@ fieldguide_compile_fail(LagrangeWrongReturnType lagrange_wrong_return_type.cpp
   "fieldguide::Problem: `lagrange` must be `template <class T> T lagrange")
 fieldguide_compile_fail(LagrangeReturnsDouble lagrange_returns_double.cpp
   "fieldguide::Problem: `lagrange` must be `template <class T> T lagrange.*works for double only")
+fieldguide_compile_fail(JunctionWrongSignature junction_wrong_signature.cpp
+  "fieldguide::Problem: `junction` must be `template <class T> void junction")
 add_test(NAME CompileFail.ValidProblemCompiles
   COMMAND ${FIELDGUIDE_SYNTAX_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/valid_problem.cpp)
 set_tests_properties(CompileFail.ValidProblemCompiles PROPERTIES LABELS compile_fail)

@@ -343,3 +343,35 @@ TEST(GaussCollocation, MaxEnergySpiralNeedsSegmentsAndMatchesCalculusOfVariation
   const CollocationSolution coarse = solve_gauss_collocation(p, std::nullopt, one);
   EXPECT_FALSE(coarse.ok() && coarse.verified);
 }
+
+TEST(GaussCollocation, AJunctionConditionHoldsAtThePhaseBoundary) {
+  // There and back through x = 1 at the junction: t_1 = 2, t_f = 4.
+  const Problem p{fieldguide::testing::ThereAndBack{}};
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(s.ok()) << s.nlp.message;
+  EXPECT_TRUE(s.accurate()) << to_string(s.mesh_status) << ", error " << s.mesh_error;
+  ASSERT_EQ(s.phase_end.size(), 2u);
+  EXPECT_NEAR(s.phase_end[0], 2.0, 1e-5);
+  EXPECT_NEAR(s.phase_end[1], 4.0, 1e-5);
+  ASSERT_EQ(s.junction_residual.size(), 1u);
+  EXPECT_NEAR(s.junction_residual[0], 0.0, 1e-8);
+  EXPECT_NEAR(s.trajectory.state_at(2.0)[0], 1.0, 1e-5);
+}
+
+TEST(ProblemValidation, AJunctionConditionNeedsTwoPhases) {
+  struct OnePhase : fieldguide::testing::ThereAndBack {
+    ProblemInfo info() const {
+      ProblemInfo i = ThereAndBack::info();
+      i.phases.resize(1);
+      return i;
+    }
+  };
+  try {
+    const Problem p{OnePhase{}};
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("declares junction conditions but has 1 phase"),
+              std::string::npos)
+        << e.what();
+  }
+}

@@ -369,3 +369,32 @@ TEST(GuessFree, AProblemTheSwarmRefusesFallsBackToTheNaiveStartAndSaysSo) {
   EXPECT_TRUE(s.best.accurate());
   EXPECT_NEAR(s.best.objective, 0.554570879, 1e-6);
 }
+
+TEST(SwarmSolve, AJunctionConditionIsPenalizedAndHandedToCollocation) {
+  // There and back through x = 1 at the junction: t_f* = 4.
+  const Problem p{fieldguide::testing::ThereAndBack{}};
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  // Seed 1's best flight misses the junction (measured: x(t_1) off by 0.43,
+  // a weak swarm, issue #23): the status says so and names the condition.
+  o.swarm.seed = 1;
+  const SwarmSolution missed = solve_by_swarm(p, o);
+  ASSERT_EQ(missed.junction_violation.size(), 1u);
+  EXPECT_EQ(missed.status, SwarmStatus::Infeasible);
+  EXPECT_NE(missed.violation.find("junction constraint 'x - 1' at the end of phase 'out' off by"),
+            std::string::npos)
+      << missed.violation;
+  // Seed 4's meets it, and no feasible flight beats t_f* by more than the slack.
+  o.swarm.seed = 4;
+  const SwarmSolution met = solve_by_swarm(p, o);
+  EXPECT_EQ(met.status, SwarmStatus::Converged) << met.violation;
+  EXPECT_LE(met.junction_violation[0], o.feasibility_tolerance);
+  EXPECT_GT(met.objective, 4.0 - 0.05);
+  // Collocation from even the missing start reaches the optimum.
+  o.swarm.seed = 1;
+  const GuessFreeSolution truth = collocation_from_the_swarm(p, o);
+  EXPECT_TRUE(truth.best.accurate()) << to_string(truth.best.mesh_status);
+  EXPECT_NEAR(truth.best.phase_end.front(), 2.0, 1e-5);
+  EXPECT_NEAR(truth.best.phase_end.back(), 4.0, 1e-5);
+  ASSERT_EQ(truth.best.junction_residual.size(), 1u);
+  EXPECT_NEAR(truth.best.junction_residual[0], 0.0, 1e-8);
+}

@@ -44,9 +44,15 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+// Starts that converge need 6-140 IPOPT iterations on these problems; a
+// poor hand-off would spend the default 1000 before losing anyway.
+constexpr int kReproduceNlpIterations = 300;
+
 std::string command_for(const OpenLoopSpec& s, int restarts) {
+  // Every setting run_open_loop changes from the command's defaults.
   std::string c = "fieldguide solve " + s.problem + " --method pso+gpm --restarts " +
-                  std::to_string(restarts) + " --max-restarts " + std::to_string(restarts);
+                  std::to_string(restarts) + " --max-restarts " + std::to_string(restarts) +
+                  " --max-nlp-iterations " + std::to_string(kReproduceNlpIterations);
   for (const auto& [k, v] : s.variants) c += " --variant " + k + "=" + v;
   return c;
 }
@@ -199,9 +205,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   g.swarm.swarm.seed = 1;
   g.restarts = runs;
   g.max_restarts = runs;  // the seed's procedure: exactly this many swarms
-  // Starts that converge need 6-140 IPOPT iterations on these problems; a
-  // poor hand-off would spend the default 1000 before losing anyway.
-  g.collocation.nlp.max_iterations = 300;
+  g.collocation.nlp.max_iterations = kReproduceNlpIterations;
   auto bar = std::make_shared<ProgressSlot>(c.err, c.mode, s.id + " swarm");
   g.swarm.swarm.on_iteration = [bar, n = g.swarm.swarm.iterations](int j, double best) {
     bar->update(j, n, fmt("best F %.6g", best));

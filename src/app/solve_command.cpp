@@ -393,6 +393,7 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
       {"parameters", sol.parameters},
       {"terminal_residual", sol.terminal_residual},
       {"terminal_names", info.terminal_names},
+      {"junction_residual", sol.junction_residual},
       {"path_max", sol.path_max},
       {"path_names", info.path_names},
       {"nodes", sol.trajectory.size()},

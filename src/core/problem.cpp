@@ -92,8 +92,13 @@ void validate_impl(const ProblemInfo& info, const ProblemSizes& s) {
   const std::string id = info.id.empty() ? std::string("<no id>") : info.id;
   if (info.id.empty()) throw Error("problem info has an empty id", "set info().id");
   if (s.states < 0 || s.controls < 0 || s.parameters < 0 || s.terminal < 0 ||
-      s.terminal_inequality < 0 || s.path < 0)
+      s.terminal_inequality < 0 || s.path < 0 || s.junction < 0 || s.junction_inequality < 0)
     throw Error("problem '" + id + "': a size is negative");
+  if ((s.junction > 0 || s.junction_inequality > 0) && info.phases.size() < 2)
+    throw Error("problem '" + id + "' declares junction conditions but has " +
+                    std::to_string(info.phases.size()) + " phase(s)",
+                "junction conditions hold at the end of each phase but the last: give "
+                "info().phases two or more phases, or write the condition as a terminal one");
   if (s.states > 0) {
     if (info.phases.empty())
       throw Error("problem '" + id + "' has states but no phases",
@@ -149,6 +154,9 @@ void fill_default_names(ProblemInfo& info, const ProblemSizes& s) {
   check_names(info.terminal_inequality_names, s.terminal_inequality, "terminal_inequality_names",
               "g", id);
   check_names(info.path_names, s.path, "path_names", "c", id);
+  check_names(info.junction_names, s.junction, "junction_names", "j", id);
+  check_names(info.junction_inequality_names, s.junction_inequality, "junction_inequality_names",
+              "h", id);
 }
 
 }  // namespace

@@ -32,6 +32,8 @@ struct BestResponse {
   int num_terminal() const { return game.sizes().terminal; }
   int num_terminal_inequality() const { return game.sizes().terminal_inequality; }
   int num_path() const { return game.sizes().path; }
+  int num_junction() const { return game.sizes().junction; }
+  int num_junction_inequality() const { return game.sizes().junction_inequality; }
   ProblemInfo info() const { return info_; }
 
   template <typename T>
@@ -83,6 +85,16 @@ struct BestResponse {
   void terminal_inequality(const T& tf, std::span<const T> xf, std::span<const T> p,
                            std::span<T> g) const {
     game.terminal_inequality<T>(tf, xf, p, g);
+  }
+  template <typename T>
+  void junction(int phase, const T& t, std::span<const T> x, std::span<const T> p,
+                std::span<T> c) const {
+    game.junction<T>(phase, t, x, p, c);
+  }
+  template <typename T>
+  void junction_inequality(int phase, const T& t, std::span<const T> x, std::span<const T> p,
+                           std::span<T> c) const {
+    game.junction_inequality<T>(phase, t, x, p, c);
   }
   template <typename T>
   void path(int phase, const T& t, std::span<const T> x, std::span<const T> u, std::span<const T> p,

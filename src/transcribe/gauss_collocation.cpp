@@ -122,6 +122,16 @@ class GaussNlp final : public SparseNlp {
     for (int l = 0; l < np_; ++l) v.push_back(param_index(l));
     return v;
   }
+  // [T, X, p] at the end of phase `phase` (its last segment's end point).
+  std::vector<int> junction_vars(int phase) const {
+    const int k = junction_segment_[phase];
+    std::vector<int> v{time_index(k + 1)};
+    for (int r = 0; r < nx_; ++r) v.push_back(state_index(k, phases_[k].N + 1, r));
+    for (int l = 0; l < np_; ++l) v.push_back(param_index(l));
+    return v;
+  }
+  int junctions() const { return static_cast<int>(junction_segment_.size()); }
+  int junction_row(int phase, int r) const { return junction0_ + phase * nj_ + r; }
   const Problem& problem() const { return pb_; }
   int phases() const { return K_; }
   int segment_phase(int k) const { return seg_phase_[k]; }
@@ -192,6 +202,8 @@ class GaussNlp final : public SparseNlp {
     for (std::size_t j = 0; j < order_segments_.size(); ++j) gu[order0_ + j] = kInf;
     for (int r = 0; r < pb_.sizes().terminal_inequality; ++r)
       gl[terminal_row(pb_.sizes().terminal + r)] = -kInf;
+    for (int j = 0; j < junctions(); ++j)
+      for (int r = pb_.sizes().junction; r < nj_; ++r) gl[junction_row(j, r)] = -kInf;
   }
   std::vector<double> starting_point() const override { return start_; }
   void set_start(std::vector<double> x) { start_ = std::move(x); }
@@ -229,6 +241,11 @@ class GaussNlp final : public SparseNlp {
     if (s.terminal_inequality)
       pb_.evaluate<S>(EndpointFunction::TerminalInequality, z,
                       out.subspan(1 + s.terminal, s.terminal_inequality));
+  }
+
+  template <typename S>
+  void junction_function(int phase, std::span<const S> z, std::span<S> out) const {
+    pb_.evaluate_junction<S>(phase, z, out);
   }
 
   // ---- evaluation
@@ -290,6 +307,12 @@ class GaussNlp final : public SparseNlp {
     std::vector<double> z = gather(x, end_vars()), e(end_outputs());
     end_function<double>(z, e);
     for (int r = 0; r + 1 < end_outputs(); ++r) g[terminal_row(r)] = e[1 + r];
+    std::vector<double> c(nj_);
+    for (int j = 0; j < junctions(); ++j) {
+      const std::vector<double> zj = gather(x, junction_vars(j));
+      junction_function<double>(j, zj, c);
+      for (int r = 0; r < nj_; ++r) g[junction_row(j, r)] = c[r];
+    }
     return true;
   }
   void jacobian_pattern(std::vector<int>& rows, std::vector<int>& cols) const override {
@@ -318,6 +341,17 @@ class GaussNlp final : public SparseNlp {
     const Eigen::MatrixXd J = end_jac(gather(x, ev));
     for (int r = 0; r + 1 < end_outputs(); ++r)
       for (std::size_t a = 0; a < ev.size(); ++a) v[end_pos_[r * ev.size() + a]] += J(1 + r, a);
+    for (int j = 0; j < junctions(); ++j) {
+      const std::vector<int> jv = junction_vars(j);
+      const Eigen::MatrixXd Jj = fieldguide::jacobian(
+          [&]<typename S>(std::span<const S> zz, std::span<S> out) {
+            junction_function<S>(j, zz, out);
+          },
+          std::span<const double>(gather(x, jv)), nj_);
+      for (int r = 0; r < nj_; ++r)
+        for (std::size_t a = 0; a < jv.size(); ++a)
+          v[junction_pos_[j][r * jv.size() + a]] += Jj(r, a);
+    }
     return true;
   }
   void hessian_pattern(std::vector<int>& rows, std::vector<int>& cols) const override {
@@ -355,6 +389,18 @@ class GaussNlp final : public SparseNlp {
     const int ne = static_cast<int>(ev.size());
     for (int a = 0; a < ne; ++a)
       for (int b = 0; b <= a; ++b) v[end_hpos_[a * ne + b]] += H(a, b);
+    for (int j = 0; j < junctions(); ++j) {
+      const std::vector<int> jv = junction_vars(j);
+      std::vector<double> jw(nj_);
+      for (int r = 0; r < nj_; ++r) jw[r] = lambda[junction_row(j, r)];
+      const Eigen::MatrixXd Hj = fieldguide::hessian(
+          [&]<typename S>(std::span<const S> zz, std::span<S> out) {
+            junction_function<S>(j, zz, out);
+          },
+          std::span<const double>(gather(x, jv)), jw);
+      for (int a = 0; a < ne; ++a)
+        for (int b = 0; b <= a; ++b) v[junction_hpos_[j][a * ne + b]] += Hj(a, b);
+    }
     return true;
   }
 
@@ -435,6 +481,13 @@ class GaussNlp final : public SparseNlp {
     row += static_cast<int>(order_segments_.size());
     terminal0_ = row;
     row += end_outputs() - 1;
+    // Junctions: the end of every phase but the last (its last segment).
+    nj_ = pb_.sizes().junction + pb_.sizes().junction_inequality;
+    if (nj_ > 0)
+      for (int k = 0; k + 1 < K_; ++k)
+        if (last_of_phase(k)) junction_segment_.push_back(k);
+    junction0_ = row;
+    row += junctions() * nj_;
     m_ = row;
   }
 
@@ -496,6 +549,17 @@ class GaussNlp final : public SparseNlp {
     end_hpos_.assign(ne * ne, -1);
     for (int a = 0; a < ne; ++a)
       for (int b = 0; b <= a; ++b) end_hpos_[a * ne + b] = hpos(ev[a], ev[b]);
+    // Each junction's variables have the end point's layout (ne of them).
+    for (int j = 0; j < junctions(); ++j) {
+      const std::vector<int> jv = junction_vars(j);
+      std::vector<int> jp, hp(ne * ne, -1);
+      for (int r = 0; r < nj_; ++r)
+        for (int a = 0; a < ne; ++a) jp.push_back(jpos(junction_row(j, r), jv[a]));
+      for (int a = 0; a < ne; ++a)
+        for (int b = 0; b <= a; ++b) hp[a * ne + b] = hpos(jv[a], jv[b]);
+      junction_pos_.push_back(std::move(jp));
+      junction_hpos_.push_back(std::move(hp));
+    }
   }
 
   const Problem& pb_;
@@ -505,7 +569,9 @@ class GaussNlp final : public SparseNlp {
   std::vector<bool> end_free_, start_free_;
   int nx_ = 0, nu_ = 0, np_ = 0, nc_ = 0, K_ = 0, nl_ = 0;
   int points_ = 0, controls_ = 0, time0_ = 0, param0_ = 0, n_ = 0, m_ = 0;
-  int duration0_ = 0, order0_ = 0, terminal0_ = 0;
+  int duration0_ = 0, order0_ = 0, terminal0_ = 0, junction0_ = 0, nj_ = 0;
+  std::vector<int> junction_segment_;  // last segment of each phase but the last
+  std::vector<std::vector<int>> junction_pos_, junction_hpos_;
   std::vector<Phase> phases_;
   std::vector<int> jrows_, jcols_, hrows_, hcols_, end_pos_, end_hpos_;
   std::vector<std::pair<int, double>> jconst_;
@@ -680,6 +746,22 @@ Trajectory node_trajectory(const GaussNlp& nlp, const Problem& problem,
   return traj;
 }
 
+// Per junction: the equalities c, then max(0, c) of the inequalities.
+std::vector<double> junction_residuals(const GaussNlp& nlp, const Problem& problem,
+                                       const std::vector<double>& x) {
+  const ProblemSizes& sz = problem.sizes();
+  const int n = sz.junction + sz.junction_inequality;
+  std::vector<double> out, c(n);
+  for (int j = 0; j < nlp.junctions(); ++j) {
+    const std::vector<int> jv = nlp.junction_vars(j);
+    std::vector<double> z(jv.size());
+    for (std::size_t a = 0; a < jv.size(); ++a) z[a] = x[jv[a]];
+    nlp.junction_function<double>(j, z, c);
+    for (int r = 0; r < n; ++r) out.push_back(r < sz.junction ? c[r] : std::max(0.0, c[r]));
+  }
+  return out;
+}
+
 std::vector<double> terminal_residuals(const GaussNlp& nlp, const Problem& problem,
                                        const std::vector<double>& x) {
   const ProblemSizes& sz = problem.sizes();
@@ -825,6 +907,7 @@ CollocationSolution solve_on_mesh_from(const Problem& problem,
   for (int l = 0; l < sz.parameters; ++l) sol.parameters.push_back(x[nlp.param_index(l)]);
   sol.trajectory = node_trajectory(nlp, problem, x, sol.nlp.lambda, sol.path_max);
   sol.terminal_residual = terminal_residuals(nlp, problem, x);
+  sol.junction_residual = junction_residuals(nlp, problem, x);
   sol.mesh = solved_mesh(nlp, mesh, x);
   sol.polynomial = CollocationPolynomial(sol.trajectory, sol.mesh, control_bounds_of(info));
   sol.segment_errors = estimate_segment_errors(problem, sol.polynomial, sol.parameters);

@@ -179,6 +179,18 @@ ShootingOptions shooting_defaults(const Problem& problem) {
   return o;
 }
 
+std::vector<double> junction_violations(const Problem& problem, const SimulationResult& flight) {
+  const int ne = problem.sizes().junction, n = ne + problem.sizes().junction_inequality;
+  std::vector<double> v;
+  for (std::size_t k = 0; k < flight.junction.size(); ++k) {
+    const double c = flight.junction[k];
+    const bool equality = static_cast<int>(k % n) < ne;
+    // NaN counts as violated (std::max would drop it).
+    v.push_back(std::isnan(c) ? kInf : equality ? std::abs(c) : std::max(0.0, c));
+  }
+  return v;
+}
+
 std::vector<double> path_and_bound_violations(const SimulationResult& flight) {
   std::vector<double> v;
   v.reserve(flight.path_max.size() + flight.state_bound_excess.size());
@@ -219,6 +231,9 @@ double shooting_fitness(const Problem& problem, std::span<const double> decision
                prog.phase_end, problem.info().initial_state, prog.parameters, sim);
   if (!r.ok() || r.stopped) return kInf;  // stopped: the flight left the state domain
   constraint_violations(r.terminal_inequality, r.terminal, q);
+  // Junction conditions are boundary conditions like the terminal ones.
+  const std::vector<double> junctions = junction_violations(problem, r);
+  q.insert(q.end(), junctions.begin(), junctions.end());
   if (options.path_constraints == PathConstraintHandling::Penalized) {
     const std::vector<double> along = path_and_bound_violations(r);
     q.insert(q.end(), along.begin(), along.end());

@@ -23,6 +23,19 @@ void track_bound_excess(const PhaseInfo& phase, std::span<const double> x,
   }
 }
 
+// The junction conditions at the end of `phase` unless it is the last one.
+void record_junction(const Problem& problem, int phase, double t, std::span<const double> x,
+                     std::span<const double> p, std::vector<double>& out) {
+  const ProblemSizes& sz = problem.sizes();
+  const int n = sz.junction + sz.junction_inequality;
+  if (n == 0 || phase + 1 >= static_cast<int>(problem.info().phases.size())) return;
+  std::vector<double> z{t};
+  z.insert(z.end(), x.begin(), x.end());
+  z.insert(z.end(), p.begin(), p.end());
+  out.resize(out.size() + n);
+  problem.evaluate_junction<double>(phase, z, std::span<double>(out).last(n));
+}
+
 }  // namespace
 
 SimulationResult simulate(const Problem& problem, const ControlLaw& control,
@@ -134,6 +147,7 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
     }
     if (options.output_step > 0.0) record(phase, t1, std::span<const double>(z).first(nx));
     t = t1;
+    record_junction(problem, phase, t, std::span<const double>(z).first(nx), p, res.junction);
   }
 
   res.final_time = t;

@@ -90,6 +90,18 @@ void name_worst_violation(const Problem& problem, SwarmSolution& sol) {
                                                    "terminal inequality");
     consider(v, name + " off by " + std::to_string(v));
   }
+  const int ne = problem.sizes().junction;
+  const int nj = ne + problem.sizes().junction_inequality;
+  for (std::size_t k = 0; k < sol.junction_violation.size(); ++k) {
+    const int r = static_cast<int>(k % nj);
+    const std::size_t phase = k / nj;
+    const std::string name =
+        r < ne ? constraint_name(info.junction_names, r, "junction constraint")
+               : constraint_name(info.junction_inequality_names, r - ne, "junction inequality");
+    consider(sol.junction_violation[k], name + " at the end of phase '" + info.phases[phase].name +
+                                            "' off by " +
+                                            std::to_string(sol.junction_violation[k]));
+  }
   for (std::size_t k = 0; k < sol.path_violation.size(); ++k) {
     const double v = sol.path_violation[k];
     const std::string name = k < n_path
@@ -138,6 +150,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
       h = sol.flight.terminal;
       sol.objective = sol.flight.objective;
       sol.path_violation = path_and_bound_violations(sol.flight);
+      sol.junction_violation = junction_violations(problem, sol.flight);
     }
   }
   sol.terminal_residual = h;

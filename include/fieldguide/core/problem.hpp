@@ -19,6 +19,11 @@
 //     template <class T> void path(int phase, const T& t, std::span<const T> x,
 //                                  std::span<const T> u, std::span<const T> p,
 //                                  std::span<T> c) const;                              // C ≤ 0
+//     // interior-point conditions at the end of every phase but the last
+//     // (the state is continuous there, so x is both sides' state):
+//     template <class T> void junction(int phase, const T& t, std::span<const T> x,
+//                                      std::span<const T> p, std::span<T> c) const;   // c = 0
+//     template <class T> void junction_inequality(..same..) const;                      // c ≤ 0
 //     // the minimum principle's control u*(t, x, λ) = argmin_u H (each player of a
 //     // game minimizes or maximizes H as its role says); indirect methods need it:
 //     template <class T> void optimal_control(int phase, const T& t, std::span<const T> x,
@@ -29,9 +34,9 @@
 //     std::vector<double> initial_state_from(std::span<const double> sample) const;
 //   };
 //
-// with sizes kParameters, kTerminal, kTerminalInequality, kPath (or the
-// num_* functions) for the optional parts. `fieldguide::Problem p{MyProblem{}};`
-// wraps it; the wrapper instantiates the templates with double and with dual
+// with sizes kParameters, kTerminal, kTerminalInequality, kPath, kJunction,
+// kJunctionInequality (or the num_* functions) for the optional parts. `fieldguide::Problem
+// p{MyProblem{}};` wraps it; the wrapper instantiates the templates with double and with dual
 // numbers, so every later solver gets exact first and second derivatives of
 // the very code the user wrote. A member that is there but cannot be called
 // that way (see problem_checks.hpp), or a size whose member is missing, is a
@@ -63,6 +68,8 @@ struct ProblemSizes {
   int terminal = 0;             ///< equality constraints Ψ = 0 at t_f
   int terminal_inequality = 0;  ///< g ≤ 0 at t_f
   int path = 0;                 ///< C ≤ 0 along the trajectory
+  int junction = 0;             ///< c = 0 at the end of each phase but the last
+  int junction_inequality = 0;  ///< c ≤ 0 at the end of each phase but the last
 };
 
 /// Functions evaluated at one node: argument z = [t, x, u, p].
@@ -90,6 +97,8 @@ FIELDGUIDE_SIZE_TRAIT(num_parameters, kParameters)
 FIELDGUIDE_SIZE_TRAIT(num_terminal, kTerminal)
 FIELDGUIDE_SIZE_TRAIT(num_terminal_inequality, kTerminalInequality)
 FIELDGUIDE_SIZE_TRAIT(num_path, kPath)
+FIELDGUIDE_SIZE_TRAIT(num_junction, kJunction)
+FIELDGUIDE_SIZE_TRAIT(num_junction_inequality, kJunctionInequality)
 #undef FIELDGUIDE_SIZE_TRAIT
 
 /// The virtual interface for one scalar type.
@@ -103,6 +112,8 @@ class ProblemFunctions {
   virtual void terminal(const T& tf, In<T> xf, In<T> p, Out<T> psi) const = 0;
   virtual void terminal_inequality(const T& tf, In<T> xf, In<T> p, Out<T> g) const = 0;
   virtual void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const = 0;
+  virtual void junction(int phase, const T& t, In<T> x, In<T> p, Out<T> c) const = 0;
+  virtual void junction_inequality(int phase, const T& t, In<T> x, In<T> p, Out<T> c) const = 0;
   virtual void optimal_control(int phase, const T& t, In<T> x, In<T> lambda, In<T> p,
                                Out<T> u) const = 0;
 };
@@ -131,7 +142,9 @@ class ProblemModel final : public ProblemConcept {
             num_parameters(p_),
             num_terminal(p_),
             num_terminal_inequality(p_),
-            num_path(p_)};
+            num_path(p_),
+            num_junction(p_),
+            num_junction_inequality(p_)};
   }
   bool has_lagrange() const override { return lagrange_callable<P, double>; }
   bool has_mayer() const override { return mayer_callable<P, double>; }
@@ -173,6 +186,12 @@ class ProblemModel final : public ProblemConcept {
   }                                                                                              \
   void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const override {         \
     if constexpr (path_callable<P, T>) p_.path(phase, t, x, u, p, c);                            \
+  }                                                                                              \
+  void junction(int phase, const T& t, In<T> x, In<T> p, Out<T> c) const override {              \
+    if constexpr (junction_callable<P, T>) p_.junction(phase, t, x, p, c);                       \
+  }                                                                                              \
+  void junction_inequality(int phase, const T& t, In<T> x, In<T> p, Out<T> c) const override {   \
+    if constexpr (junction_inequality_callable<P, T>) p_.junction_inequality(phase, t, x, p, c); \
   }                                                                                              \
   void optimal_control(int phase, const T& t, In<T> x, In<T> lambda, In<T> p, Out<T> u)          \
       const override {                                                                           \
@@ -273,6 +292,28 @@ class Problem {
   void path(int phase, const T& t, In<T> x, In<T> u, In<T> p, Out<T> c) const {
     fns<T>().path(phase, t, x, u, p, c);
   }
+  /// Interior-point equalities c(phase, t, x, p) = 0 at the end of `phase`
+  /// (0 ≤ phase < number of phases − 1) into c.
+  template <typename T>
+  void junction(int phase, const T& t, In<T> x, In<T> p, Out<T> c) const {
+    fns<T>().junction(phase, t, x, p, c);
+  }
+  /// Interior-point inequalities c(phase, t, x, p) ≤ 0 at the end of `phase`.
+  template <typename T>
+  void junction_inequality(int phase, const T& t, In<T> x, In<T> p, Out<T> c) const {
+    fns<T>().junction_inequality(phase, t, x, p, c);
+  }
+  /// Both junction sets at the end of `phase` with z = [t, x, p]: the
+  /// equalities, then the inequalities (the form derivatives use).
+  template <typename T>
+  void evaluate_junction(int phase, In<T> z, Out<T> out) const {
+    const int nx = sizes_.states, np = sizes_.parameters;
+    const int ne = sizes_.junction, ni = sizes_.junction_inequality;
+    In<T> x = z.subspan(1, nx), p = z.subspan(1 + nx, np);
+    if (ne) junction(phase, z[0], x, p, out.subspan(0, ne));
+    if (ni) junction_inequality(phase, z[0], x, p, out.subspan(ne, ni));
+  }
+
   /// u*(t, x, λ) from the minimum principle; only when has_optimal_control().
   template <typename T>
   void optimal_control(int phase, const T& t, In<T> x, In<T> lambda, In<T> p, Out<T> u) const {

@@ -51,6 +51,8 @@ FIELDGUIDE_DECLARES(num_states, kStates)
 FIELDGUIDE_DECLARES(num_terminal, kTerminal)
 FIELDGUIDE_DECLARES(num_terminal_inequality, kTerminalInequality)
 FIELDGUIDE_DECLARES(num_path, kPath)
+FIELDGUIDE_DECLARES(num_junction, kJunction)
+FIELDGUIDE_DECLARES(num_junction_inequality, kJunctionInequality)
 #undef FIELDGUIDE_DECLARES
 
 // Whether the struct says how many outputs a member has at all: the constant
@@ -70,6 +72,8 @@ FIELDGUIDE_SIZED(num_states, kStates)
 FIELDGUIDE_SIZED(num_terminal, kTerminal)
 FIELDGUIDE_SIZED(num_terminal_inequality, kTerminalInequality)
 FIELDGUIDE_SIZED(num_path, kPath)
+FIELDGUIDE_SIZED(num_junction, kJunction)
+FIELDGUIDE_SIZED(num_junction_inequality, kJunctionInequality)
 #undef FIELDGUIDE_SIZED
 
 // ------------------------------------------------------------ named members
@@ -92,6 +96,8 @@ FIELDGUIDE_NAMES(mayer)
 FIELDGUIDE_NAMES(terminal)
 FIELDGUIDE_NAMES(terminal_inequality)
 FIELDGUIDE_NAMES(path)
+FIELDGUIDE_NAMES(junction)
+FIELDGUIDE_NAMES(junction_inequality)
 FIELDGUIDE_NAMES(optimal_control)
 FIELDGUIDE_NAMES(initial_state_from)
 #undef FIELDGUIDE_NAMES
@@ -133,6 +139,16 @@ concept path_callable = requires(const P& p, int phase, const S& t, std::span<co
   { p.path(phase, t, in, in, in, out) } -> std::same_as<void>;
 };
 template <typename P, typename S>
+concept junction_callable = requires(const P& p, int phase, const S& t, std::span<const S> in,
+                                     std::span<S> out) {
+  { p.junction(phase, t, in, in, out) } -> std::same_as<void>;
+};
+template <typename P, typename S>
+concept junction_inequality_callable = requires(const P& p, int phase, const S& t,
+                                                std::span<const S> in, std::span<S> out) {
+  { p.junction_inequality(phase, t, in, in, out) } -> std::same_as<void>;
+};
+template <typename P, typename S>
 concept optimal_control_callable = requires(const P& p, int phase, const S& t,
                                             std::span<const S> in, std::span<S> out) {
   { p.optimal_control(phase, t, in, in, in, out) } -> std::same_as<void>;
@@ -163,6 +179,12 @@ concept initial_state_from_callable = requires(const P& p, std::span<const doubl
 #define FIELDGUIDE_SIG_PATH                                                    \
   "template <class T> void path(int phase, const T& t, std::span<const T> x, " \
   "std::span<const T> u, std::span<const T> p, std::span<T> c) const"
+#define FIELDGUIDE_SIG_JUNCTION                                                    \
+  "template <class T> void junction(int phase, const T& t, std::span<const T> x, " \
+  "std::span<const T> p, std::span<T> c) const"
+#define FIELDGUIDE_SIG_JUNCTION_INEQUALITY                                                    \
+  "template <class T> void junction_inequality(int phase, const T& t, std::span<const T> x, " \
+  "std::span<const T> p, std::span<T> c) const"
 #define FIELDGUIDE_SIG_OPTIMAL_CONTROL                                                    \
   "template <class T> void optimal_control(int phase, const T& t, std::span<const T> x, " \
   "std::span<const T> lambda, std::span<const T> p, std::span<T> u) const"
@@ -203,16 +225,23 @@ constexpr void check_problem_definition() {
   FIELDGUIDE_CHECK_REQUIRED(terminal_inequality, FIELDGUIDE_SIG_TERMINAL_INEQUALITY,
                             num_terminal_inequality, kTerminalInequality)
   FIELDGUIDE_CHECK_REQUIRED(path, FIELDGUIDE_SIG_PATH, num_path, kPath)
+  FIELDGUIDE_CHECK_REQUIRED(junction, FIELDGUIDE_SIG_JUNCTION, num_junction, kJunction)
+  FIELDGUIDE_CHECK_REQUIRED(junction_inequality, FIELDGUIDE_SIG_JUNCTION_INEQUALITY,
+                            num_junction_inequality, kJunctionInequality)
   FIELDGUIDE_CHECK_SIZED(dynamics, num_states, kStates)
   FIELDGUIDE_CHECK_SIZED(terminal, num_terminal, kTerminal)
   FIELDGUIDE_CHECK_SIZED(terminal_inequality, num_terminal_inequality, kTerminalInequality)
   FIELDGUIDE_CHECK_SIZED(path, num_path, kPath)
+  FIELDGUIDE_CHECK_SIZED(junction, num_junction, kJunction)
+  FIELDGUIDE_CHECK_SIZED(junction_inequality, num_junction_inequality, kJunctionInequality)
   FIELDGUIDE_CHECK_MEMBER(dynamics, FIELDGUIDE_SIG_DYNAMICS)
   FIELDGUIDE_CHECK_MEMBER(lagrange, FIELDGUIDE_SIG_LAGRANGE)
   FIELDGUIDE_CHECK_MEMBER(mayer, FIELDGUIDE_SIG_MAYER)
   FIELDGUIDE_CHECK_MEMBER(terminal, FIELDGUIDE_SIG_TERMINAL)
   FIELDGUIDE_CHECK_MEMBER(terminal_inequality, FIELDGUIDE_SIG_TERMINAL_INEQUALITY)
   FIELDGUIDE_CHECK_MEMBER(path, FIELDGUIDE_SIG_PATH)
+  FIELDGUIDE_CHECK_MEMBER(junction, FIELDGUIDE_SIG_JUNCTION)
+  FIELDGUIDE_CHECK_MEMBER(junction_inequality, FIELDGUIDE_SIG_JUNCTION_INEQUALITY)
   FIELDGUIDE_CHECK_MEMBER(optimal_control, FIELDGUIDE_SIG_OPTIMAL_CONTROL)
   static_assert(!names_initial_state_from<P> || initial_state_from_callable<P>,
                 "fieldguide::Problem: `initial_state_from` must be `std::vector<double> "
@@ -228,6 +257,8 @@ constexpr void check_problem_definition() {
 #undef FIELDGUIDE_SIG_TERMINAL
 #undef FIELDGUIDE_SIG_TERMINAL_INEQUALITY
 #undef FIELDGUIDE_SIG_PATH
+#undef FIELDGUIDE_SIG_JUNCTION
+#undef FIELDGUIDE_SIG_JUNCTION_INEQUALITY
 #undef FIELDGUIDE_SIG_OPTIMAL_CONTROL
 
 }  // namespace fieldguide::detail

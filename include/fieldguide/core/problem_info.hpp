@@ -156,6 +156,8 @@ struct ProblemInfo {
   std::vector<std::string> terminal_names;             ///< Ψ = 0 components
   std::vector<std::string> terminal_inequality_names;  ///< g ≤ 0 components
   std::vector<std::string> path_names;                 ///< C ≤ 0 components
+  std::vector<std::string> junction_names;             ///< junction c = 0 components
+  std::vector<std::string> junction_inequality_names;  ///< junction c ≤ 0 components
 
   std::vector<PhaseInfo> phases;  ///< at least one for dynamic problems; empty for static ones
   double initial_time = 0.0;

@@ -81,6 +81,9 @@ struct CollocationSolution {
   /// The continuous solution: state and control polynomials per segment.
   CollocationPolynomial polynomial;
   std::vector<double> terminal_residual;  ///< Ψ then max(0, g) at the solution
+  /// Per junction (end of each phase but the last): c, then max(0, c) of the
+  /// junction inequalities, at the solution.
+  std::vector<double> junction_residual;
   double path_max = 0.0;  ///< max C over the nodes (−∞ without path constraints)
 
   /// The mesh solved on (free breaks where the NLP put them), each segment's

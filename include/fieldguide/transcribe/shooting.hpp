@@ -56,6 +56,10 @@ struct ShootingOptions {
   PathConstraintHandling path_constraints = PathConstraintHandling::Penalized;
 };
 
+/// Violations of the junction conditions a flight recorded (SimulationResult::junction):
+/// |c| for an equality, max(0, c) for an inequality; NaN counts as ∞.
+std::vector<double> junction_violations(const Problem& problem, const SimulationResult& flight);
+
 /// The flight's violations of the path constraints (max(0, peak C_i), one per
 /// constraint) then of the state bounds (largest excess, one per state), as
 /// the penalty and the swarm's status count them.

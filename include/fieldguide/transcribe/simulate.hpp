@@ -45,7 +45,11 @@ struct SimulationResult {
   double lagrange = 0.0;                    ///< the integral part alone
   std::vector<double> terminal;             ///< Ψ at the end
   std::vector<double> terminal_inequality;  ///< g at the end
-  std::vector<double> path_max;             ///< largest C_i over the recorded samples
+  /// At the end of each flown phase but the problem's last: the junction
+  /// equalities, then the junction inequalities (kJunction + kJunctionInequality
+  /// values per junction, in phase order).
+  std::vector<double> junction;
+  std::vector<double> path_max;  ///< largest C_i over the recorded samples
   /// Per state, the largest distance past its phase's state_bounds over the
   /// samples (0: within them at every sample, or unbounded).
   std::vector<double> state_bound_excess;

@@ -37,6 +37,9 @@ struct SwarmSolution {
   /// The re-flight's path-constraint violations max(0, peak C_i), then each
   /// state's excess past its phase bounds (path_and_bound_violations).
   std::vector<double> path_violation;
+  /// Junction violations at the end of each phase but the last
+  /// (junction_violations): |c| for equalities, max(0, c) for inequalities.
+  std::vector<double> junction_violation;
   /// The largest violation of any constraint (terminal, path, state bound),
   /// in that constraint's units; what feasibility_tolerance is held against.
   double worst_violation = 0.0;
