@@ -200,14 +200,11 @@ struct TwoPhaseMove {
 // condition). Each leg is a rest-to-rest move of length 1 (full thrust,
 // then full braking: 2 time units), so t_1 = 2 and t_f = 4, with u = +1 on
 // [0, 1), −1 on [1, 3), +1 on [3, 4].
-struct ThereAndBack {
-  static constexpr int kStates = 2, kControls = 1, kTerminal = 2, kJunction = 1;
+struct ThereAndBack : DoubleIntegratorMinTime {
+  static constexpr int kJunction = 1;
   ProblemInfo info() const {
-    ProblemInfo i;
+    ProblemInfo i = DoubleIntegratorMinTime::info();
     i.id = "there-and-back";
-    i.state_names = {"x", "v"};
-    i.control_names = {"u"};
-    i.terminal_names = {"x", "v"};
     i.junction_names = {"x - 1"};
     i.phases = {{"out", {0.5, 5.0}, {{-1.0, 1.0}}, {}}, {"back", {0.5, 5.0}, {{-1.0, 1.0}}, {}}};
     i.initial_state = {0.0, 0.0};
@@ -217,21 +214,6 @@ struct ThereAndBack {
     i.shooting.swarm_size = 40;
     i.shooting.iterations = 150;
     return i;
-  }
-  template <typename T>
-  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
-                std::span<T> dx) const {
-    dx[0] = x[1];
-    dx[1] = u[0];
-  }
-  template <typename T>
-  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
-    return tf;
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0];
-    psi[1] = xf[1];
   }
   template <typename T>
   void junction(int, const T&, std::span<const T> x, std::span<const T>, std::span<T> c) const {
