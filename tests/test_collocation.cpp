@@ -375,3 +375,69 @@ TEST(ProblemValidation, AJunctionConditionNeedsTwoPhases) {
         << e.what();
   }
 }
+
+namespace {
+// Linear tangent steering (classic::make_particle_steering) in SI units: the
+// same problem with lengths scaled by L and times by T (a = 4.86 m/s²,
+// v_x(t_f) = 1700 m/s, height 5 L ≈ 146.8 km), so t_f* = 0.554570879 T
+// (Betts 2010) ≈ 431.08 s, positions of 1e5 m and speeds of 1e3 m/s.
+constexpr double kAscentA = 4.86, kAscentV = 1700.0;
+constexpr double kSpeedScale = kAscentV / 45.0, kAccelerationScale = kAscentA / 100.0;
+constexpr double kTimeScale = kSpeedScale / kAccelerationScale;
+constexpr double kLengthScale = kSpeedScale * kTimeScale;
+struct AscentInSiUnits {
+  static constexpr int kStates = 4, kControls = 1, kTerminal = 3;
+  ProblemInfo info() const {
+    using std::numbers::pi;
+    ProblemInfo i;
+    i.id = "ascent-si";
+    i.state_names = {"x", "y", "vx", "vy"};
+    i.control_names = {"theta"};
+    const double L = kLengthScale, V = kSpeedScale;
+    i.phases = {{"climb",
+                 {50.0, 2000.0},
+                 {{-pi / 2, pi / 2}},
+                 {{0.0, 30.0 * L}, {0.0, 10.0 * L}, {0.0, 60.0 * V}, {-60.0 * V, 60.0 * V}}}};
+    i.initial_state = {0.0, 0.0, 0.0, 0.0};
+    i.collocation_nodes = 40;
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    dx[0] = x[2];
+    dx[1] = x[3];
+    dx[2] = kAscentA * cos(u[0]);
+    dx[3] = kAscentA * sin(u[0]);
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[1] - 5.0 * kLengthScale;
+    psi[1] = xf[2] - kAscentV;
+    psi[2] = xf[3];
+  }
+};
+}  // namespace
+
+TEST(GaussCollocation, AProblemInSiUnitsConvergesLikeItsScaledForm) {
+  const Problem p{AscentInSiUnits{}};
+  const double reference = 0.554570879 * kTimeScale;  // Betts' t_f* in these units
+  CollocationOptions automatic;
+  automatic.nlp.scaling = "automatic";
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, automatic);
+  ASSERT_EQ(s.nlp.status, NlpStatus::Converged) << s.nlp.message;
+  EXPECT_TRUE(s.accurate()) << to_string(s.mesh_status);
+  EXPECT_NEAR(s.phase_end.back() / reference, 1.0, 1e-8);
+  // Automatic scaling solves it in 19 iterations (measured); IPOPT's
+  // gradient-based scaling (the default) takes 613 and stops at its
+  // acceptable level; variable scaling alone ("user") fails, its defects
+  // held to 1e-8 m.
+  // (The 613-iteration run takes 9 s, so it is measured in docs/benchmarks.md,
+  // not repeated here.)
+  EXPECT_LT(s.nlp.iterations, 100);
+}

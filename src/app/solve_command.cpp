@@ -650,9 +650,12 @@ void add_solve_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "limited-memory"}));
   cmd->add_option("--scaling", a->scaling,
-                  "NLP scaling: gradient-based (IPOPT's), user (1/width of finite bounds), none.")
+                  "NLP scaling: gradient-based (IPOPT's), user (variables by 1/width of finite\n"
+                  "bounds), automatic (variables as user, then each constraint row and the\n"
+                  "objective divided by its largest scaled derivative at the start: for\n"
+                  "problems in their own units, e.g. SI), none.")
       ->capture_default_str()
-      ->check(CLI::IsMember({"gradient-based", "user", "none"}));
+      ->check(CLI::IsMember({"gradient-based", "user", "automatic", "none"}));
   cmd->add_option("--max-nlp-iterations", a->max_nlp_iterations, "IPOPT iteration limit.")
       ->capture_default_str();
   cmd->add_option("--nlp-tolerance", a->nlp_tolerance, "IPOPT convergence tolerance (tol).")

@@ -29,8 +29,9 @@ void NlpOptions::validate() const {
   if (!(tolerance > 0) || !(acceptable_tolerance > 0) || !(constraint_tolerance > 0))
     bad("tolerances must be positive");
   if (max_iterations < 0) bad("max_iterations must be non-negative");
-  if (scaling != "gradient-based" && scaling != "user" && scaling != "none")
-    bad("scaling must be gradient-based, user or none, not '" + scaling + "'");
+  if (scaling != "gradient-based" && scaling != "user" && scaling != "none" &&
+      scaling != "automatic")
+    bad("scaling must be gradient-based, user, automatic or none, not '" + scaling + "'");
   if (print_level < 0 || print_level > 12) bad("print_level must be 0..12");
 }
 
@@ -73,10 +74,12 @@ NlpStatus status_of(Ipopt::SolverReturn r) {
 
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(SparseNlp& nlp, NlpSummary& out, bool user_scaling)
-      : nlp_(nlp), out_(out), user_scaling_(user_scaling) {
+  Adapter(SparseNlp& nlp, NlpSummary& out, bool user_scaling, bool automatic)
+      : nlp_(nlp), out_(out), user_scaling_(user_scaling || automatic) {
     nlp_.jacobian_pattern(jr_, jc_);
     nlp_.hessian_pattern(hr_, hc_);
+    sg_.assign(nlp_.num_constraints(), 1.0);
+    if (automatic) scale_rows();
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
@@ -93,7 +96,7 @@ class Adapter : public Ipopt::TNLP {
     nlp_.bounds(a, b, c, d);
     auto big = [](double v) { return std::clamp(v, -1e20, 1e20); };
     for (Index i = 0; i < n; ++i) xl[i] = big(a[i]), xu[i] = big(b[i]);
-    for (Index i = 0; i < m; ++i) gl[i] = big(c[i]), gu[i] = big(d[i]);
+    for (Index i = 0; i < m; ++i) gl[i] = big(c[i] * sg_[i]), gu[i] = big(d[i] * sg_[i]);
     return true;
   }
   bool get_scaling_parameters(Number& obj, bool& use_x, Index n, Number* xs, bool& use_g, Index m,
@@ -101,7 +104,9 @@ class Adapter : public Ipopt::TNLP {
     obj = 1.0;
     use_x = use_g = false;
     if (!user_scaling_) return true;
-    const auto sx = nlp_.variable_scaling(), sg = nlp_.constraint_scaling();
+    const auto sx = nlp_.variable_scaling();
+    // Automatic scaling has scaled the rows itself (scale_rows).
+    const auto sg = automatic_ ? std::vector<double>{} : nlp_.constraint_scaling();
     if (static_cast<Index>(sx.size()) == n) {
       use_x = true;
       std::copy(sx.begin(), sx.end(), xs);
@@ -121,13 +126,25 @@ class Adapter : public Ipopt::TNLP {
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
-    return guard([&] { return nlp_.objective(x, f) && std::isfinite(f); });
+    return guard([&] {
+      const bool ok = nlp_.objective(x, f);
+      f *= sf_;
+      return ok && std::isfinite(f);
+    });
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
-    return guard([&] { return nlp_.gradient(x, g) && finite(g, n); });
+    return guard([&] {
+      const bool ok = nlp_.gradient(x, g);
+      for (Index i = 0; i < n; ++i) g[i] *= sf_;
+      return ok && finite(g, n);
+    });
   }
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
-    return guard([&] { return nlp_.constraints(x, g) && finite(g, m); });
+    return guard([&] {
+      const bool ok = nlp_.constraints(x, g);
+      for (Index i = 0; i < m; ++i) g[i] *= sg_[i];
+      return ok && finite(g, m);
+    });
   }
   bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* r, Index* c,
                   Number* v) override {
@@ -136,7 +153,11 @@ class Adapter : public Ipopt::TNLP {
       std::copy(jc_.begin(), jc_.end(), c);
       return true;
     }
-    return guard([&] { return nlp_.jacobian(x, v) && finite(v, nele); });
+    return guard([&] {
+      const bool ok = nlp_.jacobian(x, v);
+      for (Index k = 0; k < nele; ++k) v[k] *= sg_[jr_[k]];
+      return ok && finite(v, nele);
+    });
   }
   bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
               Index nele, Index* r, Index* c, Number* v) override {
@@ -145,7 +166,12 @@ class Adapter : public Ipopt::TNLP {
       std::copy(hc_.begin(), hc_.end(), c);
       return true;
     }
-    return guard([&] { return nlp_.hessian(x, sigma, lambda, v) && finite(v, nele); });
+    return guard([&] {
+      // ∇²(σ s_f f + Σ λ̃_i s_i g_i): the scaled problem's Lagrangian.
+      std::vector<double> unscaled(lambda, lambda + sg_.size());
+      for (std::size_t i = 0; i < sg_.size(); ++i) unscaled[i] *= sg_[i];
+      return nlp_.hessian(x, sigma * sf_, unscaled.data(), v) && finite(v, nele);
+    });
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index m, const Number*, const Number* lambda, Number obj,
@@ -153,9 +179,11 @@ class Adapter : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* cq) override {
     out_.status = status_of(status);
     out_.message = return_text(status);
-    out_.objective = obj;
+    out_.objective = obj / sf_;
     out_.x.assign(x, x + n);
+    // The original problem's multipliers: λ_i = λ̃_i s_i / s_f.
     out_.lambda.assign(lambda, lambda + m);
+    for (Index i = 0; i < m; ++i) out_.lambda[i] *= sg_[i] / sf_;
     if (data) out_.iterations = data->iter_count();
     if (cq) {
       out_.constraint_violation = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
@@ -177,9 +205,41 @@ class Adapter : public Ipopt::TNLP {
       if (!std::isfinite(v[i])) return false;
     return true;
   }
+  // Automatic scaling: with the variables scaled by variable_scaling() (x̃ =
+  // s_x x), each constraint row and the objective are divided by their
+  // largest derivative with respect to x̃ at the starting point when it
+  // exceeds 1. Unlike IPOPT's gradient-based scaling this reformulates the
+  // problem, so constr_viol_tol applies to the scaled rows: a problem in SI
+  // units (positions of 1e5 m) is held to the same relative accuracy as its
+  // hand-scaled form instead of to 1e-8 m.
+  void scale_rows() {
+    automatic_ = true;
+    const int n = nlp_.num_variables();
+    const std::vector<double> x0 = nlp_.starting_point();
+    std::vector<double> sx = nlp_.variable_scaling();
+    if (static_cast<int>(sx.size()) != n) sx.assign(n, 1.0);
+    std::vector<double> jac(jr_.size()), grad(n);
+    const bool evaluated = guard([&] {
+      return nlp_.jacobian(x0.data(), jac.data()) && nlp_.gradient(x0.data(), grad.data());
+    });
+    if (!evaluated) return;  // unscaled rows: IPOPT then reports what fails
+    std::vector<double> largest(sg_.size(), 0.0);
+    for (std::size_t k = 0; k < jac.size(); ++k)
+      if (std::isfinite(jac[k]))
+        largest[jr_[k]] = std::max(largest[jr_[k]], std::abs(jac[k]) / sx[jc_[k]]);
+    for (std::size_t i = 0; i < sg_.size(); ++i) sg_[i] = 1.0 / std::clamp(largest[i], 1.0, 1e8);
+    double g = 0.0;
+    for (int j = 0; j < n; ++j)
+      if (std::isfinite(grad[j])) g = std::max(g, std::abs(grad[j]) / sx[j]);
+    sf_ = 1.0 / std::clamp(g, 1.0, 1e8);
+  }
+
   SparseNlp& nlp_;
   NlpSummary& out_;
   bool user_scaling_;
+  bool automatic_ = false;
+  std::vector<double> sg_;  // row scales (1 unless automatic)
+  double sf_ = 1.0;         // objective scale
   std::vector<int> jr_, jc_, hr_, hc_;
 };
 
@@ -198,15 +258,16 @@ NlpSummary solve_with_ipopt(SparseNlp& nlp, const NlpOptions& o) {
   app->Options()->SetNumericValue("max_cpu_time", o.max_cpu_seconds);
   app->Options()->SetStringValue("hessian_approximation",
                                  o.exact_hessian ? "exact" : "limited-memory");
+  const bool automatic = o.scaling == "automatic";
   app->Options()->SetStringValue("nlp_scaling_method",
-                                 o.scaling == "user" ? "user-scaling" : o.scaling);
+                                 o.scaling == "user" || automatic ? "user-scaling" : o.scaling);
   app->Options()->SetStringValue("linear_solver", o.linear_solver);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.message =
         "IPOPT could not be initialized (check the linear solver '" + o.linear_solver + "')";
     return out;
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, out, o.scaling == "user");
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, out, o.scaling == "user", automatic);
   const Ipopt::ApplicationReturnStatus rs = app->OptimizeTNLP(tnlp);
   if (out.message.empty()) out.message = "IPOPT returned status " + std::to_string(rs);
   return out;

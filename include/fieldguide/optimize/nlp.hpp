@@ -50,7 +50,12 @@ struct NlpOptions {
   double constraint_tolerance = 1e-8;  ///< IPOPT constr_viol_tol
   int max_iterations = 1000;
   bool exact_hessian = true;  ///< false: IPOPT's limited-memory quasi-Newton
-  /// "gradient-based" (IPOPT's default), "user" (the NLP's own scaling) or "none".
+  /// "gradient-based" (IPOPT's default), "user" (the NLP's variable and
+  /// constraint scaling), "automatic" (the NLP's variable scaling, then every
+  /// constraint row and the objective divided by its largest derivative with
+  /// respect to the scaled variables at the start, when above 1: the problem
+  /// itself is rescaled, so constraint_tolerance applies to the scaled rows)
+  /// or "none".
   std::string scaling = "gradient-based";
   std::string linear_solver = "mumps";
   int print_level = 0;  ///< IPOPT's 0..12
