@@ -35,6 +35,11 @@ TEST(Penalty, StagesAndPowersFollowEq251) {
   EXPECT_EQ(out[0], 0.0);
   EXPECT_EQ(out[1], 0.3);
   EXPECT_EQ(out[2], 0.4);
+  // An undefined inequality is not a met one: it is penalized like a gross violation.
+  const double undefined[] = {NAN};
+  double q_nan[1];
+  constraint_violations(undefined, {}, q_nan);
+  EXPECT_GT(multistage_penalty(q_nan, 1, o), 0.0);
   PenaltyOptions bad;
   bad.stages = {10, 5, 100, 300};
   EXPECT_THROW(bad.validate(), Error);

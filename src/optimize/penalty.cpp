@@ -35,7 +35,9 @@ double multistage_penalty(std::span<const double> violations, int iteration,
 void constraint_violations(std::span<const double> inequalities, std::span<const double> equalities,
                            std::span<double> out) {
   std::size_t k = 0;
-  for (double g : inequalities) out[k++] = g > 0.0 ? g : 0.0;
+  // NaN passes through (as for the equalities), so multistage_penalty counts
+  // it as badly violated; `g > 0` alone would call it met.
+  for (double g : inequalities) out[k++] = std::isnan(g) || g > 0.0 ? g : 0.0;
   for (double h : equalities) out[k++] = std::abs(h);
 }
 

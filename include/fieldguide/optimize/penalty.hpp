@@ -22,7 +22,8 @@ struct PenaltyOptions {
 double multistage_penalty(std::span<const double> violations, int iteration,
                           const PenaltyOptions& options = {});
 
-/// Violations of inequalities g ≤ 0 and equalities h = 0, concatenated.
+/// Violations of inequalities g ≤ 0 (max(0, g)) and equalities h = 0 (|h|),
+/// concatenated; a NaN passes through, so multistage_penalty counts it as violated.
 void constraint_violations(std::span<const double> inequalities, std::span<const double> equalities,
                            std::span<double> out);
 
