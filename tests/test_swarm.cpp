@@ -398,3 +398,40 @@ TEST(SwarmSolve, AJunctionConditionIsPenalizedAndHandedToCollocation) {
   ASSERT_EQ(truth.best.junction_residual.size(), 1u);
   EXPECT_NEAR(truth.best.junction_residual[0], 0.0, 1e-8);
 }
+
+TEST(SwarmSolve, DegreeGenesFollowEveryPhasesCoefficients) {
+  // Two phases with a free degree: 2 × 4 coefficients, then the degree gene.
+  struct FreeDegree : fieldguide::testing::TwoPhaseMove {
+    ProblemInfo info() const {
+      ProblemInfo i = TwoPhaseMove::info();
+      i.shooting.fixed_degree = 0;
+      i.shooting.coefficients_per_control = 4;
+      return i;
+    }
+  };
+  const Problem p{FreeDegree{}};
+  const std::vector<GeneSlot> genes = categorical_genes(p);
+  ASSERT_EQ(genes.size(), 1u);
+  EXPECT_EQ(genes[0].index, 8);
+  std::vector<double> d(shooting_bounds(p).size(), 0.0);  // 8 + 1 + one duration
+  ASSERT_EQ(d.size(), 10u);
+  d.back() = 1.0;
+  d[genes[0].index] = -1.5;  // Eq. 2.44: linear
+  EXPECT_EQ(decode_decision(p, d).chosen.degrees, std::vector<int>{1});
+  d[genes[0].index] = 0.5;  // cubic
+  EXPECT_EQ(decode_decision(p, d).chosen.degrees, std::vector<int>{3});
+}
+
+TEST(Simulate, AZeroLengthPhaseStillRecordsItsJunction) {
+  // There and back with the first phase of zero length: the junction is
+  // evaluated at x0 (x − 1 = −1), not skipped with the phase.
+  const Problem p{fieldguide::testing::ThereAndBack{}};
+  const ControlLaw still = [](int, double, std::span<const double>, std::span<double> u) {
+    u[0] = 0.0;
+  };
+  const std::vector<double> ends{0.0, 1.0};
+  const SimulationResult r = simulate(p, still, ends, p.info().initial_state);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.junction.size(), 1u);
+  EXPECT_EQ(r.junction[0], -1.0);
+}

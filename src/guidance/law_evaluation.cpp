@@ -90,9 +90,10 @@ LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
                            const OpenLoopReference& reference,
                            const LawEvaluationOptions& options) {
   options.validate(problem);
-  const std::vector<std::vector<double>> starts =
+  const std::vector<std::vector<double>> drawn =
       options.starts.empty() ? random_starts(problem, options.trials, options.seed)
-                             : options.starts;
+                             : std::vector<std::vector<double>>{};
+  const std::vector<std::vector<double>>& starts = options.starts.empty() ? drawn : options.starts;
   LawEvaluation out;
   out.tolerance = options.flight.target_tolerance;
   out.trials = static_cast<int>(starts.size());

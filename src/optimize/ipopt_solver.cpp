@@ -7,6 +7,7 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/optimize/nlp.hpp"
@@ -128,21 +129,23 @@ class Adapter : public Ipopt::TNLP {
   bool eval_f(Index, const Number* x, bool, Number& f) override {
     return guard([&] {
       const bool ok = nlp_.objective(x, f);
-      f *= sf_;
+      if (automatic_) f *= sf_;
       return ok && std::isfinite(f);
     });
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
     return guard([&] {
       const bool ok = nlp_.gradient(x, g);
-      for (Index i = 0; i < n; ++i) g[i] *= sf_;
+      if (automatic_)
+        for (Index i = 0; i < n; ++i) g[i] *= sf_;
       return ok && finite(g, n);
     });
   }
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
     return guard([&] {
       const bool ok = nlp_.constraints(x, g);
-      for (Index i = 0; i < m; ++i) g[i] *= sg_[i];
+      if (automatic_)
+        for (Index i = 0; i < m; ++i) g[i] *= sg_[i];
       return ok && finite(g, m);
     });
   }
@@ -155,7 +158,8 @@ class Adapter : public Ipopt::TNLP {
     }
     return guard([&] {
       const bool ok = nlp_.jacobian(x, v);
-      for (Index k = 0; k < nele; ++k) v[k] *= sg_[jr_[k]];
+      if (automatic_)
+        for (Index k = 0; k < nele; ++k) v[k] *= sg_[jr_[k]];
       return ok && finite(v, nele);
     });
   }
@@ -167,6 +171,7 @@ class Adapter : public Ipopt::TNLP {
       return true;
     }
     return guard([&] {
+      if (!automatic_) return nlp_.hessian(x, sigma, lambda, v) && finite(v, nele);
       // ∇²(σ s_f f + Σ λ̃_i s_i g_i): the scaled problem's Lagrangian.
       std::vector<double> unscaled(lambda, lambda + sg_.size());
       for (std::size_t i = 0; i < sg_.size(); ++i) unscaled[i] *= sg_[i];
@@ -189,6 +194,8 @@ class Adapter : public Ipopt::TNLP {
       out_.constraint_violation = cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
       out_.dual_infeasibility = cq->unscaled_curr_dual_infeasibility(Ipopt::NORM_MAX);
     }
+    // IPOPT saw the rescaled rows; the summary reports the problem's own.
+    if (automatic_) out_.constraint_violation = original_violation(x);
   }
 
  private:
@@ -232,6 +239,20 @@ class Adapter : public Ipopt::TNLP {
     for (int j = 0; j < n; ++j)
       if (std::isfinite(grad[j])) g = std::max(g, std::abs(grad[j]) / sx[j]);
     sf_ = 1.0 / std::clamp(g, 1.0, 1e8);
+  }
+
+  // Max-norm violation of the unscaled constraints g_l ≤ g(x) ≤ g_u at x.
+  double original_violation(const Number* x) {
+    std::vector<double> xl, xu, gl, gu, g(nlp_.num_constraints());
+    nlp_.bounds(xl, xu, gl, gu);
+    constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+    if (!guard([&] { return nlp_.constraints(x, g.data()); })) return kUnknown;
+    double v = 0.0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (std::isnan(g[i])) return kUnknown;
+      v = std::max({v, gl[i] - g[i], g[i] - gu[i]});
+    }
+    return v;
   }
 
   SparseNlp& nlp_;

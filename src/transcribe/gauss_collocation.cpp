@@ -183,7 +183,8 @@ class GaussNlp final : public SparseNlp {
       xl[time_index(k + 1)] = lo;
       xu[time_index(k + 1)] = hi;
     }
-    for (int l = 0; l < np_; ++l) {
+    // parameter_bounds may be empty (unbounded parameters).
+    for (int l = 0; l < np_ && l < static_cast<int>(info.parameter_bounds.size()); ++l) {
       xl[param_index(l)] = info.parameter_bounds[l].lower;
       xu[param_index(l)] = info.parameter_bounds[l].upper;
     }
@@ -757,7 +758,9 @@ std::vector<double> junction_residuals(const GaussNlp& nlp, const Problem& probl
     std::vector<double> z(jv.size());
     for (std::size_t a = 0; a < jv.size(); ++a) z[a] = x[jv[a]];
     nlp.junction_function<double>(j, z, c);
-    for (int r = 0; r < n; ++r) out.push_back(r < sz.junction ? c[r] : std::max(0.0, c[r]));
+    // NaN passes through: std::max would call an undefined value met.
+    for (int r = 0; r < n; ++r)
+      out.push_back(r < sz.junction || std::isnan(c[r]) ? c[r] : std::max(0.0, c[r]));
   }
   return out;
 }
@@ -770,8 +773,10 @@ std::vector<double> terminal_residuals(const GaussNlp& nlp, const Problem& probl
   for (std::size_t a = 0; a < ev.size(); ++a) z[a] = x[ev[a]];
   nlp.end_function<double>(z, e);
   for (int r = 0; r < sz.terminal; ++r) out.push_back(e[1 + r]);
-  for (int r = 0; r < sz.terminal_inequality; ++r)
-    out.push_back(std::max(0.0, e[1 + sz.terminal + r]));
+  for (int r = 0; r < sz.terminal_inequality; ++r) {
+    const double g = e[1 + sz.terminal + r];
+    out.push_back(std::isnan(g) ? g : std::max(0.0, g));  // NaN is not met
+  }
   return out;
 }
 

@@ -116,10 +116,7 @@ GuessFreeSolution solve_guess_free(const Problem& problem, const GuessFreeOption
     const bool flew = search.swarm_and_its_structures(sopt, r);
     // Collocation's own naive start costs a fraction of a swarm and sometimes
     // lands in a better basin (3.3): tried once, after the first swarm.
-    // A swarm that refuses the problem leaves the naive start as the only
-    // one, even when it was not asked for.
-    const bool only_start_left = !flew && !search.best;
-    if (!naive_tried || only_start_left) {
+    if (!naive_tried) {
       GuessFreeCandidate c;
       c.start = "naive";
       search.consider(c, std::nullopt, {}, nullptr);
@@ -127,14 +124,13 @@ GuessFreeSolution solve_guess_free(const Problem& problem, const GuessFreeOption
     }
     if (!flew) break;
   }
-  if (!search.best) {  // no swarm answer could be flown: the naive start is left
+  // The swarm refused the problem, or none of its answers could be flown:
+  // the naive start is the one left, even when it was not asked for.
+  if (!search.best) {
     GuessFreeCandidate c;
     c.start = "naive";
     search.consider(c, std::nullopt, {}, nullptr);
   }
-  if (!search.best)
-    throw Error("no swarm answer could be flown, so collocation had no start",
-                "try another seed, more restarts or a larger swarm");
   search.out.best = std::move(*search.best);
   return std::move(search.out);
 }

@@ -142,8 +142,11 @@ std::vector<GeneSlot> categorical_genes(const Problem& problem) {
   switch (s.control) {
     case ControlKind::None: break;
     case ControlKind::BSpline:
-      if (s.fixed_degree == 0)
-        for (int k = 0; k < nu; ++k) g.push_back({nu * P + k, "degree " + names[k]});
+      if (s.fixed_degree == 0) {
+        // After every phase's coefficients (decode_bspline's layout).
+        const int coefficients = static_cast<int>(problem.info().phases.size()) * nu * P;
+        for (int k = 0; k < nu; ++k) g.push_back({coefficients + k, "degree " + names[k]});
+      }
       break;
     case ControlKind::BurnCoast:
       g.push_back({3 * P, "burn count"});

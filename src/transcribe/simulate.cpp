@@ -96,7 +96,10 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
   for (std::size_t k = 0; k < phase_end.size(); ++k) {
     const int phase = static_cast<int>(k);
     const double t1 = phase_end[k];
-    if (t1 == t) continue;
+    if (t1 == t) {  // a phase of zero length still ends at its junction
+      record_junction(problem, phase, t, std::span<const double>(z).first(nx), p, res.junction);
+      continue;
+    }
     std::vector<double> uu(nu);
     auto rhs = [&](double tt, std::span<const double> zz, std::span<double> dz) {
       std::span<const double> x = zz.first(nx);
