@@ -57,6 +57,10 @@ set_source_files_properties(src/surrogate/kriging_predict.cpp
 # ---------------------------------------------------------------- CLI
 file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_library(fieldguide_app STATIC ${FIELDGUIDE_APP_SOURCES})
+# Installed as fieldguide::cli: run_cli over a ProblemRegistry gives a user's
+# own program every fieldguide command for its problems.
+add_library(fieldguide::cli ALIAS fieldguide_app)
+set_target_properties(fieldguide_app PROPERTIES EXPORT_NAME cli)
 target_link_libraries(fieldguide_app PUBLIC fieldguide CLI11::CLI11)
 target_compile_options(fieldguide_app PRIVATE -Wall -Wextra)
 add_executable(fieldguide_cli apps/main.cpp)
@@ -79,7 +83,7 @@ if(FIELDGUIDE_BUILD_BENCH)
 endif()
 
 # ---------------------------------------------------------------- install
-install(TARGETS fieldguide EXPORT fieldguideTargets
+install(TARGETS fieldguide fieldguide_app EXPORT fieldguideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fieldguide_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

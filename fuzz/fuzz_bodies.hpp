@@ -24,12 +24,13 @@ namespace fieldguide::fuzz {
 
 /// The TOML run-config loader against the real commands' options.
 inline void config(const std::string& text) {
+  static const app::ProblemRegistry problems = app::builtin_problems();
   CLI::App app("fuzz");
   app::Action action;
-  app::add_solve_command(app, action);
-  app::add_field_command(app, action);
-  app::add_fit_law_command(app, action);
-  app::add_guide_command(app, action);
+  app::add_solve_command(app, action, problems);
+  app::add_field_command(app, action, problems);
+  app::add_fit_law_command(app, action, problems);
+  app::add_guide_command(app, action, problems);
   app::add_reproduce_command(app, action);
   try {
     app::apply_config_text(*app.get_subcommand("solve"), text, "fuzz.toml");

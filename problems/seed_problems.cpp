@@ -167,12 +167,31 @@ Variants parse_variant_list(const std::vector<std::string>& list) {
   return v;
 }
 
+namespace {
+// Each problem's variant keys, in the order of the dissertation.
+const std::vector<std::pair<std::string, std::string>>& variant_keys() {
+  static const std::vector<std::pair<std::string, std::string>> keys = {
+      {"ackley", "dimension=D"},
+      {"b727-climb", "lift=linear|quadratic, lift-smoothing=rad, lift-form=kinked|epigraph"},
+      {"multiburn-transfer", "exhaust-velocity=c"},
+      {"aotv",
+       "heat-rate-limit=true|false, entry=increment|absolute, heat-rate-max=BTU/ft^2/s, "
+       "exit-gamma-min=rad"}};
+  return keys;
+}
+}  // namespace
+
+std::string variants_help(const std::string& id) {
+  for (const auto& [key_id, keys] : variant_keys())
+    if (key_id == id) return keys;
+  return {};
+}
+
 std::string variants_help() {
-  return "variants: ackley dimension=D; b727-climb lift=linear|quadratic, lift-smoothing=rad, "
-         "lift-form=kinked|epigraph; "
-         "multiburn-transfer "
-         "exhaust-velocity=c; aotv heat-rate-limit=true|false, entry=increment|absolute, "
-         "heat-rate-max=BTU/ft^2/s, exit-gamma-min=rad";
+  std::string text = "variants:";
+  for (const auto& [id, keys] : variant_keys())
+    text += (text.back() == ':' ? " " : "; ") + id + " " + keys;
+  return text;
 }
 
 }  // namespace seed

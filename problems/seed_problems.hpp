@@ -114,6 +114,8 @@ Variants parse_variant_text(const std::string& text);
 Variants parse_variant_list(const std::vector<std::string>& list);
 /// Text listing the variant keys (for --help).
 std::string variants_help();
+/// The variant keys problem `id` takes, e.g. "dimension=D" (empty: none).
+std::string variants_help(const std::string& id);
 
 /// Degrees (and minutes) to radians: dms(80, 38) = 80°38′.
 inline double dms(double degrees, double minutes = 0.0) {

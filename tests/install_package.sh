@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The tutorial as a new user runs it: install fieldguide into a fresh prefix,
 # build examples/brachistochrone from its own folder with find_package, run it
-# (it checks itself against the exact cycloid and exits non-zero on a miss).
+# (it checks itself against the exact cycloid and exits non-zero on a miss),
+# then its command-line tool (every fieldguide command for the user's problem).
 # Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 build=$1
@@ -17,6 +18,12 @@ cmake -S "$work/app" -B "$work/app/build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
 cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 (cd "$work" && "$work/app/build/brachistochrone")
+# The same problem through the fieldguide commands, in the user's own tool
+# (cli.cpp registers it): listed, and solved by collocation (exit 0 only when
+# the NLP converged and its re-flight agreed).
+"$work/app/build/brachistochrone_cli" list | grep -q '^brachistochrone '
+"$work/app/build/brachistochrone_cli" solve brachistochrone --method gpm \
+  --json "$work/cli_solve.json" >"$work/cli_solve.log"
 # The law it exported compiles as strict C99 on its own.
 cc -std=c99 -pedantic-errors -Wall -Wextra -Werror -O2 -c "$work/brachistochrone_law.c" \
   -o "$work/brachistochrone_law.o"

@@ -134,11 +134,14 @@ TEST(Config, NonAsciiInStringsAndCommentsOnly) {
   // undefined behaviour in its whitespace test.
   const TempDir d("utf8");
   const std::string theta = "\xce\xb8", varpi = "\xcf\x96";
-  write(d / "run.toml", "# r\xc3\xa9duit, " + theta +
-                            "\nid = \"max-energy-orbit\" # \xc3\xa9\nmethod = \"pso\"\n"
-                            "swarm = 10\niterations = 2\nquiet = true\ncsv = \"" +
-                            (d / ("caf\xc3\xa9" + theta + ".csv")).string() + "\"\njson = '" +
-                            (d / (varpi + ".json")).string() + "'\n");
+  write(d / "run.toml",
+        "# r\xc3\xa9"
+        "duit, " +
+            theta +
+            "\nid = \"max-energy-orbit\" # \xc3\xa9\nmethod = \"pso\"\n"
+            "swarm = 10\niterations = 2\nquiet = true\ncsv = \"" +
+            (d / ("caf\xc3\xa9" + theta + ".csv")).string() + "\"\njson = '" +
+            (d / (varpi + ".json")).string() + "'\n");
   CliRun r = run({"solve", "--config", (d / "run.toml").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(d / ("caf\xc3\xa9" + theta + ".csv")));
@@ -164,6 +167,14 @@ TEST(Config, NonAsciiInStringsAndCommentsOnly) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("\xf4\x8f\xbf\xbd"), std::string::npos) << r.err;  // no placeholder
   }
+  // The reader's own placeholder, U+10FFFD, written by the user: the message
+  // quotes it back once (CI's fuzzer found the restore loop re-inserting it
+  // forever).
+  write(d / "run.toml", "swarm = 1\xf4\x8f\xbf\xbd\n");
+  r = run({"solve", "--config", (d / "run.toml").string()});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("run.toml:1:10: TOML syntax error"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("saw '\xf4\x8f\xbf\xbd'"), std::string::npos) << r.err;
 }
 
 TEST(Progress, PlainLinesWhenNotATerminalAndNothingWhenQuiet) {

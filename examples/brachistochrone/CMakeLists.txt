@@ -7,3 +7,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(fieldguide 0.1 REQUIRED)
 add_executable(brachistochrone main.cpp)
 target_link_libraries(brachistochrone PRIVATE fieldguide::fieldguide)
+# The same problem with every fieldguide command (solve, field, fit-law, guide, ...).
+add_executable(brachistochrone_cli cli.cpp)
+target_link_libraries(brachistochrone_cli PRIVATE fieldguide::cli)

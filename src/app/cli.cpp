@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <iostream>
 #include <string_view>
 
 #include "commands.hpp"
@@ -11,6 +12,15 @@
 namespace fieldguide::app {
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  return run_cli(argc, argv, out, err, builtin_problems());
+}
+
+int run_cli(int argc, const char* const* argv, const ProblemRegistry& problems) {
+  return run_cli(argc, argv, std::cout, std::cerr, problems);
+}
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+            const ProblemRegistry& problems) {
   CLI::App app{
       "fieldguide: guess-free trajectory optimization (particle swarm), pseudospectral truth\n"
       "solutions, and kriging feedback guidance synthesized from fields of extremals.",
@@ -18,16 +28,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   app.set_version_flag("--version", "fieldguide 0.1.0");
   app.require_subcommand(1);
   Action action;
-  add_list_command(app, action);
-  add_simulate_command(app, action);
-  add_replay_command(app, action);
-  add_solve_command(app, action);
+  add_list_command(app, action, problems);
+  add_simulate_command(app, action, problems);
+  add_replay_command(app, action, problems);
+  add_solve_command(app, action, problems);
   add_fit_command(app, action);
   add_predict_command(app, action);
-  add_field_command(app, action);
-  add_fit_law_command(app, action);
-  add_guide_command(app, action);
-  add_export_command(app, action);
+  add_field_command(app, action, problems);
+  add_fit_law_command(app, action, problems);
+  add_guide_command(app, action, problems);
+  add_export_command(app, action, problems);
   add_reproduce_command(app, action);
   add_suite_command(app, action);
   // With --config, required options may come from the file: CLI11 must not

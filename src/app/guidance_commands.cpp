@@ -17,7 +17,6 @@
 #include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "output.hpp"
-#include "problems/seed_problems.hpp"
 #include "progress.hpp"
 
 namespace fieldguide::app {
@@ -247,7 +246,7 @@ nlohmann::json guide_summary(const LawEvaluation& e) {
 
 }  // namespace
 
-void add_field_command(CLI::App& app, Action& action) {
+void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<FieldArgs>();
   auto* cmd = app.add_subcommand(
       "field",
@@ -287,7 +286,7 @@ void add_field_command(CLI::App& app, Action& action) {
   cmd->add_option("--variant", a->variants,
                   "KEY=VALUE: build the problem with one of its alternative readings (the field\n"
                   "file records it, and fit-law, guide and export rebuild the same problem). " +
-                      seed::variants_help())
+                      problems.variants_help())
       ->expected(1)
       ->take_all();
   cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
@@ -299,9 +298,9 @@ void add_field_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   add_config_option(*cmd, a->config);
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream& err) {
-      const Problem problem = seed::make_seed_problem(a->id, seed::parse_variant_list(a->variants));
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream& err) {
+      const Problem problem = problems.make(a->id, variants_from_list(a->variants));
       if (!a->variants.empty() && problem.info().variant.empty())
         throw Error("field: '" + a->id + "' records no variant for these --variant values",
                     "they are the problem's defaults, or its variants are not kept in field "
@@ -342,7 +341,7 @@ void add_field_command(CLI::App& app, Action& action) {
   });
 }
 
-void add_fit_law_command(CLI::App& app, Action& action) {
+void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<LawArgs>();
   auto* cmd = app.add_subcommand(
       "fit-law",
@@ -371,11 +370,10 @@ void add_fit_law_command(CLI::App& app, Action& action) {
                 "Write the law even when no candidate meets the closed-loop target (the exit\n"
                 "code is 1 either way).");
   add_config_option(*cmd, a->config);
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream& err) {
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream& err) {
       const ExtremalField f = read_field(a->field);
-      const Problem problem =
-          seed::make_seed_problem(f.problem, seed::parse_variant_text(f.variant));
+      const Problem problem = problems.make(f.problem, variants_from_text(f.variant));
       std::vector<Correlation> candidates;
       const FeedbackLawOptions o = law_options(*a, problem, candidates);
       const LawSelection sel = select_validated_law(problem, f, o, candidates);
@@ -405,7 +403,7 @@ void add_fit_law_command(CLI::App& app, Action& action) {
   });
 }
 
-void add_guide_command(CLI::App& app, Action& action) {
+void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<GuideArgs>();
   auto* cmd = app.add_subcommand(
       "guide",
@@ -444,14 +442,14 @@ void add_guide_command(CLI::App& app, Action& action) {
   cmd->add_option("--csv", a->csv, "Write the first trial's closed-loop trajectory.");
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   add_config_option(*cmd, a->config);
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream& err) {
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream& err) {
       const std::string law_text = read_text_file(a->model);
       const auto [law_id, law_variant] = law_problem(a->model, law_text);
       if (law_id != a->id)
         throw Error(a->model + ": the law is for '" + law_id + "', not '" + a->id + "'");
       // The law records the variant its field was built with.
-      const Problem problem = seed::make_seed_problem(a->id, seed::parse_variant_text(law_variant));
+      const Problem problem = problems.make(a->id, variants_from_text(law_variant));
       const FeedbackLaw law = FeedbackLaw::from_json(problem, law_text, a->model);
       ClosedLoopOptions co;
       co.hold_period = a->hold;
@@ -519,7 +517,7 @@ void add_guide_command(CLI::App& app, Action& action) {
   });
 }
 
-void add_export_command(CLI::App& app, Action& action) {
+void add_export_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   struct ExportArgs {
     std::string model, dir, name;
   };
@@ -535,12 +533,12 @@ void add_export_command(CLI::App& app, Action& action) {
   cmd->add_option("--name", a->name,
                   "C identifier prefix of the files and the function (default: law_ + the\n"
                   "problem id with '-' as '_').");
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream&) {
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream&) {
       namespace fs = std::filesystem;
       const std::string text = read_text_file(a->model);
       const auto [id, variant] = law_problem(a->model, text);
-      const Problem problem = seed::make_seed_problem(id, seed::parse_variant_text(variant));
+      const Problem problem = problems.make(id, variants_from_text(variant));
       const FeedbackLaw law = FeedbackLaw::from_json(problem, text, a->model);
       const CLawSource c = export_law_c(law, a->name.empty() ? default_c_name(id) : a->name);
       std::error_code ec;

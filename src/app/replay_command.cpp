@@ -6,7 +6,6 @@
 #include "fieldguide/transcribe/shooting.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 #include "output.hpp"
-#include "problems/seed_problems.hpp"
 #include "replay_checks.hpp"
 
 namespace fieldguide::app {
@@ -19,7 +18,7 @@ struct ReplayArgs {
 
 }  // namespace
 
-void add_replay_command(CLI::App& app, Action& action) {
+void add_replay_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<ReplayArgs>();
   auto* cmd = app.add_subcommand(
       "replay",
@@ -28,19 +27,19 @@ void add_replay_command(CLI::App& app, Action& action) {
   cmd->add_option("ids", a->ids, "Problem ids (default: all with a printed solution).");
   cmd->add_option("--json", a->json, "Write the results as JSON here.");
   cmd->add_option("--csv-dir", a->csv_dir, "Write each replayed trajectory as ID.csv here.");
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream&) {
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream&) {
       std::vector<std::string> ids = a->ids;
       if (ids.empty())
-        for (const auto& e : seed::seed_problems())
-          if (!e.make().info().shooting.published_decision.empty()) ids.push_back(e.id);
+        for (const RegisteredProblem& e : problems.entries())
+          if (!problems.make(e.id).info().shooting.published_decision.empty()) ids.push_back(e.id);
       nlohmann::json runs = nlohmann::json::array();
       char line[512];
       std::snprintf(line, sizeof line, "%-20s %-12s %14s %14s %10s %10s %12s  %s\n", "problem",
                     "quantity", "seed", "ours", "rel.diff", "max|Psi|", "F(n_iter)", "structure");
       out << line;
       for (const auto& id : ids) {
-        const Problem problem = seed::make_seed_problem(id);
+        const Problem problem = problems.make(id);
         const ReplayOutcome outcome = replay_published(problem);
         const OpenLoopProgram& prog = outcome.program;
         const SimulationResult& r = outcome.flight;

@@ -2,7 +2,6 @@
 
 #include "commands.hpp"
 #include "output.hpp"
-#include "problems/seed_problems.hpp"
 
 namespace fieldguide::app {
 
@@ -15,7 +14,7 @@ struct SimulateArgs {
 };
 }  // namespace
 
-void add_simulate_command(CLI::App& app, Action& action) {
+void add_simulate_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<SimulateArgs>();
   auto* cmd = app.add_subcommand(
       "simulate",
@@ -40,9 +39,9 @@ void add_simulate_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--csv", a->csv, "Write the trajectory (phase,t,states...,controls...) here.");
   cmd->add_option("--json", a->json, "Write the outcome as JSON here (keys: docs/cli.md).");
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream& err) {
-      const Problem problem = seed::make_seed_problem(a->id);
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream& err) {
+      const Problem problem = problems.make(a->id);
       if (problem.is_static())
         throw Error("'" + a->id + "' is a static problem: there is nothing to simulate");
       const CsvTable table = read_csv(a->controls);

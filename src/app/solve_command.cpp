@@ -10,7 +10,6 @@
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "output.hpp"
-#include "problems/seed_problems.hpp"
 #include "progress.hpp"
 
 namespace fieldguide::app {
@@ -19,7 +18,7 @@ namespace {
 
 struct SolveArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, method = "pso", json, csv, inertia, draw = "per-component";
+  std::string id, method, json, csv, inertia, draw = "per-component";
   int swarm = 0, iterations = 0, threads = 1, restarts = 1, max_restarts = 10, structures = 3;
   std::uint64_t seed = 1;
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
@@ -199,8 +198,9 @@ nlohmann::json restart_row(const Problem& problem, std::uint64_t seed, const Swa
           {"wall_seconds", s.wall_seconds}};
 }
 
-int run_swarm(const SolveArgs& a, std::ostream& out, std::ostream& err) {
-  const Problem problem = seed::make_seed_problem(a.id, seed::parse_variant_list(a.variants));
+int run_swarm(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+              std::ostream& err) {
+  const Problem problem = problems.make(a.id, variants_from_list(a.variants));
   const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "swarm");
   SwarmSolveOptions opt = swarm_options(a, problem, bar);
   std::optional<SwarmSolution> best;
@@ -320,8 +320,9 @@ CollocationOptions collocation_options(const SolveArgs& a) {
   return o;
 }
 
-int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
-  const Problem problem = seed::make_seed_problem(a.id, seed::parse_variant_list(a.variants));
+int run_collocation(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+                    std::ostream& err) {
+  const Problem problem = problems.make(a.id, variants_from_list(a.variants));
   const ProblemInfo& info = problem.info();
   const CollocationOptions copt = collocation_options(a);
   nlohmann::json swarm, rows = nlohmann::json::array();
@@ -459,8 +460,9 @@ int run_collocation(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-int run_indirect(const SolveArgs& a, std::ostream& out, std::ostream& err) {
-  const Problem problem = seed::make_seed_problem(a.id, seed::parse_variant_list(a.variants));
+int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+                 std::ostream& err) {
+  const Problem problem = problems.make(a.id, variants_from_list(a.variants));
   const ProblemInfo& info = problem.info();
   IndirectOptions o;
   o.segments = a.shooting_segments > 0 ? a.shooting_segments : info.indirect.segments;
@@ -561,17 +563,16 @@ int run_indirect(const SolveArgs& a, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-int run_semi_direct(const SolveArgs& a, std::ostream& out, std::ostream& err) {
+int run_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+                    std::ostream& err) {
   const std::string companion = a.id + "-semidirect";
-  bool known = false;
-  for (const auto& e : seed::seed_problems()) known = known || e.id == companion;
-  if (!known)
+  if (!problems.contains(companion))
     throw Error("problem '" + a.id + "' has no semi-direct form ('" + companion + "')",
                 "the semi-direct method needs the game restated with one player's necessary "
                 "conditions (see problems/ballistic_pursuit.cpp); use --method indirect");
   SolveArgs b = a;
   b.id = companion;
-  return run_collocation(b, out, err);
+  return run_collocation(b, problems, out, err);
 }
 
 }  // namespace
@@ -592,7 +593,7 @@ void add_naive_start_option(CLI::App& command, NaiveStart& start) {
       ->default_str(to_string(start));
 }
 
-void add_solve_command(CLI::App& app, Action& action) {
+void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<SolveArgs>();
   auto* cmd = app.add_subcommand(
       "solve",
@@ -606,8 +607,9 @@ void add_solve_command(CLI::App& app, Action& action) {
                   "naive start). pso+gpm: the swarm, then collocation started from its answer.\n"
                   "indirect: shooting on the minimum principle's boundary-value problem (costates\n"
                   "from collocation, or the problem's guess for games). semi-direct: a game's\n"
-                  "semi-direct form (one player's necessary conditions) on collocation.")
-      ->capture_default_str()
+                  "semi-direct form (one player's necessary conditions) on collocation.\n"
+                  "Default: pso when the problem states a swarm setup (shooting.swarm_size),\n"
+                  "else gpm.")
       ->check(CLI::IsMember({"pso", "gpm", "pso+gpm", "indirect", "semi-direct"}));
   cmd->add_option("--nodes", a->nodes,
                   "LG nodes per segment for gpm (one value for all phases, or one per phase).\n"
@@ -689,7 +691,7 @@ void add_solve_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 256));
   cmd->add_option("--variant", a->variants,
                   "KEY=VALUE: the spec's alternative readings, e.g. lift=quadratic. " +
-                      seed::variants_help())
+                      problems.variants_help())
       ->expected(1)
       ->take_all();
   cmd->add_option("--json", a->json, "Write the result as JSON here (keys: docs/cli.md).");
@@ -731,12 +733,17 @@ void add_solve_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   add_config_option(*cmd, a->config);
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream& err) {
-      if (a->method == "pso") return run_swarm(*a, out, err);
-      if (a->method == "indirect") return run_indirect(*a, out, err);
-      if (a->method == "semi-direct") return run_semi_direct(*a, out, err);
-      return run_collocation(*a, out, err);
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream& err) {
+      if (a->method.empty())
+        a->method =
+            problems.make(a->id, variants_from_list(a->variants)).info().shooting.swarm_size > 0
+                ? "pso"
+                : "gpm";
+      if (a->method == "pso") return run_swarm(*a, problems, out, err);
+      if (a->method == "indirect") return run_indirect(*a, problems, out, err);
+      if (a->method == "semi-direct") return run_semi_direct(*a, problems, out, err);
+      return run_collocation(*a, problems, out, err);
     };
   });
 }

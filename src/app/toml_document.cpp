@@ -84,8 +84,13 @@ TomlDocument::TomlDocument(const std::string& text, std::string path) : path_(st
                         std::abs(static_cast<long>(near->at.column) - static_cast<long>(p.column))))
         near = &s;
     std::string what(e.description());
-    for (std::size_t k; (k = what.find(kPlaceholderUtf8)) != std::string::npos;)
-      what.replace(k, kPlaceholderUtf8.size(), near ? near->original : "?");
+    // Search on after each replacement: the original may be the placeholder
+    // itself (the input held U+10FFFD), and searching from the start again
+    // would replace it forever.
+    const std::string original = near ? near->original : "?";
+    for (std::size_t k = 0; (k = what.find(kPlaceholderUtf8, k)) != std::string::npos;
+         k += original.size())
+      what.replace(k, kPlaceholderUtf8.size(), original);
     throw Error(where(e.source()) + ": TOML syntax error: " + what,
                 near ? "non-ASCII text belongs inside quotes or after '#'" : "");
   }

@@ -1,0 +1,12 @@
+// Every fieldguide command for the brachistochrone: this program is the
+// fieldguide tool with one problem registered (docs/tutorial.md, section 8),
+// e.g. `brachistochrone_cli solve brachistochrone --method pso+gpm`.
+#include "fieldguide/app/cli.hpp"
+
+#include "brachistochrone.hpp"
+
+int main(int argc, char** argv) {
+  fieldguide::app::ProblemRegistry problems;
+  problems.add("brachistochrone", [] { return fieldguide::Problem{Brachistochrone{}}; });
+  return fieldguide::app::run_cli(argc, argv, problems);
+}
