@@ -53,7 +53,8 @@ inline void model(const std::string& text) {
     std::vector<double> u(1);
     double t_go = 0;
     const std::vector<double> x = {0.1, 0.05, 0.5, 0.1};
-    law.evaluate(0.0, x, u, t_go);
+    FeedbackLaw::Workspace ws = law.workspace();
+    law.evaluate(0.0, x, u, t_go, ws);
   } catch (const Error&) {
   }
 }

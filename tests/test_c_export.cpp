@@ -143,13 +143,14 @@ double compare(const FeedbackLaw& law, const std::string& tag) {
   if (rows.size() != pts.size()) return INFINITY;
   double worst = 0;
   std::vector<double> u(C);
+  FeedbackLaw::Workspace ws = law.workspace();
   for (std::size_t i = 0; i < std::min(rows.size(), pts.size()); ++i) {
     EXPECT_EQ(rows[i].size(), static_cast<std::size_t>(C + 2));
     if (rows[i].size() != static_cast<std::size_t>(C + 2)) break;
     EXPECT_EQ(rows[i][0], 0.0);
     std::fill(u.begin(), u.end(), -7.0);
     double tgo;
-    law.evaluate(pts[i][0], std::span<const double>(pts[i]).subspan(1), u, tgo);
+    law.evaluate(pts[i][0], std::span<const double>(pts[i]).subspan(1), u, tgo, ws);
     for (int k = 0; k < C; ++k)
       worst = std::max(worst, std::abs(rows[i][1 + k] - u[k]) / std::max(1.0, std::abs(u[k])));
     if (law.has_time_to_go())

@@ -428,7 +428,7 @@ TEST(GaussCollocation, AProblemInSiUnitsConvergesLikeItsScaledForm) {
   const Problem p{AscentInSiUnits{}};
   const double reference = 0.554570879 * kTimeScale;  // Betts' t_f* in these units
   CollocationOptions automatic;
-  automatic.nlp.scaling = "automatic";
+  automatic.nlp.scaling = NlpScaling::Automatic;
   const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, automatic);
   ASSERT_EQ(s.nlp.status, NlpStatus::Converged) << s.nlp.message;
   EXPECT_TRUE(s.accurate()) << to_string(s.mesh_status);

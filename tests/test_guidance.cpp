@@ -142,8 +142,9 @@ TEST(Guidance, LawFileRoundTripsAndIsValidated) {
   std::vector<double> u1(1), u2(1);
   double g1, g2;
   const std::vector<double> x = {0.1, 0.2, 1.0, 0.3};
-  p.law.evaluate(0.3, x, u1, g1);
-  back.evaluate(0.3, x, u2, g2);
+  FeedbackLaw::Workspace w1 = p.law.workspace(), w2 = back.workspace();
+  p.law.evaluate(0.3, x, u1, g1, w1);
+  back.evaluate(0.3, x, u2, g2, w2);
   EXPECT_EQ(u1, u2);
   EXPECT_EQ(g1, g2);
   EXPECT_THROW(FeedbackLaw::from_json(p.problem, text.substr(0, 100), "t.json"), Error);

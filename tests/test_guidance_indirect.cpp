@@ -49,7 +49,7 @@ TEST(IndirectGuidance, OrbitTransferMeetsTable54) {
   const FeedbackLaw law = select_validated_law(p, field, {}).law;
   EXPECT_EQ(law.model().sites(), 1092);  // Table 5.5: 21 × 52
   const OpenLoopReference ref(p, {});
-  EXPECT_EQ(ref.method(), "indirect");
+  EXPECT_EQ(ref.method(), ExtremalMethod::Indirect);
   // Table 5.4 (the seed: |Ψ| ≤ 6.1e-4, |ΔJ| ≤ 6.5e-7). Sites evenly along
   // the (t, α) curve: measured |Ψ| 6.1e-5 / 2.7e-5 / 1.0e-5 / 1.3e-5 (evenly
   // in time: up to 1.6e-3). Our flights stop on the law's t_go, so |ΔJ| is

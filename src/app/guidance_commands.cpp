@@ -307,7 +307,7 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                     "files (fit-law and guide would rebuild the problem as stated): drop them");
       FieldOptions o;
       o.threads = a->threads;
-      o.method = a->method;
+      if (!a->method.empty()) o.method = extremal_method_from_string(a->method);
       if (!a->guess.empty())
         o.nominal_guess = trajectory_from_csv(read_csv(a->guess), problem.info().state_names,
                                               problem.info().control_names);

@@ -190,7 +190,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
   model.caption = s.seed_model + ": the kriging feedback law";
   model.rows.push_back(
       number_row("extremals", NAN, double(field.extremals.size()),
-                 fmt("field in %.1f s by ", field_seconds) + extremal_method(problem)));
+                 fmt("field in %.1f s by ", field_seconds) + to_string(extremal_method(problem))));
   model.rows.push_back(number_row(
       "p (sites)", seed_value(problem, "p"), double(m.sites() + sum.merged_sites),
       std::to_string(sum.merged_sites) + " coincident terminal sites merged before the fit"));
@@ -242,12 +242,13 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
                    "ours " + vec_text(fb.flight.terminal) + ", the seed's " +
                        vec_text(tp.seed_psi) + (fb.integrated() ? "" : "; " + fb.flight.message)),
         kGuidanceTarget));
-    tests.rows.push_back(no_worse_than(
-        number_row(tp.label + ": |J_fb - J*|", tp.seed_gap,
-                   // Without a converged J* there is no gap to judge.
-                   ol.ok() ? std::abs(fb.flight.objective - ol.objective) : NAN,
-                   "J* re-solved by " + reference.method() + " (" + ol.describe() + ")"),
-        kGuidanceTarget));
+    tests.rows.push_back(
+        no_worse_than(number_row(tp.label + ": |J_fb - J*|", tp.seed_gap,
+                                 // Without a converged J* there is no gap to judge.
+                                 ol.ok() ? std::abs(fb.flight.objective - ol.objective) : NAN,
+                                 std::string("J* re-solved by ") + to_string(reference.method()) +
+                                     " (" + ol.describe() + ")"),
+                      kGuidanceTarget));
     if (!s.peak_label.empty())
       tests.rows.push_back(
           with_tolerance(number_row(tp.label + ": " + s.peak_label + " of the feedback flight",

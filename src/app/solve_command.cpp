@@ -314,7 +314,7 @@ CollocationOptions collocation_options(const SolveArgs& a) {
   o.naive_start = a.naive_start;
   o.refinement = a.mesh;
   o.nlp.exact_hessian = a.hessian == "exact";
-  o.nlp.scaling = a.scaling;
+  o.nlp.scaling = nlp_scaling_from_string(a.scaling);
   o.nlp.max_iterations = a.max_nlp_iterations;
   o.nlp.tolerance = a.nlp_tolerance;
   return o;

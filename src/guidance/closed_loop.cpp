@@ -113,9 +113,10 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
   total.trajectory = Trajectory(info.state_names, info.control_names);
   std::size_t next_jump = 0;
   double lagrange = 0.0;
+  FeedbackLaw::Workspace ws = law.workspace();
   while (t < t_end - 1e-12) {
     double tgo;
-    law.evaluate(t, x, u, tgo);
+    law.evaluate(t, x, u, tgo, ws);
     double t1 = std::min(t_end, t + options.hold_period);
     bool last = false;
     if (free_tf && !manifold) {
@@ -206,7 +207,8 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
   const double t0 = info.initial_time;
   std::vector<double> u(problem.sizes().controls);
   double tgo0 = 0;
-  law.evaluate(t0, x0, u, tgo0);
+  FeedbackLaw::Workspace ws = law.workspace();  // the control and the stop rule take turns
+  law.evaluate(t0, x0, u, tgo0, ws);
   ClosedLoopResult out;
   const Interval& dur = info.phases[0].duration;
   const bool free_tf = !dur.is_fixed();
@@ -219,9 +221,9 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
                     std::to_string(tgo0) + ")",
                 "the initial state is probably far outside the field the law was fitted on");
   out.disturbance_times = times_of(options.disturbances, t0, out.predicted_final_time);
-  ControlLaw cl = [&law](int, double t, std::span<const double> x, std::span<double> uu) {
+  ControlLaw cl = [&law, &ws](int, double t, std::span<const double> x, std::span<double> uu) {
     double tgo;
-    law.evaluate(t, x, uu, tgo);
+    law.evaluate(t, x, uu, tgo, ws);
   };
   out.end = options.end.value_or(info.terminal_event.ends_flight ? FlightEnd::Manifold
                                                                  : FlightEnd::TimeToGo);
@@ -233,9 +235,9 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
   if (free_tf && out.end == FlightEnd::Manifold) {
     stop = manifold = manifold_stop(problem);
   } else if (free_tf) {
-    stop = [&law, &u](double t, std::span<const double> x) {
+    stop = [&law, &u, &ws](double t, std::span<const double> x) {
       double tgo;
-      law.evaluate(t, x, u, tgo);
+      law.evaluate(t, x, u, tgo, ws);
       return tgo;
     };
   }

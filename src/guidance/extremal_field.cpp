@@ -120,13 +120,11 @@ Extremal from_json(const nlohmann::json& j, const std::vector<std::string>& xs,
   return e;
 }
 
-std::string field_method(const Problem& p, const FieldOptions& o) {
-  const std::string m = o.method.empty() ? extremal_method(p) : o.method;
-  if (m != "gpm" && m != "indirect")
-    throw Error("field: unknown method '" + m + "'", "use gpm or indirect");
-  if (m == "indirect" && !p.has_optimal_control())
+ExtremalMethod field_method(const Problem& p, const FieldOptions& o) {
+  const ExtremalMethod m = o.method.value_or(extremal_method(p));
+  if (m == ExtremalMethod::Indirect && !p.has_optimal_control())
     throw Error("field: indirect extremals need optimal_control(t, x, λ) in '" + p.id() + "'",
-                "use --method gpm");
+                "solve them by collocation (FieldOptions::method = Collocation)");
   return m;
 }
 
@@ -144,7 +142,7 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   nlohmann::json h = {{"format", "fieldguide-field"},
                       {"version", 1},
                       {"problem", p.id()},
-                      {"method", field_method(p, o)},
+                      {"method", to_string(field_method(p, o))},
                       {"extremals", n},
                       {"seed", o.seed},
                       {"candidates", o.candidates},
@@ -315,13 +313,24 @@ void solve_in_processes(const std::vector<int>& indices, int workers,
 
 }  // namespace
 
-std::string extremal_method(const Problem& problem) {
+ExtremalMethod extremal_method(const Problem& problem) {
   // The seed's collocation variants (Chebyshev, GPM) are all solved by our
   // Gauss collocation; its indirect and a game's semi-direct extremals by
   // indirect shooting (the same saddle point, tests/test_indirect.cpp).
   const std::string& seed = problem.info().field.method;
-  return (seed == "indirect" || seed == "semi-direct") && problem.has_optimal_control() ? "indirect"
-                                                                                        : "gpm";
+  return (seed == "indirect" || seed == "semi-direct") && problem.has_optimal_control()
+             ? ExtremalMethod::Indirect
+             : ExtremalMethod::Collocation;
+}
+
+const char* to_string(ExtremalMethod method) {
+  return method == ExtremalMethod::Indirect ? "indirect" : "gpm";
+}
+
+ExtremalMethod extremal_method_from_string(const std::string& text) {
+  if (text == "gpm") return ExtremalMethod::Collocation;
+  if (text == "indirect") return ExtremalMethod::Indirect;
+  throw Error("unknown extremal method '" + text + "'", "use gpm or indirect");
 }
 
 std::vector<std::vector<double>> field_samples(const Problem& problem, const FieldOptions& o) {
@@ -460,7 +469,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   std::optional<CollocationSolution> nominal;
   std::optional<IndirectGuess> nominal_unknowns, last_unknowns;
   IndirectOptions iopt = options.indirect;
-  if (field_method(problem, options) == "gpm") {
+  if (field_method(problem, options) == ExtremalMethod::Collocation) {
     // The nominal first on the problem's own mesh, then on the field's from
     // it: a start good on a coarse mesh can wander to another local optimum on
     // a fine one (§5.4 from the naive start: 7.73 at 40 nodes, a loop costing

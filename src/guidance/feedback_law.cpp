@@ -70,9 +70,11 @@ void FeedbackLaw::bind(const Problem& problem) {
   bounds_ = info.phases.at(0).control_bounds;
   state_count_ = static_cast<int>(info.state_names.size());
   control_count_ = static_cast<int>(info.control_names.size());
-  ws_ = model_.workspace();
-  xin_.assign(model_.dims(), 0.0);
-  yout_.assign(model_.responses(), 0.0);
+}
+
+FeedbackLaw::Workspace FeedbackLaw::workspace() const {
+  return {model_.workspace(), std::vector<double>(model_.dims(), 0.0),
+          std::vector<double>(model_.responses(), 0.0)};
 }
 
 namespace {
@@ -145,19 +147,19 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
   return law;
 }
 
-void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double> u,
-                           double& t_go) const {
+void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go,
+                           Workspace& ws) const {
   for (std::size_t k = 0; k < input_state_.size(); ++k)
-    xin_[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
-  model_.predict(xin_, yout_, ws_);
+    ws.inputs[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
+  model_.predict(ws.inputs, ws.outputs, ws.kriging);
   t_go = std::nan("");
   for (std::size_t j = 0; j < response_ctrl_.size(); ++j) {
     const int c = response_ctrl_[j];
     if (c < 0) {
-      t_go = yout_[j];
+      t_go = ws.outputs[j];
       continue;
     }
-    double v = yout_[j];
+    double v = ws.outputs[j];
     if (c < static_cast<int>(bounds_.size())) v = std::clamp(v, bounds_[c].lower, bounds_[c].upper);
     u[c] = v;
   }

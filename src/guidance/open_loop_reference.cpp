@@ -24,15 +24,16 @@ std::string OpenLoopOptimum::describe() const {
 }
 
 OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions collocation,
-                                     std::string method)
-    : problem_(problem), collocation_(std::move(collocation)), method_(std::move(method)) {
-  if (method_.empty()) method_ = extremal_method(problem);
-  if (method_ != "indirect" || !problem.has_optimal_control()) method_ = "gpm";
-  if (problem.info().is_game() && method_ != "indirect")
+                                     std::optional<ExtremalMethod> method)
+    : problem_(problem),
+      collocation_(std::move(collocation)),
+      method_(problem.has_optimal_control() ? method.value_or(extremal_method(problem))
+                                            : ExtremalMethod::Collocation) {
+  if (problem.info().is_game() && method_ != ExtremalMethod::Indirect)
     throw Error("open-loop reference: '" + problem.id() +
                     "' is a game, whose saddle point collocation cannot find directly",
                 "define optimal_control(t, x, λ) for both players (indirect shooting)");
-  if (method_ == "indirect") {
+  if (method_ == ExtremalMethod::Indirect) {
     const IndirectSolution s = solve_indirect(problem, starting_guess(problem, collocation_));
     if (s.ok()) {
       nominal_ = s.as_guess();
@@ -40,7 +41,7 @@ OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions 
       throw Error("open-loop reference: the nominal saddle point of '" + problem.id() +
                   "' did not converge (" + s.root.message + ")");
     } else {
-      method_ = "gpm";
+      method_ = ExtremalMethod::Collocation;
     }
   }
 }
@@ -68,7 +69,7 @@ void OpenLoopReference::use_field(const ExtremalField& field) {
 OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
                                          const std::optional<Trajectory>& warm) const {
   OpenLoopOptimum r;
-  if (method_ == "indirect") {
+  if (method_ == ExtremalMethod::Indirect) {
     IndirectOptions o;
     o.initial_state.assign(x0.begin(), x0.end());
     const IndirectSolution s = solve_indirect(problem_, *nominal_, o);

@@ -25,14 +25,28 @@ std::string to_string(NlpStatus s) {
   return "failed";
 }
 
+const char* to_string(NlpScaling scaling) {
+  switch (scaling) {
+    case NlpScaling::GradientBased: return "gradient-based";
+    case NlpScaling::User: return "user";
+    case NlpScaling::Automatic: return "automatic";
+    case NlpScaling::None: return "none";
+  }
+  return "gradient-based";
+}
+
+NlpScaling nlp_scaling_from_string(const std::string& text) {
+  for (NlpScaling s :
+       {NlpScaling::GradientBased, NlpScaling::User, NlpScaling::Automatic, NlpScaling::None})
+    if (text == to_string(s)) return s;
+  throw Error("unknown NLP scaling '" + text + "'", "use gradient-based, user, automatic or none");
+}
+
 void NlpOptions::validate() const {
   auto bad = [](const std::string& what) { throw Error("NLP options: " + what); };
   if (!(tolerance > 0) || !(acceptable_tolerance > 0) || !(constraint_tolerance > 0))
     bad("tolerances must be positive");
   if (max_iterations < 0) bad("max_iterations must be non-negative");
-  if (scaling != "gradient-based" && scaling != "user" && scaling != "none" &&
-      scaling != "automatic")
-    bad("scaling must be gradient-based, user, automatic or none, not '" + scaling + "'");
   if (print_level < 0 || print_level > 12) bad("print_level must be 0..12");
 }
 
@@ -279,16 +293,20 @@ NlpSummary solve_with_ipopt(SparseNlp& nlp, const NlpOptions& o) {
   app->Options()->SetNumericValue("max_cpu_time", o.max_cpu_seconds);
   app->Options()->SetStringValue("hessian_approximation",
                                  o.exact_hessian ? "exact" : "limited-memory");
-  const bool automatic = o.scaling == "automatic";
-  app->Options()->SetStringValue("nlp_scaling_method",
-                                 o.scaling == "user" || automatic ? "user-scaling" : o.scaling);
+  const bool automatic = o.scaling == NlpScaling::Automatic;
+  // IPOPT's names: ours reformulates the problem (automatic) or hands IPOPT
+  // the NLP's factors (user); either way IPOPT sees user scaling.
+  app->Options()->SetStringValue("nlp_scaling_method", automatic || o.scaling == NlpScaling::User
+                                                           ? "user-scaling"
+                                                           : to_string(o.scaling));
   app->Options()->SetStringValue("linear_solver", o.linear_solver);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.message =
         "IPOPT could not be initialized (check the linear solver '" + o.linear_solver + "')";
     return out;
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new Adapter(nlp, out, o.scaling == "user", automatic);
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp =
+      new Adapter(nlp, out, o.scaling == NlpScaling::User, automatic);
   const Ipopt::ApplicationReturnStatus rs = app->OptimizeTNLP(tnlp);
   if (out.message.empty()) out.message = "IPOPT returned status " + std::to_string(rs);
   return out;

@@ -58,6 +58,20 @@ struct Extremal {
 /// extremal's own sites flown open loop miss r_f by 1.3e-3.
 enum class SiteSpacing { Time, ControlArcLength };
 
+/// How extremals are solved: a field's, and the open-loop optima that flights
+/// are judged against (OpenLoopReference).
+enum class ExtremalMethod {
+  Collocation,  ///< Gauss pseudospectral collocation on IPOPT, warm-started along the field
+  /// Indirect shooting on the minimum principle, continued from the nominal's
+  /// unknowns; needs the problem's optimal_control(t, x, λ). A game's
+  /// semi-direct extremals are solved this way too (the same saddle point).
+  Indirect,
+};
+/// "gpm", "indirect" (the command line's and the field file's words).
+const char* to_string(ExtremalMethod method);
+/// Inverse of to_string; throws Error naming the choices.
+ExtremalMethod extremal_method_from_string(const std::string& text);
+
 /// CollocationOptions with a field's default start (x0 held).
 inline CollocationOptions field_collocation_defaults() {
   CollocationOptions o;
@@ -83,10 +97,9 @@ struct FieldOptions {
   /// model choice under the sanitizers' rounding (measured 2026-12-18).
   CollocationOptions collocation = field_collocation_defaults();
   std::string path;  ///< field file (JSON lines); empty = keep in memory only
-  /// "gpm" or "indirect"; empty: the problem's info().field.method (a game's
-  /// "semi-direct" is solved by indirect shooting: the same saddle point, see
-  /// tests/test_indirect.cpp), else "gpm".
-  std::string method;
+  /// Empty: extremal_method(problem). Indirect on a problem without
+  /// optimal_control is refused.
+  std::optional<ExtremalMethod> method;
   /// Shooting settings for "indirect"; output_points defaults to
   /// info().field.nodes_per_extremal (the seed's sites per extremal).
   IndirectOptions indirect;
@@ -111,10 +124,10 @@ struct ExtremalField {
   int failed() const;
 };
 
-/// How the problem's extremals are solved by default: "indirect" when the
-/// seed solved them by shooting or semi-direct and the problem states
-/// optimal_control, else "gpm".
-std::string extremal_method(const Problem& problem);
+/// How the problem's extremals are solved by default: Indirect when its
+/// info().field.method names shooting ("indirect" or "semi-direct") and the
+/// problem states optimal_control, else Collocation.
+ExtremalMethod extremal_method(const Problem& problem);
 
 /// The LHS samples of the box (rows), as generate_field draws them.
 std::vector<std::vector<double>> field_samples(const Problem& problem, const FieldOptions& options);

@@ -44,19 +44,29 @@ struct FeedbackLawOptions {
 };
 
 /// u = K(t, x): kriging models of the controls (and time-to-go) over a field
-/// of extremals. Cheap to copy; evaluate() is not thread-safe (it reuses a
-/// workspace): give each thread its own copy.
+/// of extremals. Cheap to copy and immutable once fitted: evaluate() writes
+/// only into the caller's Workspace, so threads share one law, each with its
+/// own workspace.
 class FeedbackLaw {
  public:
+  /// Scratch memory for evaluate(), sized for one law (workspace()).
+  struct Workspace {
+    KrigingModel::Workspace kriging;
+    std::vector<double> inputs, outputs;
+  };
   /// Fits the law (the long step: the θ search over p sites). Throws Error for
   /// a field of another problem, unknown input or response names, or no
   /// successful extremal; kriging errors as KrigingModel::fit.
   static FeedbackLaw fit(const Problem& problem, const ExtremalField& field,
                          const FeedbackLawOptions& options, KrigingFitSummary* summary = nullptr);
 
+  /// A workspace for this law's evaluate().
+  Workspace workspace() const;
   /// u (the problem's controls, saturated at the phase-0 bounds) and the
-  /// predicted time-to-go (NaN when the law has none) at (t, x).
-  void evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go) const;
+  /// predicted time-to-go (NaN when the law has none) at (t, x). O(p) for p
+  /// sites; allocates nothing. Concurrent calls need distinct workspaces.
+  void evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go,
+                Workspace& ws) const;
   /// True when the law predicts the time-to-go (free final time).
   bool has_time_to_go() const { return t_go_index_ >= 0; }
 
@@ -93,8 +103,6 @@ class FeedbackLaw {
   int t_go_index_ = -1;
   int state_count_ = 0, control_count_ = 0;
   std::vector<Interval> bounds_;
-  mutable KrigingModel::Workspace ws_;  // one law per thread
-  mutable std::vector<double> xin_, yout_;
 };
 
 }  // namespace fieldguide

@@ -37,11 +37,12 @@ struct OpenLoopOptimum {
 
 class OpenLoopReference {
  public:
-  /// method: "gpm", "indirect" or empty (the problem's info().field.method;
-  /// "semi-direct" is solved by indirect shooting). Indirect solves the
-  /// nominal once here; its unknowns start every later solve.
+  /// method: empty for extremal_method(problem). Indirect (only when the
+  /// problem states optimal_control; collocation otherwise) solves the
+  /// nominal once here, and its unknowns start every later solve; when that
+  /// nominal fails, a problem that is not a game falls back to collocation.
   OpenLoopReference(const Problem& problem, CollocationOptions collocation,
-                    std::string method = {});
+                    std::optional<ExtremalMethod> method = std::nullopt);
   /// Solves from x0; `warm` (e.g. the feedback flight) starts collocation,
   /// and so does the extremal of the field (if given) whose initial state is
   /// nearest x0; the better converged answer wins. With neither, the naive
@@ -50,12 +51,13 @@ class OpenLoopReference {
   OpenLoopOptimum solve(std::span<const double> x0, const std::optional<Trajectory>& warm) const;
   /// The field's successful extremals warm-start later solves.
   void use_field(const ExtremalField& field);
-  const std::string& method() const { return method_; }
+  /// The method in use (after any fallback).
+  ExtremalMethod method() const { return method_; }
 
  private:
   Problem problem_;
   CollocationOptions collocation_;
-  std::string method_;
+  ExtremalMethod method_;
   std::optional<IndirectGuess> nominal_;
   std::vector<std::pair<std::vector<double>, Trajectory>> field_;
 };

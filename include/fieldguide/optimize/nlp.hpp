@@ -43,6 +43,23 @@ enum class NlpStatus { Converged, Acceptable, Infeasible, IterationLimit, Failed
 /// "converged", "acceptable", "infeasible", "iteration limit", "failed".
 std::string to_string(NlpStatus s);
 
+/// How the NLP is scaled before IPOPT iterates.
+enum class NlpScaling {
+  GradientBased,  ///< IPOPT's own: rows and objective by their gradients at the start
+  User,           ///< the NLP's variable_scaling() and constraint_scaling()
+  /// The NLP's variable scaling, then every constraint row and the objective
+  /// divided by its largest derivative with respect to the scaled variables
+  /// at the start, when above 1. The problem itself is rescaled, so
+  /// constraint_tolerance applies to the scaled rows (a problem in SI units
+  /// then converges like its nondimensional form).
+  Automatic,
+  None,  ///< no scaling
+};
+/// "gradient-based", "user", "automatic", "none".
+const char* to_string(NlpScaling scaling);
+/// Inverse of to_string; throws Error naming the choices.
+NlpScaling nlp_scaling_from_string(const std::string& text);
+
 /// IPOPT settings, passed as the IPOPT options of the same names.
 struct NlpOptions {
   double tolerance = 1e-8;             ///< IPOPT tol
@@ -50,13 +67,7 @@ struct NlpOptions {
   double constraint_tolerance = 1e-8;  ///< IPOPT constr_viol_tol
   int max_iterations = 1000;
   bool exact_hessian = true;  ///< false: IPOPT's limited-memory quasi-Newton
-  /// "gradient-based" (IPOPT's default), "user" (the NLP's variable and
-  /// constraint scaling), "automatic" (the NLP's variable scaling, then every
-  /// constraint row and the objective divided by its largest derivative with
-  /// respect to the scaled variables at the start, when above 1: the problem
-  /// itself is rescaled, so constraint_tolerance applies to the scaled rows)
-  /// or "none".
-  std::string scaling = "gradient-based";
+  NlpScaling scaling = NlpScaling::GradientBased;
   std::string linear_solver = "mumps";
   int print_level = 0;  ///< IPOPT's 0..12
   double max_cpu_seconds = 1e6;
