@@ -3,8 +3,12 @@
 // and the §3.2 direct-shooting fitness (integration dominates). Equal
 // evaluation budgets; both single-threaded so time per evaluation compares.
 //
-// Engines: ours at the seed's settings (velocity clamp = box width), ours with
-// the clamp at 0.2 of the width, pagmo's pso_gen (gbest, its defaults).
+// Engines: ours at the seed's settings (global best, inertia, velocity clamp =
+// box width), ours with the clamp at 0.2 of the width, then ours and pagmo's
+// pso_gen pairwise with the same topology (global best, ring of 2 + 2
+// neighbours = pagmo's lbest with neighb_param 4, von Neumann) and the same
+// update (Clerc–Kennedy constriction, c1 = c2 = 2.05, clamp 0.5 = pagmo's
+// defaults).
 //
 // Usage: bench_pso_peer [--runs R] [--json out.json]
 #include <chrono>
@@ -44,10 +48,22 @@ struct Outcome {
   long evaluations;
 };
 
-Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed,
-                 double velocity_limit) {
+struct Engine {
+  const char* name;
+  bool pagmo = false;
+  double velocity_limit = 1.0;
+  fieldguide::PsoTopology topology = fieldguide::PsoTopology::Global;
+  fieldguide::PsoUpdate update = fieldguide::PsoUpdate::Inertia;
+  unsigned pagmo_neighbourhood = 1;  // 1 gbest, 2 lbest, 3 von Neumann
+};
+
+Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed, const Engine& e) {
   fieldguide::SwarmSolveOptions o = fieldguide::swarm_solve_defaults(p);
-  o.swarm.velocity_limit = velocity_limit;
+  o.swarm.velocity_limit = e.velocity_limit;
+  o.swarm.topology = e.topology;
+  o.swarm.ring_neighbours = 2;
+  o.swarm.update = e.update;
+  if (e.update == fieldguide::PsoUpdate::Constriction) o.swarm.c1 = o.swarm.c2 = 2.05;
   o.swarm.swarm_size = N;
   o.swarm.iterations = iters;
   o.swarm.seed = seed;
@@ -62,7 +78,8 @@ Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed,
   return {s.best_cost, std::chrono::duration<double>(Clock::now() - t0).count(), s.evaluations};
 }
 
-Outcome run_pagmo(const fieldguide::Problem& p, int N, int iters, unsigned seed) {
+Outcome run_pagmo(const fieldguide::Problem& p, int N, int iters, unsigned seed,
+                  unsigned neighbourhood) {
   PagmoAdapter a;
   a.problem = &p;
   a.shooting = fieldguide::shooting_defaults(p);
@@ -73,10 +90,18 @@ Outcome run_pagmo(const fieldguide::Problem& p, int N, int iters, unsigned seed)
   const auto t0 = Clock::now();
   pagmo::problem prob{a};
   pagmo::population pop{prob, static_cast<pagmo::population::size_type>(N), seed};
-  // gbest topology (neighb_type 1) like ours; the rest are pagmo's defaults
-  // (constriction variant 5, ω = 0.7298, η1 = η2 = 2.05, max_vel 0.5).
-  pagmo::pso_gen algo{
-      static_cast<unsigned>(iters - 1), 0.7298, 2.05, 2.05, 0.5, 5u, 1u, 4u, false, seed};
+  // The given topology; the rest are pagmo's defaults (constriction variant
+  // 5, ω = 0.7298, η1 = η2 = 2.05, max_vel 0.5, neighb_param 4).
+  pagmo::pso_gen algo{static_cast<unsigned>(iters - 1),
+                      0.7298,
+                      2.05,
+                      2.05,
+                      0.5,
+                      5u,
+                      neighbourhood,
+                      4u,
+                      false,
+                      seed};
   pop = algo.evolve(pop);
   return {pop.champion_f()[0], std::chrono::duration<double>(Clock::now() - t0).count(),
           static_cast<long>(pop.get_problem().get_fevals())};
@@ -105,26 +130,36 @@ int main(int argc, char** argv) {
   std::vector<Case> cases = {
       {"ackley D=13", seed::make_seed_problem("ackley", {{"dimension", "13"}}), 50, 200},
       {"3.2 max-energy-orbit", seed::make_seed_problem("max-energy-orbit"), 200, 50}};
+  using fieldguide::PsoTopology, fieldguide::PsoUpdate;
+  const PsoUpdate constriction = PsoUpdate::Constriction;
+  const std::vector<Engine> engines = {
+      {"fieldguide"},
+      {"fg-v0.2", false, 0.2},
+      {"fg-gbest-cc", false, 0.5, PsoTopology::Global, constriction},
+      {"pagmo-gbest", true, 0.5, PsoTopology::Global, constriction, 1},
+      {"fg-ring-cc", false, 0.5, PsoTopology::Ring, constriction},
+      {"pagmo-lbest", true, 0.5, PsoTopology::Ring, constriction, 2},
+      {"fg-vn-cc", false, 0.5, PsoTopology::VonNeumann, constriction},
+      {"pagmo-vn", true, 0.5, PsoTopology::VonNeumann, constriction, 3}};
   nlohmann::json out = nlohmann::json::array();
-  std::printf("%-22s %-9s %5s %12s %12s %12s %12s %10s\n", "fitness", "engine", "runs", "best J",
+  std::printf("%-22s %-12s %5s %12s %12s %12s %12s %10s\n", "fitness", "engine", "runs", "best J",
               "median J", "worst J", "us/eval", "evals");
   for (const Case& c : cases) {
-    for (int engine = 0; engine < 3; ++engine) {
+    for (const Engine& e : engines) {
       std::vector<double> J;
       double seconds = 0;
       long evals = 0;
       for (int r = 1; r <= runs; ++r) {
-        const Outcome o = engine == 0   ? run_ours(c.problem, c.N, c.iters, r, 1.0)
-                          : engine == 1 ? run_ours(c.problem, c.N, c.iters, r, 0.2)
-                                        : run_pagmo(c.problem, c.N, c.iters, r);
+        const Outcome o = e.pagmo ? run_pagmo(c.problem, c.N, c.iters, r, e.pagmo_neighbourhood)
+                                  : run_ours(c.problem, c.N, c.iters, r, e);
         J.push_back(o.best);
         seconds += o.seconds;
         evals += o.evaluations;
       }
       std::sort(J.begin(), J.end());
       const double us = 1e6 * seconds / static_cast<double>(evals);
-      const char* name = engine == 0 ? "fieldguide" : engine == 1 ? "fg-v0.2" : "pagmo";
-      std::printf("%-22s %-9s %5d %12.6g %12.6g %12.6g %12.3f %10ld\n", c.name, name, runs,
+      const char* name = e.name;
+      std::printf("%-22s %-12s %5d %12.6g %12.6g %12.6g %12.3f %10ld\n", c.name, name, runs,
                   J.front(), J[J.size() / 2], J.back(), us, evals / runs);
       out.push_back({{"fitness", c.name},
                      {"engine", name},

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
@@ -133,6 +134,28 @@ TEST(Guidance, InterruptedFieldResumesWithoutLossOrDuplication) {
   FieldOptions other = r;
   other.seed = 2;
   EXPECT_THROW(generate_field(problem, other), Error);
+}
+
+TEST(Guidance, OneLawServesSeveralThreadsEachWithItsOwnWorkspace) {
+  // evaluate() is const and writes only into the workspace it is given, so
+  // two threads flying one law get what one thread gets, bit for bit.
+  const Pipeline& p = pipeline();
+  std::vector<std::vector<double>> states;
+  for (int k = 0; k < 400; ++k)
+    states.push_back({0.01 * (k % 20), 0.02 * (k % 7), 0.8 + 0.001 * k, 0.1 + 0.0005 * k});
+  auto sweep = [&](std::size_t begin, std::size_t step, std::vector<double>& out) {
+    FeedbackLaw::Workspace ws = p.law.workspace();
+    std::vector<double> u(1);
+    for (std::size_t k = begin; k < states.size(); k += step) {
+      double t_go;
+      p.law.evaluate(0.0, states[k], u, t_go, ws);
+      out[k] = u[0] + 1e3 * t_go;
+    }
+  };
+  std::vector<double> serial(states.size()), shared(states.size());
+  sweep(0, 1, serial);
+  { std::jthread even(sweep, 0, 2, std::ref(shared)), odd(sweep, 1, 2, std::ref(shared)); }
+  EXPECT_EQ(serial, shared);
 }
 
 TEST(Guidance, LawFileRoundTripsAndIsValidated) {

@@ -106,6 +106,69 @@ TEST(Pso, SameSeedSameResultForAnyThreadCount) {
   EXPECT_NE(a.history_best_cost, c.history_best_cost);
 }
 
+TEST(Pso, NeighbourhoodsAreRingsAndTori) {
+  using V = std::vector<int>;
+  EXPECT_TRUE(pso_neighbourhoods(6, PsoTopology::Global)[3].empty());
+  EXPECT_EQ(pso_neighbourhoods(10, PsoTopology::Ring)[0], (V{0, 1, 9}));
+  EXPECT_EQ(pso_neighbourhoods(10, PsoTopology::Ring, 2)[9], (V{9, 0, 8, 1, 7}));
+  // 12 particles on a 3 × 4 torus: 0 sees down 4, up 8, right 1, left 3.
+  const auto torus = pso_neighbourhoods(12, PsoTopology::VonNeumann);
+  EXPECT_EQ(torus[0], (V{0, 4, 8, 1, 3}));
+  EXPECT_EQ(torus[5], (V{5, 9, 1, 6, 4}));
+  // A prime count is one row: up and down are the particle itself.
+  EXPECT_EQ(pso_neighbourhoods(7, PsoTopology::VonNeumann)[0], (V{0, 1, 6}));
+}
+
+TEST(Pso, ConstrictionIsClercAndKennedys) {
+  EXPECT_NEAR(constriction_factor(2.05, 2.05), 0.7298437881, 1e-9);
+  PsoOptions o;
+  o.update = PsoUpdate::Constriction;  // c1 = c2 = 1.49445: phi < 4
+  EXPECT_THROW(o.validate(), Error);
+  o.c1 = o.c2 = 2.05;
+  EXPECT_NO_THROW(o.validate());
+  o.topology = PsoTopology::Ring;
+  o.ring_neighbours = 25;  // the whole swarm of 50 and more
+  EXPECT_THROW(o.validate(), Error);
+}
+
+TEST(Pso, EveryTopologyAndUpdateFindsAckleysMinimum) {
+  // Ackley D = 13 (the bench's harder case), five seeds each: every variant
+  // must end near the global minimum 0 at x = 0, and the local topologies
+  // must not depend on the thread count either. 50 × 600, because local
+  // topologies spread the best slowly: at the bench's 50 × 200 the ring's
+  // worst seed is still at 1.9 (docs/benchmarks.md).
+  const Problem p = seed::make_seed_problem("ackley", {{"dimension", "13"}});
+  std::vector<std::vector<double>> histories;  // seed 1's, per topology and update
+  for (PsoTopology topology : {PsoTopology::Global, PsoTopology::Ring, PsoTopology::VonNeumann})
+    for (PsoUpdate update : {PsoUpdate::Inertia, PsoUpdate::Constriction}) {
+      PsoOptions o;
+      o.topology = topology;
+      o.update = update;
+      if (update == PsoUpdate::Constriction) o.c1 = o.c2 = 2.05;
+      o.velocity_limit = 0.5;
+      o.iterations = 600;
+      double worst = 0;
+      for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        o.seed = seed;
+        worst = std::max(worst,
+                         minimize_pso(ackley_fitness(p), p.info().parameter_bounds, o).best_cost);
+      }
+      EXPECT_LT(worst, 0.05) << to_string(topology) << ", " << to_string(update) << ": " << worst;
+      o.threads = 2;
+      const PsoSummary two = minimize_pso(ackley_fitness(p), p.info().parameter_bounds, o);
+      o.threads = 1;
+      const PsoSummary one = minimize_pso(ackley_fitness(p), p.info().parameter_bounds, o);
+      EXPECT_EQ(one.history_best_cost, two.history_best_cost) << to_string(topology);
+      o.seed = 1;
+      histories.push_back(
+          minimize_pso(ackley_fitness(p), p.info().parameter_bounds, o).history_best_cost);
+    }
+  // Each topology steers its swarm differently: no two of the six runs agree.
+  for (std::size_t a = 0; a < histories.size(); ++a)
+    for (std::size_t b = a + 1; b < histories.size(); ++b)
+      EXPECT_NE(histories[a], histories[b]) << a << " and " << b;
+}
+
 TEST(Pso, StallStopAndFailedEvaluationsAreReported) {
   PsoOptions o;
   o.swarm_size = 10;

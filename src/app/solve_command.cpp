@@ -18,7 +18,8 @@ namespace {
 
 struct SolveArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, method, json, csv, inertia, draw = "per-component";
+  std::string id, method, json, csv, inertia, draw = "per-component", topology = "global",
+                                              update = "inertia";
   int swarm = 0, iterations = 0, threads = 1, restarts = 1, max_restarts = 10, structures = 3;
   std::uint64_t seed = 1;
   double w_up = 0, w_low = 0, velocity_limit = 1.0;
@@ -71,6 +72,14 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem,
     if (a.inertia != "random" && a.inertia != "linear")
       throw Error("--inertia must be 'random' or 'linear', not '" + a.inertia + "'");
     opt.swarm.inertia = a.inertia == "random" ? InertiaKind::Random : InertiaKind::Linear;
+  }
+  opt.swarm.topology = a.topology == "ring"          ? PsoTopology::Ring
+                       : a.topology == "von-neumann" ? PsoTopology::VonNeumann
+                                                     : PsoTopology::Global;
+  if (a.update == "constriction") {
+    // Clerc–Kennedy's usual constants; the problem's c1, c2 suit the inertia update.
+    opt.swarm.update = PsoUpdate::Constriction;
+    opt.swarm.c1 = opt.swarm.c2 = 2.05;
   }
   if (a.w_up) opt.swarm.w_up = a.w_up;
   if (a.w_low) opt.swarm.w_low = a.w_low;
@@ -144,6 +153,8 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
         {"c1", opt.swarm.c1},
         {"c2", opt.swarm.c2},
         {"velocity_limit", opt.swarm.velocity_limit},
+        {"topology", to_string(opt.swarm.topology)},
+        {"velocity_update", to_string(opt.swarm.update)},
         {"draw", a.draw},
         {"reevaluate_bests", opt.swarm.reevaluate_bests},
         {"clamp_controls", opt.shooting.clamp_controls},
@@ -667,6 +678,17 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "Swarm iterations n_iter (default: the problem's).");
   cmd->add_option("--inertia", a->inertia,
                   "Inertia law: random (Eq. 2.5) or linear (Eq. 2.6) (default: the problem's).");
+  cmd->add_option("--topology", a->topology,
+                  "Whose best each particle follows: global (the seed's), ring (itself and one\n"
+                  "neighbour on each side) or von-neumann (four neighbours on a torus). Local\n"
+                  "topologies keep several basins longer and converge more slowly.")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"global", "ring", "von-neumann"}));
+  cmd->add_option("--velocity-update", a->update,
+                  "inertia (the seed's, Eqs. 2.3-2.6) or constriction (Clerc-Kennedy,\n"
+                  "c1 = c2 = 2.05, chi = 0.7298; --inertia is then unused).")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"inertia", "constriction"}));
   cmd->add_option("--w-up", a->w_up, "Linear inertia start value (default: the problem's).");
   cmd->add_option("--w-low", a->w_low, "Linear inertia end value (default: the problem's).");
   cmd->add_option("--seed", a->seed, "Random seed; the same seed gives the same answer.")

@@ -9,16 +9,68 @@
 
 namespace fieldguide {
 
+const char* to_string(PsoTopology topology) {
+  switch (topology) {
+    case PsoTopology::Global: return "global";
+    case PsoTopology::Ring: return "ring";
+    case PsoTopology::VonNeumann: return "von-neumann";
+  }
+  return "global";
+}
+
+const char* to_string(PsoUpdate update) {
+  return update == PsoUpdate::Constriction ? "constriction" : "inertia";
+}
+
 void PsoOptions::validate() const {
   auto bad = [](const std::string& what) { throw Error("PSO options: " + what); };
   if (swarm_size < 2) bad("swarm_size must be at least 2");
   if (iterations < 1) bad("iterations must be at least 1");
   if (inertia == InertiaKind::Linear && !(w_up > w_low)) bad("linear inertia needs w_up > w_low");
   if (!(c1 >= 0) || !(c2 >= 0)) bad("c1 and c2 must be non-negative");
+  if (update == PsoUpdate::Constriction && !(c1 + c2 > 4))
+    bad("constriction needs c1 + c2 > 4 (Clerc and Kennedy's phi; 2.05 each is usual), not " +
+        std::to_string(c1 + c2));
+  if (topology == PsoTopology::Ring && (ring_neighbours < 1 || 2 * ring_neighbours >= swarm_size))
+    bad("ring_neighbours must be at least 1 and leave the ring smaller than the swarm");
   if (!(velocity_limit > 0) || velocity_limit > 1) bad("velocity_limit must be in (0, 1]");
   if (stall_iterations < 0 || stall_tolerance < 0) bad("stall settings must be non-negative");
   if (threads < 1) bad("threads must be at least 1");
   if (!std::isfinite(failed_cost)) bad("failed_cost must be finite");
+}
+
+double constriction_factor(double c1, double c2) {
+  const double phi = c1 + c2;
+  return 2.0 / std::abs(2.0 - phi - std::sqrt(phi * phi - 4.0 * phi));
+}
+
+std::vector<std::vector<int>> pso_neighbourhoods(int swarm_size, PsoTopology topology,
+                                                 int ring_neighbours) {
+  const int n = swarm_size;
+  std::vector<std::vector<int>> hood(n);
+  if (topology == PsoTopology::Global) return hood;  // empty: the whole swarm
+  // Von Neumann: the swarm on a torus of rows × cols, rows the largest
+  // divisor of n not above √n (a prime n is one ring: each row of one).
+  int rows = 1;
+  for (int r = 1; r * r <= n; ++r)
+    if (n % r == 0) rows = r;
+  const int cols = n / rows;
+  for (int i = 0; i < n; ++i) {
+    std::vector<int>& h = hood[i];
+    h.push_back(i);
+    if (topology == PsoTopology::Ring) {
+      for (int k = 1; k <= ring_neighbours; ++k) {
+        h.push_back((i + k) % n);
+        h.push_back((i - k + n) % n);
+      }
+    } else {
+      const int r = i / cols, c = i % cols;
+      for (int other : {((r + 1) % rows) * cols + c, ((r - 1 + rows) % rows) * cols + c,
+                        r * cols + (c + 1) % cols, r * cols + (c - 1 + cols) % cols})
+        if (std::find(h.begin(), h.end(), other) == h.end()) h.push_back(other);
+    }
+  }
+  return hood;
 }
 
 namespace {
@@ -44,66 +96,148 @@ void evaluate_batch(const PsoFitness& f, const std::vector<std::vector<double>>&
   }
 }
 
+void check_bounds(const std::vector<Interval>& bounds) {
+  if (bounds.empty()) throw Error("PSO: no decision variables");
+  for (std::size_t k = 0; k < bounds.size(); ++k)
+    if (!bounds[k].is_bounded() || bounds[k].lower > bounds[k].upper)
+      throw Error("PSO: search bound " + std::to_string(k) + " is not a finite interval",
+                  "the swarm initializes uniformly inside the box, so every bound must be finite");
+}
+
+// The swarm's state between iterations.
+struct Swarm {
+  std::vector<std::vector<double>> x, v, pbest;
+  std::vector<double> cost, pcost;
+  std::vector<std::vector<int>> hood;  // per particle; empty: the global best
+  std::vector<int> guide;              // per particle: whose personal best it follows
+};
+
+Swarm initial_swarm(const std::vector<Interval>& bounds, const PsoOptions& opt,
+                    std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const int D = static_cast<int>(bounds.size()), N = opt.swarm_size;
+  Swarm s;
+  s.x.assign(N, std::vector<double>(D));
+  s.v = s.x;
+  for (int i = 0; i < N; ++i)
+    for (int k = 0; k < D; ++k) {
+      const double w = bounds[k].width();
+      s.x[i][k] = bounds[k].lower + U(rng) * w;  // Eq. (2.7)
+      s.v[i][k] = (2.0 * U(rng) - 1.0) * w;
+    }
+  s.cost.assign(N, 0.0);
+  s.pcost.assign(N, kInf);
+  s.pbest = s.x;
+  s.hood = pso_neighbourhoods(N, opt.topology, opt.ring_neighbours);
+  s.guide.assign(N, 0);
+  return s;
+}
+
+// Evaluates the swarm at iteration j, keeps personal bests, and returns the
+// index of the global best.
+int evaluate_and_keep_bests(const PsoFitness& fitness, int j, const PsoOptions& opt, Swarm& s,
+                            PsoSummary& summary) {
+  const int N = opt.swarm_size;
+  auto score = [&](std::vector<double>& c) {
+    for (double& ci : c)
+      if (!std::isfinite(ci)) {
+        ci = opt.failed_cost;
+        ++summary.failed_evaluations;
+      }
+  };
+  evaluate_batch(fitness, s.x, j, opt.threads, s.cost);
+  summary.evaluations += N;
+  score(s.cost);
+  if (opt.reevaluate_bests) {
+    std::vector<double> re(N);
+    evaluate_batch(fitness, s.pbest, j, opt.threads, re);
+    summary.evaluations += N;
+    score(re);
+    s.pcost = re;
+  }
+  for (int i = 0; i < N; ++i)
+    if (s.cost[i] < s.pcost[i]) {
+      s.pcost[i] = s.cost[i];
+      s.pbest[i] = s.x[i];
+    }
+  const int gbest =
+      static_cast<int>(std::min_element(s.pcost.begin(), s.pcost.end()) - s.pcost.begin());
+  // Each particle follows the best personal best in its neighbourhood (ties
+  // to the lowest index, so the choice does not depend on the list's order).
+  for (int i = 0; i < N; ++i) {
+    if (s.hood[i].empty()) {
+      s.guide[i] = gbest;
+      continue;
+    }
+    s.guide[i] = i;
+    for (int other : s.hood[i])
+      if (s.pcost[other] < s.pcost[s.guide[i]] ||
+          (s.pcost[other] == s.pcost[s.guide[i]] && other < s.guide[i]))
+        s.guide[i] = other;
+  }
+  return gbest;
+}
+
+// Velocity and position updates (Eqs. 2.3–2.6, or Clerc–Kennedy's
+// constriction) with the seed's clamping.
+void move(const std::vector<Interval>& bounds, const PsoOptions& opt, int j, std::mt19937_64& rng,
+          Swarm& s) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const int D = static_cast<int>(bounds.size());
+  const double w_lin = opt.w_up - (opt.w_up - opt.w_low) * j / opt.iterations;
+  const bool constricted = opt.update == PsoUpdate::Constriction;
+  const double chi = constricted ? constriction_factor(opt.c1, opt.c2) : 1.0;
+  for (int i = 0; i < opt.swarm_size; ++i) {
+    const double w = constricted                          ? 1.0
+                     : opt.inertia == InertiaKind::Random ? 0.5 * (1.0 + U(rng))
+                                                          : w_lin;
+    const std::vector<double>& g = s.pbest[s.guide[i]];
+    double e1 = 0, e2 = 0;
+    if (opt.draw == PsoDraw::PerParticle) {
+      e1 = U(rng);
+      e2 = U(rng);
+    }
+    for (int k = 0; k < D; ++k) {
+      if (opt.draw == PsoDraw::PerComponent) {
+        e1 = U(rng);
+        e2 = U(rng);
+      }
+      const double span = opt.velocity_limit * bounds[k].width();
+      double vk = chi * (w * s.v[i][k] + opt.c1 * e1 * (s.pbest[i][k] - s.x[i][k]) +
+                         opt.c2 * e2 * (g[k] - s.x[i][k]));
+      vk = std::clamp(vk, -span, span);
+      double xk = s.x[i][k] + vk;
+      if (xk < bounds[k].lower || xk > bounds[k].upper) {
+        xk = std::clamp(xk, bounds[k].lower, bounds[k].upper);
+        vk = 0.0;
+      }
+      s.x[i][k] = xk;
+      s.v[i][k] = vk;
+    }
+  }
+}
+
 }  // namespace
 
 PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& bounds,
                         const PsoOptions& opt) {
   opt.validate();
-  const int D = static_cast<int>(bounds.size()), N = opt.swarm_size;
-  if (D == 0) throw Error("PSO: no decision variables");
-  for (int k = 0; k < D; ++k)
-    if (!bounds[k].is_bounded() || bounds[k].lower > bounds[k].upper)
-      throw Error("PSO: search bound " + std::to_string(k) + " is not a finite interval",
-                  "the swarm initializes uniformly inside the box, so every bound must be finite");
-
+  check_bounds(bounds);
   std::mt19937_64 rng(opt.seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  std::vector<std::vector<double>> x(N, std::vector<double>(D)), v = x, pbest;
-  for (int i = 0; i < N; ++i)
-    for (int k = 0; k < D; ++k) {
-      const double w = bounds[k].width();
-      x[i][k] = bounds[k].lower + U(rng) * w;  // Eq. (2.7)
-      v[i][k] = (2.0 * U(rng) - 1.0) * w;
-    }
-  std::vector<double> cost(N), pcost(N, kInf);
-  pbest = x;
+  Swarm swarm = initial_swarm(bounds, opt, rng);
   PsoSummary s;
   int gbest = 0, stall = 0;
   double last_best = kInf;
   s.termination = "iteration limit";
-
   for (int j = 1; j <= opt.iterations; ++j) {
-    auto score = [&](std::vector<double>& c) {
-      for (double& ci : c)
-        if (!std::isfinite(ci)) {
-          ci = opt.failed_cost;
-          ++s.failed_evaluations;
-        }
-    };
-    evaluate_batch(fitness, x, j, opt.threads, cost);
-    s.evaluations += N;
-    score(cost);
-    if (opt.reevaluate_bests) {
-      std::vector<double> re(N);
-      evaluate_batch(fitness, pbest, j, opt.threads, re);
-      s.evaluations += N;
-      score(re);
-      pcost = re;
-    }
-    for (int i = 0; i < N; ++i) {
-      if (cost[i] < pcost[i]) {
-        pcost[i] = cost[i];
-        pbest[i] = x[i];
-      }
-    }
-    gbest = static_cast<int>(std::min_element(pcost.begin(), pcost.end()) - pcost.begin());
-    s.history_best_cost.push_back(pcost[gbest]);
-    s.history_best_decision.push_back(pbest[gbest]);
+    gbest = evaluate_and_keep_bests(fitness, j, opt, swarm, s);
+    s.history_best_cost.push_back(swarm.pcost[gbest]);
+    s.history_best_decision.push_back(swarm.pbest[gbest]);
     s.iterations = j;
-    if (opt.on_iteration) opt.on_iteration(j, pcost[gbest]);
+    if (opt.on_iteration) opt.on_iteration(j, swarm.pcost[gbest]);
     if (opt.stall_iterations > 0) {
-      stall = std::abs(last_best - pcost[gbest]) <= opt.stall_tolerance ? stall + 1 : 0;
-      last_best = pcost[gbest];
+      stall = std::abs(last_best - swarm.pcost[gbest]) <= opt.stall_tolerance ? stall + 1 : 0;
+      last_best = swarm.pcost[gbest];
       if (stall >= opt.stall_iterations) {
         s.termination = "stalled: best cost within " + std::to_string(opt.stall_tolerance) +
                         " for " + std::to_string(stall) + " iterations";
@@ -111,41 +245,12 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
       }
     }
     if (j == opt.iterations) break;
-    // Velocity and position updates (Eqs. 2.3–2.6) with the seed's clamping.
-    const double w_lin = opt.w_up - (opt.w_up - opt.w_low) * j / opt.iterations;
-    for (int i = 0; i < N; ++i) {
-      const double w = opt.inertia == InertiaKind::Random ? 0.5 * (1.0 + U(rng)) : w_lin;
-      double e1 = 0, e2 = 0;
-      if (opt.draw == PsoDraw::PerParticle) {
-        e1 = U(rng);
-        e2 = U(rng);
-      }
-      for (int k = 0; k < D; ++k) {
-        if (opt.draw == PsoDraw::PerComponent) {
-          e1 = U(rng);
-          e2 = U(rng);
-        }
-        const double span = opt.velocity_limit * bounds[k].width();
-        double vk = w * v[i][k] + opt.c1 * e1 * (pbest[i][k] - x[i][k]) +
-                    opt.c2 * e2 * (pbest[gbest][k] - x[i][k]);
-        vk = std::clamp(vk, -span, span);
-        double xk = x[i][k] + vk;
-        if (xk < bounds[k].lower) {
-          xk = bounds[k].lower;
-          vk = 0.0;
-        } else if (xk > bounds[k].upper) {
-          xk = bounds[k].upper;
-          vk = 0.0;
-        }
-        x[i][k] = xk;
-        v[i][k] = vk;
-      }
-    }
+    move(bounds, opt, j, rng, swarm);
   }
-  s.best_decision = pbest[gbest];
-  s.best_cost = pcost[gbest];
-  s.personal_best_decisions = std::move(pbest);
-  s.personal_best_costs = std::move(pcost);
+  s.best_decision = swarm.pbest[gbest];
+  s.best_cost = swarm.pcost[gbest];
+  s.personal_best_decisions = std::move(swarm.pbest);
+  s.personal_best_costs = std::move(swarm.pcost);
   return s;
 }
 

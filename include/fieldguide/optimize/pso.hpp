@@ -1,7 +1,14 @@
-// Global-best particle swarm optimization with the seed's velocity and bound
-// handling (algorithms.md §1): Eq. (2.3)–(2.4) updates, random (2.5) or
-// linearly decreasing (2.6) inertia, velocity clamped to ±(b − a), particles
-// clamped onto the box with their velocity zeroed.
+// Particle swarm optimization with the seed's velocity and bound handling
+// (algorithms.md §1): Eq. (2.3)–(2.4) updates, random (2.5) or linearly
+// decreasing (2.6) inertia, velocity clamped to ±(b − a), particles clamped
+// onto the box with their velocity zeroed. The seed's swarm is global-best
+// with inertia; local-best topologies (ring, von Neumann) and Clerc–Kennedy
+// constriction are options, as in pagmo2's pso:
+//
+//   J. Kennedy, R. Mendes, "Population structure and particle swarm
+//   performance", CEC 2002 (ring and von Neumann neighbourhoods);
+//   M. Clerc, J. Kennedy, "The particle swarm — explosion, stability, and
+//   convergence in a multidimensional complex space", IEEE TEC 6(1), 2002.
 //
 // The swarm is evaluated as one batch per iteration on `threads` threads. All
 // random numbers are drawn on the calling thread in a fixed order, so a seed
@@ -22,6 +29,30 @@ namespace fieldguide {
 /// When the ε1, ε2 of Eq. (2.3) are drawn [A]: per component (default) or once per particle.
 enum class PsoDraw { PerComponent, PerParticle };
 
+/// Whose best a particle is drawn to (its social term).
+enum class PsoTopology {
+  Global,  ///< the best of the whole swarm (the seed's)
+  /// The best among itself and ring_neighbours particles on each side by
+  /// index: information spreads slowly, so the swarm keeps several basins
+  /// longer.
+  Ring,
+  /// The best among itself and its four neighbours on a torus of rows ×
+  /// columns (rows the largest divisor of N not above √N).
+  VonNeumann,
+};
+/// "global", "ring", "von-neumann".
+const char* to_string(PsoTopology topology);
+
+/// The velocity update.
+enum class PsoUpdate {
+  Inertia,  ///< v = w v + c1 ε1 (p − x) + c2 ε2 (g − x), w per `inertia` (the seed's)
+  /// v = χ (v + c1 ε1 (p − x) + c2 ε2 (g − x)), χ = 2 / |2 − φ − √(φ² − 4φ)|,
+  /// φ = c1 + c2 > 4 (2.05 each gives χ ≈ 0.7298); `inertia` is unused.
+  Constriction,
+};
+/// "inertia", "constriction".
+const char* to_string(PsoUpdate update);
+
 /// Swarm settings (Eqs. 2.3–2.6); defaults are the seed's. validate() throws
 /// Error naming a bad field.
 struct PsoOptions {
@@ -32,6 +63,9 @@ struct PsoOptions {
   double w_low = 0.1;                         ///< linear inertia end
   double c1 = 1.49445;                        ///< cognitive constant (Hu & Eberhart)
   double c2 = 1.49445;                        ///< social constant
+  PsoTopology topology = PsoTopology::Global;
+  int ring_neighbours = 1;  ///< Ring: neighbours on each side (pagmo's lbest uses 2)
+  PsoUpdate update = PsoUpdate::Inertia;
   /// Velocity clamp as a fraction of each box width: the seed clamps to the
   /// full width (1); smaller values (pagmo uses 0.5) damp the early swarm.
   double velocity_limit = 1.0;
@@ -74,6 +108,14 @@ struct PsoSummary {
 /// Fitness of a decision at swarm iteration j (1-based; penalties use it).
 /// Must be safe to call concurrently from several threads.
 using PsoFitness = std::function<double(std::span<const double> decision, int iteration)>;
+
+/// Clerc–Kennedy's χ for φ = c1 + c2 (> 4).
+double constriction_factor(double c1, double c2);
+
+/// Per particle, the particles whose personal bests it compares (itself
+/// first); every list is empty for the global topology.
+std::vector<std::vector<int>> pso_neighbourhoods(int swarm_size, PsoTopology topology,
+                                                 int ring_neighbours = 1);
 
 /// Minimizes fitness over the box `bounds` (one interval per coordinate; all finite).
 PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& bounds,
