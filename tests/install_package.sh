@@ -2,7 +2,8 @@
 # The tutorial as a new user runs it: install fieldguide into a fresh prefix,
 # build examples/brachistochrone from its own folder with find_package, run it
 # (it checks itself against the exact cycloid and exits non-zero on a miss),
-# then its command-line tool (every fieldguide command for the user's problem).
+# then its command-line tool (every fieldguide command for the user's problem),
+# and examples/pursuit, the games chapter.
 # Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 build=$1
@@ -24,6 +25,14 @@ cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/bui
 "$work/app/build/brachistochrone_cli" list | grep -q '^brachistochrone '
 "$work/app/build/brachistochrone_cli" solve brachistochrone --method gpm \
   --json "$work/cli_solve.json" >"$work/cli_solve.log"
+# The games chapter: a pursuit-evasion game to its saddle point, both best
+# responses and a feedback law, checked against the exact capture time.
+cp -r "$src/examples/pursuit" "$work/pursuit"
+cmake -S "$work/pursuit" -B "$work/pursuit/build" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure-pursuit.log"
+cmake --build "$work/pursuit/build" -j 2 >"$work/build-pursuit.log" 2>&1 ||
+  { cat "$work/build-pursuit.log"; exit 1; }
+(cd "$work" && "$work/pursuit/build/pursuit")
 # The law it exported compiles as strict C99 on its own.
 cc -std=c99 -pedantic-errors -Wall -Wextra -Werror -O2 -c "$work/brachistochrone_law.c" \
   -o "$work/brachistochrone_law.o"

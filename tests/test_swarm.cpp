@@ -3,6 +3,9 @@
 // calculus of variations).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "problems/classic/classic_problems.hpp"
@@ -240,6 +243,86 @@ TEST(SwarmSolve, StateBoundsOfThePhaseArePenalizedLikePathConstraints) {
   EXPECT_EQ(ignored.status, SwarmStatus::Infeasible);
   EXPECT_NE(ignored.violation.find("bound of state 'x' exceeded by"), std::string::npos)
       << ignored.violation;
+}
+
+namespace {
+// From (0, 0) to (1, 0) in unit time, minimum ½∫|u|², around a disc of
+// radius 0.2 centred a little above the straight line, (0.5, 0.05): two
+// local optima, below the disc (cheaper) and above it.
+struct AroundAnObstacle {
+  static constexpr int kStates = 2, kControls = 2, kTerminal = 2, kPath = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "around-an-obstacle";
+    i.state_names = {"x", "y"};
+    i.control_names = {"u", "v"};
+    i.path_names = {"inside the disc"};
+    i.phases = {{"move", {1.0, 1.0}, {{-5.0, 5.0}, {-5.0, 5.0}}, {}}};
+    i.initial_state = {0.0, 0.0};
+    i.shooting.control = ControlKind::BSpline;
+    i.shooting.swarm_size = 40;
+    i.shooting.iterations = 60;
+    i.shooting.coefficients_per_control = 5;
+    i.shooting.coefficient_bounds = {{-3.0, 3.0}, {-3.0, 3.0}};
+    i.shooting.fixed_degree = 3;
+    return i;
+  }
+  template <class T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0];
+    dx[1] = u[1];
+  }
+  template <class T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return 0.5 * (u[0] * u[0] + u[1] * u[1]);
+  }
+  template <class T>
+  void path(int, const T&, std::span<const T> x, std::span<const T>, std::span<const T>,
+            std::span<T> c) const {
+    const T dx = x[0] - 0.5, dy = x[1] - 0.05;
+    c[0] = 0.04 - (dx * dx + dy * dy);
+  }
+  template <class T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - 1.0;
+    psi[1] = xf[1];
+  }
+};
+
+// Collocation from an arc bowing to `side` (−1 below the disc, +1 above).
+CollocationSolution around_the_disc(const Problem& p, double side) {
+  Trajectory guess({"x", "y"}, {"u", "v"});
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k / 20.0, a = 0.35 * side;
+    const double x[2] = {t, a * std::sin(std::numbers::pi * t)},
+                 u[2] = {1.0, a * std::numbers::pi * std::cos(std::numbers::pi * t)};
+    guess.append(0, t, x, u);
+  }
+  return solve_gauss_collocation(p, guess, {});
+}
+}  // namespace
+
+TEST(GuessFree, TheBestAccurateCandidateWinsWhateverItsOrder) {
+  // Swarm seed 2 lands above the disc, in the worse local optimum, accurate
+  // there; the naive start, tried second, finds the better one below. The
+  // pipeline keeps the better, says it came from the naive start, and lists
+  // both. Each optimum is checked against collocation from its own side.
+  const Problem p{AroundAnObstacle{}};
+  const CollocationSolution below = around_the_disc(p, -1.0), above = around_the_disc(p, +1.0);
+  ASSERT_TRUE(below.accurate() && above.accurate());
+  ASSERT_GT(above.objective, below.objective + 0.05);  // 0.6334 against 0.5469 (measured)
+  GuessFreeOptions g;
+  g.swarm = swarm_solve_defaults(p);
+  g.swarm.swarm.seed = 2;
+  const GuessFreeSolution s = solve_guess_free(p, g);
+  ASSERT_EQ(s.candidates.size(), 2u);
+  EXPECT_TRUE(s.candidates[0].accurate()) << s.candidates[0].detail;
+  EXPECT_NEAR(s.candidates[0].objective, above.objective, 1e-7);
+  EXPECT_EQ(s.candidates[1].start, "naive");
+  EXPECT_EQ(s.start, "naive");
+  EXPECT_TRUE(s.best.accurate());
+  EXPECT_NEAR(s.best.objective, below.objective, 1e-7);
 }
 
 TEST(GuessFree, MoreSwarmsRunOnlyWhileNoStartIsAccurate) {
