@@ -448,19 +448,151 @@ struct KrigingModel::MseFactors {
   Eigen::MatrixXd L, Ft, G;
 };
 
+namespace {
+
+void check_fit_inputs(const Eigen::MatrixXd& sites, const Eigen::MatrixXd& y) {
+  if (sites.rows() != y.rows())
+    throw Error("kriging: " + std::to_string(sites.rows()) + " sites but " +
+                std::to_string(y.rows()) + " response rows");
+  if (sites.rows() < 2 || sites.cols() < 1 || y.cols() < 1)
+    throw Error("kriging: need at least 2 sites, 1 input and 1 response");
+  if (!sites.allFinite() || !y.allFinite())
+    throw Error("kriging: the data contain NaN or Inf", "remove or repair those rows first");
+}
+
+// Coincident sites make R singular: DACE rejects them; Merge averages their
+// responses into one site. Sorting by the first coordinate keeps the search
+// near-linear. Returns the number of sites merged away.
+int merge_duplicates(Eigen::MatrixXd& S, Eigen::MatrixXd& Y, const KrigingOptions& opt) {
+  const int m = static_cast<int>(S.rows()), n = static_cast<int>(S.cols());
+  const double tol = opt.duplicates == DuplicatePolicy::Merge ? opt.merge_tolerance : 0.0;
+  std::vector<int> order(m), group(m, -1);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return S(a, 0) < S(b, 0); });
+  for (int oi = 0; oi < m; ++oi) {
+    const int i = order[oi];
+    if (group[i] >= 0) continue;
+    group[i] = i;
+    for (int oj = oi + 1; oj < m && S(order[oj], 0) - S(i, 0) <= tol; ++oj) {
+      const int j = order[oj];
+      if (group[j] >= 0) continue;
+      double d = 0.0;
+      for (int k = 0; k < n && d <= tol; ++k) d = std::max(d, std::abs(S(i, k) - S(j, k)));
+      if (d > tol) continue;
+      if (opt.duplicates == DuplicatePolicy::Reject)
+        throw Error("kriging: sites " + std::to_string(std::min(i, j) + 1) + " and " +
+                        std::to_string(std::max(i, j) + 1) +
+                        " coincide (DACE: multiple design sites are not allowed)",
+                    "remove duplicates, or merge them (duplicates = merge)");
+      group[j] = i;
+    }
+  }
+  if (opt.duplicates != DuplicatePolicy::Merge) return 0;
+  std::vector<int> keep;
+  Eigen::MatrixXd Ysum = Eigen::MatrixXd::Zero(m, Y.cols());
+  std::vector<int> count(m, 0);
+  for (int i = 0; i < m; ++i) {
+    Ysum.row(group[i]) += Y.row(i);
+    ++count[group[i]];
+    if (group[i] == i) keep.push_back(i);
+  }
+  const int merged = m - static_cast<int>(keep.size());
+  if (merged == 0) return 0;
+  Eigen::MatrixXd S2(keep.size(), n), Y2(keep.size(), Y.cols());
+  for (std::size_t r = 0; r < keep.size(); ++r) {
+    S2.row(r) = S.row(keep[r]);
+    Y2.row(r) = Ysum.row(keep[r]) / count[keep[r]];
+  }
+  S = std::move(S2);
+  Y = std::move(Y2);
+  return merged;
+}
+
+// More sites than trend terms, and cond(F) from the eigenvalues of FᵀF
+// (p × p) within DACE's 1e15.
+void check_trend(const Eigen::MatrixXd& F) {
+  if (F.rows() <= F.cols())
+    throw Error("kriging: " + std::to_string(F.cols()) + " trend terms need more than " +
+                    std::to_string(F.cols()) + " sites, there are " + std::to_string(F.rows()),
+                "lower the regression degree or add sites");
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(F.transpose() * F);
+  const auto ev = eig.eigenvalues();
+  if (!(ev(0) > 0) || std::sqrt(ev(ev.size() - 1) / ev(0)) > 1e15)
+    throw Error("kriging: the trend matrix F is too ill conditioned",
+                "poor combination of regression model and design sites (DACE's check)");
+}
+
+// The maximum-likelihood θ (or θ0 when fixed): the θ found, ψ there and every trial.
+std::pair<std::vector<double>, double> search_theta(const Eigen::MatrixXd& S,
+                                                    const Eigen::MatrixXd& Y,
+                                                    const Eigen::MatrixXd& F,
+                                                    const KrigingOptions& opt,
+                                                    std::vector<ThetaTrial>& trace) {
+  const int q = theta_count(opt.correlation, static_cast<int>(S.cols()));
+  std::vector<double> t0 = expand(opt.theta0, q, "theta0");
+  const std::vector<double> lo = expand(opt.lower, q, "lower"), up = expand(opt.upper, q, "upper");
+  std::function<std::pair<double, double>(const std::vector<double>&)> psi =
+      [&](const std::vector<double>& t) {
+        const FitAt f = fit_at(S, Y, F, opt.correlation, t, opt.nugget, false, opt.threads);
+        return std::make_pair(f.psi, f.condition);
+      };
+  if (opt.search == ThetaSearch::Fixed) {
+    const auto [best, cond] = psi(t0);
+    trace.push_back({t0, best, 1, cond});
+    return {t0, best};
+  }
+  BoxMin bm{psi, lo, up, {}, {}, {}};
+  auto [theta, best] = bm.run(t0);
+  trace = bm.trace;
+  if (opt.search != ThetaSearch::MultiStart) return {theta, best};
+  // Further starts on a log-uniform lattice between the bounds.
+  for (int s = 1; s <= opt.multistart_points; ++s) {
+    std::vector<double> ts(q);
+    for (int k = 0; k < q; ++k) {
+      const double u = std::fmod((s * (0.6180339887498949 + 0.1 * k)) + 0.5 / q, 1.0);
+      ts[k] = std::exp(std::log(lo[k]) + u * (std::log(up[k]) - std::log(lo[k])));
+    }
+    BoxMin more{psi, lo, up, {}, {}, {}};
+    auto [tm, fm] = more.run(ts);
+    trace.insert(trace.end(), more.trace.begin(), more.trace.end());
+    if (fm < best) theta = tm, best = fm;
+  }
+  return {theta, best};
+}
+
+// R at θ is not positive definite: how close to singular it is (ratio of
+// LDLᵀ pivots), and what to try.
+[[noreturn]] void throw_not_positive_definite(const Eigen::MatrixXd& S, const KrigingOptions& opt,
+                                              const std::vector<double>& theta) {
+  const int m = static_cast<int>(S.rows()), n = static_cast<int>(S.cols());
+  const Eigen::MatrixXd St = S.transpose();
+  Eigen::MatrixXd R(m, m);
+  const double mu = opt.nugget >= 0 ? opt.nugget : (10.0 + m) * kEps;
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i)
+      R(i, j) = i == j ? 1.0 + mu
+                       : correlation_value(opt.correlation, theta, St.col(j).data(),
+                                           St.col(i).data(), n, 1);
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(R);
+  const auto d = ldlt.vectorD().cwiseAbs();
+  const double cond = d.maxCoeff() / std::max(d.minCoeff(), 1e-300);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", cond);
+  throw Error(std::string("kriging: the correlation matrix is not positive definite for any "
+                          "theta tried (condition estimate ") +
+                  buf + ")",
+              "near-duplicate sites are the usual cause: merge them (duplicates = merge with a "
+              "larger merge tolerance) or add a nugget such as 1e-10; with a compactly "
+              "supported correlation (linear, spline, cubic) try a larger theta0");
+}
+
+}  // namespace
+
 KrigingModel KrigingModel::fit(const Eigen::MatrixXd& sites_in, const Eigen::MatrixXd& y_in,
                                const KrigingOptions& opt, KrigingFitSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
-  const int n = static_cast<int>(sites_in.cols());
-  if (sites_in.rows() != y_in.rows())
-    throw Error("kriging: " + std::to_string(sites_in.rows()) + " sites but " +
-                std::to_string(y_in.rows()) + " response rows");
-  if (sites_in.rows() < 2 || n < 1 || y_in.cols() < 1)
-    throw Error("kriging: need at least 2 sites, 1 input and 1 response");
-  if (!sites_in.allFinite() || !y_in.allFinite())
-    throw Error("kriging: the data contain NaN or Inf", "remove or repair those rows first");
-  opt.validate(n);
-
+  check_fit_inputs(sites_in, y_in);
+  opt.validate(static_cast<int>(sites_in.cols()));
   KrigingModel M;
   M.regression_ = opt.regression;
   M.correlation_ = opt.correlation;
@@ -471,125 +603,13 @@ KrigingModel KrigingModel::fit(const Eigen::MatrixXd& sites_in, const Eigen::Mat
                       M.site_std_.transpose().array();
   Eigen::MatrixXd Y = (y_in.rowwise() - M.response_mean_.transpose()).array().rowwise() /
                       M.response_std_.transpose().array();
-
-  // Coincident sites make R singular: DACE rejects them; Merge averages them.
-  // Sorting by the first coordinate keeps the search near-linear.
-  int merged = 0;
-  {
-    const int m = static_cast<int>(S.rows());
-    const double tol = opt.duplicates == DuplicatePolicy::Merge ? opt.merge_tolerance : 0.0;
-    std::vector<int> order(m), group(m, -1);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return S(a, 0) < S(b, 0); });
-    for (int oi = 0; oi < m; ++oi) {
-      const int i = order[oi];
-      if (group[i] >= 0) continue;
-      group[i] = i;
-      for (int oj = oi + 1; oj < m && S(order[oj], 0) - S(i, 0) <= tol; ++oj) {
-        const int j = order[oj];
-        if (group[j] >= 0) continue;
-        double d = 0.0;
-        for (int k = 0; k < n && d <= tol; ++k) d = std::max(d, std::abs(S(i, k) - S(j, k)));
-        if (d > tol) continue;
-        if (opt.duplicates == DuplicatePolicy::Reject)
-          throw Error("kriging: sites " + std::to_string(std::min(i, j) + 1) + " and " +
-                          std::to_string(std::max(i, j) + 1) +
-                          " coincide (DACE: multiple design sites are not allowed)",
-                      "remove duplicates, or merge them (duplicates = merge)");
-        group[j] = i;
-      }
-    }
-    if (opt.duplicates == DuplicatePolicy::Merge) {
-      std::vector<int> keep;
-      Eigen::MatrixXd Ysum = Eigen::MatrixXd::Zero(m, Y.cols());
-      std::vector<int> count(m, 0);
-      for (int i = 0; i < m; ++i) {
-        Ysum.row(group[i]) += Y.row(i);
-        ++count[group[i]];
-        if (group[i] == i) keep.push_back(i);
-      }
-      merged = m - static_cast<int>(keep.size());
-      if (merged > 0) {
-        Eigen::MatrixXd S2(keep.size(), n), Y2(keep.size(), Y.cols());
-        for (std::size_t r = 0; r < keep.size(); ++r) {
-          S2.row(r) = S.row(keep[r]);
-          Y2.row(r) = Ysum.row(keep[r]) / count[keep[r]];
-        }
-        S = std::move(S2);
-        Y = std::move(Y2);
-      }
-    }
-  }
-  const int m = static_cast<int>(S.rows());
+  const int merged = merge_duplicates(S, Y, opt);
   const Eigen::MatrixXd F = regression_matrix(opt.regression, S);
-  if (m <= F.cols())
-    throw Error("kriging: " + std::to_string(F.cols()) + " trend terms need more than " +
-                    std::to_string(F.cols()) + " sites, there are " + std::to_string(m),
-                "lower the regression degree or add sites");
-  {  // cond(F) from the eigenvalues of FᵀF (p × p), DACE's 1e15 limit
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(F.transpose() * F);
-    const auto ev = eig.eigenvalues();
-    if (!(ev(0) > 0) || std::sqrt(ev(ev.size() - 1) / ev(0)) > 1e15)
-      throw Error("kriging: the trend matrix F is too ill conditioned",
-                  "poor combination of regression model and design sites (DACE's check)");
-  }
-  const int q = theta_count(opt.correlation, n);
-  std::vector<double> t0 = expand(opt.theta0, q, "theta0");
-  const std::vector<double> lo = expand(opt.lower, q, "lower"), up = expand(opt.upper, q, "upper");
-  std::function<std::pair<double, double>(const std::vector<double>&)> psi =
-      [&](const std::vector<double>& t) {
-        const FitAt f = fit_at(S, Y, F, opt.correlation, t, opt.nugget, false, opt.threads);
-        return std::make_pair(f.psi, f.condition);
-      };
-  std::vector<double> theta = t0;
-  double best = kInf;
+  check_trend(F);
   std::vector<ThetaTrial> trace;
-  if (opt.search == ThetaSearch::Fixed) {
-    double cond;
-    std::tie(best, cond) = psi(theta);
-    trace.push_back({theta, best, 1, cond});
-  } else {
-    BoxMin bm{psi, lo, up, {}, {}, {}};
-    std::tie(theta, best) = bm.run(t0);
-    trace = bm.trace;
-    if (opt.search == ThetaSearch::MultiStart) {
-      // Further starts on a log-uniform lattice between the bounds.
-      for (int s = 1; s <= opt.multistart_points; ++s) {
-        std::vector<double> ts(q);
-        for (int k = 0; k < q; ++k) {
-          const double u = std::fmod((s * (0.6180339887498949 + 0.1 * k)) + 0.5 / q, 1.0);
-          ts[k] = std::exp(std::log(lo[k]) + u * (std::log(up[k]) - std::log(lo[k])));
-        }
-        BoxMin more{psi, lo, up, {}, {}, {}};
-        auto [tm, fm] = more.run(ts);
-        trace.insert(trace.end(), more.trace.begin(), more.trace.end());
-        if (fm < best) theta = tm, best = fm;
-      }
-    }
-  }
+  const std::vector<double> theta = search_theta(S, Y, F, opt, trace).first;
   FitAt fit = fit_at(S, Y, F, opt.correlation, theta, opt.nugget, true, opt.threads);
-  if (!std::isfinite(fit.psi)) {
-    // Report how close to singular R is at θ0 (ratio of LDLᵀ pivots).
-    const Eigen::MatrixXd St = S.transpose();
-    Eigen::MatrixXd R(m, m);
-    const double mu = opt.nugget >= 0 ? opt.nugget : (10.0 + m) * kEps;
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i)
-        R(i, j) = i == j ? 1.0 + mu
-                         : correlation_value(opt.correlation, theta, St.col(j).data(),
-                                             St.col(i).data(), n, 1);
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(R);
-    const auto d = ldlt.vectorD().cwiseAbs();
-    const double cond = d.maxCoeff() / std::max(d.minCoeff(), 1e-300);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g", cond);
-    throw Error(std::string("kriging: the correlation matrix is not positive definite for any "
-                            "theta tried (condition estimate ") +
-                    buf + ")",
-                "near-duplicate sites are the usual cause: merge them (duplicates = merge with a "
-                "larger merge tolerance) or add a nugget such as 1e-10; with a compactly "
-                "supported correlation (linear, spline, cubic) try a larger theta0");
-  }
+  if (!std::isfinite(fit.psi)) throw_not_positive_definite(S, opt, theta);
   M.theta_ = theta;
   M.sites_ = S;  // m × n, column per dimension (contiguous for prediction)
   M.beta_ = fit.beta;

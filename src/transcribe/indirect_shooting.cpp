@@ -131,195 +131,253 @@ std::vector<double> costate_derivative(const Problem& problem, double t, std::sp
   return {dy.begin() + nx, dy.end()};
 }
 
-IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
-                                const IndirectOptions& options) {
-  options.validate(problem);
-  const auto start = std::chrono::steady_clock::now();
-  const auto& info = problem.info();
-  const auto& sz = problem.sizes();
-  Layout L{sz.states, sz.terminal, options.segments, !info.phases[0].duration.is_fixed()};
-  const int nx = L.nx, nq = L.nq, K = L.segments;
-  const double t0 = info.initial_time;
-  const std::vector<double> x0 =
-      options.initial_state.empty() ? info.initial_state : options.initial_state;
-  const Interval dur = info.phases[0].duration;
-  const double fixed_tf = t0 + dur.lower;
+namespace {
 
-  if (!guess.costate.empty() && static_cast<int>(guess.costate.size()) != nx)
-    throw Error("indirect: guess has " + std::to_string(guess.costate.size()) +
-                " costates, the problem has " + std::to_string(nx) + " states");
-  if (!guess.multipliers.empty() && static_cast<int>(guess.multipliers.size()) != nq)
-    throw Error("indirect: guess has " + std::to_string(guess.multipliers.size()) +
-                " multipliers, the problem has " + std::to_string(nq) + " terminal constraints");
+// One shooting problem: the unknowns z = [λ(t0), ν, t_f (free), then the
+// state and costate at each interior node], the residual the root finder
+// zeroes, and the extremal flown from a solution.
+class Shooting {
+ public:
+  Shooting(const Problem& problem, const IndirectOptions& options)
+      : problem_(problem),
+        options_(options),
+        ex_(problem),
+        layout_{problem.sizes().states, problem.sizes().terminal, options.segments,
+                !problem.info().phases[0].duration.is_fixed()},
+        t0_(problem.info().initial_time),
+        x0_(options.initial_state.empty() ? problem.info().initial_state : options.initial_state),
+        duration_(problem.info().phases[0].duration) {}
 
-  AugmentedSystem ex(problem);
-  auto rhs = [&ex](double t, std::span<const double> y, std::span<double> dy) { ex.rhs(t, y, dy); };
-  auto final_time_of = [&](std::span<const double> z) {
-    return L.free_tf ? z[L.tf_index()] : fixed_tf;
-  };
-  auto node_time = [&](double tf, int k) { return t0 + (tf - t0) * k / K; };
-  auto start_of = [&](std::span<const double> z, int k) {
-    std::vector<double> y(2 * nx);
-    if (k == 0) {
-      std::copy(x0.begin(), x0.end(), y.begin());
-      std::copy(z.begin(), z.begin() + nx, y.begin() + nx);
-    } else {
-      const auto s = z.subspan(L.node_index(k), 2 * nx);
-      std::copy(s.begin(), s.end(), y.begin());
-    }
-    return y;
-  };
-
+  const Layout& layout() const { return layout_; }
+  double final_time(std::span<const double> z) const {
+    return layout_.free_tf ? z[layout_.tf_index()] : t0_ + duration_.lower;
+  }
   // The residual: continuity at the interior nodes, Ψ, transversality, H(t_f).
-  auto residual = [&](std::span<const double> z, std::span<double> r) {
-    const double tf = final_time_of(z);
-    if (!std::isfinite(tf) || tf <= t0) return false;
+  bool residual(std::span<const double> z, std::span<double> r) {
+    const int nx = layout_.nx, K = layout_.segments;
+    const double tf = final_time(z);
+    if (!std::isfinite(tf) || tf <= t0_) return false;
     std::vector<double> yf;
     int row = 0;
     for (int k = 0; k < K; ++k) {
       const auto y0 = start_of(z, k);
-      auto res = integrate_dopri5<double>(rhs, node_time(tf, k), node_time(tf, k + 1),
-                                          std::span<const double>(y0), options.ode);
+      auto res = integrate_dopri5<double>(rhs(), node_time(tf, k), node_time(tf, k + 1),
+                                          std::span<const double>(y0), options_.ode);
       if (!res.ok()) return false;
       if (k + 1 < K) {
-        const auto next = z.subspan(L.node_index(k + 1), 2 * nx);
+        const auto next = z.subspan(layout_.node_index(k + 1), 2 * nx);
         for (int i = 0; i < 2 * nx; ++i) r[row++] = res.x[i] - next[i];
       } else {
         yf = std::move(res.x);
       }
     }
+    boundary_conditions(z, tf, yf, r.subspan(row));
+    return true;
+  }
+  std::vector<double> starting_point(const IndirectGuess& guess);
+  void fly_extremal(std::span<const double> z, IndirectSolution& sol);
+
+ private:
+  // The augmented right-hand side (states, costates, running cost) for the integrator.
+  struct Rhs {
+    AugmentedSystem* ex;
+    void operator()(double t, std::span<const double> y, std::span<double> dy) const {
+      ex->rhs(t, y, dy);
+    }
+  };
+  Rhs rhs() { return {&ex_}; }
+  double node_time(double tf, int k) const { return t0_ + (tf - t0_) * k / layout_.segments; }
+  std::vector<double> start_of(std::span<const double> z, int k) const {
+    const int nx = layout_.nx;
+    std::vector<double> y(2 * nx);
+    if (k == 0) {
+      std::copy(x0_.begin(), x0_.end(), y.begin());
+      std::copy(z.begin(), z.begin() + nx, y.begin() + nx);
+    } else {
+      const auto s = z.subspan(layout_.node_index(k), 2 * nx);
+      std::copy(s.begin(), s.end(), y.begin());
+    }
+    return y;
+  }
+  // Ψ, λ(t_f) = ∂Φ/∂x + νᵀ∂Ψ/∂x and (free t_f) H(t_f) = −∂Φ/∂t_f − νᵀ∂Ψ/∂t_f, into r.
+  void boundary_conditions(std::span<const double> z, double tf, const std::vector<double>& yf,
+                           std::span<double> r) {
+    const int nx = layout_.nx, nq = layout_.nq;
     const auto xf = std::span<const double>(yf).first(nx);
     const auto lf = std::span<const double>(yf).subspan(nx, nx);
     std::vector<double> ze(1 + nx);
     ze[0] = tf;
     std::copy(xf.begin(), xf.end(), ze.begin() + 1);
     std::vector<double> psi(nq);
-    problem.terminal<double>(tf, xf, {}, psi);
+    problem_.terminal<double>(tf, xf, {}, psi);
+    int row = 0;
     for (int i = 0; i < nq; ++i) r[row++] = psi[i];
-    const Eigen::MatrixXd dphi = endpoint_jacobian(problem, EndpointFunction::Mayer, ze);
-    Eigen::MatrixXd dpsi = nq ? endpoint_jacobian(problem, EndpointFunction::Terminal, ze)
+    const Eigen::MatrixXd dphi = endpoint_jacobian(problem_, EndpointFunction::Mayer, ze);
+    Eigen::MatrixXd dpsi = nq ? endpoint_jacobian(problem_, EndpointFunction::Terminal, ze)
                               : Eigen::MatrixXd::Zero(0, 1 + nx);
     const Eigen::Map<const Eigen::VectorXd> nu(z.data() + nx, nq);
     const Eigen::VectorXd target = dphi.row(0).transpose() + dpsi.transpose() * nu;
     for (int i = 0; i < nx; ++i) r[row++] = lf[i] - target[1 + i];
-    if (L.free_tf) r[row++] = ex.hamiltonian(tf, xf, lf) + target[0];
-    return true;
-  };
+    if (layout_.free_tf) r[row++] = ex_.hamiltonian(tf, xf, lf) + target[0];
+  }
+  void fly_segment(std::span<const double> z, int k, double tf, int npts, int& next_sample,
+                   double& lagrange, std::vector<double>& xfinal, IndirectSolution& sol, bool& ok);
 
-  // Starting point.
-  std::vector<double> z(L.size(), 0.0);
+  Problem problem_;
+  const IndirectOptions& options_;
+  AugmentedSystem ex_;
+  Layout layout_;
+  double t0_;
+  std::vector<double> x0_;
+  Interval duration_;
+  double h0_ = 0.0;
+  bool first_sample_ = true;
+};
+
+std::vector<double> Shooting::starting_point(const IndirectGuess& guess) {
+  const int nx = layout_.nx, K = layout_.segments;
+  std::vector<double> z(layout_.size(), 0.0);
   if (!guess.costate.empty()) std::copy(guess.costate.begin(), guess.costate.end(), z.begin());
   if (!guess.multipliers.empty())
     std::copy(guess.multipliers.begin(), guess.multipliers.end(), z.begin() + nx);
-  if (L.free_tf)
-    z[L.tf_index()] =
-        guess.final_time > t0
+  const Interval& dur = duration_;
+  if (layout_.free_tf)
+    z[layout_.tf_index()] =
+        guess.final_time > t0_
             ? guess.final_time
-            : t0 + 0.5 * (dur.lower + (std::isfinite(dur.upper) ? dur.upper : dur.lower + 1));
-  if (K > 1) {
-    const double tf = final_time_of(z);
-    const bool from_trajectory = guess.trajectory && guess.trajectory->has_costates() &&
-                                 guess.trajectory->num_states() == nx;
-    std::vector<double> y = start_of(z, 0);
-    for (int k = 1; k < K; ++k) {
-      const double tk = node_time(tf, k);
-      if (from_trajectory) {
-        const Trajectory& tr = *guess.trajectory;
-        // nearest sample's costate, the interpolated state
-        std::size_t best = 0;
-        for (std::size_t i = 0; i < tr.size(); ++i)
-          if (std::abs(tr.time(i) - tk) < std::abs(tr.time(best) - tk)) best = i;
-        const auto xs = tr.state_at(tk);
-        const auto ls = tr.costate(best);
-        std::copy(xs.begin(), xs.end(), z.begin() + L.node_index(k));
-        std::copy(ls.begin(), ls.end(), z.begin() + L.node_index(k) + nx);
-      } else {
-        auto res = integrate_dopri5<double>(rhs, node_time(tf, k - 1), tk,
-                                            std::span<const double>(y), options.ode);
-        y = res.x;
-        std::copy(y.begin(), y.end(), z.begin() + L.node_index(k));
-      }
+            : t0_ + 0.5 * (dur.lower + (std::isfinite(dur.upper) ? dur.upper : dur.lower + 1));
+  if (K == 1) return z;
+  const double tf = final_time(z);
+  const bool from_trajectory =
+      guess.trajectory && guess.trajectory->has_costates() && guess.trajectory->num_states() == nx;
+  std::vector<double> y = start_of(z, 0);
+  for (int k = 1; k < K; ++k) {
+    const double tk = node_time(tf, k);
+    if (from_trajectory) {
+      const Trajectory& tr = *guess.trajectory;
+      // nearest sample's costate, the interpolated state
+      std::size_t best = 0;
+      for (std::size_t i = 0; i < tr.size(); ++i)
+        if (std::abs(tr.time(i) - tk) < std::abs(tr.time(best) - tk)) best = i;
+      const auto xs = tr.state_at(tk);
+      const auto ls = tr.costate(best);
+      std::copy(xs.begin(), xs.end(), z.begin() + layout_.node_index(k));
+      std::copy(ls.begin(), ls.end(), z.begin() + layout_.node_index(k) + nx);
+    } else {
+      auto res = integrate_dopri5<double>(rhs(), node_time(tf, k - 1), tk,
+                                          std::span<const double>(y), options_.ode);
+      y = res.x;
+      std::copy(y.begin(), y.end(), z.begin() + layout_.node_index(k));
     }
   }
+  return z;
+}
 
+// Segment k flown from its node, sampled evenly, with the running cost
+// integrated alongside; ok turns false when the integration fails.
+void Shooting::fly_segment(std::span<const double> z, int k, double tf, int npts, int& next_sample,
+                           double& lagrange, std::vector<double>& xfinal, IndirectSolution& sol,
+                           bool& ok) {
+  const int nx = layout_.nx, K = layout_.segments;
+  const ProblemInfo& info = problem_.info();
+  std::vector<double> u(problem_.sizes().controls);
+  auto sample_time = [&](int i) { return t0_ + (tf - t0_) * i / (npts - 1); };
+  std::vector<double> y = start_of(z, k);
+  y.push_back(0.0);
+  const double ta = node_time(tf, k), tb = node_time(tf, k + 1);
+  std::vector<double> buf(2 * nx + 1), left(2 * nx + 1);
+  // `yu`: where u* is evaluated (yy itself, except at t_f: see below).
+  auto record = [&](double t, std::span<const double> yy, std::span<const double> yu = {}) {
+    const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
+    if (yu.empty())
+      ex_.control(t, x, lam, u);
+    else
+      ex_.control(t, yu.first(nx), yu.subspan(nx, nx), u);
+    sol.trajectory.append(0, t, x, u, lam);
+    const double h = ex_.hamiltonian(t, x, lam);
+    if (first_sample_) h0_ = h, first_sample_ = false;
+    if (info.autonomous) sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0_));
+  };
+  auto observer = [&](const DenseStep<double>& st) {
+    while (next_sample < npts && sample_time(next_sample) <= st.t1() + 1e-14 * (1 + tf)) {
+      const double ts = std::min(sample_time(next_sample), st.t1());
+      if (ts >= st.t0) {
+        st.evaluate(ts, buf);
+        if (next_sample + 1 == npts) {
+          // At t_f the transversality conditions often zero the costates
+          // u* depends on (the games' velocity costates), leaving u* =
+          // atan2(~1e-13, ~1e-13): noise that differed between builds and
+          // polluted the feedback law's terminal sites. Take u(t_f) as
+          // its limit from inside: u* at t_f − 1e-7 (t_f − t_0).
+          const double tl = std::max(st.t0, ts - 1e-7 * (tf - t0_));
+          st.evaluate(tl, left);
+          record(ts, buf, left);
+        } else {
+          record(ts, buf);
+        }
+      }
+      ++next_sample;
+    }
+  };
+  if (k == 0) {
+    record(ta, y);
+    next_sample = 1;
+  }
+  auto res =
+      integrate_dopri5<double>(rhs(), ta, tb, std::span<const double>(y), options_.ode, observer);
+  if (!res.ok()) {
+    ok = false;
+    return;
+  }
+  lagrange += res.x[2 * nx];
+  if (k + 1 < K) return;
+  xfinal.assign(res.x.begin(), res.x.begin() + nx);
+  for (; next_sample < npts; ++next_sample) record(tb, res.x);  // a last sample lost to rounding
+}
+
+// The extremal of solution z: trajectory, terminal residual and cost.
+void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
+  const ProblemInfo& info = problem_.info();
+  sol.trajectory = Trajectory(info.state_names, info.control_names, true);
+  const double tf = sol.final_time;
+  double lagrange = 0.0;
+  std::vector<double> xfinal(x0_);
+  if (std::isfinite(tf) && tf > t0_) {
+    int next_sample = 0;
+    const int npts = options_.output_points > 0 ? options_.output_points : 201;
+    bool ok = true;
+    for (int k = 0; k < layout_.segments && ok; ++k)
+      fly_segment(z, k, tf, npts, next_sample, lagrange, xfinal, sol, ok);
+  }
+  sol.terminal_residual.assign(layout_.nq, 0.0);
+  problem_.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
+  sol.objective = problem_.mayer<double>(tf, xfinal, {}) + lagrange;
+}
+
+}  // namespace
+
+IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
+                                const IndirectOptions& options) {
+  options.validate(problem);
+  const auto start = std::chrono::steady_clock::now();
+  const int nx = problem.sizes().states, nq = problem.sizes().terminal;
+  if (!guess.costate.empty() && static_cast<int>(guess.costate.size()) != nx)
+    throw Error("indirect: guess has " + std::to_string(guess.costate.size()) +
+                " costates, the problem has " + std::to_string(nx) + " states");
+  if (!guess.multipliers.empty() && static_cast<int>(guess.multipliers.size()) != nq)
+    throw Error("indirect: guess has " + std::to_string(guess.multipliers.size()) +
+                " multipliers, the problem has " + std::to_string(nq) + " terminal constraints");
+  Shooting shooting(problem, options);
   IndirectSolution sol;
-  sol.unknowns = L.size();
-  sol.root = solve_nonlinear(residual, z, L.size(), options.root);
+  sol.unknowns = shooting.layout().size();
+  sol.root = solve_nonlinear([&shooting](std::span<const double> z,
+                                         std::span<double> r) { return shooting.residual(z, r); },
+                             shooting.starting_point(guess), sol.unknowns, options.root);
   const std::span<const double> zs(sol.root.z);
   sol.costate.assign(zs.begin(), zs.begin() + nx);
   sol.multipliers.assign(zs.begin() + nx, zs.begin() + nx + nq);
-  sol.final_time = final_time_of(zs);
-
-  // The extremal itself: each segment flown from its node, sampled evenly,
-  // with the running cost integrated alongside.
-  sol.trajectory = Trajectory(info.state_names, info.control_names, true);
-  const double tf = sol.final_time;
-  double lagrange = 0.0, h0 = 0.0;
-  std::vector<double> u(sz.controls), xfinal(x0);
-  bool first = true;
-  if (std::isfinite(tf) && tf > t0) {
-    int next_sample = 0;
-    const int npts = options.output_points > 0 ? options.output_points : 201;
-    auto sample_time = [&](int i) { return t0 + (tf - t0) * i / (npts - 1); };
-    for (int k = 0; k < K; ++k) {
-      std::vector<double> y = start_of(zs, k);
-      y.push_back(0.0);
-      const double ta = node_time(tf, k), tb = node_time(tf, k + 1);
-      std::vector<double> buf(2 * nx + 1), left(2 * nx + 1);
-      // `yu`: where u* is evaluated (yy itself, except at t_f: see below).
-      auto record = [&](double t, std::span<const double> yy, std::span<const double> yu = {}) {
-        const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
-        if (yu.empty())
-          ex.control(t, x, lam, u);
-        else
-          ex.control(t, yu.first(nx), yu.subspan(nx, nx), u);
-        sol.trajectory.append(0, t, x, u, lam);
-        const double h = ex.hamiltonian(t, x, lam);
-        if (first) h0 = h, first = false;
-        if (info.autonomous)
-          sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0));
-      };
-      auto observer = [&](const DenseStep<double>& st) {
-        while (next_sample < npts && sample_time(next_sample) <= st.t1() + 1e-14 * (1 + tf)) {
-          const double ts = std::min(sample_time(next_sample), st.t1());
-          if (ts >= st.t0) {
-            st.evaluate(ts, buf);
-            if (next_sample + 1 == npts) {
-              // At t_f the transversality conditions often zero the costates
-              // u* depends on (the games' velocity costates), leaving u* =
-              // atan2(~1e-13, ~1e-13): noise that differed between builds and
-              // polluted the feedback law's terminal sites. Take u(t_f) as
-              // its limit from inside: u* at t_f − 1e-7 (t_f − t_0).
-              const double tl = std::max(st.t0, ts - 1e-7 * (tf - t0));
-              st.evaluate(tl, left);
-              record(ts, buf, left);
-            } else {
-              record(ts, buf);
-            }
-          }
-          ++next_sample;
-        }
-      };
-      if (k == 0) {
-        record(ta, y);
-        next_sample = 1;
-      }
-      auto res =
-          integrate_dopri5<double>(rhs, ta, tb, std::span<const double>(y), options.ode, observer);
-      if (!res.ok()) break;
-      lagrange += res.x[2 * nx];
-      if (k + 1 == K) {
-        xfinal.assign(res.x.begin(), res.x.begin() + nx);
-        while (next_sample < npts) {  // a last sample lost to rounding
-          record(tb, res.x);
-          ++next_sample;
-        }
-      }
-    }
-  }
-  sol.terminal_residual.assign(nq, 0.0);
-  problem.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
-  sol.objective = problem.mayer<double>(tf, xfinal, {}) + lagrange;
+  sol.final_time = shooting.final_time(zs);
+  shooting.fly_extremal(zs, sol);
   sol.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sol;
