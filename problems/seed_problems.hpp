@@ -1,7 +1,7 @@
-// The seed dissertation's test problems, each written in its own file against
+// The dissertation dissertation's test problems, each written in its own file against
 // the public API only — exactly as a user writes a problem of their own.
 //
-// Every factory returns a fieldguide::Problem carrying the seed's settings
+// Every factory returns a fieldguide::Problem carrying the dissertation's settings
 // (swarm sizes, knots, bounds, uncertainty box, kriging choices, reference
 // figures) in its info(), so solvers take their defaults from the problem.
 #pragma once
@@ -49,7 +49,7 @@ struct AotvOptions {
   bool heat_rate_limit = true;  ///< false: the unconstrained problem of §6a
   EntryMode entry = EntryMode::Increment;
   /// Lowest flight-path angle at the exit (rad), as the terminal inequality
-  /// γ_min − γ(t_f) ≤ 0; NaN (the seed's problem) leaves γ(t_f) free [A].
+  /// γ_min − γ(t_f) ≤ 0; NaN (the dissertation's problem) leaves γ(t_f) free [A].
   /// The free problem's optimum grazes h0, so half its extremals climb
   /// above h0 and sink back, and a flight with a slightly low apogee never
   /// leaves the atmosphere: a floor gives the exit a margin.

@@ -76,7 +76,7 @@ class ProblemRegistry {
   std::vector<RegisteredProblem> entries_;
 };
 
-/// The problems the `fieldguide` command knows: the seed dissertation's
+/// The problems the `fieldguide` command knows: the dissertation's
 /// problems (group "seed") then the classic benchmarks (group "classic").
 ProblemRegistry builtin_problems();
 

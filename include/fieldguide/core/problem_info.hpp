@@ -1,6 +1,6 @@
 // Everything about an optimal control problem that is data rather than a
 // function: names, bounds, phases, the initial state and its uncertainty box,
-// and the settings the seed dissertation used for it (so solvers read their
+// and the settings the dissertation used for it (so solvers read their
 // defaults from the problem instead of hard-coding them).
 #pragma once
 
@@ -23,10 +23,10 @@ struct PhaseInfo {
   std::vector<Interval> state_bounds;    ///< one per state; empty = unbounded
 };
 
-/// PSO inertia weight law (algorithms.md §1.4).
+/// PSO inertia weight law (docs/methods.md §2).
 enum class InertiaKind { Random, Linear };
 
-/// How the swarm parameterizes the controls (algorithms.md §2).
+/// How the swarm parameterizes the controls (docs/methods.md §2).
 enum class ControlKind {
   None,      ///< static optimization (no dynamics): the decision is the parameter vector
   BSpline,   ///< B-spline per control and phase, degree chosen by a categorical gene
@@ -34,11 +34,11 @@ enum class ControlKind {
   BurnCoast  ///< multi-phase burn/coast structure with a burn-count gene
 };
 
-/// The seed's direct-shooting / swarm setup for this problem (chapter 3 tables).
-/// Zero or empty means "not given by the seed".
+/// The dissertation's direct-shooting / swarm setup for this problem (chapter 3 tables).
+/// Zero or empty means "not given by the dissertation".
 struct ShootingDefaults {
   ControlKind control = ControlKind::None;
-  int dimension = 0;   ///< D as reported by the seed
+  int dimension = 0;   ///< D as reported by the dissertation
   int swarm_size = 0;  ///< N
   int iterations = 0;  ///< n_iter
   InertiaKind inertia = InertiaKind::Random;
@@ -47,7 +47,7 @@ struct ShootingDefaults {
   int coefficients_per_control = 0;                     ///< P (per control, per burn)
   std::vector<Interval> coefficient_bounds;             ///< search range, one per control
   Interval degree_gene = {-2.0, 1.0};                   ///< range of m (Eq. 2.44)
-  /// Full clamped knot vectors the seed printed, by spline degree; a degree
+  /// Full clamped knot vectors the dissertation printed, by spline degree; a degree
   /// without an entry uses equally spaced breakpoints with L = P − p.
   std::map<int, std::vector<double>> knots;
   int fixed_degree = 0;  ///< > 0: degree fixed (no degree gene), as for the AOTV
@@ -70,7 +70,7 @@ struct ShootingDefaults {
   /// Max |Ψ| at which a swarm answer counts as meeting the terminal
   /// constraints (scale it to the constraints' units).
   double feasibility_tolerance = 1e-2;
-  /// The seed's printed best decision vector, ordered [α | m | s] (coefficients,
+  /// The dissertation's printed best decision vector, ordered [α | m | s] (coefficients,
   /// categorical genes, times); empty if not printed or not reproducible.
   std::vector<double> published_decision;
 };
@@ -84,7 +84,7 @@ struct FieldDefaults {
   /// themselves (one interval per state; a degenerate interval holds a state fixed).
   std::vector<Interval> box;
   std::vector<std::string> box_names;  ///< names of the sampled variables
-  std::string method;  ///< how the seed generated the extremals ("gpm", "indirect", ...)
+  std::string method;  ///< how the dissertation generated the extremals ("gpm", "indirect", ...)
   int nodes_per_extremal = 0;
   /// Place each extremal's sites evenly in arc length of the (t, control)
   /// curve instead of evenly in time or at the LG nodes [A] (FieldOptions::sites).
@@ -107,7 +107,7 @@ struct TerminalEvent {
   int constraint = -1;
   int direction = +1;
   /// Closed-loop flights end at this crossing unless told otherwise (the
-  /// seed's rule, the predicted time-to-go reaching zero, otherwise).
+  /// dissertation's rule, the predicted time-to-go reaching zero, otherwise).
   bool ends_flight = false;
   bool defined() const { return constraint >= 0; }
 };
@@ -128,11 +128,11 @@ struct KrigingDefaults {
   std::string correlation;             ///< "spline", "linear", "gaussian", "exponential"
   std::vector<std::string> inputs;     ///< state names (and "t") the law reads
   std::vector<std::string> responses;  ///< controls (and "t_go")
-  std::vector<double> theta_seed;      ///< θ̂ the seed reports
-  int p = 0;                           ///< number of observation sites the seed used
+  std::vector<double> theta_seed;      ///< θ̂ the dissertation reports
+  int p = 0;                           ///< number of observation sites the dissertation used
 };
 
-/// A reference figure from the seed, for tests and the reproduction report.
+/// A reference figure from the dissertation, for tests and the reproduction report.
 struct Reference {
   std::string key;    ///< e.g. "J_pso"
   double value = 0;   ///< as printed
@@ -140,12 +140,12 @@ struct Reference {
 };
 
 /// Everything about a problem that is data rather than code: names, phases
-/// and bounds, initial state and its uncertainty box, and the seed's solver
+/// and bounds, initial state and its uncertainty box, and the dissertation's solver
 /// settings. A definition's info() returns it; Problem validates it.
 struct ProblemInfo {
   std::string id;      ///< CLI id, e.g. "max-energy-orbit"
   std::string title;   ///< one line for `fieldguide list`
-  std::string source;  ///< where in the seed, e.g. "dissertation §3.2"
+  std::string source;  ///< where in the dissertation, e.g. "dissertation §3.2"
   /// The options this instance was built with, "KEY=VALUE[,KEY=VALUE]";
   /// empty for the problem as stated. Field and law files record it, so a
   /// later step rebuilds the same problem and refuses another.
@@ -175,13 +175,13 @@ struct ProblemInfo {
   TerminalEvent terminal_event;
   KrigingDefaults kriging;
   IndirectDefaults indirect;
-  int collocation_nodes = 0;  ///< LG nodes per phase the seed used (0 = not stated)
+  int collocation_nodes = 0;  ///< LG nodes per phase the dissertation used (0 = not stated)
   /// Equal collocation mesh segments per phase (each with collocation_nodes).
   int collocation_segments = 1;
   std::vector<Reference> references;
   std::vector<std::string> notes;  ///< the spec's [A]/[R] caveats that apply
-  /// The objective as the seed prints it = scale × (the minimized J); −1 for
-  /// problems the seed states as maximizations of a positive-looking quantity.
+  /// The objective as the dissertation prints it = scale × (the minimized J); −1 for
+  /// problems the dissertation states as maximizations of a positive-looking quantity.
   double reported_objective_scale = 1.0;
 
   /// Value of a reference figure by key, or nullopt.

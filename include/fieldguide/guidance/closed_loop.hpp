@@ -1,4 +1,4 @@
-// The feedback law in the loop (seed §4.4, chapters 5–6): the true dynamics
+// The feedback law in the loop (Ghosh 2013, §4.4 and chapters 5–6): the true dynamics
 // integrated with u = law(t, x), from any initial state, with optional state
 // jumps mid-flight; the flight ends when the predicted time-to-go reaches
 // zero or the terminal manifold is crossed (free final time), or at the
@@ -14,7 +14,7 @@
 namespace fieldguide {
 
 /// A state jump at a fraction of the nominal flight time: x_i += relative_i · x_i
-/// (the seed's 5.2 test: +5 % position, +10 % velocity at 0.6 t_f).
+/// (the dissertation's 5.2 test: +5 % position, +10 % velocity at 0.6 t_f).
 struct Disturbance {
   double fraction = 0.5;
   std::vector<double> relative;
@@ -22,7 +22,7 @@ struct Disturbance {
 
 /// What ends a free-final-time flight.
 enum class FlightEnd {
-  TimeToGo,  ///< the predicted time-to-go reaches zero (the seed's rule)
+  TimeToGo,  ///< the predicted time-to-go reaches zero (the dissertation's rule)
   /// The problem's terminal event is crossed (e.g. the AOTV climbing back
   /// through h0; ProblemInfo::terminal_event). That constraint is then met
   /// by construction, so judge such flights by the others and the cost.
@@ -83,7 +83,7 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
                                  std::span<const double> x0, const ClosedLoopOptions& options = {});
 
 /// Flies a fixed open-loop control history from x0 (for contrast with the
-/// feedback law: the seed's "nominal program continued" rows), with the same disturbances.
+/// feedback law: the dissertation's "nominal program continued" rows), with the same disturbances.
 SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program,
                                std::span<const double> x0, const ClosedLoopOptions& options = {});
 
@@ -102,7 +102,7 @@ struct LawValidation {
   Correlation correlation;
   int regression = 0;  ///< trend degree d
   double score;  ///< mean of max|Ψ| + |J_fb − J*|/(1 + |J*|) over the starts; ∞ if any failed
-  bool seed_theta = false;  ///< θ fixed at the seed's θ̂ (no likelihood search)
+  bool seed_theta = false;  ///< θ fixed at the dissertation's θ̂ (no likelihood search)
 };
 
 /// Fits the law with the model chosen in closed loop: a law per candidate
@@ -110,19 +110,18 @@ struct LawValidation {
 /// starts of a second maximin design of the box, whose open-loop optima are
 /// re-solved once (OpenLoopReference); the candidate with the smallest mean
 /// max|Ψ| + |J_fb − J*|/(1 + |J*|) wins. (Holding extremals out instead
-/// punishes the holes it makes: §5.2's Gaussian law fails there yet flies the
-/// full field's Table 5.1 to 7e-4.)
+/// punishes the holes it makes rather than the law: docs/benchmarks.md.)
 ///
 /// Why the trend degree is a candidate too: the sites of a field lie on a
 /// low-dimensional manifold (n_box + 1 dimensions in the n-dimensional input
 /// space), so a quadratic trend is poorly determined across it and the law
 /// can swing wildly a hair off the manifold — exactly where a closed-loop
-/// flight goes (§5.3 flies with d = 0 and the spline, not the seed's d = 2).
+/// flight goes (docs/benchmarks.md: the orbit transfer's law flies with d = 0).
 ///
 /// Candidates default to the problem's correlation, Gaussian, exponential,
 /// spline and linear; regressions to the problem's degree, then 0 and 1 —
 /// tried only when no model of the problem's degree scores ≤ 1e-3 (the
-/// guidance target), so the seed's choice stands wherever it flies. Only the
+/// guidance target), so the dissertation's choice stands wherever it flies. Only the
 /// given degree when options.from_problem is false. With one candidate (or
 /// fewer than 5 extremals) no validation runs.
 ///

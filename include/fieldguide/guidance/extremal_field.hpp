@@ -1,4 +1,4 @@
-// A field of extremals (algorithms.md §7; seed chapters 4–6): maximin Latin
+// A field of extremals (docs/methods.md §5; dissertation chapters 4–6): maximin Latin
 // hypercube samples of the problem's uncertain initial box, one optimal
 // trajectory per sample, by Gauss collocation warm-started from the nominal
 // or by indirect shooting continued from the nominal's unknowns.
@@ -49,7 +49,7 @@ struct Extremal {
   bool ok() const { return status == ExtremalStatus::Solved; }
 };
 
-/// Where an extremal's observation sites go [A] (the seed gives only their
+/// Where an extremal's observation sites go [A] (the dissertation gives only their
 /// number): evenly in time (collocation: the LG nodes), or evenly in arc
 /// length of the curve (t/t_f, u_k/range_k), which moves sites to where the
 /// control turns fast (collocation: taken from its control polynomial flown
@@ -92,16 +92,16 @@ struct FieldOptions {
   /// Collocation settings; nodes default to info().field.nodes_per_extremal − 2
   /// (so each extremal gives that many sites with τ = ±1), else info().collocation_nodes.
   /// The nominal starts from x0 held (NaiveStart::Constant): the fields and
-  /// laws measured in docs/benchmarks.md were built that way, and the
-  /// straight-line start moves §5.2's field enough to flip its closed-loop
-  /// model choice under the sanitizers' rounding (measured 2026-12-18).
+  /// laws of docs/benchmarks.md were built that way, and the straight-line
+  /// start moves some fields enough to change their closed-loop model choice
+  /// (docs/reliability.md).
   CollocationOptions collocation = field_collocation_defaults();
   std::string path;  ///< field file (JSON lines); empty = keep in memory only
   /// Empty: extremal_method(problem). Indirect on a problem without
   /// optimal_control is refused.
   std::optional<ExtremalMethod> method;
   /// Shooting settings for "indirect"; output_points defaults to
-  /// info().field.nodes_per_extremal (the seed's sites per extremal).
+  /// info().field.nodes_per_extremal (the dissertation's sites per extremal).
   IndirectOptions indirect;
   /// Empty: the problem's info().field.sites_by_control_arc_length.
   std::optional<SiteSpacing> sites;

@@ -1,5 +1,5 @@
 // A near-optimal feedback law synthesized from a field of extremals by
-// kriging (seed chapters 4–6): the observation sites are the samples of every
+// kriging (dissertation chapters 4–6): the observation sites are the samples of every
 // successful extremal (p = n_extremals × samples per extremal), the inputs the
 // states the law reads (and t for non-autonomous problems), the responses the
 // controls and, for free-final-time problems, the time-to-go t_f − t.
@@ -17,14 +17,14 @@
 namespace fieldguide {
 
 /// Kriging settings for a feedback law: the problem's trend degree and
-/// correlation (info().kriging), θ0 = 0.02 in every dimension (the seed's DACE
+/// correlation (info().kriging), θ0 = 0.02 in every dimension (the dissertation's DACE
 /// start) in [1e-4, 100], coincident sites merged (every extremal ends on the
 /// same terminal manifold), and a nugget of `nugget` on R's diagonal: the
 /// clustered nodes make R nearly singular, and without it the law's values off
 /// the field depend on rounding.
 KrigingOptions law_kriging_defaults(const Problem& problem, double nugget = -1.0);
 
-/// The seed's table exactly: law_kriging_defaults with θ fixed at the seed's
+/// The dissertation's table exactly: law_kriging_defaults with θ fixed at the dissertation's
 /// θ̂ (info().kriging.theta_seed; no likelihood search). Throws Error when the
 /// problem prints no θ̂.
 KrigingOptions seed_table_kriging(const Problem& problem, double nugget = -1.0);

@@ -1,5 +1,5 @@
 // Gauss-type quadrature nodes and weights on [−1, 1] and barycentric Lagrange
-// differentiation, for pseudospectral collocation (algorithms.md §4).
+// differentiation, for pseudospectral collocation (docs/methods.md §3).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // Universal kriging in the formulation of the DACE toolbox (Lophaven,
-// Nielsen, Søndergaard, IMM-TR-2002-12; algorithms.md §8): sites and
+// Nielsen, Søndergaard, IMM-TR-2002-12; docs/methods.md §6): sites and
 // responses normalized by mean and standard deviation (divisor m − 1), a
 // polynomial trend of degree 0, 1 or 2, a product correlation model, β by
 // generalized least squares through the Cholesky factor of R and a QR of
@@ -21,7 +21,7 @@
 namespace fieldguide {
 
 /// The product correlation models of DACE (correxp, correxpg, corrgauss,
-/// corrlin, corrspline, corrcubic); algorithms.md §8 gives each formula.
+/// corrlin, corrspline, corrcubic); docs/methods.md §6 gives each formula.
 enum class Correlation { Exponential, GeneralExponential, Gaussian, Linear, Spline, Cubic };
 /// "exponential", "general-exponential", "gaussian", "linear", "spline", "cubic".
 std::string to_string(Correlation c);

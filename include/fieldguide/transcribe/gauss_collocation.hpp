@@ -1,4 +1,4 @@
-// Gauss pseudospectral collocation (algorithms.md §4; Benson 2005, Garg 2010):
+// Gauss pseudospectral collocation (docs/methods.md §3; Benson 2005, Garg 2010):
 // per phase, the state at τ = −1 and at the Legendre–Gauss nodes, the control
 // at the LG nodes, the final state from Gauss quadrature of the dynamics and
 // the running cost by the same quadrature. Solved with IPOPT using exact

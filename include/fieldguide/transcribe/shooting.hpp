@@ -1,8 +1,8 @@
-// Direct-shooting fitness for the swarm (algorithms.md §2.5): decode the
+// Direct-shooting fitness for the swarm (docs/methods.md §2): decode the
 // decision vector into a control structure, integrate the dynamics
 // explicitly, and add the multi-stage penalty for the violation of the
 // terminal constraints and, unless told otherwise, of the path constraints
-// and the phases' state bounds (the seed's swarm handles neither).
+// and the phases' state bounds (the dissertation's swarm handles neither).
 #pragma once
 
 #include <span>
@@ -36,7 +36,7 @@ enum class PathConstraintHandling {
   /// Each path constraint's peak max(0, max_t C_i) and each state's largest
   /// excess past its bounds enter the multi-stage penalty as violations q_i.
   Penalized,
-  /// The seed's swarm (algorithms.md §2.5): only the terminal constraints
+  /// The dissertation's swarm (docs/methods.md §2): only the terminal constraints
   /// are penalized. The answer's status still counts the path and bound
   /// violations, so a flight that breaks them is never `converged`.
   Ignored
@@ -47,7 +47,7 @@ enum class PathConstraintHandling {
 struct ShootingOptions {
   PenaltyOptions penalty;  ///< defaults to info().shooting.penalty_stages when given
   OdeOptions ode = {1e-8, 1e-10};
-  /// Saturate the decoded controls at the phase's control bounds. The seed
+  /// Saturate the decoded controls at the phase's control bounds. The dissertation
   /// does not say it does [A]; without it a spline may leave the admissible
   /// set between its coefficients.
   bool clamp_controls = false;
@@ -68,7 +68,7 @@ std::vector<double> path_and_bound_violations(const SimulationResult& flight);
 /// The law with each control saturated at the phase's control bounds (finite ones).
 ControlLaw saturated(const Problem& problem, ControlLaw law);
 
-/// ShootingOptions with the problem's own penalty stages, when the seed gives them.
+/// ShootingOptions with the problem's own penalty stages, when the dissertation gives them.
 ShootingOptions shooting_defaults(const Problem& problem);
 
 /// Penalized fitness F = J + h(j) Σ θ q^γ at swarm iteration j; +∞ when the

@@ -1,5 +1,5 @@
 // Control structures the swarm searches over and their categorical genes
-// (algorithms.md §2): the interval rules that map a continuous coordinate to
+// (docs/methods.md §2): the interval rules that map a continuous coordinate to
 // a spline degree, a burn count, a bang-bang start level or a switch count,
 // and the decoding of a decision vector [α | m | s] into an open-loop law.
 #pragma once
@@ -25,7 +25,7 @@ int bang_start_from_gene(double s);
 int switch_count_from_gene(double ns);
 
 /// The B-spline basis of a given degree with P coefficients for a problem:
-/// the seed's printed knot vector for that degree if it has one, otherwise
+/// the dissertation's printed knot vector for that degree if it has one, otherwise
 /// equally spaced breakpoints (L = P − p) on [0, 1].
 BSplineBasis spline_basis_for(const ShootingDefaults& shooting, int degree);
 

@@ -1,4 +1,4 @@
-// Guess-free trajectory optimization (algorithms.md §2): the swarm searches
+// Guess-free trajectory optimization (docs/methods.md §2): the swarm searches
 // the problem's shooting box, then the best decision is flown once more at a
 // tight tolerance to give the trajectory, the unpenalized cost and the
 // terminal residuals.
@@ -51,14 +51,15 @@ struct SwarmSolution {
   bool converged() const { return status == SwarmStatus::Converged; }
 };
 
-/// `solve --method pso` settings; zero fields take the problem's seed settings.
+/// `solve --method pso` settings; zero fields take the problem's own settings (the dissertation's,
+/// for its problems).
 struct SwarmSolveOptions {
   PsoOptions swarm;
   ShootingOptions shooting;
   OdeOptions replay_ode = {1e-10, 1e-12};
   /// The largest violation accepted as meeting a constraint: |Ψ|, a path
   /// constraint's peak, a state's excess past its bounds (the swarm's answer
-  /// is near-optimal, not exact: the seed's residuals are 1e-3 .. 1e-2); the
+  /// is near-optimal, not exact: the dissertation's residuals are 1e-3 .. 1e-2); the
   /// defaults take info().shooting.feasibility_tolerance.
   double feasibility_tolerance = 1e-2;
 };
@@ -73,7 +74,7 @@ SwarmSolveOptions swarm_solve_defaults(const Problem& problem);
 std::vector<std::vector<double>> best_per_structure(const Problem& problem, const PsoSummary& swarm,
                                                     int count);
 
-/// Ranks swarm answers as the seed ranks its best of 10: converged before
+/// Ranks swarm answers as the dissertation ranks its best of 10: converged before
 /// infeasible before failed, then the lower cost.
 bool swarm_preferred(const SwarmSolution& a, const SwarmSolution& b);
 
