@@ -20,11 +20,13 @@ cmake -S "$work/app" -B "$work/app/build" -DCMAKE_BUILD_TYPE=Release \
 cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 (cd "$work" && "$work/app/build/brachistochrone")
 # The same problem through the fieldguide commands, in the user's own tool
-# (cli.cpp registers it): listed, and solved by collocation (exit 0 only when
-# the NLP converged and its re-flight agreed).
+# (cli.cpp registers it): listed, and solved by collocation (exit 0: the NLP
+# converged), its control re-flown in agreement (the JSON's "verified").
 "$work/app/build/brachistochrone_cli" list | grep -q '^brachistochrone '
 "$work/app/build/brachistochrone_cli" solve brachistochrone --method gpm \
   --json "$work/cli_solve.json" >"$work/cli_solve.log"
+grep -q '"verified": true' "$work/cli_solve.json" ||
+  { cat "$work/cli_solve.log"; echo "the user's tool returned an unverified solution"; exit 1; }
 # The games chapter: a pursuit-evasion game to its saddle point, both best
 # responses and a feedback law, checked against the exact capture time.
 cp -r "$src/examples/pursuit" "$work/pursuit"

@@ -18,6 +18,7 @@
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/numerics/portable_exp.hpp"
 #include "problems/seed_problems.hpp"
+#include "temp_dir.hpp"
 
 using namespace fieldguide;
 namespace fs = std::filesystem;
@@ -138,7 +139,8 @@ double compare(const FeedbackLaw& law, const std::string& tag) {
   const int S = problem.sizes().states, C = problem.sizes().controls;
   const CLawSource c = export_law_c(law, "law_" + tag);
   const auto pts = points();
-  const auto rows = evaluate_in_c(c, fs::path(testing::TempDir()) / ("c_export_" + tag), pts, S, C);
+  const fieldguide::testing::TempDir dir("c_export_" + tag);
+  const auto rows = evaluate_in_c(c, dir.path(), pts, S, C);
   EXPECT_EQ(rows.size(), pts.size());
   if (rows.size() != pts.size()) return INFINITY;
   double worst = 0;
@@ -206,9 +208,10 @@ TEST(CExport, EveryCorrelationAndTrendAgreesWithTheLibrary) {
 TEST(CExport, NonFiniteInputIsRefusedAndNothingIsWritten) {
   const FeedbackLaw& law = quick_law();
   const CLawSource c = export_law_c(law, "law_nan");
+  const fieldguide::testing::TempDir dir("c_export_nan");
   const auto rows =
-      evaluate_in_c(c, fs::path(testing::TempDir()) / "c_export_nan", {{0.1, NAN, NAN, NAN, NAN}},
-                    orbit_insertion().sizes().states, orbit_insertion().sizes().controls);
+      evaluate_in_c(c, dir.path(), {{0.1, NAN, NAN, NAN, NAN}}, orbit_insertion().sizes().states,
+                    orbit_insertion().sizes().controls);
   ASSERT_EQ(rows.size(), 1u);
   ASSERT_EQ(rows[0].size(), 3u);  // rc, the one control, t_go
   EXPECT_EQ(rows[0][0], -1.0);
@@ -244,9 +247,8 @@ TEST(PortableExp, IsWithinTwoUlpOfLibmOnTheWholeRange) {
 
 TEST(CExport, CommandLineWritesBothFilesOrNeither) {
   const FeedbackLaw& law = quick_law();
-  const fs::path d = fs::path(testing::TempDir()) / "c_export_cli";
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fieldguide::testing::TempDir dir("c_export_cli");
+  const fs::path d = dir.path();
   std::ofstream(d / "law.json") << law.to_json();
   auto cli = [](std::vector<std::string> args, std::string& err) {
     args.insert(args.begin(), "fieldguide");

@@ -74,12 +74,25 @@ ProblemRegistry builtin_problems() {
   return registry;
 }
 
+namespace {
+// The parsing is the seed library's, but its hint lists the dissertation's
+// variants, which mean nothing to a user's registry.
+template <class Parse>
+ProblemVariants parse_variants(const Parse& parse) {
+  try {
+    return parse();
+  } catch (const Error& e) {
+    throw Error(e.what(), "write each variant as KEY=VALUE (--help lists each problem's keys)");
+  }
+}
+}  // namespace
+
 ProblemVariants variants_from_text(const std::string& text) {
-  return seed::parse_variant_text(text);
+  return parse_variants([&] { return seed::parse_variant_text(text); });
 }
 
 ProblemVariants variants_from_list(const std::vector<std::string>& items) {
-  return seed::parse_variant_list(items);
+  return parse_variants([&] { return seed::parse_variant_list(items); });
 }
 
 }  // namespace fieldguide::app

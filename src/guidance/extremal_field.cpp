@@ -13,8 +13,6 @@
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/surrogate/latin_hypercube.hpp"
-#include "fieldguide/transcribe/simulate.hpp"
-#include "fieldguide/transcribe/structure.hpp"
 #include "task_executor.hpp"
 
 namespace fieldguide {

@@ -94,7 +94,10 @@ class Adapter : public Ipopt::TNLP {
     nlp_.jacobian_pattern(jr_, jc_);
     nlp_.hessian_pattern(hr_, hc_);
     sg_.assign(nlp_.num_constraints(), 1.0);
-    if (automatic) scale_rows();
+    if (automatic) {
+      lambda_.resize(sg_.size());
+      scale_rows();
+    }
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
@@ -187,9 +190,8 @@ class Adapter : public Ipopt::TNLP {
     return guard([&] {
       if (!automatic_) return nlp_.hessian(x, sigma, lambda, v) && finite(v, nele);
       // ∇²(σ s_f f + Σ λ̃_i s_i g_i): the scaled problem's Lagrangian.
-      std::vector<double> unscaled(lambda, lambda + sg_.size());
-      for (std::size_t i = 0; i < sg_.size(); ++i) unscaled[i] *= sg_[i];
-      return nlp_.hessian(x, sigma * sf_, unscaled.data(), v) && finite(v, nele);
+      for (std::size_t i = 0; i < sg_.size(); ++i) lambda_[i] = lambda[i] * sg_[i];
+      return nlp_.hessian(x, sigma * sf_, lambda_.data(), v) && finite(v, nele);
     });
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
@@ -273,8 +275,9 @@ class Adapter : public Ipopt::TNLP {
   NlpSummary& out_;
   bool user_scaling_;
   bool automatic_ = false;
-  std::vector<double> sg_;  // row scales (1 unless automatic)
-  double sf_ = 1.0;         // objective scale
+  std::vector<double> sg_;      // row scales (1 unless automatic)
+  std::vector<double> lambda_;  // automatic: the multipliers of the unscaled rows, per eval_h
+  double sf_ = 1.0;             // objective scale
   std::vector<int> jr_, jc_, hr_, hc_;
 };
 
