@@ -13,8 +13,15 @@ endif()
 option(FIELDGUIDE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FIELDGUIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FIELDGUIDE_BUILD_FUZZ "Build the libFuzzer targets (clang; preset 'fuzz')" OFF)
+option(FIELDGUIDE_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
+# The static libraries are position independent, so that shared objects can
+# link them: the Python module, and users' problem plugins
+# (fieldguide_add_problem_plugin), also against an installed package.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
+# The one place the version is written goes into a header (fieldguide/version.hpp).
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/fieldguide/version.hpp @ONLY)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -29,6 +36,7 @@ add_library(fieldguide ${FIELDGUIDE_SOURCES} ${FIELDGUIDE_PROBLEM_SOURCES})
 add_library(fieldguide::fieldguide ALIAS fieldguide)
 target_include_directories(fieldguide PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Vector instructions of the building machine (AVX2/FMA where present) roughly
@@ -61,15 +69,24 @@ add_library(fieldguide_app STATIC ${FIELDGUIDE_APP_SOURCES})
 # own program every fieldguide command for its problems.
 add_library(fieldguide::cli ALIAS fieldguide_app)
 set_target_properties(fieldguide_app PROPERTIES EXPORT_NAME cli)
-target_link_libraries(fieldguide_app PUBLIC fieldguide CLI11::CLI11)
+target_link_libraries(fieldguide_app PUBLIC fieldguide CLI11::CLI11 PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(fieldguide_app PRIVATE -Wall -Wextra)
 add_executable(fieldguide_cli apps/main.cpp)
 set_target_properties(fieldguide_cli PROPERTIES OUTPUT_NAME fieldguide)
 target_link_libraries(fieldguide_cli PRIVATE fieldguide_app)
 
+include(cmake/fieldguidePlugin.cmake)
+
 # ---------------------------------------------------------------- tests & bench
 if(FIELDGUIDE_BUILD_TESTS)
   enable_testing()
+endif()
+# Before tests/: the package test also runs the Python example, with the
+# interpreter found here.
+if(FIELDGUIDE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+if(FIELDGUIDE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(FIELDGUIDE_BUILD_FUZZ)
@@ -88,6 +105,8 @@ install(TARGETS fieldguide fieldguide_app EXPORT fieldguideTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fieldguide_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/fieldguide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/fieldguide/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fieldguide)
 install(DIRECTORY problems DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/fieldguideConfig.cmake.in
@@ -97,5 +116,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfigVer
   COMPATIBILITY SameMinorVersion)
 install(EXPORT fieldguideTargets NAMESPACE fieldguide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fieldguide)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfig.cmake
+  cmake/fieldguidePlugin.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fieldguide)

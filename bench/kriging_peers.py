@@ -9,8 +9,11 @@ Fits the linear-trend exponential-correlation model (DACE's poly1_exp) with
 and reports fit time, single-point prediction latency (median of 2000 calls) and
 RMSE on the 540 novel points. DACE's own figures come from the oracle JSON.
 
+and the same fit through the Python module (fieldguide.KrigingModel), whose
+single-point latency includes the Python call.
+
 Usage: /usr/bin/python3 bench/kriging_peers.py [--exe build/release/fieldguide]
-       [--data tests/data/dace] [--json out.json]
+       [--module build/release/python] [--data tests/data/dace] [--json out.json]
 """
 import argparse
 import json
@@ -35,6 +38,7 @@ def latency(fn, X, reps=2000):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--exe", default="build/release/fieldguide")
+    ap.add_argument("--module", default="build/release/python")
     ap.add_argument("--data", default="tests/data/dace")
     ap.add_argument("--json", default="")
     a = ap.parse_args()
@@ -64,6 +68,19 @@ def main():
         yp = np.loadtxt(pred, delimiter=",", skiprows=1)[:, -1]
         rows.append(("fieldguide", s["fit_seconds"], 1e6 * s["predict_seconds"],
                      float(np.sqrt(np.mean((yp - Yn) ** 2)))))
+
+    import sys
+
+    sys.path.insert(0, a.module)
+    import fieldguide as fg
+
+    t0 = time.perf_counter()
+    fm = fg.KrigingModel(regression=1, correlation="exponential", theta0=0.5, bounds=(1e-3, 10.0),
+                         threads=2).fit(S, Y)
+    fit_s = time.perf_counter() - t0
+    lat = latency(lambda x: fm.predict(x[0]), Xn)
+    rows.append(("fieldguide (Python module)", fit_s, lat,
+                 float(np.sqrt(np.mean((fm.predict(Xn) - Yn) ** 2)))))
 
     from sklearn.gaussian_process import GaussianProcessRegressor
     from sklearn.gaussian_process.kernels import ConstantKernel, Matern

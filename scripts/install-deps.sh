@@ -11,6 +11,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 # --with-browser: Chromium, for the test that renders the report as a user sees it.
 # --with-fuzz: clang and its libFuzzer runtime, for scripts/fuzz-smoke.sh.

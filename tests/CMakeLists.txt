@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area; every test is registered with CTest.
-set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli problem_registry pso collocation mesh_refinement classic swarm kriging surrogate guidance guidance_constrained indirect guidance_indirect report resume determinism fuzz_regressions c_export faults)
+set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli problem_registry pso collocation mesh_refinement classic swarm kriging surrogate guidance guidance_constrained indirect guidance_indirect report resume determinism fuzz_regressions c_export faults solution_reports)
 foreach(name ${FIELDGUIDE_TESTS})
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE fieldguide_app GTest::gtest_main)
@@ -25,9 +25,15 @@ add_test(NAME Report.RendersInABrowser
 set_tests_properties(Report.RendersInABrowser PROPERTIES LABELS browser TIMEOUT 300)
 
 # The tutorial's program built from its own folder against the installed package.
+# With the Python module built, its example runs against the installed copy too.
+if(FIELDGUIDE_BUILD_PYTHON)
+  set(fieldguide_package_python ${Python_EXECUTABLE})
+else()
+  set(fieldguide_package_python "")
+endif()
 add_test(NAME Package.TutorialBuildsAgainstTheInstalledPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/package)
+          ${CMAKE_CURRENT_BINARY_DIR}/package ${fieldguide_package_python})
 set_tests_properties(Package.TutorialBuildsAgainstTheInstalledPackage PROPERTIES LABELS package TIMEOUT 600)
 
 # A problem struct with a broken member must not compile, and the compiler

@@ -3,12 +3,15 @@
 # build examples/brachistochrone from its own folder with find_package, run it
 # (it checks itself against the exact cycloid and exits non-zero on a miss),
 # then its command-line tool (every fieldguide command for the user's problem),
-# and examples/pursuit, the games chapter.
-# Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR
+# and examples/pursuit, the games chapter; with PYTHON given, the Python
+# example (docs/python.md) on the installed module with the tutorial's
+# problem loaded as a plugin.
+# Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR [PYTHON]
 set -euo pipefail
 build=$1
 src=$2
 work=$3
+python=${4:-}
 rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
@@ -38,3 +41,14 @@ cmake --build "$work/pursuit/build" -j 2 >"$work/build-pursuit.log" 2>&1 ||
 # The law it exported compiles as strict C99 on its own.
 cc -std=c99 -pedantic-errors -Wall -Wextra -Werror -O2 -c "$work/brachistochrone_law.c" \
   -o "$work/brachistochrone_law.o"
+# Python: the installed module, the tutorial's problem as a plugin built from
+# the user's folder, the whole pipeline checked against the exact cycloid.
+if [ -n "$python" ]; then
+  pydir=$(ls -d "$work"/prefix/lib/python3*/dist-packages)
+  test -f "$pydir/fieldguide/__init__.py"
+  PYTHONPATH="$pydir" "$python" "$src/python/examples/brachistochrone.py" \
+    --plugin "$work/app/build/libbrachistochrone_problems.so" --out "$work/python" \
+    >"$work/python.log" 2>&1 || { cat "$work/python.log"; exit 1; }
+  test -s "$work/python/brachistochrone_trajectory.png"
+  test -s "$work/python/brachistochrone_flights.png"
+fi

@@ -10,3 +10,5 @@ target_link_libraries(brachistochrone PRIVATE fieldguide::fieldguide)
 # The same problem with every fieldguide command (solve, field, fit-law, guide, ...).
 add_executable(brachistochrone_cli cli.cpp)
 target_link_libraries(brachistochrone_cli PRIVATE fieldguide::cli)
+# The same problem for Python: fieldguide.load_problems("libbrachistochrone_problems.so").
+fieldguide_add_problem_plugin(brachistochrone_problems plugin.cpp)

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "config.hpp"
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/version.hpp"
 
 namespace fieldguide::app {
 
@@ -25,7 +26,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       "fieldguide: guess-free trajectory optimization (particle swarm), pseudospectral truth\n"
       "solutions, and kriging feedback guidance synthesized from fields of extremals.",
       "fieldguide"};
-  app.set_version_flag("--version", "fieldguide 0.1.0");
+  app.set_version_flag("--version", "fieldguide " FIELDGUIDE_VERSION_STRING);
   app.require_subcommand(1);
   Action action;
   add_list_command(app, action, problems);

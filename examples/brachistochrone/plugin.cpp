@@ -1,0 +1,9 @@
+// The brachistochrone as a problem plugin: `fieldguide.load_problems(
+// "libbrachistochrone_problems.so")` in Python, then every fieldguide call
+// works on it (docs/python.md).
+#include "brachistochrone.hpp"
+#include "fieldguide/app/problem_plugin.hpp"
+
+FIELDGUIDE_PROBLEM_PLUGIN(registry) {
+  registry.add("brachistochrone", [] { return fieldguide::Problem{Brachistochrone{}}; });
+}

@@ -1,0 +1,227 @@
+"""fieldguide: computational optimal control from Python.
+
+Guess-free trajectory optimization (particle swarm over control structures),
+Gauss pseudospectral collocation on IPOPT with hp mesh refinement, indirect
+shooting, and universal kriging (the DACE formulation) — the C++ library's
+calls on numpy arrays. Every long call releases the GIL. Errors in a request
+raise ValueError with a hint; numerical outcomes are statuses on the result
+(check ``accurate`` on a collocation answer, ``status`` on a swarm's).
+
+    >>> import fieldguide as fg
+    >>> problem = fg.problem("brachistochrone")
+    >>> solution = fg.solve_collocation(problem)
+    >>> solution.accurate, solution.objective
+"""
+
+from ._fieldguide import *  # noqa: F401,F403
+from ._fieldguide import (
+    ClosedLoopOptions,
+    ClosedLoopResult,
+    CollocationOptions,
+    CollocationSolution,
+    ExtremalField,
+    GuessFreeSolution,
+    IndirectSolution,
+    LawEvaluation,
+    LawSelection,
+    SwarmSolution,
+    Trajectory,
+    FeedbackLawOptions,
+    FieldOptions,
+    GuessFreeOptions,
+    IndirectGuess,
+    IndirectOptions,
+    KrigingOptions,
+    LawEvaluationOptions,
+    MeshRefinementOptions,
+    NlpOptions,
+    OdeOptions,
+    PsoOptions,
+    RootOptions,
+    ShootingOptions,
+    SwarmSolveOptions,
+    ProblemRegistry,
+    builtin_problems,
+)
+
+__all__ = [name for name in dir() if not name.startswith("_")]
+
+_OPTION_CLASSES = (
+    ClosedLoopOptions,
+    CollocationOptions,
+    FeedbackLawOptions,
+    FieldOptions,
+    GuessFreeOptions,
+    IndirectGuess,
+    IndirectOptions,
+    KrigingOptions,
+    LawEvaluationOptions,
+    MeshRefinementOptions,
+    NlpOptions,
+    OdeOptions,
+    PsoOptions,
+    RootOptions,
+    ShootingOptions,
+    SwarmSolveOptions,
+)
+
+
+def _fields(obj):
+    """The option names of an options object, in definition order."""
+    return [
+        name
+        for name, value in type(obj).__dict__.items()
+        if isinstance(value, property) and value.fset is not None
+    ]
+
+
+def _with_keywords(cls):
+    """Lets ``cls(a=1, b=2)`` set options by name, refusing unknown ones."""
+    plain_init = cls.__init__
+
+    def __init__(self, **options):
+        plain_init(self)
+        known = _fields(self)
+        for name, value in options.items():
+            if name not in known:
+                raise TypeError(
+                    f"{cls.__name__} has no option {name!r}; its options are: {', '.join(known)}"
+                )
+            setattr(self, name, value)
+
+    def __repr__(self):
+        items = ", ".join(f"{name}={getattr(self, name)!r}" for name in _fields(self))
+        return f"{cls.__name__}({items})"
+
+    __init__.__doc__ = cls.__doc__
+    cls.__init__ = __init__
+    cls.__repr__ = __repr__
+
+
+for _cls in _OPTION_CLASSES:
+    _with_keywords(_cls)
+
+
+def _plain(value):
+    """A result's value as JSON-ready data: numbers, strings, lists and dicts."""
+
+    import numpy as _np
+
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    if isinstance(value, _np.ndarray):
+        return value.tolist()
+    if hasattr(type(value), "__members__"):  # a fieldguide enum
+        return value.name.lower()
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, Trajectory):
+        return {
+            "state_names": value.state_names,
+            "control_names": value.control_names,
+            "t": value.t.tolist(),
+            "phase": value.phase.tolist(),
+            "x": value.x.tolist(),
+            "u": value.u.tolist(),
+            "costate": None if value.costate is None else value.costate.tolist(),
+        }
+    return {
+        name: _plain(getattr(value, name))
+        for name, attr in type(value).__dict__.items()
+        if isinstance(attr, property) and not name.startswith("_")
+    }
+
+
+def _to_dict(self):
+    """Every field of this result as plain data (arrays as lists, enums as names)."""
+    return _plain(self)
+
+
+def _to_json(self, indent=None):
+    """The result as JSON text (see to_dict)."""
+    import json as _json
+    import math as _math
+
+    def finite(v):  # JSON has no inf or nan
+        if isinstance(v, float) and not _math.isfinite(v):
+            return None if _math.isnan(v) else ("inf" if v > 0 else "-inf")
+        if isinstance(v, list):
+            return [finite(x) for x in v]
+        if isinstance(v, dict):
+            return {k: finite(x) for k, x in v.items()}
+        return v
+
+    return _json.dumps(finite(self.to_dict()), indent=indent)
+
+
+for _cls in (
+    CollocationSolution,
+    SwarmSolution,
+    GuessFreeSolution,
+    IndirectSolution,
+    ExtremalField,
+    LawEvaluation,
+    ClosedLoopResult,
+    LawSelection,
+    Trajectory,
+):
+    _cls.to_dict = _to_dict
+    _cls.to_json = _to_json
+
+
+# Where problem() looks, in order: the plugins loaded in this session (newest
+# first), then the built-in problems. A session's state, like matplotlib's
+# current figure: load_problems() is the only thing that changes it.
+_plugin_registries = []
+_builtin_registry = None
+
+
+def _registries():
+    global _builtin_registry
+    if _builtin_registry is None:
+        _builtin_registry = builtin_problems()
+    return [*_plugin_registries, _builtin_registry]
+
+
+def problems():
+    """Every problem problem() can build: loaded plugins' first, then the built-in ones
+    (group 'seed': the dissertation's; 'classic': benchmarks from the literature)."""
+    seen, out = set(), []
+    for registry in _registries():
+        for entry in registry.entries():
+            if entry.id not in seen:
+                seen.add(entry.id)
+                out.append(entry)
+    return out
+
+
+def problem(id, **variants):
+    """Builds problem `id` (a loaded plugin's before a built-in one of the same id);
+    keywords are its variants (see ``problems()``). Raises ValueError for an unknown id."""
+    for registry in _registries():
+        if id in registry:
+            return registry.make(id, **variants)
+    return _registries()[-1].make(id, **variants)  # the error lists the known ids
+
+
+def load_problems(path):
+    """Loads a problem plugin (a shared library built with CMake's
+    fieldguide_add_problem_plugin) and returns the ids of its problems, which
+    problem() then builds. A plugin's id that is also a built-in one takes
+    precedence over it, with a warning."""
+    import warnings
+
+    registry = ProblemRegistry()
+    ids = registry.load(str(path))
+    for earlier in _registries():
+        for id in ids:
+            if id in earlier:
+                warnings.warn(
+                    f"problem plugin {path}: '{id}' now means the plugin's problem, "
+                    "not the one known before",
+                    stacklevel=2,
+                )
+    _plugin_registries.insert(0, registry)
+    return ids

@@ -1,0 +1,236 @@
+// Solving from Python: collocation, the swarm, the guess-free pipeline and
+// indirect shooting. Each call releases the GIL while it runs, so other
+// Python threads go on; numerical outcomes are statuses on the result, as in C++.
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "fieldguide/transcribe/guess_free_solver.hpp"
+#include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/solution_reports.hpp"
+
+namespace fieldguide::python {
+namespace {
+
+using release_gil = py::call_guard<py::gil_scoped_release>;
+constexpr auto internal = py::return_value_policy::reference_internal;
+
+void bind_nlp_summary(py::module_& m) {
+  py::class_<NlpSummary>(m, "NlpSummary", "What IPOPT did.")
+      .def_readonly("status", &NlpSummary::status)
+      .def_readonly("message", &NlpSummary::message)
+      .def_readonly("iterations", &NlpSummary::iterations)
+      .def_readonly("objective", &NlpSummary::objective)
+      .def_readonly("constraint_violation", &NlpSummary::constraint_violation)
+      .def_readonly("dual_infeasibility", &NlpSummary::dual_infeasibility)
+      .def_property_readonly("ok", &NlpSummary::ok);
+  py::class_<MeshIteration>(m, "MeshIteration", "One NLP solve of mesh refinement.")
+      .def_readonly("segments", &MeshIteration::segments)
+      .def_readonly("nodes", &MeshIteration::nodes)
+      .def_readonly("max_error", &MeshIteration::max_error)
+      .def_readonly("nlp_iterations", &MeshIteration::nlp_iterations)
+      .def_readonly("nlp_status", &MeshIteration::nlp_status)
+      .def_readonly("wall_seconds", &MeshIteration::wall_seconds);
+}
+
+void bind_collocation_solution(py::module_& m) {
+  using S = CollocationSolution;
+  py::class_<S>(m, "CollocationSolution",
+                "A Gauss collocation answer. `ok`: the NLP converged; `accurate`: also the mesh "
+                "met its tolerance and the re-flight through the dynamics agrees.")
+      .def_readonly("nlp", &S::nlp)
+      .def_readonly("objective", &S::objective, "J as minimized")
+      .def_readonly("phase_end", &S::phase_end)
+      .def_readonly("parameters", &S::parameters)
+      .def_readonly("trajectory", &S::trajectory, "samples at the nodes, with costates")
+      .def_readonly("terminal_residual", &S::terminal_residual)
+      .def_readonly("junction_residual", &S::junction_residual)
+      .def_readonly("path_max", &S::path_max)
+      .def_readonly("segment_errors", &S::segment_errors)
+      .def_readonly("mesh_error", &S::mesh_error, "the largest segment error estimate")
+      .def_readonly("mesh_status", &S::mesh_status)
+      .def_readonly("mesh_tolerance", &S::mesh_tolerance)
+      .def_readonly("mesh_history", &S::mesh_history)
+      .def_property_readonly("mesh_segments", [](const S& s) { return s.mesh.segments(); })
+      .def_property_readonly("mesh_nodes", [](const S& s) { return s.mesh.total_nodes(); })
+      .def_readonly("verification_error", &S::verification_error)
+      .def_readonly("verified_objective", &S::verified_objective)
+      .def_readonly("objective_error", &S::objective_error)
+      .def_readonly("verification_tolerance", &S::verification_tolerance)
+      .def_readonly("verified", &S::verified)
+      .def_readonly("wall_seconds", &S::wall_seconds)
+      .def_property_readonly("final_time", [](const S& s) { return s.phase_end.back(); })
+      .def_property_readonly("ok", &S::ok)
+      .def_property_readonly("accurate", &S::accurate)
+      .def("brief_report", [](const S& s) { return brief_report(s); })
+      .def("__repr__",
+           [](const S& s) { return "<fieldguide.CollocationSolution " + one_line(s) + ">"; });
+}
+
+void bind_swarm_solution(py::module_& m) {
+  py::enum_<SwarmStatus>(m, "SwarmStatus")
+      .value("CONVERGED", SwarmStatus::Converged)
+      .value("INFEASIBLE", SwarmStatus::Infeasible)
+      .value("FAILED", SwarmStatus::Failed);
+  py::class_<PsoSummary>(m, "PsoSummary", "What the swarm did.")
+      .def_readonly("best_decision", &PsoSummary::best_decision)
+      .def_readonly("best_cost", &PsoSummary::best_cost)
+      .def_readonly("iterations", &PsoSummary::iterations)
+      .def_readonly("evaluations", &PsoSummary::evaluations)
+      .def_readonly("failed_evaluations", &PsoSummary::failed_evaluations)
+      .def_readonly("termination", &PsoSummary::termination)
+      .def_readonly("history_best_cost", &PsoSummary::history_best_cost);
+  using S = SwarmSolution;
+  py::class_<S>(m, "SwarmSolution",
+                "The swarm's best decision flown again: structure, trajectory, cost, the "
+                "largest constraint violation and a status that counts every constraint.")
+      .def_readonly("swarm", &S::swarm)
+      .def_property_readonly("structure", [](const S& s) { return s.program.structure; })
+      .def_property_readonly("phase_end", [](const S& s) { return s.program.phase_end; })
+      .def_property_readonly("parameters", [](const S& s) { return s.program.parameters; })
+      .def_property_readonly(
+          "trajectory", [](const S& s) -> const Trajectory& { return s.flight.trajectory; },
+          internal)
+      .def_readonly("objective", &S::objective)
+      .def_readonly("terminal_residual", &S::terminal_residual)
+      .def_readonly("path_violation", &S::path_violation)
+      .def_readonly("worst_violation", &S::worst_violation)
+      .def_readonly("violation", &S::violation)
+      .def_readonly("status", &S::status)
+      .def_readonly("wall_seconds", &S::wall_seconds)
+      .def_property_readonly("converged", &S::converged)
+      .def("brief_report", [](const S& s) { return brief_report(s); })
+      .def("__repr__", [](const S& s) { return "<fieldguide.SwarmSolution " + one_line(s) + ">"; });
+}
+
+void bind_guess_free_solution(py::module_& m) {
+  py::enum_<CandidateStatus>(m, "CandidateStatus")
+      .value("ACCURATE", CandidateStatus::Accurate)
+      .value("CONVERGED", CandidateStatus::Converged)
+      .value("FAILED", CandidateStatus::Failed)
+      .value("NOT_STARTED", CandidateStatus::NotStarted)
+      .value("SWARM_REFUSED", CandidateStatus::SwarmRefused);
+  using C = GuessFreeCandidate;
+  py::class_<C>(m, "GuessFreeCandidate", "One collocation start and its outcome.")
+      .def_readonly("start", &C::start)
+      .def_readonly("seed", &C::seed)
+      .def_readonly("structure", &C::structure)
+      .def_readonly("swarm_objective", &C::swarm_objective)
+      .def_readonly("status", &C::status)
+      .def_readonly("detail", &C::detail)
+      .def_readonly("objective", &C::objective)
+      .def_readonly("verified", &C::verified)
+      .def("__repr__", [](const C& c) {
+        return "<GuessFreeCandidate '" + c.start + "': " + to_string(c.status) + ">";
+      });
+  using S = GuessFreeSolution;
+  py::class_<S>(m, "GuessFreeSolution", "The best collocation answer from the swarms' starts.")
+      .def_readonly("best", &S::best)
+      .def_readonly("start", &S::start, "which candidate won")
+      .def_readonly("swarm", &S::swarm, "the winning swarm, or None if the naive start won")
+      .def_readonly("handed_off", &S::handed_off)
+      .def_readonly("candidates", &S::candidates)
+      .def_readonly("swarms", &S::swarms)
+      .def("brief_report", [](const S& s) { return brief_report(s); })
+      .def("__repr__", [](const S& s) {
+        return "<fieldguide.GuessFreeSolution from '" + s.start + "': " + one_line(s.best) + ">";
+      });
+}
+
+void bind_indirect_solution(py::module_& m) {
+  py::enum_<RootStatus>(m, "RootStatus")
+      .value("CONVERGED", RootStatus::Converged)
+      .value("STEP_TOO_SMALL", RootStatus::StepTooSmall)
+      .value("ITERATION_LIMIT", RootStatus::IterationLimit)
+      .value("EVALUATION_FAILED", RootStatus::EvaluationFailed);
+  using S = IndirectSolution;
+  py::class_<S>(m, "IndirectSolution", "An extremal of the two-point boundary value problem.")
+      .def_property_readonly("status", [](const S& s) { return s.root.status; })
+      .def_property_readonly("residual_norm", [](const S& s) { return s.root.residual_norm; })
+      .def_property_readonly("iterations", [](const S& s) { return s.root.iterations; })
+      .def_property_readonly("message", [](const S& s) { return s.root.message; })
+      .def_readonly("costate", &S::costate, "λ(t0)")
+      .def_readonly("multipliers", &S::multipliers)
+      .def_readonly("final_time", &S::final_time)
+      .def_readonly("objective", &S::objective)
+      .def_readonly("terminal_residual", &S::terminal_residual)
+      .def_readonly("hamiltonian_drift", &S::hamiltonian_drift)
+      .def_readonly("trajectory", &S::trajectory)
+      .def_readonly("wall_seconds", &S::wall_seconds)
+      .def_property_readonly("ok", &S::ok)
+      .def("as_guess", &S::as_guess)
+      .def("brief_report", [](const S& s) { return brief_report(s); })
+      .def("__repr__",
+           [](const S& s) { return "<fieldguide.IndirectSolution " + one_line(s) + ">"; });
+}
+
+std::optional<Trajectory> optional_guess(const py::object& guess) {
+  if (guess.is_none()) return std::nullopt;
+  return guess.cast<Trajectory>();
+}
+
+void bind_solve_functions(py::module_& m) {
+  m.def(
+      "swarm_defaults", &swarm_solve_defaults, py::arg("problem"),
+      "SwarmSolveOptions from the problem's own settings (the dissertation's, for its problems).");
+  m.def(
+      "solve_collocation",
+      [](const Problem& p, const py::object& guess, const std::optional<CollocationOptions>& o) {
+        const std::optional<Trajectory> g = optional_guess(guess);
+        py::gil_scoped_release released;
+        return solve_gauss_collocation(p, g, o.value_or(CollocationOptions{}));
+      },
+      py::arg("problem"), py::arg("guess") = py::none(), py::arg("options") = py::none(),
+      "Gauss pseudospectral collocation on IPOPT. Without a guess: a naive start; without "
+      "options.nodes the mesh is refined until its error estimate meets "
+      "options.refinement.tolerance. Check `accurate` on the result.");
+  m.def(
+      "solve_swarm",
+      [](const Problem& p, const std::optional<SwarmSolveOptions>& o) {
+        SwarmSolveOptions options = o ? *o : swarm_solve_defaults(p);
+        py::gil_scoped_release released;
+        return solve_by_swarm(p, options);
+      },
+      py::arg("problem"), py::arg("options") = py::none(),
+      "The guess-free swarm over the problem's control structures (default options: "
+      "swarm_defaults(problem)).");
+  m.def(
+      "solve_guess_free",
+      [](const Problem& p, const std::optional<GuessFreeOptions>& o) {
+        GuessFreeOptions options;
+        if (o)
+          options = *o;
+        else
+          options.swarm = swarm_solve_defaults(p);
+        py::gil_scoped_release released;
+        return solve_guess_free(p, options);
+      },
+      py::arg("problem"), py::arg("options") = py::none(),
+      "Swarm, then collocation from the best of each structure (and the naive start); more "
+      "swarms while no answer is accurate, up to options.max_restarts.");
+  m.def(
+      "solve_indirect",
+      [](const Problem& p, const std::optional<IndirectGuess>& guess,
+         const std::optional<IndirectOptions>& o) {
+        py::gil_scoped_release released;
+        const IndirectGuess start = guess ? *guess : starting_guess(p);
+        return solve_indirect(p, start, o.value_or(IndirectOptions{}));
+      },
+      py::arg("problem"), py::arg("guess") = py::none(), py::arg("options") = py::none(),
+      "Indirect shooting on the necessary conditions (needs the problem's optimal_control). "
+      "Without a guess: the problem's own, else the costates of a collocation solve.");
+  m.def("indirect_guess_from", &indirect_guess_from, py::arg("problem"), py::arg("solution"),
+        "Shooting unknowns from a trajectory with costates (a collocation solution's).");
+}
+
+}  // namespace
+
+void bind_solvers(py::module_& m) {
+  bind_nlp_summary(m);
+  bind_collocation_solution(m);
+  bind_swarm_solution(m);
+  bind_guess_free_solution(m);
+  bind_indirect_solution(m);
+  bind_solve_functions(m);
+}
+
+}  // namespace fieldguide::python

@@ -1,0 +1,96 @@
+"""The feedback pipeline on §5.2's orbit insertion: a small field, a law,
+closed-loop flights, a Monte Carlo evaluation, Ctrl-C and resume."""
+
+import os
+import signal
+
+import numpy as np
+import pytest
+
+import fieldguide as fg
+
+
+@pytest.fixture(scope="module")
+def insertion():
+    return fg.problem("orbit-insertion")
+
+
+@pytest.fixture(scope="module")
+def field(insertion):
+    return fg.generate_field(insertion)  # the dissertation's 21 extremals
+
+
+@pytest.fixture(scope="module")
+def selection(insertion, field):
+    return fg.select_law(insertion, field)
+
+
+def test_a_field_reports_every_extremal(insertion, field):
+    assert len(field) == 21 and field.problem == "orbit-insertion" and field.failed == 0
+    assert [e.index for e in field.extremals] == list(range(21))
+    assert all(e.status == fg.ExtremalStatus.SOLVED for e in field.extremals)
+    assert all(len(e.trajectory) == 30 for e in field.extremals)  # the dissertation's 30 sites
+    assert all(e.trajectory.costate is not None for e in field.extremals)
+
+
+# Table 5.1's initial states; the dissertation's flights end within 4.3e-4.
+TABLE_5_1 = [[0.1265, 0.0906, 0, 0], [0.1094, 0.0278, 0, 0], [0.1941, 0.0485, 0, 0], [0.0763, 0.0766, 0, 0]]
+
+
+@pytest.mark.parametrize("x0", TABLE_5_1)
+def test_the_chosen_law_meets_table_5_1(insertion, selection, x0):
+    assert selection.met and selection.status == fg.LawSelectionStatus.MET
+    assert selection.best_score <= selection.target == 1e-3
+    flight = fg.fly_closed_loop(insertion, selection.law, x0)
+    assert flight.integrated and flight.reached
+    assert flight.miss <= 1e-3
+    assert len(flight.trajectory) > 2
+
+
+def test_a_law_file_round_trips_and_exports_to_c(insertion, selection, tmp_path):
+    law = selection.law
+    centre = insertion.initial_state_from([(b.lower + b.upper) / 2 for b in insertion.info.box])
+    u, t_go = law.evaluate(0.0, centre)
+    assert len(u) == insertion.sizes.controls and law.has_time_to_go and t_go > 0
+    path = tmp_path / "law.json"
+    law.save(str(path))
+    back = fg.FeedbackLaw.from_json(insertion, path.read_text())
+    assert back.evaluate(0.0, centre) == law.evaluate(0.0, centre)
+    header, source = fg.export_law_c(law)
+    assert "law_orbit_insertion_evaluate" in header and "law_orbit_insertion_evaluate" in source
+
+
+def test_a_monte_carlo_evaluation_counts_what_it_reached(insertion, field, selection):
+    ev = fg.evaluate_law(insertion, selection.law, fg.LawEvaluationOptions(trials=5, seed=2), field=field)
+    assert ev.trials == 5 and ev.reached == 5 and ev.all_reached
+    assert ev.worst_miss <= 1e-3 and ev.worst_cost_gap < 1e-2
+    assert "flights" in ev.brief_report()
+    starts = fg.random_starts(insertion, 3, 2)
+    assert len(starts) == 3 and all(len(s) == insertion.sizes.states for s in starts)
+
+
+def test_ctrl_c_stops_a_field_and_the_same_call_resumes_it(insertion, tmp_path):
+    path = str(tmp_path / "field.jsonl")
+    options = fg.FieldOptions(extremals=6, path=path)
+    seen = []
+
+    def interrupt_after_two(done, total, extremal):
+        seen.append(extremal.index)
+        if len(seen) == 2:
+            os.kill(os.getpid(), signal.SIGINT)  # what Ctrl-C delivers
+
+    with pytest.raises(KeyboardInterrupt):
+        fg.generate_field(insertion, options, progress=interrupt_after_two)
+    assert len(seen) == 2
+    resumed = fg.generate_field(insertion, options)
+    assert resumed.resumed == 2
+    assert len(resumed) == 6 and resumed.failed == 0
+    assert len(fg.read_field(path)) == 6
+
+
+def test_an_error_in_the_progress_callback_reaches_the_caller(insertion, tmp_path):
+    def broken(done, total, extremal):
+        raise ZeroDivisionError("in the callback")
+
+    with pytest.raises(ZeroDivisionError, match="in the callback"):
+        fg.generate_field(insertion, fg.FieldOptions(extremals=2), progress=broken)

@@ -1,0 +1,28 @@
+import pytest
+
+import fieldguide as fg
+
+
+def test_options_take_keywords_and_show_their_values():
+    o = fg.CollocationOptions(nodes=[30], verify=False)
+    assert o.nodes == [30] and o.verify is False
+    assert "nodes=[30]" in repr(o)
+    assert fg.MeshRefinementOptions().tolerance == 1e-6  # the C++ default
+
+
+def test_nested_options_are_edited_in_place():
+    o = fg.CollocationOptions()
+    o.refinement.tolerance = 1e-8
+    o.nlp.max_iterations = 50
+    assert o.refinement.tolerance == 1e-8 and o.nlp.max_iterations == 50
+
+
+def test_an_unknown_option_is_a_type_error_naming_the_known_ones():
+    with pytest.raises(TypeError, match="refinement"):
+        fg.CollocationOptions(node=[30])
+
+
+def test_bad_option_values_are_value_errors_with_a_hint():
+    o = fg.PsoOptions(swarm_size=0)
+    with pytest.raises(ValueError):
+        o.validate()

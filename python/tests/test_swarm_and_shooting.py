@@ -1,0 +1,61 @@
+import pytest
+
+import fieldguide as fg
+
+
+def test_the_swarm_is_reproducible_and_matches_the_command_line(run_cli):
+    p = fg.problem("max-energy-orbit")
+    o = fg.swarm_defaults(p)
+    o.swarm.swarm_size, o.swarm.iterations, o.swarm.seed = 20, 20, 3
+    a = fg.solve_swarm(p, o)
+    b = fg.solve_swarm(p, o)
+    assert a.objective == b.objective and a.swarm.best_decision == b.swarm.best_decision
+    assert a.status in (fg.SwarmStatus.CONVERGED, fg.SwarmStatus.INFEASIBLE)
+    assert a.converged == (a.status == fg.SwarmStatus.CONVERGED)
+    assert a.trajectory.x.shape[1] == p.sizes.states
+    j = run_cli("solve", "max-energy-orbit", "--method", "pso", "--swarm", "20",
+                "--iterations", "20", "--seed", "3")
+    assert j["objective_minimized"] == a.objective
+
+
+def test_the_swarm_never_calls_a_broken_state_constraint_converged():
+    # Bryson–Denham with x <= 1/9: the swarm's answer may break the bound,
+    # but then it must say so.
+    p = fg.problem("bryson-denham")
+    o = fg.swarm_defaults(p)
+    o.swarm.swarm_size, o.swarm.iterations = 10, 5
+    s = fg.solve_swarm(p, o)
+    if s.status == fg.SwarmStatus.CONVERGED:
+        assert s.worst_violation <= o.feasibility_tolerance
+    else:
+        assert s.violation and s.worst_violation > o.feasibility_tolerance
+        assert "warning" in s.brief_report()
+
+
+def test_guess_free_finds_the_brachistochrone_from_bounds_alone():
+    p = fg.problem("brachistochrone")
+    o = fg.GuessFreeOptions(swarm=fg.swarm_defaults(p), restarts=1, max_restarts=2)
+    o.swarm.swarm.swarm_size, o.swarm.swarm.iterations = 20, 30
+    s = fg.solve_guess_free(p, o)
+    assert s.best.accurate
+    assert s.best.objective == pytest.approx(0.8164699, rel=1e-6)
+    assert s.candidates and all(isinstance(c.status, fg.CandidateStatus) for c in s.candidates)
+    assert "Guess-free" in s.brief_report()
+
+
+def test_indirect_shooting_agrees_with_collocation():
+    p = fg.problem("max-energy-orbit")
+    c = fg.solve_collocation(p)
+    assert c.accurate
+    s = fg.solve_indirect(p, fg.indirect_guess_from(p, c.trajectory))
+    assert s.ok and s.status == fg.RootStatus.CONVERGED
+    assert s.objective == pytest.approx(c.objective, rel=1e-6)
+    assert s.trajectory.costate is not None
+    assert "Indirect shooting: converged" in s.brief_report()
+
+
+def test_indirect_shooting_of_a_problem_without_u_star_is_a_value_error():
+    p = fg.problem("brachistochrone")
+    assert not p.has_optimal_control
+    with pytest.raises(ValueError, match="optimal_control"):
+        fg.solve_indirect(p, fg.IndirectGuess())

@@ -1,0 +1,62 @@
+// Brief reports say what the answer is worth: a warning line exactly when it
+// is not accurate, with the numbers that decided it.
+#include <gtest/gtest.h>
+
+#include "fieldguide/transcribe/solution_reports.hpp"
+#include "problems/classic/classic_problems.hpp"
+
+using namespace fieldguide;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST(SolutionReports, AnAccurateCollocationAnswerHasNoWarning) {
+  const Problem p = classic::make_hypersensitive();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(s.accurate());
+  const std::string r = brief_report(s);
+  EXPECT_TRUE(contains(r, "Gauss collocation: accurate")) << r;
+  EXPECT_TRUE(contains(r, "mesh converged")) << r;
+  EXPECT_TRUE(contains(r, "re-flight   agrees")) << r;
+  EXPECT_FALSE(contains(r, "warning")) << r;
+  EXPECT_TRUE(contains(one_line(s), "accurate: J = 1.33080")) << one_line(s);
+}
+
+TEST(SolutionReports, ACoarseFixedMeshIsCalledInaccurateWithTheReason) {
+  // The boundary layer on 20 nodes: the NLP converges, the re-flight does not agree.
+  const Problem p = classic::make_hypersensitive();
+  CollocationOptions o;
+  o.nodes = {20};
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
+  ASSERT_TRUE(s.ok());
+  ASSERT_FALSE(s.verified);
+  const std::string r = brief_report(s);
+  EXPECT_TRUE(contains(r, "Gauss collocation: inaccurate")) << r;
+  EXPECT_TRUE(contains(r, "mesh fixed")) << r;
+  EXPECT_TRUE(contains(r, "re-flight   DISAGREES")) << r;
+  EXPECT_TRUE(contains(r, "warning: the re-flown control does not reproduce")) << r;
+  EXPECT_TRUE(contains(one_line(s), "inaccurate")) << one_line(s);
+}
+
+TEST(SolutionReports, AnInfeasibleSwarmAnswerSaysWhichConstraintItBreaks) {
+  // Bryson–Denham with 4 particles for 2 iterations (seed 1): far from the
+  // terminal conditions, so the report must name the constraint and warn.
+  const Problem p = classic::make_bryson_denham();
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.swarm_size = 4;
+  o.swarm.iterations = 2;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  ASSERT_EQ(s.status, SwarmStatus::Infeasible);
+  ASSERT_GT(s.worst_violation, o.feasibility_tolerance);
+  const std::string r = brief_report(s);
+  EXPECT_TRUE(contains(r, "Particle swarm: infeasible")) << r;
+  EXPECT_TRUE(contains(r, s.violation)) << r;
+  EXPECT_TRUE(contains(r, "terminal constraint")) << r;
+  EXPECT_TRUE(contains(r, "warning: a constraint is violated")) << r;
+  EXPECT_TRUE(contains(one_line(s), "infeasible")) << one_line(s);
+}
