@@ -114,7 +114,7 @@ def main():
     print("| engine | fit s | fit vs fieldguide | single-point us | latency vs fieldguide |"
           " RMSE novel |\n|---|---|---|---|---|---|")
     for name, f, l, e in rows:
-        print(f"| {name} | {f:.3f} | {f / ours[1]:.1f}x | {l:.2f} | {l / ours[2]:.0f}x | {e:.6g} |")
+        print(f"| {name} | {f:.3f} | {f / ours[1]:.1f}x | {l:.2f} | {l / ours[2]:.1f}x | {e:.6g} |")
     if a.json:
         json.dump([dict(engine=r[0], fit_seconds=r[1], predict_us=r[2], rmse_novel=r[3])
                    for r in rows], open(a.json, "w"), indent=1)

@@ -24,4 +24,6 @@ mkdir -p out/bench
 ./build/release/bench/bench_collocation
 ./build/release/bench/bench_kriging --json out/bench/kriging.json
 /usr/bin/python3 bench/kriging_peers.py --json out/bench/kriging_peers.json
+/usr/bin/python3 bench/python_overhead.py --bench build/release/bench/bench_kriging \
+  --json out/bench/python_overhead.json
 /usr/bin/python3 bench/swarm_reproduction.py --runs 10 --config seed,tuned --pipeline --out out/bench/swarm

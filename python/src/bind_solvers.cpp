@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "fieldguide/transcribe/games.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/solution_reports.hpp"
@@ -222,6 +223,17 @@ void bind_solve_functions(py::module_& m) {
         "Shooting unknowns from a trajectory with costates (a collocation solution's).");
 }
 
+void bind_game_functions(py::module_& m) {
+  m.def("problem_guess", &problem_guess, py::arg("problem"),
+        "The problem's own starting values for shooting (games state one).");
+  m.def("best_response_problem", &best_response_problem, py::arg("game"), py::arg("player"),
+        py::arg("program"),
+        "The optimal control problem of `player` (0 minimizes, 1 maximizes) against the other "
+        "player's controls frozen to `program`: a check of a saddle point by any solver.");
+  m.def("player_trajectory", &player_trajectory, py::arg("game"), py::arg("player"),
+        py::arg("solution"), "`solution` with only `player`'s controls: a best response's guess.");
+}
+
 }  // namespace
 
 void bind_solvers(py::module_& m) {
@@ -231,6 +243,7 @@ void bind_solvers(py::module_& m) {
   bind_guess_free_solution(m);
   bind_indirect_solution(m);
   bind_solve_functions(m);
+  bind_game_functions(m);
 }
 
 }  // namespace fieldguide::python

@@ -59,3 +59,19 @@ def test_indirect_shooting_of_a_problem_without_u_star_is_a_value_error():
     assert not p.has_optimal_control
     with pytest.raises(ValueError, match="optimal_control"):
         fg.solve_indirect(p, fg.IndirectGuess())
+
+
+def test_a_games_saddle_point_is_each_players_best_response():
+    # §5.6's orbital pursuit-evasion game: shooting on the saddle-point
+    # conditions, then each player's best response by collocation against the
+    # other's frozen program must capture at the same time.
+    game = fg.problem("orbital-pursuit")
+    assert game.is_game
+    s = fg.solve_indirect(game, fg.problem_guess(game), fg.IndirectOptions(output_points=2001))
+    assert s.ok and max(abs(v) for v in s.terminal_residual) < 1e-9
+    for player in (0, 1):
+        response = fg.best_response_problem(game, player, s.trajectory)
+        c = fg.solve_collocation(response, fg.player_trajectory(game, player, s.trajectory),
+                                 fg.CollocationOptions(nodes=[30]))
+        assert c.ok
+        assert c.final_time == pytest.approx(s.final_time, abs=1e-6)
