@@ -126,6 +126,22 @@ TEST(GaussCollocation, LimitedMemoryHessianAgrees) {
   EXPECT_NEAR(s.objective, 0.5, 1e-7);
 }
 
+TEST(GaussCollocation, AStopRequestEndsTheSolveAsFailed) {
+  // A host's Ctrl-C: the hook is polled once per IPOPT iteration; asked to
+  // stop at the third poll, the solve ends there, and the answer is not
+  // converged (nor, with it, accurate).
+  const Problem p{DoubleIntegratorMinTime{}};
+  CollocationOptions o = nodes(30);
+  int polls = 0;
+  o.nlp.stop_requested = [&polls] { return ++polls >= 3; };
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
+  EXPECT_EQ(s.nlp.status, NlpStatus::Failed);
+  EXPECT_EQ(s.nlp.message, "stopped by the caller");
+  EXPECT_LE(s.nlp.iterations, 3);
+  EXPECT_FALSE(s.ok());
+  EXPECT_FALSE(s.accurate());
+}
+
 TEST(GaussCollocation, SolarSailMatchesSeedGpm) {
   // Table 3.4: J_SNOPT = −1.525 at 40 LG nodes (three digits printed).
   const Problem p = seed::make_solar_sail();

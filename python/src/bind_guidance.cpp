@@ -12,6 +12,7 @@
 #include "fieldguide/guidance/c_export.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/law_evaluation.hpp"
+#include "interruption.hpp"
 
 namespace fieldguide::python {
 namespace {
@@ -294,15 +295,22 @@ void bind_evaluation(py::module_& m) {
       [](const Problem& p, const FeedbackLaw& law, const std::optional<LawEvaluationOptions>& o,
          const std::optional<CollocationOptions>& reference,
          const std::optional<ExtremalField>& field) {
-        py::gil_scoped_release released;
-        OpenLoopReference optimum(p, reference.value_or(CollocationOptions{}));
-        if (field) optimum.use_field(*field);
-        return evaluate_law(p, law, optimum, o.value_or(LawEvaluationOptions{}));
+        const Interruption stop("evaluate_law");
+        LawEvaluationOptions options = o.value_or(LawEvaluationOptions{});
+        options.on_trial = [hook = stop.iteration_hook()](int i, const LawTrial&) { hook(i, 0.0); };
+        CollocationOptions collocation = reference.value_or(CollocationOptions{});
+        collocation.nlp.stop_requested = stop.nlp_hook();
+        return run_interruptibly(stop, [&] {
+          OpenLoopReference optimum(p, collocation);
+          if (field) optimum.use_field(*field);
+          return evaluate_law(p, law, optimum, options);
+        });
       },
       py::arg("problem"), py::arg("law"), py::arg("options") = py::none(),
       py::arg("reference") = py::none(), py::arg("field") = py::none(),
       "Flies the law from every start and re-solves each start's open-loop optimum (collocation "
-      "with `reference` options, warm-started from `field`) to judge the cost.");
+      "with `reference` options, warm-started from `field`) to judge the cost. Ctrl-C stops it "
+      "after the trial in hand.");
   m.def("random_starts", &random_starts, py::arg("problem"), py::arg("trials"),
         py::arg("seed") = 1);
 }

@@ -8,11 +8,11 @@
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/solution_reports.hpp"
+#include "interruption.hpp"
 
 namespace fieldguide::python {
 namespace {
 
-using release_gil = py::call_guard<py::gil_scoped_release>;
 constexpr auto internal = py::return_value_policy::reference_internal;
 
 void bind_nlp_summary(py::module_& m) {
@@ -177,23 +177,27 @@ void bind_solve_functions(py::module_& m) {
       "solve_collocation",
       [](const Problem& p, const py::object& guess, const std::optional<CollocationOptions>& o) {
         const std::optional<Trajectory> g = optional_guess(guess);
-        py::gil_scoped_release released;
-        return solve_gauss_collocation(p, g, o.value_or(CollocationOptions{}));
+        const Interruption stop("solve_collocation");
+        CollocationOptions options = o.value_or(CollocationOptions{});
+        options.nlp.stop_requested = stop.nlp_hook();
+        return run_interruptibly(stop, [&] { return solve_gauss_collocation(p, g, options); });
       },
       py::arg("problem"), py::arg("guess") = py::none(), py::arg("options") = py::none(),
       "Gauss pseudospectral collocation on IPOPT. Without a guess: a naive start; without "
       "options.nodes the mesh is refined until its error estimate meets "
-      "options.refinement.tolerance. Check `accurate` on the result.");
+      "options.refinement.tolerance. Check `accurate` on the result. Ctrl-C stops it "
+      "(KeyboardInterrupt) at the next IPOPT iteration.");
   m.def(
       "solve_swarm",
       [](const Problem& p, const std::optional<SwarmSolveOptions>& o) {
         SwarmSolveOptions options = o ? *o : swarm_solve_defaults(p);
-        py::gil_scoped_release released;
-        return solve_by_swarm(p, options);
+        const Interruption stop("solve_swarm");
+        options.swarm.on_iteration = stop.iteration_hook();
+        return run_interruptibly(stop, [&] { return solve_by_swarm(p, options); });
       },
       py::arg("problem"), py::arg("options") = py::none(),
       "The guess-free swarm over the problem's control structures (default options: "
-      "swarm_defaults(problem)).");
+      "swarm_defaults(problem)). Ctrl-C stops it after the swarm iteration in hand.");
   m.def(
       "solve_guess_free",
       [](const Problem& p, const std::optional<GuessFreeOptions>& o) {
@@ -202,19 +206,26 @@ void bind_solve_functions(py::module_& m) {
           options = *o;
         else
           options.swarm = swarm_solve_defaults(p);
-        py::gil_scoped_release released;
-        return solve_guess_free(p, options);
+        const Interruption stop("solve_guess_free");
+        options.swarm.swarm.on_iteration = stop.iteration_hook();
+        options.collocation.nlp.stop_requested = stop.nlp_hook();
+        return run_interruptibly(stop, [&] { return solve_guess_free(p, options); });
       },
       py::arg("problem"), py::arg("options") = py::none(),
       "Swarm, then collocation from the best of each structure (and the naive start); more "
-      "swarms while no answer is accurate, up to options.max_restarts.");
+      "swarms while no answer is accurate, up to options.max_restarts. Ctrl-C stops it.");
   m.def(
       "solve_indirect",
       [](const Problem& p, const std::optional<IndirectGuess>& guess,
          const std::optional<IndirectOptions>& o) {
-        py::gil_scoped_release released;
-        const IndirectGuess start = guess ? *guess : starting_guess(p);
-        return solve_indirect(p, start, o.value_or(IndirectOptions{}));
+        const Interruption stop("solve_indirect");
+        IndirectOptions options = o.value_or(IndirectOptions{});
+        options.root.on_iteration = stop.iteration_hook();
+        CollocationOptions collocation;  // for the costates when no guess is given
+        collocation.nlp.stop_requested = stop.nlp_hook();
+        return run_interruptibly(stop, [&] {
+          return solve_indirect(p, guess ? *guess : starting_guess(p, collocation), options);
+        });
       },
       py::arg("problem"), py::arg("guess") = py::none(), py::arg("options") = py::none(),
       "Indirect shooting on the necessary conditions (needs the problem's optimal_control). "

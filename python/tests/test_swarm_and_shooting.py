@@ -75,3 +75,34 @@ def test_a_games_saddle_point_is_each_players_best_response():
                                  fg.CollocationOptions(nodes=[30]))
         assert c.ok
         assert c.final_time == pytest.approx(s.final_time, abs=1e-6)
+
+
+def _interrupt_after(seconds):
+    import os
+    import signal
+    import threading
+
+    timer = threading.Timer(seconds, os.kill, (os.getpid(), signal.SIGINT))  # what Ctrl-C sends
+    timer.start()
+    return timer
+
+
+def test_ctrl_c_stops_a_long_collocation_solve():
+    # The hang glider takes about 20 s here; Ctrl-C after 0.5 s must stop it
+    # at the next IPOPT iteration. Had the solve run to its end, the pending
+    # signal would raise a KeyboardInterrupt without this message.
+    p = fg.problem("hang-glider")
+    timer = _interrupt_after(0.5)
+    with pytest.raises(KeyboardInterrupt, match="solve_collocation stopped by Ctrl-C"):
+        fg.solve_collocation(p)
+    timer.join()
+
+
+def test_ctrl_c_stops_a_long_swarm():
+    p = fg.problem("max-energy-orbit")
+    o = fg.swarm_defaults(p)
+    o.swarm.swarm_size, o.swarm.iterations = 200, 100000
+    timer = _interrupt_after(0.5)
+    with pytest.raises(KeyboardInterrupt, match="solve_swarm stopped by Ctrl-C"):
+        fg.solve_swarm(p, o)
+    timer.join()

@@ -63,7 +63,7 @@ std::string return_text(Ipopt::SolverReturn r) {
     case Ipopt::STOP_AT_TINY_STEP: return "search direction became too small";
     case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "solved to acceptable level";
     case Ipopt::LOCAL_INFEASIBILITY: return "converged to a point of local infeasibility";
-    case Ipopt::USER_REQUESTED_STOP: return "stopped by the user";
+    case Ipopt::USER_REQUESTED_STOP: return "stopped by the caller";
     case Ipopt::FEASIBLE_POINT_FOUND: return "feasible point found";
     case Ipopt::DIVERGING_ITERATES: return "iterates diverging";
     case Ipopt::RESTORATION_FAILURE: return "restoration phase failed";
@@ -89,8 +89,12 @@ NlpStatus status_of(Ipopt::SolverReturn r) {
 
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(SparseNlp& nlp, NlpSummary& out, bool user_scaling, bool automatic)
-      : nlp_(nlp), out_(out), user_scaling_(user_scaling || automatic) {
+  Adapter(SparseNlp& nlp, NlpSummary& out, bool user_scaling, bool automatic,
+          const std::function<bool()>& stop_requested)
+      : nlp_(nlp),
+        out_(out),
+        user_scaling_(user_scaling || automatic),
+        stop_requested_(stop_requested) {
     nlp_.jacobian_pattern(jr_, jc_);
     nlp_.hessian_pattern(hr_, hc_);
     sg_.assign(nlp_.num_constraints(), 1.0);
@@ -194,6 +198,11 @@ class Adapter : public Ipopt::TNLP {
       return nlp_.hessian(x, sigma * sf_, lambda_.data(), v) && finite(v, nele);
     });
   }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !(stop_requested_ && stop_requested_());  // false: IPOPT stops at this iterate
+  }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index m, const Number*, const Number* lambda, Number obj,
                          const Ipopt::IpoptData* data,
@@ -278,6 +287,7 @@ class Adapter : public Ipopt::TNLP {
   std::vector<double> sg_;      // row scales (1 unless automatic)
   std::vector<double> lambda_;  // automatic: the multipliers of the unscaled rows, per eval_h
   double sf_ = 1.0;             // objective scale
+  const std::function<bool()>& stop_requested_;  // NlpOptions', alive for the solve
   std::vector<int> jr_, jc_, hr_, hc_;
 };
 
@@ -309,7 +319,7 @@ NlpSummary solve_with_ipopt(SparseNlp& nlp, const NlpOptions& o) {
     return out;
   }
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp =
-      new Adapter(nlp, out, o.scaling == NlpScaling::User, automatic);
+      new Adapter(nlp, out, o.scaling == NlpScaling::User, automatic, o.stop_requested);
   const Ipopt::ApplicationReturnStatus rs = app->OptimizeTNLP(tnlp);
   if (out.message.empty()) out.message = "IPOPT returned status " + std::to_string(rs);
   return out;

@@ -4,6 +4,7 @@
 // triangle of the Hessian of the Lagrangian σ f + Σ λ_i g_i.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,10 @@ struct NlpOptions {
   std::string linear_solver = "mumps";
   int print_level = 0;  ///< IPOPT's 0..12
   double max_cpu_seconds = 1e6;
+  /// Polled once per IPOPT iteration on the solving thread; returning true
+  /// stops the solve there (status Failed, "stopped by the caller"). How an
+  /// interactive host honours Ctrl-C (the Python module); empty: never.
+  std::function<bool()> stop_requested;
   /// Throws Error naming the bad option.
   void validate() const;
 };
