@@ -14,6 +14,7 @@ option(FIELDGUIDE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FIELDGUIDE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FIELDGUIDE_BUILD_FUZZ "Build the libFuzzer targets (clang; preset 'fuzz')" OFF)
 option(FIELDGUIDE_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
+option(FIELDGUIDE_MPI "Let fields run on MPI ranks when Open MPI is found (docs/distributed.md)" ON)
 # The static libraries are position independent, so that shared objects can
 # link them: the Python module, and users' problem plugins
 # (fieldguide_add_problem_plugin), also against an installed package.
@@ -70,6 +71,18 @@ add_library(fieldguide_app STATIC ${FIELDGUIDE_APP_SOURCES})
 add_library(fieldguide::cli ALIAS fieldguide_app)
 set_target_properties(fieldguide_app PROPERTIES EXPORT_NAME cli)
 target_link_libraries(fieldguide_app PUBLIC fieldguide CLI11::CLI11 PRIVATE ${CMAKE_DL_LIBS})
+# MPI (Debian: libopenmpi-dev): the same binary runs alone, or as the ranks of
+# an mpirun job when a launcher starts it (src/app/mpi_session.hpp).
+if(FIELDGUIDE_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(FIELDGUIDE_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(fieldguide_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(fieldguide_app PRIVATE FIELDGUIDE_HAVE_MPI)
+  set(FIELDGUIDE_HAVE_MPI ON)
+else()
+  set(FIELDGUIDE_HAVE_MPI OFF)
+endif()
 target_compile_options(fieldguide_app PRIVATE -Wall -Wextra)
 add_executable(fieldguide_cli apps/main.cpp)
 set_target_properties(fieldguide_cli PROPERTIES OUTPUT_NAME fieldguide)

@@ -36,6 +36,16 @@ add_test(NAME Package.TutorialBuildsAgainstTheInstalledPackage
           ${CMAKE_CURRENT_BINARY_DIR}/package ${fieldguide_package_python})
 set_tests_properties(Package.TutorialBuildsAgainstTheInstalledPackage PROPERTIES LABELS package TIMEOUT 600)
 
+# Fields on MPI ranks (loopback, more ranks than cores): equal to the serial
+# field, and resumed after a rank is killed (docs/distributed.md).
+if(FIELDGUIDE_HAVE_MPI)
+  add_test(NAME Mpi.FieldOnThreeRanksEqualsSerialAndResumesAfterAKill
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_field.sh $<TARGET_FILE:fieldguide_cli>
+            ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_field)
+  set_tests_properties(Mpi.FieldOnThreeRanksEqualsSerialAndResumesAfterAKill PROPERTIES
+    LABELS mpi TIMEOUT 600)
+endif()
+
 # A problem struct with a broken member must not compile, and the compiler
 # must name the member and the signature it needs (core/problem_checks.hpp).
 # Each file is only parsed; a test passes only if the output holds our

@@ -16,6 +16,7 @@
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
+#include "mpi_session.hpp"
 #include "output.hpp"
 #include "progress.hpp"
 
@@ -244,6 +245,59 @@ nlohmann::json guide_summary(const LawEvaluation& e) {
   return j;
 }
 
+// The field's options from the command line (progress and workers aside).
+FieldOptions field_options(const FieldArgs& a, const Problem& problem) {
+  FieldOptions o;
+  o.threads = a.threads;
+  if (!a.method.empty()) o.method = extremal_method_from_string(a.method);
+  if (!a.guess.empty())
+    o.nominal_guess = trajectory_from_csv(read_csv(a.guess), problem.info().state_names,
+                                          problem.info().control_names);
+  o.extremals = a.extremals;
+  o.seed = a.seed;
+  o.exchange_sweeps = a.sweeps;
+  if (a.margin >= 0) o.margin = a.margin;
+  if (a.sites == "time") o.sites = SiteSpacing::Time;
+  if (a.sites == "arc-length") o.sites = SiteSpacing::ControlArcLength;
+  if (a.nodes) o.collocation.nodes = {a.nodes};
+  o.path = a.out;
+  return o;
+}
+
+// `fieldguide field`: alone, or as one rank of an MPI job (rank 0 writes the
+// file; the others solve the extremals it hands them and write nothing).
+int run_field(const FieldArgs& a, const ProblemRegistry& problems, MpiSession* mpi,
+              std::ostream& out, std::ostream& err) {
+  const Problem problem = problems.make(a.id, variants_from_list(a.variants));
+  if (!a.variants.empty() && problem.info().variant.empty())
+    throw Error("field: '" + a.id + "' records no variant for these --variant values",
+                "they are the problem's defaults, or its variants are not kept in field "
+                "files (fit-law and guide would rebuild the problem as stated): drop them");
+  FieldOptions o = field_options(a, problem);
+  if (mpi && !mpi->coordinator()) {
+    serve_field(problem, o, mpi->tasks());
+    return 0;
+  }
+  if (mpi) o.workers = &mpi->workers();
+  const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "extremal");
+  int failed = 0;
+  o.progress = [bar, &failed](int done, int total, const Extremal& e) {
+    failed += e.ok() ? 0 : 1;
+    bar->update(done, total,
+                (e.ok() ? "last ok (" : "last FAILED (") + std::string(to_string(e.status)) + ": " +
+                    e.detail + ", from " + e.start + "), " + std::to_string(failed) + " failed");
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const ExtremalField f = generate_field(problem, o);
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out << "fieldguide field " << problem.id() << ": " << f.extremals.size() << " extremals ("
+      << f.resumed << " resumed, " << f.failed() << " failed) in " << std::setprecision(3) << sec
+      << " s";
+  if (mpi) out << " on " << mpi->size() << " ranks";
+  out << " -> " << a.out << "\n";
+  return f.failed() ? 1 : 0;
+}
+
 }  // namespace
 
 void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
@@ -300,43 +354,17 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
   add_config_option(*cmd, a->config);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
-      const Problem problem = problems.make(a->id, variants_from_list(a->variants));
-      if (!a->variants.empty() && problem.info().variant.empty())
-        throw Error("field: '" + a->id + "' records no variant for these --variant values",
-                    "they are the problem's defaults, or its variants are not kept in field "
-                    "files (fit-law and guide would rebuild the problem as stated): drop them");
-      FieldOptions o;
-      o.threads = a->threads;
-      if (!a->method.empty()) o.method = extremal_method_from_string(a->method);
-      if (!a->guess.empty())
-        o.nominal_guess = trajectory_from_csv(read_csv(a->guess), problem.info().state_names,
-                                              problem.info().control_names);
-      o.extremals = a->extremals;
-      o.seed = a->seed;
-      o.exchange_sweeps = a->sweeps;
-      if (a->margin >= 0) o.margin = a->margin;
-      if (a->sites == "time") o.sites = SiteSpacing::Time;
-      if (a->sites == "arc-length") o.sites = SiteSpacing::ControlArcLength;
-      if (a->nodes) o.collocation.nodes = {a->nodes};
-      o.path = a->out;
-      const auto bar =
-          std::make_shared<ProgressSlot>(err, progress_mode(err, a->quiet), "extremal");
-      int failed = 0;
-      o.progress = [bar, &failed](int done, int total, const Extremal& e) {
-        failed += e.ok() ? 0 : 1;
-        bar->update(done, total,
-                    (e.ok() ? "last ok (" : "last FAILED (") + std::string(to_string(e.status)) +
-                        ": " + e.detail + ", from " + e.start + "), " + std::to_string(failed) +
-                        " failed");
-      };
-      const auto t0 = std::chrono::steady_clock::now();
-      const ExtremalField f = generate_field(problem, o);
-      const double sec =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out << "fieldguide field " << problem.id() << ": " << f.extremals.size() << " extremals ("
-          << f.resumed << " resumed, " << f.failed() << " failed) in " << std::setprecision(3)
-          << sec << " s -> " << a->out << "\n";
-      return f.failed() ? 1 : 0;
+      // Under mpirun: rank 0 runs the field, the other ranks solve its extremals.
+      const std::unique_ptr<MpiSession> mpi = MpiSession::start_if_launched();
+      try {
+        return run_field(*a, problems, mpi.get(), out, err);
+      } catch (const std::exception& e) {
+        if (!mpi) throw;
+        err << "fieldguide field: rank " << mpi->rank() << " of " << mpi->size() << ": " << e.what()
+            << "\n"
+            << std::flush;
+        mpi->abort_job();
+      }
     };
   });
 }

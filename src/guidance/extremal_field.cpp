@@ -12,6 +12,7 @@
 #include "extremal_solvers.hpp"
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/io.hpp"
+#include "fieldguide/guidance/remote_workers.hpp"
 #include "fieldguide/surrogate/latin_hypercube.hpp"
 #include "task_executor.hpp"
 
@@ -346,14 +347,21 @@ std::vector<Extremal> solve_from_nominal(const Problem& problem, const FieldOpti
     if (reported[i]) throw Error("field worker: extremal reported twice");
     reported[i] = true;
     if (!payload.empty()) {
-      first[i] = from_json(nlohmann::json::parse(payload), problem.info().state_names,
-                           problem.info().control_names);
+      nlohmann::json j = nlohmann::json::parse(payload);
+      if (options.workers) {  // a remote worker's: the extremal and what its solver keeps
+        solver.carry(i, j.at("carried"));
+        j = j.at("extremal");
+      }
+      first[i] = from_json(j, problem.info().state_names, problem.info().control_names);
       if (first[i].index != i) throw Error("field worker: extremal index out of range");
     }
     if (first[i].ok()) record(first[i]);
   };
   try {
-    detail::run_tasks(pending, options.threads, executor, work, done);
+    if (options.workers)
+      detail::run_remote(pending, *options.workers, done);
+    else
+      detail::run_tasks(pending, options.threads, executor, work, done);
   } catch (const Error& e) {
     if (executor != Executor::Processes) throw;
     throw Error(std::string("field: ") + e.what() + " while solving its extremals",
@@ -414,6 +422,27 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   }
   if (!pending.empty()) file.rewrite(field.extremals);
   return field;
+}
+
+void serve_field(const Problem& problem, const FieldOptions& options, TaskSource& source) {
+  const std::vector<std::vector<double>> samples = field_samples(problem, options);
+  const int n = static_cast<int>(samples.size());
+  // The nominal is solved here as on the coordinator (deterministic), so
+  // each extremal starts from the same point wherever it is solved.
+  const std::unique_ptr<detail::ExtremalSolver> solver = detail::make_extremal_solver(
+      problem, options, field_method(problem, options), site_spacing(problem, options), n);
+  while (const std::optional<int> task = source.next()) {
+    if (*task < 0 || *task >= n)
+      throw Error("field worker: task " + std::to_string(*task) + " is not an extremal of a " +
+                  std::to_string(n) + "-extremal field");
+    Extremal e;
+    e.index = *task;
+    e.sample = samples[*task];
+    e.initial_state = problem.initial_state_from(samples[*task]);
+    solver->from_nominal(e);
+    const nlohmann::json payload = {{"extremal", to_json(e)}, {"carried", solver->carried(*task)}};
+    source.reply(*task, payload.dump());
+  }
 }
 
 }  // namespace fieldguide

@@ -176,6 +176,19 @@ class ShootingExtremals final : public ExtremalSolver {
     return shoot(e, nominal_, "nominal", &found_.at(static_cast<std::size_t>(e.index)));
   }
   void accepted(const Extremal& e) override { last_ = *found_.at(e.index); }
+  nlohmann::json carried(int index) const override {
+    const std::optional<IndirectGuess>& g = found_.at(static_cast<std::size_t>(index));
+    if (!g) return nullptr;
+    return {
+        {"costate", g->costate}, {"multipliers", g->multipliers}, {"final_time", g->final_time}};
+  }
+  void carry(int index, const nlohmann::json& state) override {
+    if (state.is_null()) return;
+    found_.at(static_cast<std::size_t>(index)) =
+        IndirectGuess{state.at("costate").get<std::vector<double>>(),
+                      state.at("multipliers").get<std::vector<double>>(),
+                      state.at("final_time").get<double>(), std::nullopt};
+  }
   void retry(Extremal& e, const std::vector<Extremal>&) override {
     std::optional<IndirectGuess> found;
     if (shoot(e, last_, "neighbour", &found)) last_ = *found;

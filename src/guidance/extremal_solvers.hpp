@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
@@ -30,6 +31,18 @@ class ExtremalSolver {
   /// (every extremal before it in design order is final).
   virtual void retry(Extremal& e, const std::vector<Extremal>& field) = 0;
   virtual bool thread_safe() const = 0;
+  /// What accepted() needs of an extremal that another process solved from
+  /// the nominal, beyond the Extremal itself (shooting: its converged
+  /// unknowns, to continue from); null when nothing. Exact through JSON.
+  virtual nlohmann::json carried(int index) const {
+    (void)index;
+    return nullptr;
+  }
+  /// Takes what carried() gave in the process that solved extremal `index`.
+  virtual void carry(int index, const nlohmann::json& state) {
+    (void)index;
+    (void)state;
+  }
 };
 
 /// The strategy for `method`; solves the nominal here. Throws Error when the

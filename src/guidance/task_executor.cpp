@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/guidance/remote_workers.hpp"
 
 namespace fieldguide::detail {
 namespace {
@@ -179,6 +180,32 @@ void run_tasks(const std::vector<int>& tasks, int workers, Executor executor,
     run_on_threads(tasks, workers, work, done);
   else
     run_in_processes(tasks, workers, work, done);
+}
+
+void run_remote(const std::vector<int>& tasks, RemoteWorkers& workers,
+                const std::function<void(int, const std::string&)>& done) {
+  const int n = workers.size();
+  std::size_t next = 0;
+  int busy = 0;
+  for (int w = 0; w < n; ++w) {
+    if (next < tasks.size()) {
+      workers.assign(w, tasks[next++]);
+      ++busy;
+    } else {
+      workers.release(w);
+    }
+  }
+  while (busy > 0) {
+    const RemoteWorkers::Result r = workers.receive();
+    --busy;
+    if (next < tasks.size()) {
+      workers.assign(r.worker, tasks[next++]);
+      ++busy;
+    } else {
+      workers.release(r.worker);
+    }
+    done(r.task, r.payload);
+  }
 }
 
 }  // namespace fieldguide::detail

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace fieldguide {
+class RemoteWorkers;
+}
+
 namespace fieldguide::detail {
 
 enum class Executor {
@@ -28,5 +32,13 @@ enum class Executor {
 void run_tasks(const std::vector<int>& tasks, int workers, Executor executor,
                const std::function<std::string(int)>& work,
                const std::function<void(int, const std::string&)>& done);
+
+/// The same on workers elsewhere (RemoteWorkers: another process computes
+/// each payload): one task per worker at a time, the next to whichever
+/// answers first, done(task, payload) here as each answer arrives; every
+/// worker is released at the end, also when there are no tasks. An exception
+/// of done is rethrown at once (the transport's owner then ends the job).
+void run_remote(const std::vector<int>& tasks, RemoteWorkers& workers,
+                const std::function<void(int, const std::string&)>& done);
 
 }  // namespace fieldguide::detail

@@ -79,6 +79,9 @@ inline CollocationOptions field_collocation_defaults() {
   return o;
 }
 
+class RemoteWorkers;  // guidance/remote_workers.hpp
+class TaskSource;
+
 struct FieldOptions {
   int extremals = 0;        ///< 0: the problem's info().field.extremals
   std::uint64_t seed = 1;   ///< LHS seed
@@ -112,6 +115,10 @@ struct FieldOptions {
   /// uses threads; collocation uses forked worker processes (IPOPT 3.11 with
   /// MUMPS is not thread-safe), each result returned through a pipe.
   int threads = 1;
+  /// Workers in other processes (MPI ranks) that solve the extremals, one at
+  /// a time each, instead of `threads` here; not owned, and each must be
+  /// running serve_field with these options. The field is the same.
+  RemoteWorkers* workers = nullptr;
   /// Called after each extremal (from one thread at a time): (finished, total, the extremal).
   std::function<void(int, int, const Extremal&)> progress;
 };
@@ -136,6 +143,13 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
 /// box, the nominal cannot be solved, or the field file belongs to another
 /// problem or other settings.
 ExtremalField generate_field(const Problem& problem, const FieldOptions& options);
+
+/// The worker's side of a field whose coordinator runs generate_field with
+/// FieldOptions::workers (remote_workers.hpp): the same samples and nominal
+/// solve (so `problem` and `options` must equal the coordinator's;
+/// options.path is not read), then each extremal `source` names, solved
+/// from the nominal, until released. Throws Error for a task outside the field.
+void serve_field(const Problem& problem, const FieldOptions& options, TaskSource& source);
 
 /// Reads a field file; validates every line (a truncated last line, as a
 /// kill leaves it, is ignored and reported in resumed/extremals).
