@@ -237,3 +237,43 @@ TEST(Determinism, ShootingFieldOnRemoteWorkersIsTheSerialField) {
     EXPECT_EQ(slurp(remote.path), slurp(serial.path)) << workers << " workers";
   }
 }
+
+TEST(Determinism, FieldSlicesMergeIntoTheWholeField) {
+  // §5.2 by collocation (no extremal fails, so no second pass): three
+  // slices of a 9-extremal field, solved apart and merged, are the whole
+  // field byte for byte; merging refuses a missing slice, a slice given
+  // twice, another field's slice and an unfinished slice.
+  const TempDir d("field_shards");
+  auto field = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"field", "orbit-insertion",  "--extremals", "9",
+                                  "--out", (d / out).string(), "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    run(args);
+    return (d / out).string();
+  };
+  const std::string whole = field("whole.jsonl", {});
+  std::vector<std::string> slices;
+  for (const char* i : {"0", "1", "2"})
+    slices.push_back(field(std::string("s") + i + ".jsonl", {"--shard", std::string(i) + "/3"}));
+  const std::string merged = (d / "merged.jsonl").string();
+  run({"merge", slices[2], slices[0], slices[1], "--out", merged});
+  EXPECT_EQ(slurp(merged), slurp(whole));
+  using fieldguide::Error;
+  const std::string nowhere = (d / "refused.jsonl").string();
+  EXPECT_THROW(fieldguide::merge_field_shards({slices[0], slices[1]}, nowhere), Error);
+  EXPECT_THROW(fieldguide::merge_field_shards({slices[0], slices[1], slices[1]}, nowhere), Error);
+  const std::string other = field("other.jsonl", {"--shard", "2/3", "--seed", "2"});
+  EXPECT_THROW(fieldguide::merge_field_shards({slices[0], slices[1], other}, nowhere), Error);
+  // A slice cut short, as a killed job leaves it: its extremals are missing.
+  std::string text = slurp(slices[1]);
+  text.resize(text.rfind('\n', text.size() - 2) + 1);
+  const std::string cut = (d / "cut.jsonl").string();
+  std::ofstream(cut) << text;
+  try {
+    fieldguide::merge_field_shards({slices[0], cut, slices[2]}, nowhere);
+    ADD_FAILURE() << "an unfinished slice was merged";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(nowhere));
+}

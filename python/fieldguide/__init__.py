@@ -14,55 +14,27 @@ raise ValueError with a hint; numerical outcomes are statuses on the result
 """
 
 from ._fieldguide import *  # noqa: F401,F403
+from . import _fieldguide as _ext
 from ._fieldguide import (
-    ClosedLoopOptions,
     ClosedLoopResult,
-    CollocationOptions,
     CollocationSolution,
     ExtremalField,
     GuessFreeSolution,
     IndirectSolution,
     LawEvaluation,
     LawSelection,
+    ProblemRegistry,
     SwarmSolution,
     Trajectory,
-    FeedbackLawOptions,
-    FieldOptions,
-    GuessFreeOptions,
-    IndirectGuess,
-    IndirectOptions,
-    KrigingOptions,
-    LawEvaluationOptions,
-    MeshRefinementOptions,
-    NlpOptions,
-    OdeOptions,
-    PsoOptions,
-    RootOptions,
-    ShootingOptions,
-    SwarmSolveOptions,
-    ProblemRegistry,
     builtin_problems,
 )
 
-__all__ = [name for name in dir() if not name.startswith("_")]
+__all__ = [name for name in dir(_ext) if not name.startswith("_")]
 
-_OPTION_CLASSES = (
-    ClosedLoopOptions,
-    CollocationOptions,
-    FeedbackLawOptions,
-    FieldOptions,
-    GuessFreeOptions,
-    IndirectGuess,
-    IndirectOptions,
-    KrigingOptions,
-    LawEvaluationOptions,
-    MeshRefinementOptions,
-    NlpOptions,
-    OdeOptions,
-    PsoOptions,
-    RootOptions,
-    ShootingOptions,
-    SwarmSolveOptions,
+# The option structs (every class named ...Options, and the shooting guess):
+# settings a user writes, so they take keywords.
+_OPTION_CLASSES = tuple(
+    getattr(_ext, name) for name in __all__ if name.endswith("Options") or name == "IndirectGuess"
 )
 
 
@@ -156,7 +128,7 @@ def _to_json(self, indent=None):
     return _json.dumps(finite(self.to_dict()), indent=indent)
 
 
-for _cls in (
+_RESULT_CLASSES = (
     CollocationSolution,
     SwarmSolution,
     GuessFreeSolution,
@@ -166,7 +138,8 @@ for _cls in (
     ClosedLoopResult,
     LawSelection,
     Trajectory,
-):
+)
+for _cls in _RESULT_CLASSES:
     _cls.to_dict = _to_dict
     _cls.to_json = _to_json
 
@@ -225,3 +198,5 @@ def load_problems(path):
                 )
     _plugin_registries.insert(0, registry)
     return ids
+
+__all__ += ["problems", "problem", "load_problems"]

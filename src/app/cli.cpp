@@ -36,6 +36,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_fit_command(app, action);
   add_predict_command(app, action);
   add_field_command(app, action, problems);
+  add_merge_command(app, action);
   add_fit_law_command(app, action, problems);
   add_guide_command(app, action, problems);
   add_export_command(app, action, problems);

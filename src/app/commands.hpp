@@ -20,6 +20,7 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
 void add_fit_command(CLI::App& app, Action& action);
 void add_predict_command(CLI::App& app, Action& action);
 void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
+void add_merge_command(CLI::App& app, Action& action);
 void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
 void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
 void add_export_command(CLI::App& app, Action& action, const ProblemRegistry& problems);

@@ -26,7 +26,7 @@ namespace {
 
 struct FieldArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, out, guess, method, sites = "problem";
+  std::string id, out, guess, method, sites = "problem", shard;
   std::vector<std::string> variants;
   int extremals = 0, nodes = 0, sweeps = 0, threads = 1;
   double margin = -1.0;
@@ -260,6 +260,19 @@ FieldOptions field_options(const FieldArgs& a, const Problem& problem) {
   if (a.sites == "time") o.sites = SiteSpacing::Time;
   if (a.sites == "arc-length") o.sites = SiteSpacing::ControlArcLength;
   if (a.nodes) o.collocation.nodes = {a.nodes};
+  if (!a.shard.empty()) {
+    const std::size_t slash = a.shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no '/'");
+      std::size_t used = 0;
+      o.shard = std::stoi(a.shard.substr(0, slash), &used);
+      if (used != slash) throw std::invalid_argument("not a number");
+      o.shards = std::stoi(a.shard.substr(slash + 1), &used);
+      if (used != a.shard.size() - slash - 1) throw std::invalid_argument("not a number");
+    } catch (const std::exception&) {
+      throw Error("field: --shard '" + a.shard + "' is not I/N", "e.g. --shard 0/4 ... 3/4");
+    }
+  }
   o.path = a.out;
   return o;
 }
@@ -350,6 +363,9 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "thread-safe).")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--shard", a->shard,
+                  "I/N: solve only slice I of N (the extremals whose index is I mod N), for a\n"
+                  "scheduler's job array; 'fieldguide merge' joins the N slice files.");
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   add_config_option(*cmd, a->config);
   cmd->callback([&action, &problems, a] {
@@ -365,6 +381,29 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
             << std::flush;
         mpi->abort_job();
       }
+    };
+  });
+}
+
+void add_merge_command(CLI::App& app, Action& action) {
+  struct MergeArgs {
+    std::vector<std::string> slices;
+    std::string out;
+  };
+  auto a = std::make_shared<MergeArgs>();
+  auto* cmd = app.add_subcommand(
+      "merge",
+      "Join the slices of a field solved as a job array ('fieldguide field ... --shard I/N')\n"
+      "into one field file, as a whole run writes it. Refuses, writing nothing, slices of\n"
+      "different fields, a slice given twice or missing, and missing extremals.");
+  cmd->add_option("slices", a->slices, "The N slice files, in any order.")->required();
+  cmd->add_option("--out", a->out, "The field file to write.")->required();
+  cmd->callback([&action, a] {
+    action = [a](std::ostream& out, std::ostream&) {
+      const ExtremalField f = merge_field_shards(a->slices, a->out);
+      out << "fieldguide merge: " << a->slices.size() << " slices, " << f.extremals.size()
+          << " extremals (" << f.failed() << " failed) -> " << a->out << "\n";
+      return 0;
     };
   });
 }

@@ -145,7 +145,13 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   if (const double margin = box_margin(p, o); margin > 0) h["margin"] = margin;
   if (site_spacing(p, o) == SiteSpacing::ControlArcLength) h["sites"] = "control-arc-length";
   if (!p.info().variant.empty()) h["variant"] = p.info().variant;
+  if (o.shards > 1) h["shard"] = {o.shard, o.shards};
   return h;
+}
+
+// Which extremals this run solves: all, or one slice of a job array.
+bool in_slice(const FieldOptions& o, int index) {
+  return index % o.shards == o.shard;
 }
 
 // Appends one line and flushes it to the disk before returning.
@@ -376,17 +382,27 @@ std::vector<Extremal> solve_from_nominal(const Problem& problem, const FieldOpti
 }  // namespace
 
 ExtremalField generate_field(const Problem& problem, const FieldOptions& options) {
+  if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
+    throw Error("field: slice " + std::to_string(options.shard) + " of " +
+                    std::to_string(options.shards) + " does not exist",
+                "give --shard I/N with 0 <= I < N");
   const std::vector<std::vector<double>> samples = field_samples(problem, options);
   const int n = static_cast<int>(samples.size());
   ExtremalField field;
   field.problem = problem.id();
   field.variant = problem.info().variant;
   field.extremals.resize(n);
+  int total = 0;  // what this run answers for: the field, or its slice
+  for (int i = 0; i < n; ++i) {
+    field.extremals[i].index = i;
+    total += in_slice(options, i);
+  }
   const FieldFile file(options.path, header(problem, options, n));
   std::vector<int> pending;
   {
     std::vector<std::optional<Extremal>> resumed = file.resume(n);
     for (int i = 0; i < n; ++i) {
+      if (!in_slice(options, i)) continue;
       if (!resumed[i]) {
         pending.push_back(i);
         continue;
@@ -405,7 +421,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
     file.append(e);
     field.extremals[e.index] = e;
     ++finished;
-    if (options.progress) options.progress(finished, n, field.extremals[e.index]);
+    if (options.progress) options.progress(finished, total, field.extremals[e.index]);
   };
   std::vector<Extremal> first =
       solve_from_nominal(problem, options, *solver, pending, samples, record);
@@ -420,6 +436,8 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
     solver->retry(first[i], field.extremals);
     record(first[i]);
   }
+  if (options.shards > 1)  // a slice holds its own extremals only
+    std::erase_if(field.extremals, [&](const Extremal& e) { return !in_slice(options, e.index); });
   if (!pending.empty()) file.rewrite(field.extremals);
   return field;
 }

@@ -115,6 +115,12 @@ struct FieldOptions {
   /// uses threads; collocation uses forked worker processes (IPOPT 3.11 with
   /// MUMPS is not thread-safe), each result returned through a pipe.
   int threads = 1;
+  /// Solve only one slice of the field, for a scheduler's job array: the
+  /// extremals whose design index i has i mod shards == shard (each from the
+  /// nominal, then the failed ones again from their slice's neighbours). The
+  /// file holds that slice (its header says which); merge_field_shards joins
+  /// the slices. 1: the whole field.
+  int shard = 0, shards = 1;
   /// Workers in other processes (MPI ranks) that solve the extremals, one at
   /// a time each, instead of `threads` here; not owned, and each must be
   /// running serve_field with these options. The field is the same.
@@ -143,6 +149,14 @@ std::vector<std::vector<double>> field_samples(const Problem& problem, const Fie
 /// box, the nominal cannot be solved, or the field file belongs to another
 /// problem or other settings.
 ExtremalField generate_field(const Problem& problem, const FieldOptions& options);
+
+/// Joins the slices of one field (FieldOptions::shard, shards), one file
+/// each, into `out` as generate_field writes a whole field: the header
+/// without the slice, every extremal in design order, each line as its
+/// slice holds it. Throws Error, writing nothing, when the slices were made
+/// with other settings, a slice is given twice or is missing, or an extremal
+/// is missing (an unfinished slice: rerun it, it resumes) or appears twice.
+ExtremalField merge_field_shards(const std::vector<std::string>& slices, const std::string& out);
 
 /// The worker's side of a field whose coordinator runs generate_field with
 /// FieldOptions::workers (remote_workers.hpp): the same samples and nominal
