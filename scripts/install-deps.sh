@@ -12,8 +12,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin procps
 )
+# procps: pgrep, for the MPI kill-and-resume test.
 # --with-browser: Chromium, for the test that renders the report as a user sees it.
 # --with-fuzz: clang and its libFuzzer runtime, for scripts/fuzz-smoke.sh.
 for option in "$@"; do
