@@ -134,3 +134,20 @@ TEST_P(Dace, PsiAtEveryTracedThetaAndTheTraceItself) {
 
 INSTANTIATE_TEST_SUITE_P(Configurations, Dace, ::testing::ValuesIn(kConfigs),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Kriging, AStopRequestEndsTheFitWithAnError) {
+  // A host's Ctrl-C: polled before each ψ evaluation of the θ search; asked
+  // to stop at the fourth, the fit ends there with an Error, no model.
+  Eigen::MatrixXd X(12, 1), Y(12, 1);
+  for (int i = 0; i < 12; ++i) {
+    X(i, 0) = i / 11.0;
+    Y(i, 0) = std::sin(6.0 * X(i, 0));
+  }
+  KrigingOptions o;
+  int polls = 0;
+  o.stop_requested = [&polls] { return ++polls >= 4; };
+  EXPECT_THROW(KrigingModel::fit(X, Y, o), Error);
+  EXPECT_EQ(polls, 4);
+  o.stop_requested = nullptr;
+  EXPECT_NO_THROW(KrigingModel::fit(X, Y, o));  // the same fit without the hook
+}

@@ -146,8 +146,10 @@ void bind_law(py::module_& m) {
       .def_static(
           "fit",
           [](const Problem& p, const ExtremalField& f, const std::optional<FeedbackLawOptions>& o) {
-            py::gil_scoped_release released;
-            return FeedbackLaw::fit(p, f, o.value_or(FeedbackLawOptions{}));
+            const Interruption stop("FeedbackLaw.fit");
+            FeedbackLawOptions options = o.value_or(FeedbackLawOptions{});
+            options.kriging.stop_requested = stop.nlp_hook();
+            return run_interruptibly(stop, [&] { return FeedbackLaw::fit(p, f, options); });
           },
           py::arg("problem"), py::arg("field"), py::arg("options") = py::none())
       .def(
@@ -207,8 +209,10 @@ void bind_law_selection(py::module_& m) {
   m.def(
       "select_law",
       [](const Problem& p, const ExtremalField& f, const std::optional<FeedbackLawOptions>& o) {
-        py::gil_scoped_release released;
-        return select_validated_law(p, f, o.value_or(FeedbackLawOptions{}));
+        const Interruption stop("select_law");
+        FeedbackLawOptions options = o.value_or(FeedbackLawOptions{});
+        options.kriging.stop_requested = stop.nlp_hook();
+        return run_interruptibly(stop, [&] { return select_validated_law(p, f, options); });
       },
       py::arg("problem"), py::arg("field"), py::arg("options") = py::none(),
       "Fits a law per candidate model and keeps the one that flies its validation starts best; "

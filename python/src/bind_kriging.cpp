@@ -13,6 +13,7 @@
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/surrogate/kriging.hpp"
 #include "fieldguide/surrogate/latin_hypercube.hpp"
+#include "interruption.hpp"
 
 namespace fieldguide::python {
 namespace {
@@ -106,12 +107,12 @@ py::object fit(py::object self, const py::object& X, const py::object& Y) {
   const Eigen::MatrixXd sites = as_matrix(X, "X", false), responses = as_matrix(Y, "Y", false);
   k.single_response = as_float_array(Y, "Y").ndim() == 1;
   KrigingFitSummary summary;
-  std::optional<KrigingModel> fitted;
-  {
-    py::gil_scoped_release released;
-    fitted = KrigingModel::fit(sites, responses, k.options, &summary);
-  }
-  k.adopt(std::move(*fitted));
+  const Interruption stop("KrigingModel.fit");
+  KrigingOptions options = k.options;
+  options.stop_requested = stop.nlp_hook();
+  KrigingModel fitted = run_interruptibly(
+      stop, [&] { return KrigingModel::fit(sites, responses, options, &summary); });
+  k.adopt(std::move(fitted));
   k.summary = std::move(summary);
   return self;
 }

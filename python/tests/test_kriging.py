@@ -136,3 +136,19 @@ def test_latin_hypercube_is_latin_and_scaled():
     assert fg.min_distance(better) >= fg.min_distance(X)
     with pytest.raises(ValueError):
         fg.latin_hypercube(0, 3)
+
+
+def test_ctrl_c_stops_a_kriging_fit(dace):
+    # The 1400-site fit takes about a second; Ctrl-C 0.2 s into it stops the
+    # θ search before its next ψ evaluation. Had the fit run to its end, the
+    # pending signal would raise a KeyboardInterrupt without this message.
+    import os
+    import signal
+    import threading
+
+    S, Y, _ = dace
+    timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt, match="KrigingModel.fit stopped by Ctrl-C"):
+        fg.KrigingModel(correlation="exponential").fit(S, Y)
+    timer.join()

@@ -369,6 +369,7 @@ FeedbackLawOptions candidate_options(const Problem& problem, const FeedbackLawOp
   FeedbackLawOptions oc = o;
   oc.from_problem = false;
   oc.kriging = cd.seed_theta ? seed_table_kriging(problem, base.nugget) : base;
+  oc.kriging.stop_requested = o.kriging.stop_requested;
   oc.kriging.correlation = cd.correlation;
   oc.kriging.regression = cd.regression;
   return oc;

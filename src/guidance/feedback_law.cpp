@@ -138,7 +138,8 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
       options.only_extremal ? options.only_extremal : [](int) { return true; };
   const Sites sites = gather(field, law.input_state_, law.response_ctrl_, use);
   if (sites.S.rows() == 0) throw Error("feedback law: the field has no successful extremal");
-  const KrigingOptions ko = options.from_problem ? law_kriging_defaults(problem) : options.kriging;
+  KrigingOptions ko = options.from_problem ? law_kriging_defaults(problem) : options.kriging;
+  ko.stop_requested = options.kriging.stop_requested;  // kept whatever settings are chosen
   KrigingModel m = KrigingModel::fit(sites.S, sites.Y, ko, summary);
   m.input_names = inputs;
   m.response_names = responses;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -53,6 +54,10 @@ struct KrigingOptions {
   double merge_tolerance = 1e-12;  ///< in normalized coordinates
   /// Threads for building and factoring R (the fit is bit-identical for any count).
   int threads = 1;
+  /// Polled before each ψ evaluation of the θ search; returning true ends
+  /// the fit with an Error ("stopped by the caller"). How an interactive
+  /// host honours Ctrl-C (the Python module); empty: never.
+  std::function<bool()> stop_requested;
   void validate(int dims) const;  ///< throws Error naming the bad option
 };
 
