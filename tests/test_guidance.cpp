@@ -481,3 +481,16 @@ TEST(OpenLoopReference, StatusSaysHowFarTheOptimumCanBeTrusted) {
   EXPECT_FALSE(bad.ok());
   EXPECT_EQ(bad.describe().rfind("failed (gpm ", 0), 0u) << bad.describe();
 }
+
+TEST(LawSelection, AStopRequestEndsTheSelectionInsteadOfFailingACandidate) {
+  // A host's stop (Ctrl-C) during the second or a later candidate's fit: the
+  // selection ends with KrigingFitStopped rather than scoring that candidate
+  // ∞ and returning a choice among the ones it did fit.
+  const Problem p = seed::make_orbit_insertion();
+  const ExtremalField f = generate_field(p, {});
+  FeedbackLawOptions o;
+  int polls = 0;
+  o.kriging.stop_requested = [&polls] { return ++polls > 80; };  // one fit takes about 50
+  EXPECT_THROW(select_validated_law(p, f, o), KrigingFitStopped);
+  EXPECT_GT(polls, 80);
+}

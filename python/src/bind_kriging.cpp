@@ -104,8 +104,8 @@ PyKriging make_kriging(int regression, const py::object& correlation, const py::
 
 py::object fit(py::object self, const py::object& X, const py::object& Y) {
   PyKriging& k = self.cast<PyKriging&>();
-  const Eigen::MatrixXd sites = as_matrix(X, "X", false), responses = as_matrix(Y, "Y", false);
-  k.single_response = as_float_array(Y, "Y").ndim() == 1;
+  const auto y = as_float_array(Y, "Y");
+  const Eigen::MatrixXd sites = as_matrix(X, "X", false), responses = as_matrix(y, "Y", false);
   KrigingFitSummary summary;
   const Interruption stop("KrigingModel.fit");
   KrigingOptions options = k.options;
@@ -114,6 +114,7 @@ py::object fit(py::object self, const py::object& X, const py::object& Y) {
       stop, [&] { return KrigingModel::fit(sites, responses, options, &summary); });
   k.adopt(std::move(fitted));
   k.summary = std::move(summary);
+  k.single_response = y.ndim() == 1;
   return self;
 }
 
@@ -127,7 +128,7 @@ py::object predict(const PyKriging& k, const py::object& X, bool return_mse, boo
     throw py::value_error("X must have " + std::to_string(n) + " features per point (shape (" +
                           std::to_string(n) + ",) or (m, " + std::to_string(n) + "))");
   const py::ssize_t m = one ? 1 : a.shape(0);
-  const bool flat = one || k.single_response;
+  const bool flat_batch = !one && k.single_response;  // (m,) rather than (m, 1)
   py::array_t<double> y =
       one ? py::array_t<double>(nu) : py::array_t<double>({m, static_cast<py::ssize_t>(nu)});
   const double* x = a.data();
@@ -142,8 +143,7 @@ py::object predict(const PyKriging& k, const py::object& X, bool return_mse, boo
       model.predict({x + i * n, static_cast<std::size_t>(n)},
                     {out + i * nu, static_cast<std::size_t>(nu)}, ws);
   }
-  py::object result =
-      (!one && k.single_response) ? py::object(y.attr("reshape")(m)) : py::object(y);
+  py::object result = flat_batch ? py::object(y.attr("reshape")(m)) : py::object(y);
   if (!return_mse && !return_gradient) return result;
   py::list parts;
   parts.append(result);
@@ -154,7 +154,7 @@ py::object predict(const PyKriging& k, const py::object& X, bool return_mse, boo
       const std::vector<double> e = model.mse({x + i * n, static_cast<std::size_t>(n)});
       std::copy(e.begin(), e.end(), pm + i * nu);
     }
-    parts.append(flat && !one ? py::object(mse.attr("reshape")(m)) : py::object(mse));
+    parts.append(flat_batch ? py::object(mse.attr("reshape")(m)) : py::object(mse));
   }
   if (return_gradient) {
     py::array_t<double> g =

@@ -47,12 +47,13 @@ def test_the_trajectory_is_numpy_without_copies(brachistochrone):
     assert np.isfinite(x).all()
 
 
-def test_a_coarse_fixed_mesh_says_it_is_fixed(brachistochrone):
-    p, _ = brachistochrone
-    s = fg.solve_collocation(p, options=fg.CollocationOptions(nodes=[4]))
+def test_a_coarse_fixed_mesh_says_it_is_fixed():
+    # The hypersensitive boundary layers on 20 nodes: the NLP converges, the
+    # re-flight does not agree, and the answer must not read as accurate.
+    s = fg.solve_collocation(fg.problem("hypersensitive"), options=fg.CollocationOptions(nodes=[20]))
     assert s.mesh_status == fg.MeshStatus.FIXED
-    if not s.verified:
-        assert not s.accurate and "warning" in s.brief_report()
+    assert s.ok and not s.verified
+    assert not s.accurate and "warning" in s.brief_report()
 
 
 def test_the_same_solve_as_the_command_line_bit_for_bit(brachistochrone, run_cli):

@@ -19,17 +19,16 @@ def test_the_swarm_is_reproducible_and_matches_the_command_line(run_cli):
 
 
 def test_the_swarm_never_calls_a_broken_state_constraint_converged():
-    # Bryson–Denham with x <= 1/9: the swarm's answer may break the bound,
-    # but then it must say so.
+    # Bryson–Denham with x <= 1/9: 10 particles for 5 iterations (seed 1)
+    # break the bound, and the answer must say so.
     p = fg.problem("bryson-denham")
     o = fg.swarm_defaults(p)
     o.swarm.swarm_size, o.swarm.iterations = 10, 5
     s = fg.solve_swarm(p, o)
-    if s.status == fg.SwarmStatus.CONVERGED:
-        assert s.worst_violation <= o.feasibility_tolerance
-    else:
-        assert s.violation and s.worst_violation > o.feasibility_tolerance
-        assert "warning" in s.brief_report()
+    assert s.status == fg.SwarmStatus.INFEASIBLE and not s.converged
+    assert s.violation and s.worst_violation > o.feasibility_tolerance
+    assert "x - 1/9" in s.violation
+    assert "warning" in s.brief_report()
 
 
 def test_guess_free_finds_the_brachistochrone_from_bounds_alone():

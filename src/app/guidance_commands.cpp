@@ -403,7 +403,7 @@ void add_merge_command(CLI::App& app, Action& action) {
       const ExtremalField f = merge_field_shards(a->slices, a->out);
       out << "fieldguide merge: " << a->slices.size() << " slices, " << f.extremals.size()
           << " extremals (" << f.failed() << " failed) -> " << a->out << "\n";
-      return 0;
+      return f.failed() ? 1 : 0;  // as field: a failed extremal is not a finished field
     };
   });
 }

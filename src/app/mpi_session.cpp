@@ -2,8 +2,8 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "fieldguide/core/error.hpp"
 
@@ -124,7 +124,7 @@ class MpiTasks final : public TaskSource {
 
 bool launched_with_several_ranks() {
   return env_int("OMPI_COMM_WORLD_SIZE") > 1 || env_int("PMI_SIZE") > 1 ||
-         env_int("SLURM_NTASKS") > 1 && std::getenv("PMI_RANK") != nullptr;
+         (env_int("SLURM_NTASKS") > 1 && std::getenv("PMI_RANK") != nullptr);
 }
 
 std::unique_ptr<MpiSession> MpiSession::start_if_launched() {

@@ -397,6 +397,8 @@ double candidate_score(const Problem& problem, const ExtremalField& field,
       score += (psi + std::abs(r.flight.objective - x.objective) / (1 + std::abs(x.objective))) /
                checks.size();
     }
+  } catch (const KrigingFitStopped&) {
+    throw;  // the caller asked to stop: not a candidate that failed
   } catch (const Error&) {
     return kInf;
   }

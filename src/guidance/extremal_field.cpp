@@ -149,6 +149,14 @@ nlohmann::json header(const Problem& p, const FieldOptions& o, int n) {
   return h;
 }
 
+// Extremal i of the design, ready to solve: its index, sample and x0.
+void prepare(Extremal& e, const Problem& problem, const std::vector<std::vector<double>>& samples,
+             int i) {
+  e.index = i;
+  e.sample = samples[i];
+  e.initial_state = problem.initial_state_from(samples[i]);
+}
+
 // Which extremals this run solves: all, or one slice of a job array.
 bool in_slice(const FieldOptions& o, int index) {
   return index % o.shards == o.shard;
@@ -342,9 +350,7 @@ std::vector<Extremal> solve_from_nominal(const Problem& problem, const FieldOpti
                                                                       : Executor::Processes;
   auto work = [&](int i) {
     Extremal& e = first[i];
-    e.index = i;
-    e.sample = samples[i];
-    e.initial_state = problem.initial_state_from(samples[i]);
+    prepare(e, problem, samples, i);
     solver.from_nominal(e);
     return executor == Executor::Processes ? to_json(e).dump() : std::string();
   };
@@ -369,7 +375,7 @@ std::vector<Extremal> solve_from_nominal(const Problem& problem, const FieldOpti
     else
       detail::run_tasks(pending, options.threads, executor, work, done);
   } catch (const Error& e) {
-    if (executor != Executor::Processes) throw;
+    if (options.workers || executor != Executor::Processes) throw;
     throw Error(std::string("field: ") + e.what() + " while solving its extremals",
                 "run the field on one thread (FieldOptions::threads = 1; --threads 1) to see "
                 "the failure");
@@ -454,9 +460,7 @@ void serve_field(const Problem& problem, const FieldOptions& options, TaskSource
       throw Error("field worker: task " + std::to_string(*task) + " is not an extremal of a " +
                   std::to_string(n) + "-extremal field");
     Extremal e;
-    e.index = *task;
-    e.sample = samples[*task];
-    e.initial_state = problem.initial_state_from(samples[*task]);
+    prepare(e, problem, samples, *task);
     solver->from_nominal(e);
     const nlohmann::json payload = {{"extremal", to_json(e)}, {"carried", solver->carried(*task)}};
     source.reply(*task, payload.dump());

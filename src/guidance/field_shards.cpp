@@ -1,8 +1,6 @@
 // Joining the slices of a field solved as a job array (FieldOptions::shard).
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/io.hpp"
@@ -92,8 +90,9 @@ ExtremalField merge_field_shards(const std::vector<std::string>& paths, const st
                 "rerun the slice that holds them with the same command: it resumes");
   std::string text = slices.front().header.dump() + "\n";
   for (const std::string* line : line_of) text += *line + "\n";
+  ExtremalField merged = parse_field(text, out);  // validated before anything is written
   write_file_atomic(out, text);
-  return parse_field(text, out);
+  return merged;
 }
 
 }  // namespace fieldguide

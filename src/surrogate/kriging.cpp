@@ -533,8 +533,7 @@ std::pair<std::vector<double>, double> search_theta(const Eigen::MatrixXd& S,
   const std::vector<double> lo = expand(opt.lower, q, "lower"), up = expand(opt.upper, q, "upper");
   std::function<std::pair<double, double>(const std::vector<double>&)> psi =
       [&](const std::vector<double>& t) {
-        if (opt.stop_requested && opt.stop_requested())
-          throw Error("kriging fit stopped by the caller", "");
+        if (opt.stop_requested && opt.stop_requested()) throw KrigingFitStopped();
         const FitAt f = fit_at(S, Y, F, opt.correlation, t, opt.nugget, false, opt.threads);
         return std::make_pair(f.psi, f.condition);
       };

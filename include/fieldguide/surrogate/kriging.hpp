@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "fieldguide/core/error.hpp"
+
 namespace fieldguide {
 
 /// The product correlation models of DACE (correxp, correxpg, corrgauss,
@@ -39,6 +41,14 @@ enum class DuplicatePolicy {
 /// further starting points spread log-uniformly over [lower, upper].
 enum class ThetaSearch { Fixed, BoxMin, MultiStart };
 
+/// A fit ended by KrigingOptions::stop_requested: no model exists. An Error
+/// of its own so that callers that treat a failed fit as a result (law
+/// selection scores such a candidate as ∞) pass a stop on instead.
+class KrigingFitStopped : public Error {
+ public:
+  KrigingFitStopped() : Error("kriging fit stopped by the caller") {}
+};
+
 /// How a model is fitted; the defaults are DACE's.
 struct KrigingOptions {
   int regression = 1;  ///< polynomial degree 0, 1, 2 (DACE regpoly0/1/2)
@@ -55,7 +65,7 @@ struct KrigingOptions {
   /// Threads for building and factoring R (the fit is bit-identical for any count).
   int threads = 1;
   /// Polled before each ψ evaluation of the θ search; returning true ends
-  /// the fit with an Error ("stopped by the caller"). How an interactive
+  /// the fit with KrigingFitStopped. How an interactive
   /// host honours Ctrl-C (the Python module); empty: never.
   std::function<bool()> stop_requested;
   void validate(int dims) const;  ///< throws Error naming the bad option
