@@ -36,13 +36,19 @@ add_test(NAME Package.TutorialBuildsAgainstTheInstalledPackage
           ${CMAKE_CURRENT_BINARY_DIR}/package ${fieldguide_package_python})
 set_tests_properties(Package.TutorialBuildsAgainstTheInstalledPackage PROPERTIES LABELS package TIMEOUT 600)
 
-# Fields on MPI ranks (loopback, more ranks than cores): equal to the serial
-# field, and resumed after a rank is killed (docs/distributed.md).
+# Fields and Monte Carlo on MPI ranks (loopback, more ranks than cores): equal
+# to the serial run, and a field resumed after a rank is killed
+# (docs/distributed.md).
 if(FIELDGUIDE_HAVE_MPI)
   add_test(NAME Mpi.FieldOnThreeRanksEqualsSerialAndResumesAfterAKill
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_field.sh $<TARGET_FILE:fieldguide_cli>
             ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_field)
   set_tests_properties(Mpi.FieldOnThreeRanksEqualsSerialAndResumesAfterAKill PROPERTIES
+    LABELS mpi TIMEOUT 600)
+  add_test(NAME Mpi.GuideOnThreeRanksFliesTheSerialTrials
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_guide.sh $<TARGET_FILE:fieldguide_cli>
+            ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_guide)
+  set_tests_properties(Mpi.GuideOnThreeRanksFliesTheSerialTrials PROPERTIES
     LABELS mpi TIMEOUT 600)
 endif()
 

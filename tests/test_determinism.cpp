@@ -5,22 +5,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <condition_variable>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "fieldguide/app/cli.hpp"
 #include "fieldguide/app/problem_registry.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
 #include "fieldguide/guidance/remote_workers.hpp"
+#include "loopback_workers.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
+using fieldguide::testing::LoopbackWorkers;
 using fieldguide::testing::TempDir;
 
 namespace {
@@ -142,79 +141,6 @@ TEST(Determinism, CollocationFieldIsIdenticalForOneAndTwoWorkerProcesses) {
   EXPECT_EQ(one, slurp(d / "f3.jsonl"));
 }
 
-namespace {
-
-// Workers on threads of this process behind the RemoteWorkers interface, as
-// MPI ranks are behind it: each runs serve_field with its own TaskSource.
-// One serves at a time, and only once the coordinator has solved its own
-// nominal (each nominal solve runs collocation, and IPOPT with Debian's
-// MUMPS is not thread-safe), so the first takes most extremals and the
-// others theirs only once it is released: the scheduling is dynamic.
-class LoopbackWorkers final : public fieldguide::RemoteWorkers {
- public:
-  LoopbackWorkers(const fieldguide::Problem& problem, const fieldguide::FieldOptions& options,
-                  int count)
-      : inbox_(count) {
-    for (int w = 0; w < count; ++w)
-      threads_.emplace_back([this, w, &problem, &options] {
-        {
-          std::unique_lock<std::mutex> lock(mutex_);
-          ready_.wait(lock, [this] { return started_; });
-        }
-        const std::lock_guard<std::mutex> one_at_a_time(serving_);
-        Source source(*this, w);
-        fieldguide::serve_field(problem, options, source);
-      });
-  }
-  ~LoopbackWorkers() override {
-    for (std::thread& t : threads_) t.join();
-  }
-  int size() const override { return static_cast<int>(inbox_.size()); }
-  void assign(int worker, int task) override { post(worker, task); }
-  void release(int worker) override { post(worker, -1); }
-  Result receive() override {
-    std::unique_lock<std::mutex> lock(mutex_);
-    ready_.wait(lock, [this] { return !results_.empty(); });
-    Result r = std::move(results_.back());
-    results_.pop_back();
-    return r;
-  }
-
- private:
-  struct Source final : fieldguide::TaskSource {
-    Source(LoopbackWorkers& owner, int worker) : owner_(owner), worker_(worker) {}
-    std::optional<int> next() override {
-      std::unique_lock<std::mutex> lock(owner_.mutex_);
-      owner_.ready_.wait(lock, [this] { return !owner_.inbox_[worker_].empty(); });
-      const int task = owner_.inbox_[worker_].front();
-      owner_.inbox_[worker_].erase(owner_.inbox_[worker_].begin());
-      if (task < 0) return std::nullopt;
-      return task;
-    }
-    void reply(int task, const std::string& payload) override {
-      const std::lock_guard<std::mutex> lock(owner_.mutex_);
-      owner_.results_.push_back({worker_, task, payload});
-      owner_.ready_.notify_all();
-    }
-    LoopbackWorkers& owner_;
-    int worker_;
-  };
-  void post(int worker, int task) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    started_ = true;  // the coordinator's nominal is solved
-    inbox_[worker].push_back(task);
-    ready_.notify_all();
-  }
-  std::mutex mutex_, serving_;
-  std::condition_variable ready_;
-  bool started_ = false;
-  std::vector<std::vector<int>> inbox_;
-  std::vector<Result> results_;
-  std::vector<std::thread> threads_;
-};
-
-}  // namespace
-
 TEST(Determinism, ShootingFieldOnRemoteWorkersIsTheSerialField) {
   // The protocol MPI ranks run, with workers on threads here: each solves
   // the nominal itself, takes one extremal at a time and sends it back with
@@ -230,7 +156,9 @@ TEST(Determinism, ShootingFieldOnRemoteWorkersIsTheSerialField) {
     remote.path = (d / ("remote" + std::to_string(workers) + ".jsonl")).string();
     fieldguide::FieldOptions worker_options = serial;
     {
-      LoopbackWorkers pool(problem, worker_options, workers);
+      LoopbackWorkers pool(workers, [&](fieldguide::TaskSource& source) {
+        fieldguide::serve_field(problem, worker_options, source);
+      });
       remote.workers = &pool;
       fieldguide::generate_field(problem, remote);
     }

@@ -3,6 +3,8 @@
 // optima and the seed's Tables 5.1–5.2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,8 @@
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
+#include "fieldguide/guidance/remote_workers.hpp"
+#include "loopback_workers.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
 #include "temp_dir.hpp"
@@ -418,6 +422,164 @@ TEST(LawEvaluation, TheSeedsLawReachesEveryRandomStartAndCountsEveryTrial) {
   // A start of the wrong size is refused before anything flies.
   eo.starts = {{0.1, 0.0}};
   EXPECT_THROW(evaluate_law(p.problem, p.law, reference, eo), Error);
+}
+
+namespace {
+// Exactly equal, NaN equal to NaN (a cost gap without an optimum).
+bool same(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+void expect_same_trajectory(const Trajectory& a, const Trajectory& b, const char* what, int i) {
+  ASSERT_EQ(a.size(), b.size()) << what << " of trial " << i;
+  EXPECT_EQ(a.times(), b.times()) << what << " of trial " << i;
+  EXPECT_EQ(a.state_names(), b.state_names()) << what << " of trial " << i;
+  EXPECT_EQ(a.has_costates(), b.has_costates()) << what << " of trial " << i;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const auto xa = a.state(k), xb = b.state(k), ua = a.control(k), ub = b.control(k);
+    ASSERT_TRUE(std::equal(xa.begin(), xa.end(), xb.begin()) && a.phase(k) == b.phase(k) &&
+                std::equal(ua.begin(), ua.end(), ub.begin()))
+        << what << " of trial " << i << ", sample " << k;
+  }
+}
+
+void expect_same_trial(const LawTrial& a, const LawTrial& b, int i) {
+  EXPECT_EQ(a.initial_state, b.initial_state) << i;
+  EXPECT_EQ(a.error, b.error) << i;
+  EXPECT_EQ(a.flight.status, b.flight.status) << i;
+  EXPECT_EQ(a.flight.end, b.flight.end) << i;
+  EXPECT_EQ(a.flight.miss, b.flight.miss) << i;
+  EXPECT_EQ(a.flight.flight.terminal, b.flight.flight.terminal) << i;
+  EXPECT_EQ(a.flight.flight.objective, b.flight.flight.objective) << i;
+  EXPECT_EQ(a.flight.flight.stats.steps, b.flight.flight.stats.steps) << i;
+  EXPECT_EQ(a.open_loop.status, b.open_loop.status) << i;
+  EXPECT_EQ(a.open_loop.detail, b.open_loop.detail) << i;
+  EXPECT_EQ(a.open_loop.objective, b.open_loop.objective) << i;
+  EXPECT_TRUE(same(a.cost_gap, b.cost_gap)) << i << ": " << a.cost_gap << " vs " << b.cost_gap;
+  EXPECT_TRUE(same(a.peak_path, b.peak_path)) << i;
+  expect_same_trajectory(a.flight.flight.trajectory, b.flight.flight.trajectory, "flight", i);
+  expect_same_trajectory(a.open_loop.trajectory, b.open_loop.trajectory, "optimum", i);
+}
+}  // namespace
+
+TEST(LawEvaluation, TrialsFlownByRemoteWorkersAreTheTrialsFlownHere) {
+  // The protocol MPI ranks run (guide under mpirun), with workers on
+  // threads: each trial comes back as one line and is the trial flown here,
+  // trajectories included, handed to on_trial in order; so are the
+  // statistics. One start lies far outside the box, so that not every trial
+  // is a clean hit.
+  const Pipeline& p = pipeline();
+  OpenLoopReference reference(p.problem, {});
+  reference.use_field(p.field);
+  LawEvaluationOptions eo;
+  eo.starts = random_starts(p.problem, 4, 7);
+  std::vector<double> far = eo.starts[0];
+  for (double& v : far) v *= 1.5;
+  eo.starts.push_back(far);
+  eo.flight.disturbances = {{0.5, std::vector<double>(far.size(), 0.01)}};
+  std::vector<LawTrial> here;
+  eo.on_trial = [&](int i, const LawTrial& t) {
+    EXPECT_EQ(i, static_cast<int>(here.size()));
+    here.push_back(t);
+  };
+  const LawEvaluation serial = evaluate_law(p.problem, p.law, reference, eo);
+  ASSERT_EQ(here.size(), eo.starts.size());
+  std::printf("  here: %s\n", serial.brief_report().c_str());
+  for (int workers : {1, 3}) {
+    std::vector<LawTrial> there;
+    LawEvaluationOptions remote = eo;
+    remote.on_trial = [&](int i, const LawTrial& t) {
+      EXPECT_EQ(i, static_cast<int>(there.size()));
+      there.push_back(t);
+    };
+    LawEvaluation ev;
+    {
+      fieldguide::testing::LoopbackWorkers pool(workers, [&](TaskSource& source) {
+        serve_law_evaluation(p.problem, p.law, reference, eo, source);
+      });
+      remote.workers = &pool;
+      ev = evaluate_law(p.problem, p.law, reference, remote);
+    }
+    ASSERT_EQ(there.size(), here.size()) << workers << " workers";
+    for (std::size_t i = 0; i < here.size(); ++i)
+      expect_same_trial(here[i], there[i], static_cast<int>(i));
+    EXPECT_EQ(ev.status, serial.status);
+    EXPECT_EQ(ev.reached, serial.reached);
+    EXPECT_EQ(ev.not_completed, serial.not_completed);
+    EXPECT_EQ(ev.without_optimum, serial.without_optimum);
+    EXPECT_EQ(ev.worst_miss, serial.worst_miss);
+    EXPECT_EQ(ev.worst_cost_gap, serial.worst_cost_gap);
+    EXPECT_EQ(ev.median_cost_gap, serial.median_cost_gap);
+    EXPECT_EQ(ev.brief_report(), serial.brief_report()) << workers << " workers";
+  }
+}
+
+namespace {
+// One worker in the calling thread whose answers are damaged on the way.
+class DamagingWorker final : public RemoteWorkers {
+ public:
+  DamagingWorker(std::function<std::string(int)> fly, std::function<void(std::string&)> damage)
+      : fly_(std::move(fly)), damage_(std::move(damage)) {}
+  int size() const override { return 1; }
+  void assign(int, int task) override { task_ = task; }
+  void release(int) override {}
+  Result receive() override {
+    std::string payload = fly_(task_);
+    damage_(payload);
+    return {0, task_, payload};
+  }
+
+ private:
+  std::function<std::string(int)> fly_;
+  std::function<void(std::string&)> damage_;
+  int task_ = 0;
+};
+
+// Flies one trial as a worker would and returns its line.
+struct OneTrialSource final : TaskSource {
+  explicit OneTrialSource(int task) : task(task) {}
+  std::optional<int> next() override {
+    if (given) return std::nullopt;
+    given = true;
+    return task;
+  }
+  void reply(int, const std::string& p) override { payload = p; }
+  int task;
+  bool given = false;
+  std::string payload;
+};
+}  // namespace
+
+TEST(LawEvaluation, ADamagedAnswerFromAWorkerIsAnErrorNotATrial) {
+  const Pipeline& p = pipeline();
+  const OpenLoopReference reference(p.problem, {});
+  LawEvaluationOptions eo;
+  eo.starts = random_starts(p.problem, 1, 2);
+  auto fly = [&](int task) {
+    OneTrialSource source(task);
+    serve_law_evaluation(p.problem, p.law, reference, eo, source);
+    return source.payload;
+  };
+  const std::vector<std::pair<const char*, std::function<void(std::string&)>>> damages = {
+      {"cut in its JSON", [](std::string& s) { s.resize(s.find('\t') / 2); }},
+      {"cut in a column", [](std::string& s) { s.resize(s.size() - 5); }},
+      {"a column lost", [](std::string& s) { s.resize(s.rfind('\t')); }},
+      {"not base64", [](std::string& s) { s[s.find('\t') + 3] = '*'; }},
+      {"empty", [](std::string& s) { s.clear(); }}};
+  for (const auto& [what, damage] : damages) {
+    DamagingWorker worker(fly, damage);
+    LawEvaluationOptions remote = eo;
+    remote.workers = &worker;
+    EXPECT_THROW(evaluate_law(p.problem, p.law, reference, remote), Error) << what;
+  }
+  // Undamaged, the same worker's answer is a trial.
+  DamagingWorker honest(fly, [](std::string&) {});
+  LawEvaluationOptions remote = eo;
+  remote.workers = &honest;
+  EXPECT_EQ(evaluate_law(p.problem, p.law, reference, remote).trials, 1);
+  // A worker asked for a trial the evaluation does not have refuses it.
+  OneTrialSource out_of_range(1);
+  EXPECT_THROW(serve_law_evaluation(p.problem, p.law, reference, eo, out_of_range), Error);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -277,6 +278,122 @@ FieldOptions field_options(const FieldArgs& a, const Problem& problem) {
   return o;
 }
 
+// Runs a command alone, or under mpirun as one rank of the job (rank 0 runs
+// the command, the others serve it). An error on any rank ends the whole job,
+// since the others may wait for messages that never come.
+int run_on_ranks(const char* command, std::ostream& err,
+                 const std::function<int(MpiSession*)>& body) {
+  const std::unique_ptr<MpiSession> mpi = MpiSession::start_if_launched();
+  try {
+    return body(mpi.get());
+  } catch (const std::exception& e) {
+    if (!mpi) throw;
+    // One write, so that the ranks' messages do not interleave.
+    err << ("fieldguide " + std::string(command) + ": rank " + std::to_string(mpi->rank()) +
+            " of " + std::to_string(mpi->size()) + ": " + e.what() + "\n")
+        << std::flush;
+    mpi->abort_job();
+  }
+}
+
+// What every rank of a guide run builds alike from the command line: the
+// problem, the law, the yardstick and the trials.
+struct GuideSetup {
+  Problem problem;
+  FeedbackLaw law;
+  OpenLoopReference reference;
+  LawEvaluationOptions evaluation;
+};
+
+GuideSetup guide_setup(const GuideArgs& a, const ProblemRegistry& problems) {
+  const std::string law_text = read_text_file(a.model);
+  const auto [law_id, law_variant] = law_problem(a.model, law_text);
+  if (law_id != a.id)
+    throw Error(a.model + ": the law is for '" + law_id + "', not '" + a.id + "'");
+  // The law records the variant its field was built with.
+  const Problem problem = problems.make(a.id, variants_from_text(law_variant));
+  LawEvaluationOptions eo;
+  eo.flight.hold_period = a.hold;
+  if (a.end != "problem") eo.flight.end = flight_end_from_string(a.end);
+  for (const auto& d : a.disturb)
+    eo.flight.disturbances.push_back(parse_disturbance(d, problem.sizes().states));
+  eo.starts = guide_starts(a, problem);
+  CollocationOptions ol;
+  if (a.nodes) ol.nodes = {a.nodes};
+  GuideSetup s{problem, FeedbackLaw::from_json(problem, law_text, a.model),
+               OpenLoopReference(problem, ol), eo};
+  if (!a.field.empty()) {
+    const ExtremalField f = read_field(a.field);
+    if (f.problem != problem.id())
+      throw Error(a.field + ": the field is of '" + f.problem + "', not '" + problem.id() + "'");
+    s.reference.use_field(f);
+  }
+  return s;
+}
+
+// The guide command's lines on the terminal.
+void print_guide_report(const GuideSetup& s, const LawEvaluation& ev, const nlohmann::json& trials,
+                        const std::string& target, const MpiSession* mpi, std::ostream& out) {
+  out << "fieldguide guide " << s.problem.id() << ": " << ev.trials << " flight(s), " << ev.reached
+      << " with max " << target << "; worst |Psi| " << std::setprecision(3) << ev.worst_miss
+      << ", worst |J_fb - J_ol| " << ev.worst_cost_gap;
+  if (mpi) out << " on " << mpi->size() << " ranks";
+  out << "\n";
+  if (ev.not_completed > 0)
+    out << "  " << ev.not_completed << " flight(s) did not complete (see --json rows)\n";
+  if (ev.without_optimum > 0)
+    out << "  " << ev.without_optimum
+        << " flight(s) without a converged open-loop optimum: their cost gap is not counted\n";
+  if (ev.trials == 1 && trials[0].contains("terminal_residual")) {
+    out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
+        << std::setprecision(8) << trials[0]["final_time_feedback"].get<double>() << ", open loop "
+        << trials[0]["final_time_open_loop"].get<double>() << "\n";
+    if (trials[0].contains("open_loop_continued_residual"))
+      out << "  open-loop program continued after the disturbance: Psi "
+          << trials[0]["open_loop_continued_residual"].dump() << "\n";
+  }
+}
+
+// `fieldguide guide`: alone, or as one rank of an MPI job (rank 0 writes the
+// output; the others fly the trials it hands them and write nothing).
+int run_guide(const GuideArgs& a, const ProblemRegistry& problems, MpiSession* mpi,
+              std::ostream& out, std::ostream& err) {
+  GuideSetup s = guide_setup(a, problems);
+  if (mpi && !mpi->coordinator()) {
+    serve_law_evaluation(s.problem, s.law, s.reference, s.evaluation, mpi->tasks());
+    return 0;
+  }
+  if (mpi) s.evaluation.workers = &mpi->workers();
+  const ClosedLoopOptions& co = s.evaluation.flight;
+  const int n = static_cast<int>(s.evaluation.starts.size());
+  // What "within" means, in the words of the flights' own tolerance.
+  const std::string target =
+      std::string(s.problem.sizes().terminal_inequality > 0 ? "|Psi| and max g" : "|Psi|") +
+      " <= " + exponent_text(co.target_tolerance);
+  nlohmann::json trials = nlohmann::json::array();
+  Progress bar(err, progress_mode(err, a.quiet || n < 2), "trial", n);
+  int within = 0;
+  s.evaluation.on_trial = [&](int i, const LawTrial& t) {
+    trials.push_back(trial_row(s.problem, co, t));
+    if (i == 0 && !a.csv.empty() && !t.error)
+      write_file_atomic(a.csv, trajectory_to_csv(t.flight.flight.trajectory));
+    within += t.flight.reached();
+    if (n > 1) bar.update(i + 1, std::to_string(within) + " within " + target);
+  };
+  const LawEvaluation ev = evaluate_law(s.problem, s.law, s.reference, s.evaluation);
+  if (n > 1) bar.finish(std::to_string(ev.reached) + " within " + target);
+  print_guide_report(s, ev, trials, target, mpi, out);
+  if (!a.json.empty()) {
+    const KrigingModel& m = s.law.model();
+    write_json(a.json,
+               {{"problem", s.problem.id()},
+                {"model", model_info(m, predict_seconds(m, std::vector<double>(m.dims(), 0.0)))},
+                {"trials", trials},
+                {"summary", guide_summary(ev)}});
+  }
+  return ev.all_reached() ? 0 : 1;
+}
+
 // `fieldguide field`: alone, or as one rank of an MPI job (rank 0 writes the
 // file; the others solve the extremals it hands them and write nothing).
 int run_field(const FieldArgs& a, const ProblemRegistry& problems, MpiSession* mpi,
@@ -370,17 +487,8 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
   add_config_option(*cmd, a->config);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
-      // Under mpirun: rank 0 runs the field, the other ranks solve its extremals.
-      const std::unique_ptr<MpiSession> mpi = MpiSession::start_if_launched();
-      try {
-        return run_field(*a, problems, mpi.get(), out, err);
-      } catch (const std::exception& e) {
-        if (!mpi) throw;
-        err << "fieldguide field: rank " << mpi->rank() << " of " << mpi->size() << ": " << e.what()
-            << "\n"
-            << std::flush;
-        mpi->abort_job();
-      }
+      return run_on_ranks("field", err,
+                          [&](MpiSession* mpi) { return run_field(*a, problems, mpi, out, err); });
     };
   });
 }
@@ -511,75 +619,8 @@ void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& pro
   add_config_option(*cmd, a->config);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
-      const std::string law_text = read_text_file(a->model);
-      const auto [law_id, law_variant] = law_problem(a->model, law_text);
-      if (law_id != a->id)
-        throw Error(a->model + ": the law is for '" + law_id + "', not '" + a->id + "'");
-      // The law records the variant its field was built with.
-      const Problem problem = problems.make(a->id, variants_from_text(law_variant));
-      const FeedbackLaw law = FeedbackLaw::from_json(problem, law_text, a->model);
-      ClosedLoopOptions co;
-      co.hold_period = a->hold;
-      if (a->end != "problem") co.end = flight_end_from_string(a->end);
-      for (const auto& d : a->disturb)
-        co.disturbances.push_back(parse_disturbance(d, problem.sizes().states));
-      const std::vector<std::vector<double>> starts = guide_starts(*a, problem);
-      CollocationOptions ol;
-      if (a->nodes) ol.nodes = {a->nodes};
-      OpenLoopReference reference(problem, ol);
-      if (!a->field.empty()) {
-        const ExtremalField f = read_field(a->field);
-        if (f.problem != problem.id())
-          throw Error(a->field + ": the field is of '" + f.problem + "', not '" + problem.id() +
-                      "'");
-        reference.use_field(f);
-      }
-      // What "within" means, in the words of the flights' own tolerance.
-      const std::string target =
-          std::string(problem.sizes().terminal_inequality > 0 ? "|Psi| and max g" : "|Psi|") +
-          " <= " + exponent_text(co.target_tolerance);
-      nlohmann::json trials = nlohmann::json::array();
-      Progress bar(err, progress_mode(err, a->quiet || starts.size() < 2), "trial",
-                   static_cast<int>(starts.size()));
-      LawEvaluationOptions eo;
-      eo.starts = starts;
-      eo.flight = co;
-      int within = 0;
-      eo.on_trial = [&](int i, const LawTrial& t) {
-        trials.push_back(trial_row(problem, co, t));
-        if (i == 0 && !a->csv.empty() && !t.error)
-          write_file_atomic(a->csv, trajectory_to_csv(t.flight.flight.trajectory));
-        within += t.flight.reached();
-        if (starts.size() > 1) bar.update(i + 1, std::to_string(within) + " within " + target);
-      };
-      const LawEvaluation ev = evaluate_law(problem, law, reference, eo);
-      if (starts.size() > 1) bar.finish(std::to_string(ev.reached) + " within " + target);
-      const KrigingModel& m = law.model();
-      const nlohmann::json summary = guide_summary(ev);
-      out << "fieldguide guide " << problem.id() << ": " << starts.size() << " flight(s), "
-          << ev.reached << " with max " << target << "; worst |Psi| " << std::setprecision(3)
-          << ev.worst_miss << ", worst |J_fb - J_ol| " << ev.worst_cost_gap << "\n";
-      if (ev.not_completed > 0)
-        out << "  " << ev.not_completed << " flight(s) did not complete (see --json rows)\n";
-      if (ev.without_optimum > 0)
-        out << "  " << ev.without_optimum
-            << " flight(s) without a converged open-loop optimum: their cost gap is not counted\n";
-      if (starts.size() == 1 && trials[0].contains("terminal_residual")) {
-        out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
-            << std::setprecision(8) << trials[0]["final_time_feedback"].get<double>()
-            << ", open loop " << trials[0]["final_time_open_loop"].get<double>() << "\n";
-        if (trials[0].contains("open_loop_continued_residual"))
-          out << "  open-loop program continued after the disturbance: Psi "
-              << trials[0]["open_loop_continued_residual"].dump() << "\n";
-      }
-      if (!a->json.empty())
-        write_json(
-            a->json,
-            {{"problem", problem.id()},
-             {"model", model_info(m, predict_seconds(m, std::vector<double>(m.dims(), 0.0)))},
-             {"trials", trials},
-             {"summary", summary}});
-      return ev.all_reached() ? 0 : 1;
+      return run_on_ranks("guide", err,
+                          [&](MpiSession* mpi) { return run_guide(*a, problems, mpi, out, err); });
     };
   });
 }

@@ -5,6 +5,9 @@
 #include <random>
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/guidance/remote_workers.hpp"
+#include "law_trial_codec.hpp"
+#include "task_executor.hpp"
 
 namespace fieldguide {
 
@@ -84,35 +87,71 @@ LawTrial fly_trial(const Problem& problem, const FeedbackLaw& law,
   return t;
 }
 
+// Adds one trial to the statistics; `gaps` collects the cost gaps.
+void count_trial(const LawTrial& t, LawEvaluation& out, std::vector<double>& gaps) {
+  out.reached += t.flight.reached();
+  if (!t.completed()) {
+    ++out.not_completed;
+    return;
+  }
+  out.worst_miss = std::max(out.worst_miss, t.flight.miss);
+  out.worst_peak_path = std::max(out.worst_peak_path, t.peak_path);
+  if (std::isnan(t.cost_gap))
+    ++out.without_optimum;
+  else
+    gaps.push_back(t.cost_gap);
+}
+
+// The trials flown by remote workers, handed to `take` in index order
+// whatever order they arrive in.
+void fly_remotely(int trials, RemoteWorkers& workers,
+                  const std::function<void(int, const LawTrial&)>& take) {
+  std::vector<int> tasks(trials);
+  for (int i = 0; i < trials; ++i) tasks[i] = i;
+  std::vector<std::optional<LawTrial>> arrived(trials);
+  std::vector<bool> reported(trials, false);
+  int next = 0;
+  detail::run_remote(tasks, workers, [&](int i, const std::string& payload) {
+    if (i < 0 || i >= trials || reported[i])
+      throw Error("law evaluation: a worker answered for trial " + std::to_string(i) +
+                  ", which is not one it was given");
+    reported[i] = true;
+    arrived[i] = detail::law_trial_from_line(payload);
+    for (; next < trials && arrived[next]; ++next) {
+      take(next, *arrived[next]);
+      arrived[next].reset();  // the trajectories are not kept past the call
+    }
+  });
+  if (next < trials)
+    throw Error("law evaluation: trial " + std::to_string(next) + " never came back");
+}
+
+std::vector<std::vector<double>> trial_starts(const Problem& problem,
+                                              const LawEvaluationOptions& options) {
+  options.validate(problem);
+  return options.starts.empty() ? random_starts(problem, options.trials, options.seed)
+                                : options.starts;
+}
+
 }  // namespace
 
 LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
                            const OpenLoopReference& reference,
                            const LawEvaluationOptions& options) {
-  options.validate(problem);
-  const std::vector<std::vector<double>> drawn =
-      options.starts.empty() ? random_starts(problem, options.trials, options.seed)
-                             : std::vector<std::vector<double>>{};
-  const std::vector<std::vector<double>>& starts = options.starts.empty() ? drawn : options.starts;
+  const std::vector<std::vector<double>> starts = trial_starts(problem, options);
   LawEvaluation out;
   out.tolerance = options.flight.target_tolerance;
   out.trials = static_cast<int>(starts.size());
   std::vector<double> gaps;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    const LawTrial t = fly_trial(problem, law, reference, options.flight, starts[i]);
-    out.reached += t.flight.reached();
-    if (!t.completed()) {
-      ++out.not_completed;
-    } else {
-      out.worst_miss = std::max(out.worst_miss, t.flight.miss);
-      out.worst_peak_path = std::max(out.worst_peak_path, t.peak_path);
-      if (std::isnan(t.cost_gap))
-        ++out.without_optimum;
-      else
-        gaps.push_back(t.cost_gap);
-    }
-    if (options.on_trial) options.on_trial(static_cast<int>(i), t);
-  }
+  auto take = [&](int i, const LawTrial& t) {
+    count_trial(t, out, gaps);
+    if (options.on_trial) options.on_trial(i, t);
+  };
+  if (options.workers)
+    fly_remotely(out.trials, *options.workers, take);
+  else
+    for (int i = 0; i < out.trials; ++i)
+      take(i, fly_trial(problem, law, reference, options.flight, starts[i]));
   std::sort(gaps.begin(), gaps.end());
   if (!gaps.empty()) {
     out.worst_cost_gap = gaps.back();
@@ -121,6 +160,20 @@ LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
   out.status =
       out.reached == out.trials ? LawEvaluationStatus::AllReached : LawEvaluationStatus::SomeMissed;
   return out;
+}
+
+void serve_law_evaluation(const Problem& problem, const FeedbackLaw& law,
+                          const OpenLoopReference& reference, const LawEvaluationOptions& options,
+                          TaskSource& source) {
+  const std::vector<std::vector<double>> starts = trial_starts(problem, options);
+  const int n = static_cast<int>(starts.size());
+  while (const std::optional<int> task = source.next()) {
+    if (*task < 0 || *task >= n)
+      throw Error("law evaluation worker: task " + std::to_string(*task) + " is not a trial of a " +
+                  std::to_string(n) + "-trial evaluation");
+    const LawTrial t = fly_trial(problem, law, reference, options.flight, starts[*task]);
+    source.reply(*task, detail::law_trial_line(t));
+  }
 }
 
 }  // namespace fieldguide

@@ -17,6 +17,9 @@
 
 namespace fieldguide {
 
+class RemoteWorkers;  // guidance/remote_workers.hpp
+class TaskSource;
+
 /// One trial: the closed-loop flight from a start and the open-loop optimum
 /// it is judged against.
 struct LawTrial {
@@ -47,6 +50,12 @@ struct LawEvaluationOptions {
   /// Called after each trial, in order (progress, per-trial output). The
   /// trial's trajectories are not kept past the call.
   std::function<void(int index, const LawTrial& trial)> on_trial;
+  /// When set, the trials are flown by these workers (MPI ranks, say), each
+  /// running serve_law_evaluation with the same problem, law, reference and
+  /// options; one trial per worker at a time, the next to whichever answers
+  /// first. The trials, their order in on_trial and the statistics are those
+  /// of a run here. Not owned; null: every trial is flown here, in order.
+  RemoteWorkers* workers = nullptr;
   /// Throws Error for a start of the wrong size, trials < 1 without starts,
   /// or random starts asked of a problem without an uncertainty box.
   void validate(const Problem& problem) const;
@@ -92,5 +101,14 @@ std::vector<std::vector<double>> random_starts(const Problem& problem, int trial
 LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
                            const OpenLoopReference& reference,
                            const LawEvaluationOptions& options = {});
+
+/// A worker's side of LawEvaluationOptions::workers: flies each trial the
+/// source hands it (by index into the starts that evaluate_law uses for
+/// these options) and replies with the whole trial, trajectories included,
+/// until the source releases it. on_trial is not called here. Throws Error
+/// for a task that is not a trial of these options.
+void serve_law_evaluation(const Problem& problem, const FeedbackLaw& law,
+                          const OpenLoopReference& reference, const LawEvaluationOptions& options,
+                          TaskSource& source);
 
 }  // namespace fieldguide

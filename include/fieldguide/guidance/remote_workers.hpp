@@ -1,11 +1,11 @@
-// Workers in other processes for a field's extremals: MPI ranks, or any
-// transport that can carry a task index one way and one line of text back.
-// generate_field (FieldOptions::workers) hands each worker one extremal at a
-// time and gives the next to whichever worker answers first, so slow
-// extremals do not hold up the rest; each worker runs serve_field with the
-// same problem and options (extremal_field.hpp). Neither side knows what the
-// tasks are nor the transport: the command line provides MPI's
-// (docs/distributed.md).
+// Workers in other processes: MPI ranks, or any transport that can carry a
+// task index one way and one line of text back. generate_field
+// (FieldOptions::workers) and evaluate_law (LawEvaluationOptions::workers)
+// hand each worker one task at a time (an extremal, a Monte Carlo trial) and
+// give the next to whichever worker answers first, so slow tasks do not hold
+// up the rest; each worker runs serve_field or serve_law_evaluation with the
+// same inputs. Neither side knows what the tasks are nor the transport: the
+// command line provides MPI's (docs/distributed.md).
 #pragma once
 
 #include <optional>
