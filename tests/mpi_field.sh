@@ -10,7 +10,8 @@ mpiexec=$2
 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-ranks() { "$mpiexec" --allow-run-as-root --oversubscribe -np 3 "$@"; }
+# shellcheck source=mpi_support.sh
+source "$(dirname "$0")/mpi_support.sh"
 
 for id in orbit-insertion orbit-transfer; do
   "$cli" field "$id" --out "$work/$id-serial.jsonl" --quiet >/dev/null
@@ -24,25 +25,8 @@ done
 id=orbit-transfer
 n=60
 "$cli" field "$id" --extremals $n --out "$work/kill-serial.jsonl" --quiet >/dev/null
-ranks "$cli" field "$id" --extremals $n --out "$work/kill.jsonl" --quiet >"$work/kill.log" 2>&1 &
-job=$!
-for _ in $(seq 1 1200); do
-  if [ -f "$work/kill.jsonl" ] && [ "$(wc -l <"$work/kill.jsonl")" -ge 6 ]; then break; fi
-  sleep 0.05
-done
-# A rank, not the launcher: its command line starts with the program itself.
-rank_pattern="^$cli field $id --extremals $n --out $work/kill.jsonl"
-victim=$(pgrep -f "$rank_pattern" | sort -n | tail -n 1)
-test -n "$victim" || { echo "no rank to kill"; cat "$work/kill.log"; exit 1; }
-kill -9 "$victim"
-if wait "$job"; then
-  echo "the job went on as if nothing happened after a rank was killed"
-  exit 1
-fi
-# The launcher says which rank died, and no rank is left behind.
-grep -qi "signal 9" "$work/kill.log" || { cat "$work/kill.log"; exit 1; }
-sleep 1
-if pgrep -f "$rank_pattern" >/dev/null; then echo "ranks left running"; exit 1; fi
+kill_a_rank "$work/kill.jsonl" 6 "^$cli field $id --extremals $n --out $work/kill.jsonl" \
+  "$work/kill.log" "$cli" field "$id" --extremals $n --out "$work/kill.jsonl" --quiet
 kept=$(($(wc -l <"$work/kill.jsonl") - 1))
 ranks "$cli" field "$id" --extremals $n --out "$work/kill.jsonl" --quiet >"$work/resume.log" 2>&1 ||
   { cat "$work/resume.log"; exit 1; }

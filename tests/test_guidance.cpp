@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "fieldguide/core/error.hpp"
@@ -460,6 +461,16 @@ void expect_same_trial(const LawTrial& a, const LawTrial& b, int i) {
   expect_same_trajectory(a.flight.flight.trajectory, b.flight.flight.trajectory, "flight", i);
   expect_same_trajectory(a.open_loop.trajectory, b.open_loop.trajectory, "optimum", i);
 }
+
+void expect_same_statistics(const LawEvaluation& a, const LawEvaluation& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.reached, b.reached);
+  EXPECT_EQ(a.not_completed, b.not_completed);
+  EXPECT_EQ(a.without_optimum, b.without_optimum);
+  EXPECT_EQ(a.worst_miss, b.worst_miss);
+  EXPECT_EQ(a.worst_cost_gap, b.worst_cost_gap);
+  EXPECT_EQ(a.median_cost_gap, b.median_cost_gap);
+}
 }  // namespace
 
 TEST(LawEvaluation, TrialsFlownByRemoteWorkersAreTheTrialsFlownHere) {
@@ -503,13 +514,7 @@ TEST(LawEvaluation, TrialsFlownByRemoteWorkersAreTheTrialsFlownHere) {
     ASSERT_EQ(there.size(), here.size()) << workers << " workers";
     for (std::size_t i = 0; i < here.size(); ++i)
       expect_same_trial(here[i], there[i], static_cast<int>(i));
-    EXPECT_EQ(ev.status, serial.status);
-    EXPECT_EQ(ev.reached, serial.reached);
-    EXPECT_EQ(ev.not_completed, serial.not_completed);
-    EXPECT_EQ(ev.without_optimum, serial.without_optimum);
-    EXPECT_EQ(ev.worst_miss, serial.worst_miss);
-    EXPECT_EQ(ev.worst_cost_gap, serial.worst_cost_gap);
-    EXPECT_EQ(ev.median_cost_gap, serial.median_cost_gap);
+    expect_same_statistics(ev, serial);
     EXPECT_EQ(ev.brief_report(), serial.brief_report()) << workers << " workers";
   }
 }
@@ -580,6 +585,111 @@ TEST(LawEvaluation, ADamagedAnswerFromAWorkerIsAnErrorNotATrial) {
   // A worker asked for a trial the evaluation does not have refuses it.
   OneTrialSource out_of_range(1);
   EXPECT_THROW(serve_law_evaluation(p.problem, p.law, reference, eo, out_of_range), Error);
+}
+
+namespace {
+std::vector<std::string> read_lines(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+void write_lines(const fs::path& path, const std::vector<std::string>& lines) {
+  std::ofstream out(path);
+  for (const std::string& l : lines) out << l << "\n";
+}
+
+// Everything a journal keeps of a trial, compared exactly.
+void expect_same_record(const LawTrial& a, const LawTrial& b, int i) {
+  EXPECT_EQ(a.initial_state, b.initial_state) << i;
+  EXPECT_EQ(a.flight.status, b.flight.status) << i;
+  EXPECT_EQ(a.flight.miss, b.flight.miss) << i;
+  EXPECT_EQ(a.flight.flight.terminal, b.flight.flight.terminal) << i;
+  EXPECT_EQ(a.flight.flight.objective, b.flight.flight.objective) << i;
+  EXPECT_EQ(a.flight.flight.final_time, b.flight.flight.final_time) << i;
+  EXPECT_EQ(a.open_loop.describe(), b.open_loop.describe()) << i;
+  EXPECT_EQ(a.open_loop.objective, b.open_loop.objective) << i;
+  EXPECT_TRUE(same(a.cost_gap, b.cost_gap)) << i;
+  EXPECT_EQ(a.open_loop_continued, b.open_loop_continued) << i;
+}
+
+}  // namespace
+
+TEST(LawEvaluation, AJournalResumesAKilledRunWithTheSameTrialsAndStatistics) {
+  // A run killed after three trials (its fourth line half-written) resumes
+  // from its journal: those three are read back, the rest flown, here or on
+  // remote workers, and the statistics are the uninterrupted run's.
+  const Pipeline& p = pipeline();
+  OpenLoopReference reference(p.problem, {});
+  reference.use_field(p.field);
+  const fieldguide::testing::TempDir d("law_journal");
+  LawEvaluationOptions eo;
+  eo.starts = random_starts(p.problem, 6, 5);
+  eo.flight.disturbances = {{0.4, std::vector<double>(eo.starts[0].size(), -0.01)}};
+  eo.journal = (d / "whole.jsonl").string();
+  std::vector<LawTrial> whole;
+  eo.on_trial = [&](int, const LawTrial& t) {
+    EXPECT_FALSE(t.resumed);
+    whole.push_back(t);
+  };
+  const LawEvaluation uninterrupted = evaluate_law(p.problem, p.law, reference, eo);
+  const std::vector<std::string> lines = read_lines(eo.journal);
+  ASSERT_EQ(lines.size(), 7u);  // the header and six trials
+  ASSERT_FALSE(whole[0].open_loop_continued.empty());
+  for (int workers : {0, 2}) {
+    const fs::path killed = d / ("killed" + std::to_string(workers) + ".jsonl");
+    write_lines(killed, {lines[0], lines[1], lines[2], lines[3], lines[4].substr(0, 40)});
+    LawEvaluationOptions again = eo;
+    again.journal = killed.string();
+    int resumed = 0, i_expected = 0;
+    again.on_trial = [&](int i, const LawTrial& t) {
+      EXPECT_EQ(i, i_expected++);
+      resumed += t.resumed;
+      EXPECT_EQ(t.resumed, t.flight.flight.trajectory.empty()) << i;
+      expect_same_record(t, whole[i], i);
+    };
+    std::optional<fieldguide::testing::LoopbackWorkers> pool;
+    if (workers > 0) {
+      pool.emplace(workers, [&](TaskSource& source) {
+        serve_law_evaluation(p.problem, p.law, reference, eo, source);
+      });
+      again.workers = &*pool;
+    }
+    const LawEvaluation ev = evaluate_law(p.problem, p.law, reference, again);
+    pool.reset();
+    EXPECT_EQ(resumed, 3) << workers << " workers";
+    EXPECT_EQ(ev.resumed, 3);
+    EXPECT_NE(ev.brief_report().find("3 taken from the journal"), std::string::npos);
+    expect_same_statistics(ev, uninterrupted);
+    EXPECT_EQ(read_lines(killed).size(), 7u);
+    if (workers > 0) continue;
+    // Run once more: nothing is flown.
+    resumed = 0;
+    i_expected = 0;
+    expect_same_statistics(evaluate_law(p.problem, p.law, reference, again), uninterrupted);
+    EXPECT_EQ(resumed, 6);
+  }
+  // Other trials refuse the journal: another start, another disturbance,
+  // another re-solve (no field warm starts).
+  LawEvaluationOptions other = eo;
+  other.starts[2][0] += 1e-12;
+  EXPECT_THROW(evaluate_law(p.problem, p.law, reference, other), Error);
+  other = eo;
+  other.flight.disturbances[0].fraction = 0.5;
+  EXPECT_THROW(evaluate_law(p.problem, p.law, reference, other), Error);
+  EXPECT_THROW(evaluate_law(p.problem, p.law, OpenLoopReference(p.problem, {}), eo), Error);
+  // A damaged line that is not the last is an error naming it, not a gap.
+  const fs::path damaged = d / "damaged.jsonl";
+  write_lines(damaged, {lines[0], lines[1], "{\"trial\": 1, \"record\": {}}", lines[3]});
+  other = eo;
+  other.journal = damaged.string();
+  try {
+    evaluate_law(p.problem, p.law, reference, other);
+    ADD_FAILURE() << "a damaged journal was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("damaged.jsonl:3"), std::string::npos) << e.what();
+  }
 }
 
 namespace {

@@ -279,7 +279,9 @@ void bind_evaluation(py::module_& m) {
       .def_readwrite("starts", &LawEvaluationOptions::starts, "empty: `trials` random box starts")
       .def_readwrite("trials", &LawEvaluationOptions::trials)
       .def_readwrite("seed", &LawEvaluationOptions::seed)
-      .def_readwrite("flight", &LawEvaluationOptions::flight);
+      .def_readwrite("flight", &LawEvaluationOptions::flight)
+      .def_readwrite("journal", &LawEvaluationOptions::journal,
+                     "file recording each finished trial; a rerun resumes from it");
   py::class_<LawEvaluation>(m, "LawEvaluation", "Statistics of the flights against their targets.")
       .def_readonly("status", &LawEvaluation::status)
       .def_readonly("tolerance", &LawEvaluation::tolerance)
@@ -287,6 +289,7 @@ void bind_evaluation(py::module_& m) {
       .def_readonly("reached", &LawEvaluation::reached)
       .def_readonly("not_completed", &LawEvaluation::not_completed)
       .def_readonly("without_optimum", &LawEvaluation::without_optimum)
+      .def_readonly("resumed", &LawEvaluation::resumed, "trials taken from the journal")
       .def_readonly("worst_miss", &LawEvaluation::worst_miss)
       .def_readonly("worst_cost_gap", &LawEvaluation::worst_cost_gap)
       .def_readonly("median_cost_gap", &LawEvaluation::median_cost_gap)

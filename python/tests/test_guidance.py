@@ -69,6 +69,18 @@ def test_a_monte_carlo_evaluation_counts_what_it_reached(insertion, field, selec
     assert len(starts) == 3 and all(len(s) == insertion.sizes.states for s in starts)
 
 
+def test_a_journal_gives_the_same_evaluation_without_flying_again(insertion, field, selection, tmp_path):
+    options = fg.LawEvaluationOptions(trials=3, seed=4, journal=str(tmp_path / "mc.jsonl"))
+    first = fg.evaluate_law(insertion, selection.law, options, field=field)
+    again = fg.evaluate_law(insertion, selection.law, options, field=field)
+    assert first.resumed == 0 and again.resumed == 3
+    assert (again.reached, again.worst_miss, again.median_cost_gap) == (
+        first.reached, first.worst_miss, first.median_cost_gap)
+    other = fg.LawEvaluationOptions(trials=3, seed=5, journal=options.journal)
+    with pytest.raises(ValueError, match="another evaluation"):
+        fg.evaluate_law(insertion, selection.law, other, field=field)
+
+
 def test_ctrl_c_stops_a_field_and_the_same_call_resumes_it(insertion, tmp_path):
     path = str(tmp_path / "field.jsonl")
     options = fg.FieldOptions(extremals=6, path=path)

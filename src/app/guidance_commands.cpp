@@ -45,7 +45,7 @@ struct LawArgs {
 
 struct GuideArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
-  std::string id, model, json, csv, end = "problem", field;
+  std::string id, model, json, csv, end = "problem", field, journal;
   std::vector<double> initial_state;
   std::vector<std::string> disturb;
   int trials = 0, nodes = 0;
@@ -197,7 +197,7 @@ std::vector<std::vector<double>> guide_starts(const GuideArgs& a, const Problem&
 }
 
 // One trial of the guide command as a JSON row.
-nlohmann::json trial_row(const Problem& problem, const ClosedLoopOptions& co, const LawTrial& t) {
+nlohmann::json trial_row(const Problem& problem, const LawTrial& t) {
   const ProblemInfo& info = problem.info();
   nlohmann::json row = {{"initial_state", t.initial_state}};
   if (t.error) {
@@ -222,11 +222,7 @@ nlohmann::json trial_row(const Problem& problem, const ClosedLoopOptions& co, co
   row["final_time_open_loop"] = t.open_loop.final_time;
   row["end"] = to_string(fb.end);
   if (std::isfinite(t.peak_path)) row["peak_path"] = t.peak_path;
-  if (!co.disturbances.empty() && t.open_loop.ok()) {
-    const SimulationResult cont =
-        fly_open_loop(problem, t.open_loop.trajectory, t.initial_state, co);
-    row["open_loop_continued_residual"] = cont.terminal;
-  }
+  if (!t.open_loop_continued.empty()) row["open_loop_continued_residual"] = t.open_loop_continued;
   return row;
 }
 
@@ -318,6 +314,7 @@ GuideSetup guide_setup(const GuideArgs& a, const ProblemRegistry& problems) {
   for (const auto& d : a.disturb)
     eo.flight.disturbances.push_back(parse_disturbance(d, problem.sizes().states));
   eo.starts = guide_starts(a, problem);
+  eo.journal = a.journal;
   CollocationOptions ol;
   if (a.nodes) ol.nodes = {a.nodes};
   GuideSetup s{problem, FeedbackLaw::from_json(problem, law_text, a.model),
@@ -334,9 +331,10 @@ GuideSetup guide_setup(const GuideArgs& a, const ProblemRegistry& problems) {
 // The guide command's lines on the terminal.
 void print_guide_report(const GuideSetup& s, const LawEvaluation& ev, const nlohmann::json& trials,
                         const std::string& target, const MpiSession* mpi, std::ostream& out) {
-  out << "fieldguide guide " << s.problem.id() << ": " << ev.trials << " flight(s), " << ev.reached
-      << " with max " << target << "; worst |Psi| " << std::setprecision(3) << ev.worst_miss
-      << ", worst |J_fb - J_ol| " << ev.worst_cost_gap;
+  out << "fieldguide guide " << s.problem.id() << ": " << ev.trials << " flight(s)";
+  if (ev.resumed > 0) out << " (" << ev.resumed << " from the journal)";
+  out << ", " << ev.reached << " with max " << target << "; worst |Psi| " << std::setprecision(3)
+      << ev.worst_miss << ", worst |J_fb - J_ol| " << ev.worst_cost_gap;
   if (mpi) out << " on " << mpi->size() << " ranks";
   out << "\n";
   if (ev.not_completed > 0)
@@ -371,18 +369,26 @@ int run_guide(const GuideArgs& a, const ProblemRegistry& problems, MpiSession* m
       std::string(s.problem.sizes().terminal_inequality > 0 ? "|Psi| and max g" : "|Psi|") +
       " <= " + exponent_text(co.target_tolerance);
   nlohmann::json trials = nlohmann::json::array();
+  std::string csv_note;
   Progress bar(err, progress_mode(err, a.quiet || n < 2), "trial", n);
   int within = 0;
   s.evaluation.on_trial = [&](int i, const LawTrial& t) {
-    trials.push_back(trial_row(s.problem, co, t));
-    if (i == 0 && !a.csv.empty() && !t.error)
-      write_file_atomic(a.csv, trajectory_to_csv(t.flight.flight.trajectory));
+    trials.push_back(trial_row(s.problem, t));
+    if (i == 0 && !a.csv.empty() && !t.error) {
+      if (t.resumed)  // a journal keeps no trajectories
+        csv_note =
+            "  --csv not written: trial 0 was taken from the journal, which keeps no "
+            "trajectories (rerun without --journal, or with a new one, to get it)\n";
+      else
+        write_file_atomic(a.csv, trajectory_to_csv(t.flight.flight.trajectory));
+    }
     within += t.flight.reached();
     if (n > 1) bar.update(i + 1, std::to_string(within) + " within " + target);
   };
   const LawEvaluation ev = evaluate_law(s.problem, s.law, s.reference, s.evaluation);
   if (n > 1) bar.finish(std::to_string(ev.reached) + " within " + target);
   print_guide_report(s, ev, trials, target, mpi, out);
+  out << csv_note;
   if (!a.json.empty()) {
     const KrigingModel& m = s.law.model();
     write_json(a.json,
@@ -615,6 +621,11 @@ void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "send collocation to a worse local optimum.");
   cmd->add_option("--json", a->json, "Write model info, one row per trial and a summary.");
   cmd->add_option("--csv", a->csv, "Write the first trial's closed-loop trajectory.");
+  cmd->add_option("--journal", a->journal,
+                  "Record each finished trial in this file as it finishes; rerunning the same\n"
+                  "command with it (after a kill, say) flies only the trials not yet recorded,\n"
+                  "with the same rows and statistics. A journal of other trials (another law,\n"
+                  "seed, start, disturbance or re-solve setting) is refused.");
   cmd->add_flag("--quiet", a->quiet, "No progress lines.");
   add_config_option(*cmd, a->config);
   cmd->callback([&action, &problems, a] {

@@ -16,6 +16,20 @@
 
 namespace fieldguide {
 
+void append_line(const std::filesystem::path& path, const std::string& line) {
+  std::FILE* f = std::fopen(path.c_str(), "ab");
+  if (!f)
+    throw Error("cannot append to '" + path.string() + "': " + std::strerror(errno),
+                "check that the directory exists and is writable");
+  const bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size() &&
+                  std::fputc('\n', f) != EOF && std::fflush(f) == 0;
+  const int err = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed)
+    throw Error("cannot append to '" + path.string() + "': " + std::strerror(err ? err : EIO),
+                "check free disk space");
+}
+
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");

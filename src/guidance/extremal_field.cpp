@@ -162,16 +162,6 @@ bool in_slice(const FieldOptions& o, int index) {
   return index % o.shards == o.shard;
 }
 
-// Appends one line and flushes it to the disk before returning.
-void append_line(const std::string& path, const std::string& line) {
-  std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (!f) throw Error("cannot append to the field file '" + path + "'");
-  const bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size() &&
-                  std::fputc('\n', f) != EOF && std::fflush(f) == 0;
-  std::fclose(f);
-  if (!ok) throw Error("cannot write the field file '" + path + "' (disk full?)");
-}
-
 }  // namespace
 
 ExtremalMethod extremal_method(const Problem& problem) {

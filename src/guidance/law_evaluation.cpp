@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <random>
 
+#include "fieldguide/core/digest.hpp"
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/remote_workers.hpp"
 #include "law_trial_codec.hpp"
 #include "task_executor.hpp"
+#include "trial_journal.hpp"
 
 namespace fieldguide {
 
@@ -46,6 +48,7 @@ std::string LawEvaluation::brief_report() const {
   if (not_completed > 0) s += "; " + std::to_string(not_completed) + " did not complete";
   if (without_optimum > 0)
     s += "; " + std::to_string(without_optimum) + " without a converged optimum (gap not counted)";
+  if (resumed > 0) s += "; " + std::to_string(resumed) + " taken from the journal";
   return s;
 }
 
@@ -84,12 +87,15 @@ LawTrial fly_trial(const Problem& problem, const FeedbackLaw& law,
       x0, t.flight.integrated() ? std::optional<Trajectory>(f.trajectory) : std::nullopt);
   if (!f.path_max.empty()) t.peak_path = *std::max_element(f.path_max.begin(), f.path_max.end());
   if (t.completed() && t.open_loop.ok()) t.cost_gap = std::abs(f.objective - t.open_loop.objective);
+  if (!options.disturbances.empty() && t.open_loop.ok())
+    t.open_loop_continued = fly_open_loop(problem, t.open_loop.trajectory, x0, options).terminal;
   return t;
 }
 
 // Adds one trial to the statistics; `gaps` collects the cost gaps.
 void count_trial(const LawTrial& t, LawEvaluation& out, std::vector<double>& gaps) {
   out.reached += t.flight.reached();
+  out.resumed += t.resumed;
   if (!t.completed()) {
     ++out.not_completed;
     return;
@@ -102,25 +108,31 @@ void count_trial(const LawTrial& t, LawEvaluation& out, std::vector<double>& gap
     gaps.push_back(t.cost_gap);
 }
 
-// The trials flown by remote workers, handed to `take` in index order
-// whatever order they arrive in.
-void fly_remotely(int trials, RemoteWorkers& workers,
+// The pending trials flown by remote workers, recorded as they arrive and
+// handed to `take` with those already done in index order, whatever order
+// they arrive in.
+void fly_remotely(std::vector<std::optional<LawTrial>>& done, const std::vector<int>& pending,
+                  RemoteWorkers& workers, const detail::TrialJournal& journal,
                   const std::function<void(int, const LawTrial&)>& take) {
-  std::vector<int> tasks(trials);
-  for (int i = 0; i < trials; ++i) tasks[i] = i;
-  std::vector<std::optional<LawTrial>> arrived(trials);
-  std::vector<bool> reported(trials, false);
+  const int trials = static_cast<int>(done.size());
+  std::vector<bool> asked(trials, false);
+  for (int i : pending) asked[i] = true;
   int next = 0;
-  detail::run_remote(tasks, workers, [&](int i, const std::string& payload) {
-    if (i < 0 || i >= trials || reported[i])
+  auto flush = [&] {
+    for (; next < trials && done[next]; ++next) {
+      take(next, *done[next]);
+      done[next].reset();  // the trajectories are not kept past the call
+    }
+  };
+  flush();
+  detail::run_remote(pending, workers, [&](int i, const std::string& payload) {
+    if (i < 0 || i >= trials || !asked[i])
       throw Error("law evaluation: a worker answered for trial " + std::to_string(i) +
                   ", which is not one it was given");
-    reported[i] = true;
-    arrived[i] = detail::law_trial_from_line(payload);
-    for (; next < trials && arrived[next]; ++next) {
-      take(next, *arrived[next]);
-      arrived[next].reset();  // the trajectories are not kept past the call
-    }
+    asked[i] = false;
+    done[i] = detail::law_trial_from_line(payload);
+    journal.append(i, *done[i]);
+    flush();
   });
   if (next < trials)
     throw Error("law evaluation: trial " + std::to_string(next) + " never came back");
@@ -133,6 +145,27 @@ std::vector<std::vector<double>> trial_starts(const Problem& problem,
                                 : options.starts;
 }
 
+// What decides the trials: the law, the starts, how each is flown and how
+// its optimum is re-solved.
+std::string fingerprint(const FeedbackLaw& law, const OpenLoopReference& reference,
+                        const LawEvaluationOptions& options,
+                        const std::vector<std::vector<double>>& starts) {
+  const ClosedLoopOptions& f = options.flight;
+  Digest d;
+  d.add(law.to_json()).add(reference.settings());
+  for (const auto& x0 : starts) d.add(x0);
+  const std::vector<double> flight = {
+      f.target_tolerance, f.end ? 1.0 + static_cast<double>(*f.end) : 0.0,
+      f.hold_period,      f.ode.rtol,
+      f.ode.atol,         f.ode.initial_step,
+      f.ode.max_step,     static_cast<double>(f.ode.max_steps),
+      f.max_time_factor};
+  d.add(flight);
+  for (const Disturbance& j : f.disturbances)
+    d.add(std::vector<double>{j.fraction}).add(j.relative);
+  return d.hex();
+}
+
 }  // namespace
 
 LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
@@ -142,16 +175,29 @@ LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
   LawEvaluation out;
   out.tolerance = options.flight.target_tolerance;
   out.trials = static_cast<int>(starts.size());
+  const detail::TrialJournal journal(options.journal, problem.id(),
+                                     fingerprint(law, reference, options, starts), out.trials);
+  std::vector<std::optional<LawTrial>> done = journal.resume();
   std::vector<double> gaps;
   auto take = [&](int i, const LawTrial& t) {
     count_trial(t, out, gaps);
     if (options.on_trial) options.on_trial(i, t);
   };
-  if (options.workers)
-    fly_remotely(out.trials, *options.workers, take);
-  else
-    for (int i = 0; i < out.trials; ++i)
-      take(i, fly_trial(problem, law, reference, options.flight, starts[i]));
+  std::vector<int> pending;
+  for (int i = 0; i < out.trials; ++i)
+    if (!done[i]) pending.push_back(i);
+  if (options.workers) {
+    fly_remotely(done, pending, *options.workers, journal, take);
+  } else {
+    for (int i = 0; i < out.trials; ++i) {
+      if (!done[i]) {
+        done[i] = fly_trial(problem, law, reference, options.flight, starts[i]);
+        journal.append(i, *done[i]);
+      }
+      take(i, *done[i]);
+      done[i].reset();
+    }
+  }
   std::sort(gaps.begin(), gaps.end());
   if (!gaps.empty()) {
     out.worst_cost_gap = gaps.back();

@@ -106,8 +106,13 @@ struct Columns {
   }
 };
 
-// phase, t, then x, u and λ row by row, each as a column.
-json trajectory_json(const Trajectory& tr, Columns& columns) {
+// phase, t, then x, u and λ row by row, each as a column; without columns
+// (a journal's record), the column names alone.
+json trajectory_json(const Trajectory& tr, Columns* columns) {
+  json j = {{"state_names", tr.state_names()},
+            {"control_names", tr.control_names()},
+            {"costates", tr.has_costates()}};
+  if (!columns) return j;
   std::vector<double> phase, x, u, lambda;
   for (std::size_t i = 0; i < tr.size(); ++i) {
     phase.push_back(tr.phase(i));
@@ -115,22 +120,20 @@ json trajectory_json(const Trajectory& tr, Columns& columns) {
     for (double v : tr.control(i)) u.push_back(v);
     for (double v : tr.costate(i)) lambda.push_back(v);
   }
-  return {{"state_names", tr.state_names()},
-          {"control_names", tr.control_names()},
-          {"costates", tr.has_costates()},
-          {"columns",
-           {columns.add(phase), columns.add(tr.times()), columns.add(x), columns.add(u),
-            columns.add(lambda)}}};
+  j["columns"] = {columns->add(phase), columns->add(tr.times()), columns->add(x), columns->add(u),
+                  columns->add(lambda)};
+  return j;
 }
 
-Trajectory trajectory_from(const json& j, Columns& columns) {
+Trajectory trajectory_from(const json& j, Columns* columns) {
   const auto xs = j.at("state_names").get<std::vector<std::string>>();
   const auto us = j.at("control_names").get<std::vector<std::string>>();
   const bool costates = j.at("costates").get<bool>();
+  if (!columns) return Trajectory(xs, us, costates);
   const json& c = j.at("columns");
-  const std::vector<double> phase = columns.take(c.at(0)), t = columns.take(c.at(1)),
-                            x = columns.take(c.at(2)), u = columns.take(c.at(3)),
-                            lambda = columns.take(c.at(4));
+  const std::vector<double> phase = columns->take(c.at(0)), t = columns->take(c.at(1)),
+                            x = columns->take(c.at(2)), u = columns->take(c.at(3)),
+                            lambda = columns->take(c.at(4));
   const std::size_t n = t.size(), nx = xs.size(), nu = us.size();
   if (phase.size() != n || x.size() != n * nx || u.size() != n * nu ||
       lambda.size() != (costates ? n * nx : 0))
@@ -146,7 +149,7 @@ Trajectory trajectory_from(const json& j, Columns& columns) {
   return tr;
 }
 
-json simulation_json(const SimulationResult& s, Columns& columns) {
+json simulation_json(const SimulationResult& s, Columns* columns) {
   return {{"status", static_cast<int>(s.status)},
           {"message", s.message},
           {"final_time", number(s.final_time)},
@@ -163,7 +166,7 @@ json simulation_json(const SimulationResult& s, Columns& columns) {
           {"trajectory", trajectory_json(s.trajectory, columns)}};
 }
 
-SimulationResult simulation_from(const json& j, Columns& columns) {
+SimulationResult simulation_from(const json& j, Columns* columns) {
   SimulationResult s;
   s.status = enum_from(j, "status", OdeStatus::NonFinite);
   s.message = j.at("message").get<std::string>();
@@ -183,7 +186,7 @@ SimulationResult simulation_from(const json& j, Columns& columns) {
   return s;
 }
 
-json flight_json(const ClosedLoopResult& f, Columns& columns) {
+json flight_json(const ClosedLoopResult& f, Columns* columns) {
   return {{"flight", simulation_json(f.flight, columns)},
           {"predicted_final_time", number(f.predicted_final_time)},
           {"end", static_cast<int>(f.end)},
@@ -194,7 +197,7 @@ json flight_json(const ClosedLoopResult& f, Columns& columns) {
           {"tolerance", number(f.tolerance)}};
 }
 
-ClosedLoopResult flight_from(const json& j, Columns& columns) {
+ClosedLoopResult flight_from(const json& j, Columns* columns) {
   ClosedLoopResult f;
   f.flight = simulation_from(j.at("flight"), columns);
   f.predicted_final_time = number_from(j.at("predicted_final_time"));
@@ -207,7 +210,7 @@ ClosedLoopResult flight_from(const json& j, Columns& columns) {
   return f;
 }
 
-json optimum_json(const OpenLoopOptimum& o, Columns& columns) {
+json optimum_json(const OpenLoopOptimum& o, Columns* columns) {
   return {{"status", static_cast<int>(o.status)},
           {"detail", o.detail},
           {"objective", number(o.objective)},
@@ -215,7 +218,7 @@ json optimum_json(const OpenLoopOptimum& o, Columns& columns) {
           {"trajectory", trajectory_json(o.trajectory, columns)}};
 }
 
-OpenLoopOptimum optimum_from(const json& j, Columns& columns) {
+OpenLoopOptimum optimum_from(const json& j, Columns* columns) {
   OpenLoopOptimum o;
   o.status = enum_from(j, "status", OpenLoopStatus::Failed);
   o.detail = j.at("detail").get<std::string>();
@@ -225,19 +228,42 @@ OpenLoopOptimum optimum_from(const json& j, Columns& columns) {
   return o;
 }
 
-}  // namespace
-
-std::string law_trial_line(const LawTrial& t) {
-  Columns columns;
+// The trial with its trajectories' columns in `columns`, or left out.
+json trial_json(const LawTrial& t, Columns* columns) {
   json j = {{"initial_state", numbers(t.initial_state)},
             {"flight", flight_json(t.flight, columns)},
             {"open_loop", optimum_json(t.open_loop, columns)},
             {"cost_gap", number(t.cost_gap)},
-            {"peak_path", number(t.peak_path)}};
+            {"peak_path", number(t.peak_path)},
+            {"open_loop_continued", numbers(t.open_loop_continued)}};
   if (t.error) j["error"] = *t.error;
+  return j;
+}
+
+LawTrial trial_from(const json& j, Columns* columns) {
+  try {
+    LawTrial t;
+    t.initial_state = numbers_from(j.at("initial_state"));
+    if (j.contains("error")) t.error = j.at("error").get<std::string>();
+    t.flight = flight_from(j.at("flight"), columns);
+    t.open_loop = optimum_from(j.at("open_loop"), columns);
+    t.cost_gap = number_from(j.at("cost_gap"));
+    t.peak_path = number_from(j.at("peak_path"));
+    t.open_loop_continued = numbers_from(j.at("open_loop_continued"));
+    t.resumed = !columns;
+    return t;
+  } catch (const json::exception& e) {
+    throw Error(std::string("law trial: ") + e.what());
+  }
+}
+
+}  // namespace
+
+std::string law_trial_line(const LawTrial& t) {
+  Columns columns;
   // JSON text escapes every tab inside its strings, so the first raw tab
   // ends the object.
-  std::string line = j.dump();
+  std::string line = trial_json(t, &columns).dump();
   for (const std::vector<double>& c : columns.data) {
     line += '\t';
     append_base64(c, line);
@@ -246,26 +272,28 @@ std::string law_trial_line(const LawTrial& t) {
 }
 
 LawTrial law_trial_from_line(std::string_view line) {
+  std::size_t end = line.find('\t');
+  json j;
   try {
-    std::size_t end = line.find('\t');
-    const json j = json::parse(line.substr(0, end));
-    Columns columns;
-    while (end != std::string_view::npos) {
-      const std::size_t from = end + 1;
-      end = line.find('\t', from);
-      columns.data.push_back(from_base64(line.substr(from, end - from)));
-    }
-    LawTrial t;
-    t.initial_state = numbers_from(j.at("initial_state"));
-    if (j.contains("error")) t.error = j.at("error").get<std::string>();
-    t.flight = flight_from(j.at("flight"), columns);
-    t.open_loop = optimum_from(j.at("open_loop"), columns);
-    t.cost_gap = number_from(j.at("cost_gap"));
-    t.peak_path = number_from(j.at("peak_path"));
-    return t;
+    j = json::parse(line.substr(0, end));
   } catch (const json::exception& e) {
     throw Error(std::string("law trial from a worker: ") + e.what());
   }
+  Columns columns;
+  while (end != std::string_view::npos) {
+    const std::size_t from = end + 1;
+    end = line.find('\t', from);
+    columns.data.push_back(from_base64(line.substr(from, end - from)));
+  }
+  return trial_from(j, &columns);
+}
+
+json law_trial_record(const LawTrial& trial) {
+  return trial_json(trial, nullptr);
+}
+
+LawTrial law_trial_from_record(const json& record) {
+  return trial_from(record, nullptr);
 }
 
 }  // namespace fieldguide::detail

@@ -11,6 +11,7 @@
 // Internal to the library.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -22,5 +23,11 @@ namespace fieldguide::detail {
 std::string law_trial_line(const LawTrial& trial);
 /// The trial `law_trial_line` wrote. Throws Error when the line is damaged.
 LawTrial law_trial_from_line(std::string_view line);
+
+/// The trial without its trajectories' samples, as a journal keeps it
+/// (LawEvaluationOptions::journal), and back: the trial read has
+/// `resumed` set and empty trajectories.
+nlohmann::json law_trial_record(const LawTrial& trial);
+LawTrial law_trial_from_record(const nlohmann::json& record);
 
 }  // namespace fieldguide::detail

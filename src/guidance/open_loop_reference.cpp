@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "fieldguide/core/digest.hpp"
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
@@ -64,6 +66,27 @@ void OpenLoopReference::use_field(const ExtremalField& field) {
                                 names.begin()];
     field_.emplace_back(std::move(x0), std::move(t));
   }
+}
+
+std::string OpenLoopReference::settings() const {
+  std::string s = std::string("method ") + to_string(method_) + "; nodes ";
+  char tolerance[32];
+  std::snprintf(tolerance, sizeof tolerance, "%.17g", collocation_.refinement.tolerance);
+  if (collocation_.mesh) {
+    s += "an explicit mesh";
+  } else if (collocation_.refines_mesh()) {
+    s += std::string("refined to ") + tolerance;
+  } else {
+    for (int n : collocation_.nodes) s += std::to_string(n) + " ";
+    s += "in segments";
+    for (int k : collocation_.segments) s += " " + std::to_string(k);
+  }
+  Digest d;
+  for (const auto& [x0, tr] : field_) {
+    d.add(x0).add(tr.times());
+    for (std::size_t i = 0; i < tr.size(); ++i) d.add(tr.state(i)).add(tr.control(i));
+  }
+  return s + "; field " + std::to_string(field_.size()) + " starts " + d.hex();
 }
 
 OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,

@@ -16,6 +16,11 @@ namespace fieldguide {
 /// OS reason) when the directory is missing or unwritable or the disk is full.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+/// Appends `line` and a '\n' to the file (created if missing) and flushes
+/// them before returning, so that a kill loses at most the line being
+/// written. Throws Error naming the path and the OS reason.
+void append_line(const std::filesystem::path& path, const std::string& line);
+
 /// A numeric CSV table: one header row of column names, then rows of numbers.
 struct CsvTable {
   std::string source;  ///< file name, for messages

@@ -35,6 +35,15 @@ struct LawTrial {
   double cost_gap = NAN;
   /// The largest path function along the flight (−∞ without path constraints).
   double peak_path = -kInf;
+  /// With disturbances: Ψ at the end of the optimum's control program flown
+  /// from the start through the same jumps (what the law corrects and an
+  /// open-loop program does not). Empty without disturbances or when the
+  /// optimum failed.
+  std::vector<double> open_loop_continued;
+  /// Read back from LawEvaluationOptions::journal rather than flown in this
+  /// run: every value but the trajectories, which a journal does not keep
+  /// (they are empty, with the problem's column names).
+  bool resumed = false;
   /// Started and integrated to its end rule (reached or missed).
   bool completed() const { return !error && flight.integrated(); }
 };
@@ -47,8 +56,9 @@ struct LawEvaluationOptions {
   std::uint64_t seed = 1;
   /// How each flight is flown and judged (target tolerance, disturbances, hold).
   ClosedLoopOptions flight;
-  /// Called after each trial, in order (progress, per-trial output). The
-  /// trial's trajectories are not kept past the call.
+  /// Called after each trial, in order (progress, per-trial output), also
+  /// for those taken from the journal. The trial's trajectories are not kept
+  /// past the call.
   std::function<void(int index, const LawTrial& trial)> on_trial;
   /// When set, the trials are flown by these workers (MPI ranks, say), each
   /// running serve_law_evaluation with the same problem, law, reference and
@@ -56,6 +66,15 @@ struct LawEvaluationOptions {
   /// first. The trials, their order in on_trial and the statistics are those
   /// of a run here. Not owned; null: every trial is flown here, in order.
   RemoteWorkers* workers = nullptr;
+  /// A file that records each finished trial as one line, written and
+  /// flushed as it finishes (every value but the trajectories); empty: none.
+  /// When it already holds trials of this evaluation (its first line
+  /// fingerprints the problem, the law, the starts, the flight options and
+  /// the reference's settings()), those are taken from it and only the rest
+  /// are flown: a run killed part-way resumes where it stopped, with the same
+  /// statistics. A journal of another evaluation is an Error (start a new
+  /// file); a half-written last line (a kill while writing) is dropped.
+  std::string journal;
   /// Throws Error for a start of the wrong size, trials < 1 without starts,
   /// or random starts asked of a problem without an uncertainty box.
   void validate(const Problem& problem) const;
@@ -79,6 +98,7 @@ struct LawEvaluation {
   int reached = 0;          ///< flights within the tolerance
   int not_completed = 0;    ///< could not start or did not integrate to their end
   int without_optimum = 0;  ///< completed flights whose open-loop optimum failed
+  int resumed = 0;          ///< trials taken from the journal rather than flown in this run
   double worst_miss = 0.0;  ///< largest max |Ψ| over completed flights
   double worst_cost_gap = 0.0;
   double median_cost_gap = 0.0;

@@ -53,6 +53,12 @@ class OpenLoopReference {
   void use_field(const ExtremalField& field);
   /// The method in use (after any fallback).
   ExtremalMethod method() const { return method_; }
+  /// What decides its answers beside the problem, as text: the method, the
+  /// collocation nodes or mesh refinement, and the field's warm starts (a
+  /// count and a digest of them). Two references with the same settings()
+  /// give the same optimum for the same start; other CollocationOptions
+  /// (tolerances, NLP limits) are not included.
+  std::string settings() const;
 
  private:
   Problem problem_;
