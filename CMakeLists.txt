@@ -40,15 +40,20 @@ target_include_directories(fieldguide PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Vector instructions of the building machine (AVX2/FMA where present) roughly
-# halve the kriging fit. PUBLIC so every translation unit using Eigen agrees on
-# alignment; turn off to build a package for other machines.
-option(FIELDGUIDE_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+# Vector instructions of the building machine (AVX2/FMA, AVX-512 where
+# present) roughly halve the kriging fit, but a library built so runs only on
+# machines like it: off by default (the installed package and the Debian
+# package run on any x86-64), on in the presets that build for this machine
+# (release, debug, asan). PRIVATE, so that consumers' flags are their own; Eigen's
+# alignment is fixed for every translation unit instead, so that code
+# compiled with and without the tuning agrees on the layout of Eigen objects.
+option(FIELDGUIDE_NATIVE "Tune the library for the building machine's CPU (-march=native)" OFF)
+target_compile_definitions(fieldguide PUBLIC EIGEN_MAX_ALIGN_BYTES=64 EIGEN_MAX_STATIC_ALIGN_BYTES=64)
 if(FIELDGUIDE_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native FIELDGUIDE_HAS_MARCH_NATIVE)
   if(FIELDGUIDE_HAS_MARCH_NATIVE)
-    target_compile_options(fieldguide PUBLIC -march=native)
+    target_compile_options(fieldguide PRIVATE -march=native)
   endif()
 endif()
 target_link_libraries(fieldguide PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
@@ -132,3 +137,32 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfig.cmake
   cmake/fieldguidePlugin.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/fieldguideConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fieldguide)
+
+# ---------------------------------------------------------------- Debian package
+# cpack -G DEB (or the "package" presets) builds fieldguide_VERSION_ARCH.deb:
+# the library, its headers and CMake package, the command-line tool and the
+# Python module, under /usr (docs/packaging.md).
+set(CPACK_PACKAGE_NAME fieldguide)
+set(CPACK_PACKAGE_VENDOR "fieldguide")
+set(CPACK_PACKAGE_CONTACT "fieldguide maintainers <fieldguide@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# What the installed CMake package and the tool need, as Debian names them:
+# the headers' own dependencies and IPOPT; Open MPI and the Python module's
+# interpreter and numpy when they are built.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+  "libeigen3-dev (>= 3.4), nlohmann-json3-dev (>= 3), libcli11-dev, coinor-libipopt-dev, pkg-config")
+if(FIELDGUIDE_HAVE_MPI)
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libopenmpi-dev")
+endif()
+# The Python module is built for one CPython minor version.
+if(FIELDGUIDE_BUILD_PYTHON)
+  math(EXPR fieldguide_next_python "${FIELDGUIDE_PYTHON_MINOR} + 1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", python3 (>= 3.${FIELDGUIDE_PYTHON_MINOR}), "
+    "python3 (<< 3.${fieldguide_next_python}), python3-numpy")
+endif()
+include(CPack)

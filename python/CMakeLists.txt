@@ -7,6 +7,8 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# The Debian package's dependency on this CPython version (CMakeLists.txt).
+set(FIELDGUIDE_PYTHON_MINOR ${Python_VERSION_MINOR} PARENT_SCOPE)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG QUIET)
 if(NOT pybind11_FOUND)
@@ -39,17 +41,27 @@ add_custom_command(TARGET fieldguide_python POST_BUILD
   VERBATIM)
 
 # Debian's python3 reads /usr/local/lib/python3.X/dist-packages, and
-# /usr/lib/python3/dist-packages for packages installed under /usr.
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-  set(fieldguide_python_default_dir lib/python3/dist-packages)
+# /usr/lib/python3/dist-packages for packages installed under /usr. The
+# choice is made when installing, from the prefix actually used, so that
+# `cmake --install --prefix /usr` and the Debian package (cpack, prefix /usr)
+# land where python3 looks whatever prefix the build was configured with.
+set(FIELDGUIDE_PYTHON_INSTALL_DIR ""
+    CACHE STRING "Where `cmake --install` puts the fieldguide Python package, relative to the prefix (empty: as Debian's python3 expects for that prefix)")
+if(FIELDGUIDE_PYTHON_INSTALL_DIR)
+  set(fieldguide_python_dir "${FIELDGUIDE_PYTHON_INSTALL_DIR}")
 else()
-  set(fieldguide_python_default_dir lib/python3.${Python_VERSION_MINOR}/dist-packages)
+  install(CODE "
+    if(CMAKE_INSTALL_PREFIX MATCHES \"(^|/)usr/?$\")
+      set(FIELDGUIDE_PYTHON_DIR lib/python3/dist-packages)
+    else()
+      set(FIELDGUIDE_PYTHON_DIR lib/python3.${Python_VERSION_MINOR}/dist-packages)
+    endif()")
+  # Expanded by the install script, after the rule above has set it.
+  set(fieldguide_python_dir "\${FIELDGUIDE_PYTHON_DIR}")
 endif()
-set(FIELDGUIDE_PYTHON_INSTALL_DIR "${fieldguide_python_default_dir}"
-    CACHE STRING "Where `cmake --install` puts the fieldguide Python package (relative to the prefix)")
-install(TARGETS fieldguide_python LIBRARY DESTINATION ${FIELDGUIDE_PYTHON_INSTALL_DIR}/fieldguide)
+install(TARGETS fieldguide_python LIBRARY DESTINATION ${fieldguide_python_dir}/fieldguide)
 install(FILES ${FIELDGUIDE_PYTHON_FILES} ${FIELDGUIDE_PYTHON_PACKAGE_DIR}/_fieldguide.pyi
-  DESTINATION ${FIELDGUIDE_PYTHON_INSTALL_DIR}/fieldguide)
+  DESTINATION ${fieldguide_python_dir}/fieldguide)
 
 if(FIELDGUIDE_BUILD_TESTS)
   add_test(NAME python.pytest

@@ -35,6 +35,12 @@ add_test(NAME Package.TutorialBuildsAgainstTheInstalledPackage
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/package ${fieldguide_package_python})
 set_tests_properties(Package.TutorialBuildsAgainstTheInstalledPackage PROPERTIES LABELS package TIMEOUT 600)
+# The same from the Debian package cpack builds of this tree (unpacked, and
+# its dependencies resolved by apt without installing).
+add_test(NAME Package.DebianPackageBuildsTheTutorial
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/debian_package "${fieldguide_package_python}" deb)
+set_tests_properties(Package.DebianPackageBuildsTheTutorial PROPERTIES LABELS package TIMEOUT 600)
 
 # Fields and Monte Carlo on MPI ranks (loopback, more ranks than cores): equal
 # to the serial run, and a field resumed after a rank is killed

@@ -6,20 +6,44 @@
 # and examples/pursuit, the games chapter; with PYTHON given, the Python
 # example (docs/python.md) on the installed module with the tutorial's
 # problem loaded as a plugin.
-# Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR [PYTHON]
+# With MODE deb, the prefix is the Debian package's instead: built by cpack
+# from the same build, checked (its dependencies resolve from Debian's
+# archive, its files are where Debian's tools look) and unpacked.
+# Usage: install_package.sh BUILD_DIR SOURCE_DIR WORK_DIR [PYTHON] [install|deb]
 set -euo pipefail
 build=$1
 src=$2
 work=$3
 python=${4:-}
+mode=${5:-install}
 rm -rf "$work"
 mkdir -p "$work"
-cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
-test -f "$work/prefix/lib/cmake/fieldguide/fieldguideConfig.cmake" ||
-  test -f "$work/prefix/lib/x86_64-linux-gnu/cmake/fieldguide/fieldguideConfig.cmake"
+if [ "$mode" = deb ]; then
+  (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" >"$work/cpack.log" 2>&1) ||
+    { cat "$work/cpack.log"; exit 1; }
+  deb=$(ls "$work"/fieldguide_*.deb)
+  dpkg-deb --info "$deb" | grep -q "Depends: .*coinor-libipopt-dev" ||
+    { dpkg-deb --info "$deb"; echo "the package does not depend on IPOPT"; exit 1; }
+  dpkg-deb --contents "$deb" >"$work/contents.txt"
+  for f in ./usr/bin/fieldguide ./usr/include/fieldguide/version.hpp \
+    ./usr/lib/python3/dist-packages/fieldguide/__init__.py; do
+    grep -q " $f\$" "$work/contents.txt" || { echo "the package lacks $f"; exit 1; }
+  done
+  grep -q "/cmake/fieldguide/fieldguideConfig.cmake$" "$work/contents.txt"
+  # What `apt install ./fieldguide_*.deb` would do, without doing it.
+  apt-get install --simulate --no-install-recommends "$deb" >"$work/apt.log" 2>&1 ||
+    { cat "$work/apt.log"; exit 1; }
+  dpkg-deb -x "$deb" "$work/root"
+  prefix=$work/root/usr
+else
+  cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
+  prefix=$work/prefix
+fi
+test -f "$prefix/lib/cmake/fieldguide/fieldguideConfig.cmake" ||
+  test -f "$prefix/lib/x86_64-linux-gnu/cmake/fieldguide/fieldguideConfig.cmake"
 cp -r "$src/examples/brachistochrone" "$work/app"
 cmake -S "$work/app" -B "$work/app/build" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log"
+  -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log"
 cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 (cd "$work" && "$work/app/build/brachistochrone")
 # The same problem through the fieldguide commands, in the user's own tool
@@ -34,7 +58,7 @@ grep -q '"verified": true' "$work/cli_solve.json" ||
 # responses and a feedback law, checked against the exact capture time.
 cp -r "$src/examples/pursuit" "$work/pursuit"
 cmake -S "$work/pursuit" -B "$work/pursuit/build" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure-pursuit.log"
+  -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure-pursuit.log"
 cmake --build "$work/pursuit/build" -j 2 >"$work/build-pursuit.log" 2>&1 ||
   { cat "$work/build-pursuit.log"; exit 1; }
 (cd "$work" && "$work/pursuit/build/pursuit")
@@ -44,7 +68,7 @@ cc -std=c99 -pedantic-errors -Wall -Wextra -Werror -O2 -c "$work/brachistochrone
 # Python: the installed module, the tutorial's problem as a plugin built from
 # the user's folder, the whole pipeline checked against the exact cycloid.
 if [ -n "$python" ]; then
-  pydir=$(ls -d "$work"/prefix/lib/python3*/dist-packages)
+  pydir=$(ls -d "$prefix"/lib/python3*/dist-packages)
   test -f "$pydir/fieldguide/__init__.py"
   PYTHONPATH="$pydir" "$python" "$src/python/examples/brachistochrone.py" \
     --plugin "$work/app/build/libbrachistochrone_problems.so" --out "$work/python" \

@@ -45,15 +45,17 @@ same_rows "$work/serial.json" "$work/mpi.json" 8
 # Kill a rank once the journal holds a few trials.
 n=40
 long=(guide "$id" --model "$work/law.json" --field "$work/field.jsonl" --trials $n --seed 4 --quiet)
-"$cli" "${long[@]}" --json "$work/serial40.json" >/dev/null
+"$cli" "${long[@]}" --json "$work/serial40.json" --csv "$work/serial40.csv" >/dev/null
 kill_a_rank "$work/journal.jsonl" 6 "^$cli guide $id .*--journal $work/journal.jsonl" \
   "$work/kill.log" "$cli" "${long[@]}" --journal "$work/journal.jsonl"
 kept=$(($(wc -l <"$work/journal.jsonl") - 1))
 test "$kept" -lt $n || { echo "the kill came too late: $kept of $n trials were done"; exit 1; }
 ranks "$cli" "${long[@]}" --journal "$work/journal.jsonl" --json "$work/resumed.json" \
-  >"$work/resume.log" 2>&1 || { cat "$work/resume.log"; exit 1; }
+  --csv "$work/resumed.csv" >"$work/resume.log" 2>&1 || { cat "$work/resume.log"; exit 1; }
 grep -q "($kept from the journal)" "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
 same_rows "$work/serial40.json" "$work/resumed.json" $n
+# The first flight's trajectory, which a journal does not keep, is flown again.
+cmp "$work/serial40.csv" "$work/resumed.csv"
 echo "killed after $kept trials; resumed"
 
 # An error on the ranks (the law of another problem) ends the job and says where.

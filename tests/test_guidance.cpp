@@ -582,6 +582,19 @@ TEST(LawEvaluation, ADamagedAnswerFromAWorkerIsAnErrorNotATrial) {
   LawEvaluationOptions remote = eo;
   remote.workers = &honest;
   EXPECT_EQ(evaluate_law(p.problem, p.law, reference, remote).trials, 1);
+  // A worker that flies other trials (here: another hold period, as an
+  // older copy of a file on a worker's node would give) is refused.
+  LawEvaluationOptions held = eo;
+  held.flight.hold_period = 0.01;
+  DamagingWorker stale(
+      [&](int task) {
+        OneTrialSource source(task);
+        serve_law_evaluation(p.problem, p.law, reference, held, source);
+        return source.payload;
+      },
+      [](std::string&) {});
+  remote.workers = &stale;
+  EXPECT_THROW(evaluate_law(p.problem, p.law, reference, remote), Error);
   // A worker asked for a trial the evaluation does not have refuses it.
   OneTrialSource out_of_range(1);
   EXPECT_THROW(serve_law_evaluation(p.problem, p.law, reference, eo, out_of_range), Error);

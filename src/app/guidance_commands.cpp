@@ -369,18 +369,18 @@ int run_guide(const GuideArgs& a, const ProblemRegistry& problems, MpiSession* m
       std::string(s.problem.sizes().terminal_inequality > 0 ? "|Psi| and max g" : "|Psi|") +
       " <= " + exponent_text(co.target_tolerance);
   nlohmann::json trials = nlohmann::json::array();
-  std::string csv_note;
   Progress bar(err, progress_mode(err, a.quiet || n < 2), "trial", n);
   int within = 0;
   s.evaluation.on_trial = [&](int i, const LawTrial& t) {
     trials.push_back(trial_row(s.problem, t));
     if (i == 0 && !a.csv.empty() && !t.error) {
-      if (t.resumed)  // a journal keeps no trajectories
-        csv_note =
-            "  --csv not written: trial 0 was taken from the journal, which keeps no "
-            "trajectories (rerun without --journal, or with a new one, to get it)\n";
-      else
-        write_file_atomic(a.csv, trajectory_to_csv(t.flight.flight.trajectory));
+      // A journal keeps no trajectories; the flight is deterministic and
+      // cheap beside its re-solve, so it is flown again.
+      Trajectory flown_again;
+      if (t.resumed)
+        flown_again = fly_closed_loop(s.problem, s.law, t.initial_state, co).flight.trajectory;
+      const Trajectory& flown = t.resumed ? flown_again : t.flight.flight.trajectory;
+      write_file_atomic(a.csv, trajectory_to_csv(flown));
     }
     within += t.flight.reached();
     if (n > 1) bar.update(i + 1, std::to_string(within) + " within " + target);
@@ -388,7 +388,6 @@ int run_guide(const GuideArgs& a, const ProblemRegistry& problems, MpiSession* m
   const LawEvaluation ev = evaluate_law(s.problem, s.law, s.reference, s.evaluation);
   if (n > 1) bar.finish(std::to_string(ev.reached) + " within " + target);
   print_guide_report(s, ev, trials, target, mpi, out);
-  out << csv_note;
   if (!a.json.empty()) {
     const KrigingModel& m = s.law.model();
     write_json(a.json,

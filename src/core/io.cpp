@@ -23,8 +23,9 @@ void append_line(const std::filesystem::path& path, const std::string& line) {
                 "check that the directory exists and is writable");
   const bool ok = std::fwrite(line.data(), 1, line.size(), f) == line.size() &&
                   std::fputc('\n', f) != EOF && std::fflush(f) == 0;
-  const int err = errno;
+  int err = ok ? 0 : errno;  // the reason of the first failure
   const bool closed = std::fclose(f) == 0;
+  if (!closed && err == 0) err = errno;
   if (!ok || !closed)
     throw Error("cannot append to '" + path.string() + "': " + std::strerror(err ? err : EIO),
                 "check free disk space");

@@ -7,6 +7,7 @@
 #include "fieldguide/core/digest.hpp"
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/remote_workers.hpp"
+#include "fieldguide/version.hpp"
 #include "law_trial_codec.hpp"
 #include "task_executor.hpp"
 #include "trial_journal.hpp"
@@ -112,7 +113,8 @@ void count_trial(const LawTrial& t, LawEvaluation& out, std::vector<double>& gap
 // handed to `take` with those already done in index order, whatever order
 // they arrive in.
 void fly_remotely(std::vector<std::optional<LawTrial>>& done, const std::vector<int>& pending,
-                  RemoteWorkers& workers, const detail::TrialJournal& journal,
+                  RemoteWorkers& workers, const std::string& mark,
+                  const detail::TrialJournal& journal,
                   const std::function<void(int, const LawTrial&)>& take) {
   const int trials = static_cast<int>(done.size());
   std::vector<bool> asked(trials, false);
@@ -130,7 +132,15 @@ void fly_remotely(std::vector<std::optional<LawTrial>>& done, const std::vector<
       throw Error("law evaluation: a worker answered for trial " + std::to_string(i) +
                   ", which is not one it was given");
     asked[i] = false;
-    done[i] = detail::law_trial_from_line(payload);
+    // A worker that read another law or field (an older copy on its node,
+    // say) flies other trials: refused, not mixed in.
+    if (payload.compare(0, mark.size(), mark) != 0)
+      throw Error("law evaluation: a worker's trial " + std::to_string(i) +
+                      " belongs to another evaluation (fingerprint " + payload.substr(0, 16) +
+                      ", here " + mark.substr(0, 16) + ")",
+                  "give every worker the same law, field and options (the same files on every "
+                  "node)");
+    done[i] = detail::law_trial_from_line(std::string_view(payload).substr(mark.size()));
     journal.append(i, *done[i]);
     flush();
   });
@@ -152,7 +162,7 @@ std::string fingerprint(const FeedbackLaw& law, const OpenLoopReference& referen
                         const std::vector<std::vector<double>>& starts) {
   const ClosedLoopOptions& f = options.flight;
   Digest d;
-  d.add(law.to_json()).add(reference.settings());
+  d.add(FIELDGUIDE_VERSION_STRING).add(law.to_json()).add(reference.settings());
   for (const auto& x0 : starts) d.add(x0);
   const std::vector<double> flight = {
       f.target_tolerance, f.end ? 1.0 + static_cast<double>(*f.end) : 0.0,
@@ -175,8 +185,8 @@ LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
   LawEvaluation out;
   out.tolerance = options.flight.target_tolerance;
   out.trials = static_cast<int>(starts.size());
-  const detail::TrialJournal journal(options.journal, problem.id(),
-                                     fingerprint(law, reference, options, starts), out.trials);
+  const std::string print = fingerprint(law, reference, options, starts);
+  const detail::TrialJournal journal(options.journal, problem.id(), print, out.trials);
   std::vector<std::optional<LawTrial>> done = journal.resume();
   std::vector<double> gaps;
   auto take = [&](int i, const LawTrial& t) {
@@ -187,7 +197,7 @@ LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
   for (int i = 0; i < out.trials; ++i)
     if (!done[i]) pending.push_back(i);
   if (options.workers) {
-    fly_remotely(done, pending, *options.workers, journal, take);
+    fly_remotely(done, pending, *options.workers, print + " ", journal, take);
   } else {
     for (int i = 0; i < out.trials; ++i) {
       if (!done[i]) {
@@ -213,12 +223,14 @@ void serve_law_evaluation(const Problem& problem, const FeedbackLaw& law,
                           TaskSource& source) {
   const std::vector<std::vector<double>> starts = trial_starts(problem, options);
   const int n = static_cast<int>(starts.size());
+  // Each answer says which evaluation it belongs to (see fly_remotely).
+  const std::string mark = fingerprint(law, reference, options, starts) + " ";
   while (const std::optional<int> task = source.next()) {
     if (*task < 0 || *task >= n)
       throw Error("law evaluation worker: task " + std::to_string(*task) + " is not a trial of a " +
                   std::to_string(n) + "-trial evaluation");
     const LawTrial t = fly_trial(problem, law, reference, options.flight, starts[*task]);
-    source.reply(*task, detail::law_trial_line(t));
+    source.reply(*task, mark + detail::law_trial_line(t));
   }
 }
 

@@ -263,7 +263,7 @@ std::string law_trial_line(const LawTrial& t) {
   Columns columns;
   // JSON text escapes every tab inside its strings, so the first raw tab
   // ends the object.
-  std::string line = trial_json(t, &columns).dump();
+  std::string line = trial_json(t, &columns).dump(-1, ' ', false, json::error_handler_t::replace);
   for (const std::vector<double>& c : columns.data) {
     line += '\t';
     append_base64(c, line);

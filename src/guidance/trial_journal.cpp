@@ -57,7 +57,10 @@ void TrialJournal::check_header(const std::string& line) const {
 std::vector<std::optional<LawTrial>> TrialJournal::resume() const {
   std::vector<std::optional<LawTrial>> done(trials_);
   if (path_.empty()) return done;
-  if (!std::filesystem::exists(path_) || std::filesystem::file_size(path_) == 0) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path_, ec))
+    throw Error("the journal '" + path_ + "' is a directory", "give a file name");
+  if (!std::filesystem::exists(path_, ec) || std::filesystem::file_size(path_, ec) == 0) {
     write_file_atomic(path_, header() + "\n");
     return done;
   }
@@ -91,7 +94,9 @@ std::vector<std::optional<LawTrial>> TrialJournal::resume() const {
 
 void TrialJournal::append(int index, const LawTrial& trial) const {
   if (path_.empty()) return;
-  append_line(path_, nlohmann::json{{"trial", index}, {"record", law_trial_record(trial)}}.dump());
+  // Invalid UTF-8 in a solver's message must not end the run here.
+  append_line(path_, nlohmann::json{{"trial", index}, {"record", law_trial_record(trial)}}.dump(
+                         -1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 }  // namespace fieldguide::detail

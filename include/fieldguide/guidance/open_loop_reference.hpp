@@ -54,10 +54,11 @@ class OpenLoopReference {
   /// The method in use (after any fallback).
   ExtremalMethod method() const { return method_; }
   /// What decides its answers beside the problem, as text: the method, the
-  /// collocation nodes or mesh refinement, and the field's warm starts (a
-  /// count and a digest of them). Two references with the same settings()
-  /// give the same optimum for the same start; other CollocationOptions
-  /// (tolerances, NLP limits) are not included.
+  /// collocation nodes and segments or the refinement tolerance (an explicit
+  /// mesh only as such), and the field's warm starts (a count and a digest
+  /// of them). These are what the guide command varies; the other
+  /// CollocationOptions (NLP limits, verification, presolve) are not included,
+  /// so a journal kept across a change of them is not refused.
   std::string settings() const;
 
  private:
