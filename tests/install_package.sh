@@ -22,8 +22,10 @@ if [ "$mode" = deb ]; then
   (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" >"$work/cpack.log" 2>&1) ||
     { cat "$work/cpack.log"; exit 1; }
   deb=$(ls "$work"/fieldguide_*.deb)
-  dpkg-deb --info "$deb" | grep -q "Depends: .*coinor-libipopt-dev" ||
-    { dpkg-deb --info "$deb"; echo "the package does not depend on IPOPT"; exit 1; }
+  # Into a file first: grep -q closing the pipe early would fail the pipeline.
+  dpkg-deb --info "$deb" >"$work/info.txt"
+  grep -q "Depends: .*coinor-libipopt-dev" "$work/info.txt" ||
+    { cat "$work/info.txt"; echo "the package does not depend on IPOPT"; exit 1; }
   dpkg-deb --contents "$deb" >"$work/contents.txt"
   for f in ./usr/bin/fieldguide ./usr/include/fieldguide/version.hpp \
     ./usr/lib/python3/dist-packages/fieldguide/__init__.py; do
@@ -49,7 +51,8 @@ cmake --build "$work/app/build" -j 2 >"$work/build.log" 2>&1 || { cat "$work/bui
 # The same problem through the fieldguide commands, in the user's own tool
 # (cli.cpp registers it): listed, and solved by collocation (exit 0: the NLP
 # converged), its control re-flown in agreement (the JSON's "verified").
-"$work/app/build/brachistochrone_cli" list | grep -q '^brachistochrone '
+"$work/app/build/brachistochrone_cli" list >"$work/cli_list.txt"
+grep -q '^brachistochrone ' "$work/cli_list.txt"
 "$work/app/build/brachistochrone_cli" solve brachistochrone --method gpm \
   --json "$work/cli_solve.json" >"$work/cli_solve.log"
 grep -q '"verified": true' "$work/cli_solve.json" ||
