@@ -17,7 +17,7 @@ target_link_libraries(bench_collocation PRIVATE fieldguide)
 add_executable(bench_kriging bench_kriging.cpp)
 target_link_libraries(bench_kriging PRIVATE fieldguide nlohmann_json::nlohmann_json)
 
-add_executable(bench_remote_trials bench_remote_trials.cpp)
-target_link_libraries(bench_remote_trials PRIVATE fieldguide benchmark::benchmark nlohmann_json::nlohmann_json)
+add_executable(bench_remote_tasks bench_remote_tasks.cpp)
+target_link_libraries(bench_remote_tasks PRIVATE fieldguide benchmark::benchmark nlohmann_json::nlohmann_json)
 # It times the library's internal encoding of a trial, too.
-target_include_directories(bench_remote_trials PRIVATE ${PROJECT_SOURCE_DIR}/src/guidance)
+target_include_directories(bench_remote_tasks PRIVATE ${PROJECT_SOURCE_DIR}/src/guidance)

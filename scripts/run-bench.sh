@@ -22,7 +22,7 @@ mkdir -p out/bench
 ./build/release/bench/bench_numerics --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 ./build/release/bench/bench_pso_peer --runs 10 --json out/bench/pso_peer.json
 ./build/release/bench/bench_collocation
-./build/release/bench/bench_remote_trials --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+./build/release/bench/bench_remote_tasks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 ./build/release/bench/bench_kriging --json out/bench/kriging.json
 /usr/bin/python3 bench/kriging_peers.py --json out/bench/kriging_peers.json
 /usr/bin/python3 bench/python_overhead.py --bench build/release/bench/bench_kriging \
