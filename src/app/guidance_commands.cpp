@@ -443,7 +443,8 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
       "uncertain initial box, one optimal trajectory each (collocation warm-started from the\n"
       "nominal, or indirect shooting continued from it).\n"
       "Each extremal is appended to --out as soon as it is solved; rerun the same command\n"
-      "to resume an interrupted field.");
+      "to resume an interrupted field. Under mpirun -np K, rank 0 writes the file and the\n"
+      "other K - 1 ranks solve the extremals (docs/distributed.md).");
   cmd->add_option("id", a->id, "Problem id.")->required();
   cmd->add_option("--extremals", a->extremals, "Number of samples (default: the seed's).");
   cmd->add_option("--seed", a->seed, "LHS seed.")->capture_default_str();
@@ -589,7 +590,9 @@ void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& pro
       "guide",
       "Fly the feedback law in closed loop from given or random initial states (uniform in\n"
       "the problem's box), optionally with state jumps, and compare each flight with the\n"
-      "open-loop optimum re-solved from the same start.");
+      "open-loop optimum re-solved from the same start. Under mpirun -np K, rank 0 writes\n"
+      "the output and the other K - 1 ranks fly the trials; --journal makes a long run\n"
+      "resumable (docs/distributed.md).");
   cmd->add_option("id", a->id, "Problem id.")->required();
   cmd->add_option("--model", a->model, "Law file from 'fieldguide fit-law'.")->required();
   cmd->add_option("--initial-state", a->initial_state,
