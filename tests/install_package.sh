@@ -35,8 +35,8 @@ if [ "$mode" = deb ]; then
   # What `apt install ./fieldguide_*.deb` would do, without doing it.
   apt-get install --simulate --no-install-recommends "$deb" >"$work/apt.log" 2>&1 ||
     { cat "$work/apt.log"; exit 1; }
-  dpkg-deb -x "$deb" "$work/root"
-  prefix=$work/root/usr
+  dpkg-deb -x "$deb" "$work/unpacked"
+  prefix=$work/unpacked/usr
 else
   cmake --install "$build" --prefix "$work/prefix" >"$work/install.log"
   prefix=$work/prefix
