@@ -14,10 +14,12 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
+#include "fieldguide/guidance/c_export.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "fieldguide/guidance/remote_workers.hpp"
+#include "fieldguide/transcribe/switching_function.hpp"
 #include "loopback_workers.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
@@ -394,6 +396,95 @@ TEST(LawSelection, BangBangMinimumTimeMissesTheTargetAndSaysSo) {
   EXPECT_GT(ev.worst_miss, ev.tolerance);
   EXPECT_NE(ev.brief_report().find("missed"), std::string::npos) << ev.brief_report();
   std::printf("  bang-bang law: %s\n", ev.brief_report().c_str());
+}
+
+TEST(LawSelection, ASwitchingFunctionLawSetsTheControlFromTheSignOfDhDu) {
+  // The same field; the law predicts ∂H/∂u = λ_v, continuous across the
+  // switch, and sets u from its sign. At every site where the extremal's
+  // control is at a bound and its ∂H/∂u is clear of the switching layer, the
+  // law gives that bound: the sign convention and the costates agree. (Not
+  // at the end points: every extremal ends at the origin, where the sites are
+  // merged into one whose ∂H/∂u is the mean of theirs.)
+  const Problem problem{MinimumTimeDoubleIntegrator{}};
+  const ExtremalField field = generate_field(problem, {});
+  FeedbackLawOptions o;
+  o.responses = {"switching_u", "t_go"};
+  const FeedbackLaw law = FeedbackLaw::fit(problem, field, o);
+  ASSERT_EQ(law.response_kinds(),
+            (std::vector<LawResponse>{LawResponse::Switching, LawResponse::TimeToGo}));
+  EXPECT_TRUE(law.has_switching());
+  const double layer = law.switching_layers()[0];
+  EXPECT_GT(layer, 0.0);
+  EXPECT_EQ(law.switching_layers()[1], 0.0);
+  FeedbackLaw::Workspace ws = law.workspace();
+  int checked = 0, agree = 0;
+  for (const Extremal& e : field.extremals) {
+    const Trajectory& tr = e.trajectory;
+    for (std::size_t i = 0; i + 1 < tr.size(); ++i) {
+      double s = 0, u = 0, tgo = 0;
+      switching_function(problem, 0, tr.time(i), tr.state(i), tr.control(i), tr.costate(i), {},
+                         std::span<double>(&s, 1));
+      const double ue = tr.control(i)[0];
+      if (std::abs(std::abs(ue) - 1) > 1e-6 || std::abs(s) < 10 * layer) continue;
+      ++checked;
+      EXPECT_NEAR(s > 0 ? -1.0 : 1.0, ue, 1e-6) << "the extremal's own sign, t = " << tr.time(i);
+      law.evaluate(tr.time(i), tr.state(i), std::span<double>(&u, 1), tgo, ws);
+      agree += std::abs(u - ue) <= 1e-6;
+    }
+  }
+  std::printf("  switching law: %d of %d saturated sites give the extremal's bound\n", agree,
+              checked);
+  EXPECT_GT(checked, 100);
+  // All but at most 1 %: the law is not an exact interpolant where another
+  // extremal's braking arc (on the switching curve, with ∂H/∂u of the other
+  // sign) runs close by (measured: 234 of 235; the one site is 0.07 from the
+  // curve).
+  EXPECT_GE(agree, checked - checked / 100);
+  // The law file keeps what the law predicts and its layer.
+  const FeedbackLaw back = FeedbackLaw::from_json(problem, law.to_json(), "law.json");
+  EXPECT_EQ(back.response_kinds(), law.response_kinds());
+  EXPECT_EQ(back.switching_layers(), law.switching_layers());
+  nlohmann::json damaged = nlohmann::json::parse(law.to_json());
+  damaged["switching_layer"] = {-1.0, 0.0};
+  EXPECT_THROW_MSG(FeedbackLaw::from_json(problem, damaged.dump(), "law.json"),
+                   "'switching_layer' must be 2 non-negative numbers");
+  damaged.erase("switching_layer");
+  EXPECT_THROW_MSG(FeedbackLaw::from_json(problem, damaged.dump(), "law.json"),
+                   "'switching_layer'");
+  // A name that is neither a control, its switching function nor t_go.
+  o.responses = {"switching_w", "t_go"};
+  EXPECT_THROW_MSG(FeedbackLaw::fit(problem, field, o), "its switching function or t_go");
+  // The C export does not write such a law yet, and says so.
+  EXPECT_THROW_MSG(export_law_c(law, "law"), "switching function");
+}
+
+TEST(LawSelection, ASwitchingFunctionLawNeedsFiniteBoundsAndCostates) {
+  struct Unbounded : MinimumTimeDoubleIntegrator {
+    ProblemInfo info() const {
+      ProblemInfo i = MinimumTimeDoubleIntegrator::info();
+      i.phases[0].control_bounds[0] = {-kInf, kInf};
+      i.shooting.control = ControlKind::BSpline;  // a bang-bang control must be bounded
+      return i;
+    }
+  };
+  const Problem unbounded{Unbounded{}};
+  ExtremalField field;
+  field.problem = unbounded.id();
+  FeedbackLawOptions o;
+  o.responses = {"switching_u", "t_go"};
+  EXPECT_THROW_MSG(FeedbackLaw::fit(unbounded, field, o), "needs finite bounds on 'u'");
+  // A field whose trajectories carry no costates cannot give ∂H/∂u.
+  const Problem problem{MinimumTimeDoubleIntegrator{}};
+  ExtremalField bare = generate_field(problem, {});
+  for (Extremal& e : bare.extremals) {
+    Trajectory t(e.trajectory.state_names(), e.trajectory.control_names());
+    for (std::size_t i = 0; i < e.trajectory.size(); ++i)
+      t.append(0, e.trajectory.time(i), e.trajectory.state(i), e.trajectory.control(i));
+    e.trajectory = t;
+  }
+  EXPECT_THROW_MSG(FeedbackLaw::fit(problem, bare, o), "needs the extremals' costates");
+  o.switching_layer = 1.5;
+  EXPECT_THROW_MSG(FeedbackLaw::fit(problem, bare, o), "switching_layer must be in [0, 1)");
 }
 
 TEST(LawEvaluation, TheSeedsLawReachesEveryRandomStartAndCountsEveryTrial) {

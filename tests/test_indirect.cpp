@@ -11,6 +11,7 @@
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
+#include "fieldguide/transcribe/switching_function.hpp"
 #include "problems/seed_problems.hpp"
 #include "simple_problems.hpp"
 
@@ -97,6 +98,38 @@ TEST(RootFinding, BacksOffFromPointsWhereTheResidualFails) {
 TEST(RootFinding, RejectsUnderdeterminedSystems) {
   auto f = [](std::span<const double>, std::span<double>) { return true; };
   EXPECT_THROW(solve_nonlinear(f, {1.0, 2.0}, 1), Error);
+}
+
+TEST(SwitchingFunction, IsTheHamiltoniansDerivativeInTheControls) {
+  // H = u²/2 + λu: ∂H/∂u = u + λ, zero at the minimum principle's u* = −λ.
+  const Problem energy{fieldguide::testing::MinimumEnergy{}};
+  double s = 0;
+  const double x[] = {0.3}, u[] = {0.4}, lam[] = {-0.7};
+  switching_function(energy, 0, 0.2, x, u, lam, {}, std::span<double>(&s, 1));
+  EXPECT_DOUBLE_EQ(s, 0.4 - 0.7);
+  // Minimum time, H = λ_x v + λ_v u: ∂H/∂u = λ_v whatever u is.
+  const Problem bang{fieldguide::testing::DoubleIntegratorMinTime{}};
+  const double xs[] = {0.3, -0.2}, us[] = {1.0}, ls[] = {1.5, -0.7};
+  switching_function(bang, 0, 0.0, xs, us, ls, {}, std::span<double>(&s, 1));
+  EXPECT_DOUBLE_EQ(s, -0.7);
+  // The two-link arm: two controls through a nonlinear mass matrix; against
+  // central differences of H = λᵀf.
+  const Problem arm = seed::make_two_link_arm();
+  const double xa[] = {0.1, -0.2, 0.7, 0.1}, ua[] = {0.3, -0.6}, la[] = {0.4, -1.1, 0.9, 2.0};
+  double sa[2];
+  switching_function(arm, 0, 0.0, xa, ua, la, {}, sa);
+  for (int k = 0; k < 2; ++k) {
+    auto h = [&](double du) {
+      double uu[] = {ua[0], ua[1]}, f[4];
+      uu[k] += du;
+      arm.dynamics<double>(0, 0.0, xa, uu, {}, f);
+      double v = 0;
+      for (int i = 0; i < 4; ++i) v += la[i] * f[i];
+      return v;
+    };
+    EXPECT_NEAR(sa[k], (h(1e-6) - h(-1e-6)) / 2e-6, 1e-8) << "control " << k;
+  }
+  EXPECT_THROW(switching_function(arm, 0, 0.0, xs, ua, la, {}, sa), Error);
 }
 
 TEST(Indirect, MinimumEnergyFromZeroGuess) {

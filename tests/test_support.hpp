@@ -3,11 +3,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
 #include "fieldguide/guidance/feedback_law.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
+
+// Expects `statement` to throw fieldguide::Error whose message (what(), with
+// its hint) contains `text`.
+#define EXPECT_THROW_MSG(statement, text)                                         \
+  do {                                                                            \
+    try {                                                                         \
+      statement;                                                                  \
+      ADD_FAILURE() << #statement " did not throw";                               \
+    } catch (const ::fieldguide::Error& e) {                                      \
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what(); \
+    }                                                                             \
+  } while (false)
 
 namespace fieldguide::testing {
 

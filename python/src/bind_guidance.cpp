@@ -141,7 +141,12 @@ void bind_law(py::module_& m) {
       .def_readwrite("inputs", &FeedbackLawOptions::inputs)
       .def_readwrite("responses", &FeedbackLawOptions::responses)
       .def_readwrite("kriging", &FeedbackLawOptions::kriging)
-      .def_readwrite("from_problem", &FeedbackLawOptions::from_problem);
+      .def_readwrite("from_problem", &FeedbackLawOptions::from_problem)
+      .def_readwrite("switching_layer", &FeedbackLawOptions::switching_layer);
+  py::enum_<LawResponse>(m, "LawResponse")
+      .value("CONTROL", LawResponse::Control)
+      .value("SWITCHING", LawResponse::Switching)
+      .value("TIME_TO_GO", LawResponse::TimeToGo);
   py::class_<FeedbackLaw>(m, "FeedbackLaw", "u = K(t, x): kriging models over a field.")
       .def_static(
           "fit",
@@ -170,6 +175,8 @@ void bind_law(py::module_& m) {
       .def_property_readonly("has_time_to_go", &FeedbackLaw::has_time_to_go)
       .def_property_readonly("inputs", &FeedbackLaw::inputs)
       .def_property_readonly("responses", &FeedbackLaw::responses)
+      .def_property_readonly("response_kinds", &FeedbackLaw::response_kinds)
+      .def_property_readonly("switching_layers", &FeedbackLaw::switching_layers)
       .def_property_readonly("problem_id", &FeedbackLaw::problem_id)
       .def_property_readonly("sites", [](const FeedbackLaw& l) { return l.model().sites(); })
       .def_property_readonly("theta", [](const FeedbackLaw& l) { return l.model().theta(); })

@@ -106,3 +106,17 @@ def test_an_error_in_the_progress_callback_reaches_the_caller(insertion, tmp_pat
 
     with pytest.raises(ZeroDivisionError, match="in the callback"):
         fg.generate_field(insertion, fg.FieldOptions(extremals=2), progress=broken)
+
+
+def test_a_bang_bang_law_reads_the_switching_functions():
+    # The two-link arm's law predicts dH/du of both torques (from the
+    # extremals' costates) and t_go; the controls follow the sign.
+    arm = fg.problem("two-link-arm")
+    law = fg.FeedbackLaw.fit(arm, fg.generate_field(arm))
+    assert law.responses == ["switching_u1", "switching_u2", "t_go"]
+    assert law.response_kinds == [fg.LawResponse.SWITCHING, fg.LawResponse.SWITCHING,
+                                  fg.LawResponse.TIME_TO_GO]
+    assert law.switching_layers[0] > 0 and law.switching_layers[2] == 0
+    u, t_go = law.evaluate(0.0, [0.0, 0.0, 0.5, 0.0])
+    assert u == [1.0, 1.0]  # both torques start at their upper bound (Table 3.9)
+    assert 2.9 < t_go < 3.1  # the nominal's minimum time is 2.982

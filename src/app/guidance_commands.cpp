@@ -38,8 +38,10 @@ struct FieldArgs {
 struct LawArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
   std::string field, out, json, correlation = "auto";
+  std::vector<std::string> responses;  // --responses: empty, the problem's
   int regression = -1;
   double theta0 = 0, lower = 0, upper = 0, nugget = -1;
+  double switching_layer = FeedbackLawOptions{}.switching_layer;
   bool force = false;  // --force: write the law even when it missed its validation target
 };
 
@@ -109,6 +111,8 @@ std::pair<std::string, std::string> law_problem(const std::string& path, const s
 FeedbackLawOptions law_options(const LawArgs& a, const Problem& problem,
                                std::vector<Correlation>& candidates) {
   FeedbackLawOptions o;
+  o.responses = a.responses;
+  o.switching_layer = a.switching_layer;
   const KrigingDefaults& seed = problem.info().kriging;
   if (a.correlation == "seed") {
     candidates = {
@@ -157,9 +161,13 @@ void report_missed_target(const LawSelection& s, bool written, std::ostream& err
       << exponent_text(s.target) << " over " << s.validation_starts << " validation starts; "
       << (written ? "the law was written anyway (--force)" : "no law written") << "\n"
       << "  hint: more extremals (field --extremals N), a larger margin past the box (field\n"
-      << "  --margin 0.2), other models (--correlation NAME, --regression d); if the optimal\n"
-      << "  control is bang-bang, any kriging law smooths its switches: a law on the\n"
-      << "  switching function is the remedy (fieldguide fits none yet)"
+      << "  --margin 0.2), other models (--correlation NAME, --regression d); "
+      << (s.law.has_switching()
+              ? "this law reads\n  switching functions: the field must cover both sides of "
+                "every switching surface\n  (docs/methods.md, section 7)"
+              : "if the optimal\n  control is bang-bang, a kriging law of the control smooths "
+                "its switches: predict\n  its switching function instead (--responses "
+                "switching_u1,...,t_go)")
       << (written ? "" : "; --force writes this law anyway") << "\n";
 }
 
@@ -539,6 +547,17 @@ void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& p
                   "or a model name (gaussian, exponential, ...).")
       ->capture_default_str();
   cmd->add_option("--regression", a->regression, "Trend degree (default: the seed's).");
+  cmd->add_option("--responses", a->responses,
+                  "What the law predicts (default: the problem's choice, else every control and\n"
+                  "t_go): control names, t_go, and switching_<control> for a bang-bang control,\n"
+                  "whose switching function dH/du (from the extremals' costates) is predicted\n"
+                  "and the control set from its sign.")
+      ->delimiter(',');
+  cmd->add_option("--switching-layer", a->switching_layer,
+                  "Width of a switching_<control> response's switch, relative to its largest\n"
+                  "|dH/du| on the field: inside it the control moves linearly between its\n"
+                  "bounds (0: a pure sign, which the integrator crosses slowly).")
+      ->capture_default_str();
   cmd->add_option("--theta0", a->theta0,
                   "Start of the maximum-likelihood search for theta (default 0.02).");
   cmd->add_option("--lower", a->lower, "Lower bound of every theta (default 1e-4).");

@@ -228,6 +228,11 @@ CLawSource export_law_c(const FeedbackLaw& law, const std::string& name) {
   if (!is_identifier(name))
     throw Error("export: '" + name + "' is not a C identifier",
                 "use letters, digits and '_', not starting with a digit");
+  if (law.has_switching())
+    throw Error(
+        "export: the law predicts a switching function; the C export writes laws of the "
+        "controls and t_go only",
+        "fit a law of the controls (fit-law --responses u1,...,t_go) to export it");
   std::string upper = name;
   for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   CLawSource out;

@@ -7,6 +7,7 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
+#include "fieldguide/transcribe/switching_function.hpp"
 
 namespace fieldguide {
 
@@ -42,12 +43,37 @@ KrigingOptions seed_table_kriging(const Problem& problem, double nugget) {
   return k;
 }
 
+namespace {
+
+// The control a response names, and what it predicts of it; −1 for t_go.
+std::pair<int, LawResponse> response_target(const ProblemInfo& info, const std::string& name,
+                                            const std::string& problem) {
+  if (name == "t_go") return {-1, LawResponse::TimeToGo};
+  const std::string prefix = kSwitchingPrefix;
+  const bool switching = name.starts_with(prefix) && index_of(info.control_names, name) < 0;
+  const int c = index_of(info.control_names, switching ? name.substr(prefix.size()) : name);
+  if (c < 0)
+    throw Error("feedback law: response '" + name + "' is not a control of '" + problem +
+                    "', its switching function or t_go",
+                "responses are control names, " + prefix + "<control> or t_go");
+  if (!switching) return {c, LawResponse::Control};
+  const Interval b = info.phases.at(0).control_bounds.at(c);
+  if (!std::isfinite(b.lower) || !std::isfinite(b.upper))
+    throw Error("feedback law: response '" + name + "' needs finite bounds on '" +
+                    info.control_names[c] + "' (the control is set to one or the other)",
+                "predict the control itself, or bound it in the problem");
+  return {c, LawResponse::Switching};
+}
+
+}  // namespace
+
 void FeedbackLaw::bind(const Problem& problem) {
   const ProblemInfo& info = problem.info();
   problem_id_ = problem.id();
   problem_variant_ = info.variant;
   input_state_.clear();
   response_ctrl_.clear();
+  response_kind_.clear();
   t_go_index_ = -1;
   for (const auto& n : model_.input_names) {
     const int k = n == "t" ? -1 : index_of(info.state_names, n);
@@ -56,20 +82,23 @@ void FeedbackLaw::bind(const Problem& problem) {
     input_state_.push_back(k);
   }
   for (std::size_t j = 0; j < model_.response_names.size(); ++j) {
-    const std::string& n = model_.response_names[j];
-    if (n == "t_go") {
-      t_go_index_ = static_cast<int>(j);
-      response_ctrl_.push_back(-1);
-      continue;
-    }
-    const int c = index_of(info.control_names, n);
-    if (c < 0)
-      throw Error("feedback law: response '" + n + "' is not a control of '" + problem.id() + "'");
+    const auto [c, kind] = response_target(info, model_.response_names[j], problem.id());
+    if (kind == LawResponse::TimeToGo) t_go_index_ = static_cast<int>(j);
     response_ctrl_.push_back(c);
+    response_kind_.push_back(kind);
   }
+  switching_layer_.resize(response_kind_.size(), 0.0);
   bounds_ = info.phases.at(0).control_bounds;
   state_count_ = static_cast<int>(info.state_names.size());
   control_count_ = static_cast<int>(info.control_names.size());
+  maximizes_.assign(control_count_, false);
+  for (std::size_t c = 0; c < info.control_player.size() && c < maximizes_.size(); ++c)
+    maximizes_[c] = info.control_player[c] == 1;
+}
+
+bool FeedbackLaw::has_switching() const {
+  return std::find(response_kind_.begin(), response_kind_.end(), LawResponse::Switching) !=
+         response_kind_.end();
 }
 
 FeedbackLaw::Workspace FeedbackLaw::workspace() const {
@@ -83,27 +112,74 @@ struct Sites {
   Eigen::MatrixXd S, Y;
 };
 
+// What gather needs to know of the law being fitted.
+struct SiteColumns {
+  const std::vector<int>& in_state;
+  const std::vector<int>& out_ctrl;
+  const std::vector<LawResponse>& kinds;
+};
+
+// ∂H/∂u at every sample of an extremal (a row per sample); throws Error when
+// its trajectory has no costates.
+Eigen::MatrixXd switching_samples(const Problem& problem, const Extremal& x) {
+  const Trajectory& tr = x.trajectory;
+  if (!tr.has_costates())
+    throw Error(
+        "feedback law: a switching-function response needs the extremals' costates, "
+        "and extremal " +
+            std::to_string(x.index) + " has none",
+        "solve the field by collocation or indirect shooting (both return costates)");
+  const int nu = problem.sizes().controls;
+  Eigen::MatrixXd s(tr.size(), nu);
+  std::vector<double> row(nu);
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    switching_function(problem, tr.phase(i), tr.time(i), tr.state(i), tr.control(i), tr.costate(i),
+                       {}, row);
+    for (int k = 0; k < nu; ++k) s(i, k) = row[k];
+  }
+  return s;
+}
+
 // Sites of the successful extremals selected by `use(index in field)`.
-Sites gather(const ExtremalField& field, const std::vector<int>& in_state,
-             const std::vector<int>& out_ctrl, const std::function<bool(int)>& use) {
+Sites gather(const Problem& problem, const ExtremalField& field, const SiteColumns& columns,
+             const std::function<bool(int)>& use) {
+  const bool switching = std::find(columns.kinds.begin(), columns.kinds.end(),
+                                   LawResponse::Switching) != columns.kinds.end();
   int rows = 0;
   for (std::size_t e = 0; e < field.extremals.size(); ++e)
     if (field.extremals[e].ok() && use(static_cast<int>(e)))
       rows += static_cast<int>(field.extremals[e].trajectory.size());
-  Sites s{Eigen::MatrixXd(rows, in_state.size()), Eigen::MatrixXd(rows, out_ctrl.size())};
+  Sites s{Eigen::MatrixXd(rows, columns.in_state.size()),
+          Eigen::MatrixXd(rows, columns.out_ctrl.size())};
   int r = 0;
   for (std::size_t e = 0; e < field.extremals.size(); ++e) {
     const Extremal& x = field.extremals[e];
     if (!x.ok() || !use(static_cast<int>(e))) continue;
     const Trajectory& tr = x.trajectory;
+    const Eigen::MatrixXd sw = switching ? switching_samples(problem, x) : Eigen::MatrixXd();
     for (std::size_t i = 0; i < tr.size(); ++i, ++r) {
-      for (std::size_t k = 0; k < in_state.size(); ++k)
-        s.S(r, k) = in_state[k] < 0 ? tr.time(i) : tr.state(i)[in_state[k]];
-      for (std::size_t j = 0; j < out_ctrl.size(); ++j)
-        s.Y(r, j) = out_ctrl[j] < 0 ? x.final_time - tr.time(i) : tr.control(i)[out_ctrl[j]];
+      for (std::size_t k = 0; k < columns.in_state.size(); ++k)
+        s.S(r, k) = columns.in_state[k] < 0 ? tr.time(i) : tr.state(i)[columns.in_state[k]];
+      for (std::size_t j = 0; j < columns.out_ctrl.size(); ++j) {
+        const int c = columns.out_ctrl[j];
+        s.Y(r, j) = columns.kinds[j] == LawResponse::TimeToGo  ? x.final_time - tr.time(i)
+                    : columns.kinds[j] == LawResponse::Control ? tr.control(i)[c]
+                                                               : sw(i, c);
+      }
     }
   }
   return s;
+}
+
+// Per response, the absolute switching layer: `relative` × the largest |∂H/∂u|
+// among the sites (0 for other responses).
+std::vector<double> layers_from_sites(const Sites& sites, const std::vector<LawResponse>& kinds,
+                                      double relative) {
+  std::vector<double> w(kinds.size(), 0.0);
+  for (std::size_t j = 0; j < kinds.size(); ++j)
+    if (kinds[j] == LawResponse::Switching)
+      w[j] = relative * sites.Y.col(static_cast<Eigen::Index>(j)).cwiseAbs().maxCoeff();
+  return w;
 }
 
 }  // namespace
@@ -136,8 +212,18 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
   law.bind(problem);  // validates the names before the (long) fit
   const std::function<bool(int)> use =
       options.only_extremal ? options.only_extremal : [](int) { return true; };
-  const Sites sites = gather(field, law.input_state_, law.response_ctrl_, use);
+  if (law.has_switching() && problem.sizes().parameters > 0)
+    throw Error(
+        "feedback law: a switching-function response on a problem with static "
+        "parameters is not supported (the field keeps no parameter values)");
+  if (!(options.switching_layer >= 0 && options.switching_layer < 1))
+    throw Error("feedback law: switching_layer must be in [0, 1), not " +
+                std::to_string(options.switching_layer));
+  const Sites sites =
+      gather(problem, field, {law.input_state_, law.response_ctrl_, law.response_kind_}, use);
   if (sites.S.rows() == 0) throw Error("feedback law: the field has no successful extremal");
+  const std::vector<double> layers =
+      layers_from_sites(sites, law.response_kind_, options.switching_layer);
   KrigingOptions ko = options.from_problem ? law_kriging_defaults(problem) : options.kriging;
   ko.stop_requested = options.kriging.stop_requested;  // kept whatever settings are chosen
   KrigingModel m = KrigingModel::fit(sites.S, sites.Y, ko, summary);
@@ -145,8 +231,24 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
   m.response_names = responses;
   law.model_ = std::move(m);
   law.bind(problem);
+  law.switching_layer_ = layers;
   return law;
 }
+
+namespace {
+
+// The control a switching function s asks for: the bound that minimizes H
+// (maximizes, for a game's evader), linear inside ±layer. c/export writes the
+// same arithmetic in the same order, so the C law is bit-exact.
+double control_from_switching(double s, double layer, Interval b, bool maximizes) {
+  double r = layer > 0 ? s / layer : (s > 0 ? 1.0 : s < 0 ? -1.0 : 0.0);
+  if (r > 1.0) r = 1.0;
+  if (r < -1.0) r = -1.0;
+  const double mid = 0.5 * (b.lower + b.upper), half = 0.5 * (b.upper - b.lower);
+  return maximizes ? mid + half * r : mid - half * r;
+}
+
+}  // namespace
 
 void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go,
                            Workspace& ws) const {
@@ -156,13 +258,18 @@ void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double
   t_go = std::nan("");
   for (std::size_t j = 0; j < response_ctrl_.size(); ++j) {
     const int c = response_ctrl_[j];
-    if (c < 0) {
-      t_go = ws.outputs[j];
-      continue;
+    const double v = ws.outputs[j];
+    switch (response_kind_[j]) {
+      case LawResponse::TimeToGo: t_go = v; break;
+      case LawResponse::Switching:
+        u[c] = control_from_switching(v, switching_layer_[j], bounds_[c], maximizes_[c]);
+        break;
+      case LawResponse::Control:
+        u[c] = c < static_cast<int>(bounds_.size())
+                   ? std::clamp(v, bounds_[c].lower, bounds_[c].upper)
+                   : v;
+        break;
     }
-    double v = ws.outputs[j];
-    if (c < static_cast<int>(bounds_.size())) v = std::clamp(v, bounds_[c].lower, bounds_[c].upper);
-    u[c] = v;
   }
 }
 
@@ -172,8 +279,35 @@ std::string FeedbackLaw::to_json() const {
                       {"problem", problem_id_},
                       {"model", nlohmann::json::parse(model_.to_json())}};
   if (!problem_variant_.empty()) j["variant"] = problem_variant_;
+  if (has_switching()) j["switching_layer"] = switching_layer_;
   return j.dump();
 }
+
+namespace {
+
+// A law file's switching layers: one finite, non-negative width per response,
+// zero for the responses that are not switching functions.
+std::vector<double> switching_layers_of(const nlohmann::json& j, const FeedbackLaw& law,
+                                        const std::string& source) {
+  const auto it = j.find("switching_layer");
+  const std::size_t n = law.response_kinds().size();
+  const auto bad = [&] {
+    return Error(source + ": 'switching_layer' must be " + std::to_string(n) +
+                     " non-negative numbers, one per response",
+                 "the file may be damaged; fit the law again");
+  };
+  if (it == j.end() || !it->is_array() || it->size() != n) throw bad();
+  std::vector<double> w;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& v = (*it)[k];
+    if (!v.is_number() || !(v.get<double>() >= 0) || !std::isfinite(v.get<double>())) throw bad();
+    if (law.response_kinds()[k] != LawResponse::Switching && v.get<double>() != 0) throw bad();
+    w.push_back(v.get<double>());
+  }
+  return w;
+}
+
+}  // namespace
 
 FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& text,
                                    const std::string& source) {
@@ -203,6 +337,7 @@ FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& te
   FeedbackLaw law;
   law.model_ = KrigingModel::from_json(j.at("model").dump(), source);
   law.bind(problem);
+  if (law.has_switching()) law.switching_layer_ = switching_layers_of(j, law, source);
   return law;
 }
 

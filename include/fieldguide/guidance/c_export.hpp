@@ -27,7 +27,8 @@ struct CLawSource {
 /// FeedbackLaw::evaluate does, operation for operation, so compiled without
 /// fused multiply-add contraction the two agree bit for bit.
 /// `name` must be a C identifier (letters, digits, '_', not starting with a
-/// digit); throws Error otherwise.
+/// digit); throws Error otherwise, and for a law with a switching-function
+/// response (LawResponse::Switching), which it does not write yet.
 CLawSource export_law_c(const FeedbackLaw& law, const std::string& name);
 
 /// A default `name` for a law of `problem_id`: "law_" + the id with every

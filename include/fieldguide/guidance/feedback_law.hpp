@@ -2,7 +2,10 @@
 // kriging (dissertation chapters 4–6): the observation sites are the samples of every
 // successful extremal (p = n_extremals × samples per extremal), the inputs the
 // states the law reads (and t for non-autonomous problems), the responses the
-// controls and, for free-final-time problems, the time-to-go t_f − t.
+// controls and, for free-final-time problems, the time-to-go t_f − t. A
+// bang-bang control is better predicted through its switching function
+// (response "switching_<control>"): kriging smooths a jumping control across
+// its switches, but ∂H/∂u is continuous there, and its sign gives the control.
 #pragma once
 
 #include <functional>
@@ -29,12 +32,35 @@ KrigingOptions law_kriging_defaults(const Problem& problem, double nugget = -1.0
 /// problem prints no θ̂.
 KrigingOptions seed_table_kriging(const Problem& problem, double nugget = -1.0);
 
+/// A response named this prefix and a control's name predicts that control's
+/// switching function ∂H/∂u (transcribe/switching_function.hpp), computed at
+/// every site from the extremal's costates, and sets the control from its
+/// sign: the lower bound where it is positive, the upper where negative (the
+/// other way round for a game's evader, who maximizes H).
+inline constexpr const char* kSwitchingPrefix = "switching_";
+
+/// What a law's response sets.
+enum class LawResponse {
+  Control,    ///< the control itself, saturated at its bounds
+  Switching,  ///< the control's switching function; the control follows its sign
+  TimeToGo,   ///< t_f − t
+};
+
 /// What a law is fitted to and how (FeedbackLaw::fit).
 struct FeedbackLawOptions {
-  /// Inputs: state names and optionally "t"; responses: control names and
-  /// optionally "t_go". Empty: the problem's info().kriging choices, else all
-  /// states → all controls (+ t_go when t_f is free).
+  /// Inputs: state names and optionally "t"; responses: control names,
+  /// "switching_<control>" and optionally "t_go". Empty: the problem's
+  /// info().kriging choices, else all states → all controls (+ t_go when t_f
+  /// is free).
   std::vector<std::string> inputs, responses;
+  /// Width of the switch of a switching-function response, relative to the
+  /// largest |∂H/∂u| among the sites: within ±width the control moves
+  /// linearly between its bounds. A pure sign makes the closed loop's
+  /// right-hand side discontinuous, so an adaptive integrator crawls across
+  /// every switch and chatters along a sliding surface; 1e-3 keeps the
+  /// integration a smooth ODE while the control is bang-bang everywhere but
+  /// in a thin layer around the switching surface. 0: the pure sign.
+  double switching_layer = 1e-3;
   /// Kriging settings, used as given when `from_problem` is false;
   /// otherwise law_kriging_defaults(problem).
   KrigingOptions kriging;
@@ -62,7 +88,8 @@ class FeedbackLaw {
 
   /// A workspace for this law's evaluate().
   Workspace workspace() const;
-  /// u (the problem's controls, saturated at the phase-0 bounds) and the
+  /// u (the problem's controls, saturated at the phase-0 bounds, or set
+  /// from their switching function's sign) and the
   /// predicted time-to-go (NaN when the law has none) at (t, x). O(p) for p
   /// sites; allocates nothing. Concurrent calls need distinct workspaces.
   void evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go,
@@ -86,6 +113,16 @@ class FeedbackLaw {
   const std::vector<int>& input_states() const { return input_state_; }
   /// Per response, the control index it sets (−1: time-to-go).
   const std::vector<int>& response_controls() const { return response_ctrl_; }
+  /// Per response, what it predicts.
+  const std::vector<LawResponse>& response_kinds() const { return response_kind_; }
+  /// Per response, the absolute width of its switch (0 for other kinds, and
+  /// for a pure sign): see FeedbackLawOptions::switching_layer.
+  const std::vector<double>& switching_layers() const { return switching_layer_; }
+  /// True when some response is a switching function.
+  bool has_switching() const;
+  /// Per control, whether it maximizes H (a game's evader): its switching
+  /// function's sign is read the other way round.
+  const std::vector<bool>& maximizes() const { return maximizes_; }
   /// Saturation applied to each predicted control (the phase-0 bounds).
   const std::vector<Interval>& control_bounds() const { return bounds_; }
 
@@ -100,6 +137,9 @@ class FeedbackLaw {
   std::string problem_variant_;
   std::vector<int> input_state_;    // state index per input, −1 for t
   std::vector<int> response_ctrl_;  // control index per response, −1 for t_go
+  std::vector<LawResponse> response_kind_;
+  std::vector<double> switching_layer_;  // per response; fitted, then stored in the law file
+  std::vector<bool> maximizes_;          // per control: a game's evader maximizes H
   int t_go_index_ = -1;
   int state_count_ = 0, control_count_ = 0;
   std::vector<Interval> bounds_;
