@@ -205,6 +205,53 @@ TEST(CExport, EveryCorrelationAndTrendAgreesWithTheLibrary) {
     }
 }
 
+TEST(CExport, ASwitchingFunctionLawAgreesWithTheLibrary) {
+  // The two-link arm's law reads ∂H/∂u of both torques and sets each from
+  // its sign. Outside the switching layer the control is a bound, and C and
+  // C++ agree exactly; inside it the control is s/layer, so a difference of
+  // rounding in s is magnified by 1/layer (~1e3 of |∂H/∂u|'s range).
+  const Problem arm = seed::make_two_link_arm();
+  const ExtremalField arm_field = generate_field(arm, {});
+  FeedbackLawOptions o;
+  o.from_problem = false;
+  o.kriging = law_kriging_defaults(arm, 1e-8);
+  o.kriging.search = ThetaSearch::Fixed;
+  o.kriging.theta0 = {0.5};
+  const FeedbackLaw law = FeedbackLaw::fit(arm, arm_field, o);
+  ASSERT_TRUE(law.has_switching());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  std::vector<std::vector<double>> pts;
+  for (const Extremal& e : arm_field.extremals)
+    for (std::size_t i = 0; i < e.trajectory.size(); i += 3) {
+      std::vector<double> row{e.trajectory.time(i)};
+      for (double v : e.trajectory.state(i)) row.push_back(v + jitter(rng));
+      pts.push_back(row);
+    }
+  const CLawSource c = export_law_c(law, "law_arm");
+  const fieldguide::testing::TempDir dir("c_export_switching");
+  const auto rows = evaluate_in_c(c, dir.path(), pts, 4, 2);
+  ASSERT_EQ(rows.size(), pts.size());
+  FeedbackLaw::Workspace ws = law.workspace();
+  int bangs = 0, exact = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 4u);
+    double u[2], tgo;
+    law.evaluate(pts[i][0], std::span<const double>(pts[i]).subspan(1), u, tgo, ws);
+    for (int k = 0; k < 2; ++k) {
+      worst = std::max(worst, std::abs(rows[i][1 + k] - u[k]));
+      if (std::abs(u[k]) == 1.0) ++bangs, exact += rows[i][1 + k] == u[k];
+    }
+    EXPECT_NEAR(rows[i][3], tgo, 1e-12 * std::max(1.0, std::abs(tgo)));
+  }
+  std::cout << "  switching law, " << pts.size() << " points: " << exact << " of " << bangs
+            << " bang-bang controls identical, max difference " << worst << "\n";
+  EXPECT_GT(bangs, static_cast<int>(pts.size()));
+  EXPECT_EQ(exact, bangs);
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(CExport, NonFiniteInputIsRefusedAndNothingIsWritten) {
   const FeedbackLaw& law = quick_law();
   const CLawSource c = export_law_c(law, "law_nan");

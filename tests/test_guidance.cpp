@@ -14,7 +14,6 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
-#include "fieldguide/guidance/c_export.hpp"
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/law_evaluation.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
@@ -454,8 +453,6 @@ TEST(LawSelection, ASwitchingFunctionLawSetsTheControlFromTheSignOfDhDu) {
   // A name that is neither a control, its switching function nor t_go.
   o.responses = {"switching_w", "t_go"};
   EXPECT_THROW_MSG(FeedbackLaw::fit(problem, field, o), "its switching function or t_go");
-  // The C export does not write such a law yet, and says so.
-  EXPECT_THROW_MSG(export_law_c(law, "law"), "switching function");
 }
 
 TEST(LawSelection, ASwitchingFunctionLawNeedsFiniteBoundsAndCostates) {

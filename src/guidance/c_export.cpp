@@ -94,7 +94,8 @@ std::string c_header(const FeedbackLaw& law, const std::string& name, const std:
     << "#define " << upper << "_STATES " << law.state_count() << "\n"
     << "#define " << upper << "_CONTROLS " << law.control_count() << "\n\n"
     << "/* Evaluates the law at time t and state x: writes the controls it predicts into u\n"
-    << " * (saturated at their bounds; entries it does not predict are left as they are)\n"
+    << " * (saturated at their bounds, or set from a switching function's sign; entries it\n"
+    << " * does not predict are left as they are)\n"
     << " * and the time-to-go into *t_go (NaN if the law predicts none; t_go may be NULL).\n"
     << " * Returns 0, or -1 without writing anything when t or a state it reads is not\n"
     << " * finite. */\n"
@@ -156,7 +157,26 @@ void c_site_loop(std::ostringstream& c, Correlation corr) {
   c << "    for (j = 0; j < NU; ++j) lane[j][i % 8] += gamma_[i * NU + j] * r;\n  }\n";
 }
 
-// De-normalized responses into u (saturated) and *t_go.
+// A switching-function response j (its de-normalized value y) into its
+// control: FeedbackLaw::evaluate's arithmetic, in the same order.
+void c_switching_output(std::ostringstream& c, const FeedbackLaw& law, int j,
+                        const std::string& y) {
+  const int ctrl = law.response_controls()[j];
+  const Interval b = law.control_bounds()[ctrl];
+  const double layer = law.switching_layers()[j];
+  const double mid = 0.5 * (b.lower + b.upper), half = 0.5 * (b.upper - b.lower);
+  c << "  {\n    const double s = " << y << ";\n";
+  if (layer > 0)
+    c << "    double r = s / " << literal(layer) << ";\n";
+  else
+    c << "    double r = s > 0 ? 1.0 : (s < 0 ? -1.0 : 0.0);\n";
+  c << "    if (r > 1.0) r = 1.0;\n    if (r < -1.0) r = -1.0;\n"
+    << "    u[" << ctrl << "] = " << literal(mid) << (law.maximizes()[ctrl] ? " + " : " - ")
+    << literal(half) << " * r;\n  }\n";
+}
+
+// De-normalized responses into u (saturated, or from a switching function's
+// sign) and *t_go.
 void c_outputs(std::ostringstream& c, const FeedbackLaw& law) {
   const int nu = law.model().responses();
   if (!law.has_time_to_go()) c << "  if (t_go) *t_go = NAN;\n";
@@ -166,6 +186,10 @@ void c_outputs(std::ostringstream& c, const FeedbackLaw& law) {
                           std::to_string(j) + "] * acc[" + std::to_string(j) + "])";
     if (ctrl < 0) {
       c << "  if (t_go) *t_go = " << y << ";\n";
+      continue;
+    }
+    if (law.response_kinds()[j] == LawResponse::Switching) {
+      c_switching_output(c, law, j, y);
       continue;
     }
     c << "  u[" << ctrl << "] = " << y << ";\n";
@@ -228,11 +252,6 @@ CLawSource export_law_c(const FeedbackLaw& law, const std::string& name) {
   if (!is_identifier(name))
     throw Error("export: '" + name + "' is not a C identifier",
                 "use letters, digits and '_', not starting with a digit");
-  if (law.has_switching())
-    throw Error(
-        "export: the law predicts a switching function; the C export writes laws of the "
-        "controls and t_go only",
-        "fit a law of the controls (fit-law --responses u1,...,t_go) to export it");
   std::string upper = name;
   for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   CLawSource out;

@@ -238,7 +238,8 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
 namespace {
 
 // The control a switching function s asks for: the bound that minimizes H
-// (maximizes, for a game's evader), linear inside ±layer.
+// (maximizes, for a game's evader), linear inside ±layer. The C export
+// (c_export.cpp) writes the same arithmetic in the same order.
 double control_from_switching(double s, double layer, Interval b, bool maximizes) {
   double r = layer > 0 ? s / layer : (s > 0 ? 1.0 : s < 0 ? -1.0 : 0.0);
   if (r > 1.0) r = 1.0;

@@ -20,15 +20,15 @@ struct CLawSource {
 /// Generates C for `law`. The emitted function is
 ///   int NAME_evaluate(double t, const double x[NAME_STATES],
 ///                     double u[NAME_CONTROLS], double* t_go);
-/// which writes the controls the law predicts (saturated at the law's bounds;
+/// which writes the controls the law predicts (saturated at the law's bounds,
+/// or set from a switching function's sign as FeedbackLaw::evaluate does;
 /// other entries of u are left as they are) and the time-to-go (NaN when the
 /// law has none; t_go may be NULL), and returns 0, or −1 without writing
 /// anything when t or a state the law reads is not finite. It computes what
 /// FeedbackLaw::evaluate does, operation for operation, so compiled without
 /// fused multiply-add contraction the two agree bit for bit.
 /// `name` must be a C identifier (letters, digits, '_', not starting with a
-/// digit); throws Error otherwise, and for a law with a switching-function
-/// response (LawResponse::Switching), which it does not write yet.
+/// digit); throws Error otherwise.
 CLawSource export_law_c(const FeedbackLaw& law, const std::string& name);
 
 /// A default `name` for a law of `problem_id`: "law_" + the id with every

@@ -54,8 +54,9 @@ struct Extremal {
 /// length of the curve (t/t_f, u_k/range_k), which moves sites to where the
 /// control turns fast (collocation: taken from its control polynomial flown
 /// through the dynamics, costates interpolated from the nodes).
-/// §5.3's thrust swings by 2.9 rad in 15 % of the flight: evenly in time, the
-/// extremal's own sites flown open loop miss r_f by 1.3e-3.
+/// Where the control turns fast in a short part of the flight, sites evenly
+/// in time describe that turn too coarsely for a law to follow it
+/// (docs/benchmarks.md measures it on the orbit transfer).
 enum class SiteSpacing { Time, ControlArcLength };
 
 /// How extremals are solved: a field's, and the open-loop optima that flights
