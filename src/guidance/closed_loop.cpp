@@ -385,10 +385,16 @@ double candidate_score(const Problem& problem, const ExtremalField& field,
   try {
     const FeedbackLaw law = FeedbackLaw::fit(problem, field, oc);
     const double size = problem.info().field.validation_jump;
-    ClosedLoopOptions jump;
+    // A flight that needs more steps than this is chattering on a switching
+    // surface and will not be chosen: the most any validation flight of the
+    // test suite takes is under 15 000 steps, while a chattering one runs to
+    // the integrator's 1e6 and made a failing selection take minutes.
+    ClosedLoopOptions plain;
+    plain.ode.max_steps = 200'000;
+    ClosedLoopOptions jump = plain;
     jump.disturbances = {{0.5, std::vector<double>(problem.sizes().states, size)}};
     for (const Check& x : checks) {
-      const ClosedLoopResult r = fly_closed_loop(problem, law, x.x0);
+      const ClosedLoopResult r = fly_closed_loop(problem, law, x.x0, plain);
       const ClosedLoopResult d = size > 0 ? fly_closed_loop(problem, law, x.x0, jump) : r;
       // A score, not a verdict: a flight that integrated is measured by its
       // miss however large; one that did not cannot be measured.
