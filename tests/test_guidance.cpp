@@ -455,6 +455,63 @@ TEST(LawSelection, ASwitchingFunctionLawSetsTheControlFromTheSignOfDhDu) {
   EXPECT_THROW_MSG(FeedbackLaw::fit(problem, field, o), "its switching function or t_go");
 }
 
+TEST(LawSelection, TheTwoLinkArmsCostatesGiveItsTorquesSign) {
+  // Two controls through a nonlinear mass matrix: wherever a torque of the
+  // arm's field is at a bound, ∂H/∂u from collocation's costates has the
+  // sign that puts it there.
+  const Problem arm = seed::make_two_link_arm();
+  const ExtremalField field = generate_field(arm, {});
+  ASSERT_EQ(field.failed(), 0);
+  int saturated = 0, agree = 0;
+  for (const Extremal& e : field.extremals) {
+    const Trajectory& tr = e.trajectory;
+    for (std::size_t i = 0; i < tr.size(); ++i) {
+      double s[2];
+      switching_function(arm, 0, tr.time(i), tr.state(i), tr.control(i), tr.costate(i), {}, s);
+      for (int k = 0; k < 2; ++k) {
+        const double u = tr.control(i)[k];
+        if (std::abs(std::abs(u) - 1) > 1e-3) continue;
+        ++saturated;
+        agree += (u > 0) == (s[k] < 0);
+      }
+    }
+  }
+  std::printf("  two-link arm: dH/du has the torque's sign at %d of %d saturated sites\n", agree,
+              saturated);
+  EXPECT_GT(saturated, 2000);
+  EXPECT_EQ(agree, saturated);
+}
+
+namespace {
+// A one-dimensional chase, pursuer control up, evader control ue.
+struct Chase {
+  static constexpr int kStates = 1, kControls = 2, kTerminal = 1;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "chase";
+    i.state_names = {"d"};
+    i.control_names = {"up", "ue"};
+    i.phases = {{"only", {0.1, 10.0}, {{-1.0, 1.0}, {-0.5, 0.5}}, {}}};
+    i.initial_state = {1.0};
+    i.control_player = {0, 1};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[1] - u[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+  }
+};
+}  // namespace
+
 TEST(LawSelection, ASwitchingFunctionLawNeedsFiniteBoundsAndCostates) {
   struct Unbounded : MinimumTimeDoubleIntegrator {
     ProblemInfo info() const {
@@ -482,6 +539,14 @@ TEST(LawSelection, ASwitchingFunctionLawNeedsFiniteBoundsAndCostates) {
   EXPECT_THROW_MSG(FeedbackLaw::fit(problem, bare, o), "needs the extremals' costates");
   o.switching_layer = 1.5;
   EXPECT_THROW_MSG(FeedbackLaw::fit(problem, bare, o), "switching_layer must be in [0, 1)");
+  // A game's evader maximizes H: its switching function reads the other way
+  // round, which nothing tests yet, so it is refused.
+  const Problem game{Chase{}};
+  ExtremalField chase;
+  chase.problem = game.id();
+  o.switching_layer = 1e-3;
+  o.responses = {"switching_ue", "t_go"};
+  EXPECT_THROW_MSG(FeedbackLaw::fit(game, chase, o), "evader's switching function");
 }
 
 TEST(LawEvaluation, TheSeedsLawReachesEveryRandomStartAndCountsEveryTrial) {

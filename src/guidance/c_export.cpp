@@ -171,8 +171,7 @@ void c_switching_output(std::ostringstream& c, const FeedbackLaw& law, int j,
   else
     c << "    double r = s > 0 ? 1.0 : (s < 0 ? -1.0 : 0.0);\n";
   c << "    if (r > 1.0) r = 1.0;\n    if (r < -1.0) r = -1.0;\n"
-    << "    u[" << ctrl << "] = " << literal(mid) << (law.maximizes()[ctrl] ? " + " : " - ")
-    << literal(half) << " * r;\n  }\n";
+    << "    u[" << ctrl << "] = " << literal(mid) << " - " << literal(half) << " * r;\n  }\n";
 }
 
 // De-normalized responses into u (saturated, or from a switching function's

@@ -62,6 +62,11 @@ std::pair<int, LawResponse> response_target(const ProblemInfo& info, const std::
     throw Error("feedback law: response '" + name + "' needs finite bounds on '" +
                     info.control_names[c] + "' (the control is set to one or the other)",
                 "predict the control itself, or bound it in the problem");
+  if (c < static_cast<int>(info.control_player.size()) && info.control_player[c] == 1)
+    throw Error("feedback law: response '" + name +
+                    "' is the evader's switching function; a "
+                    "law of a maximizing player's switching function is not supported yet",
+                "predict the evader's control itself");
   return {c, LawResponse::Switching};
 }
 
@@ -91,14 +96,16 @@ void FeedbackLaw::bind(const Problem& problem) {
   bounds_ = info.phases.at(0).control_bounds;
   state_count_ = static_cast<int>(info.state_names.size());
   control_count_ = static_cast<int>(info.control_names.size());
-  maximizes_.assign(control_count_, false);
-  for (std::size_t c = 0; c < info.control_player.size() && c < maximizes_.size(); ++c)
-    maximizes_[c] = info.control_player[c] == 1;
 }
 
+namespace {
+bool any_switching(const std::vector<LawResponse>& kinds) {
+  return std::find(kinds.begin(), kinds.end(), LawResponse::Switching) != kinds.end();
+}
+}  // namespace
+
 bool FeedbackLaw::has_switching() const {
-  return std::find(response_kind_.begin(), response_kind_.end(), LawResponse::Switching) !=
-         response_kind_.end();
+  return any_switching(response_kind_);
 }
 
 FeedbackLaw::Workspace FeedbackLaw::workspace() const {
@@ -143,8 +150,7 @@ Eigen::MatrixXd switching_samples(const Problem& problem, const Extremal& x) {
 // Sites of the successful extremals selected by `use(index in field)`.
 Sites gather(const Problem& problem, const ExtremalField& field, const SiteColumns& columns,
              const std::function<bool(int)>& use) {
-  const bool switching = std::find(columns.kinds.begin(), columns.kinds.end(),
-                                   LawResponse::Switching) != columns.kinds.end();
+  const bool switching = any_switching(columns.kinds);
   int rows = 0;
   for (std::size_t e = 0; e < field.extremals.size(); ++e)
     if (field.extremals[e].ok() && use(static_cast<int>(e)))
@@ -237,15 +243,15 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
 
 namespace {
 
-// The control a switching function s asks for: the bound that minimizes H
-// (maximizes, for a game's evader), linear inside ±layer. The C export
-// (c_export.cpp) writes the same arithmetic in the same order.
-double control_from_switching(double s, double layer, Interval b, bool maximizes) {
+// The control a switching function s asks for: the bound that minimizes H,
+// linear inside ±layer. The C export (c_export.cpp) writes the same
+// arithmetic in the same order.
+double control_from_switching(double s, double layer, Interval b) {
   double r = layer > 0 ? s / layer : (s > 0 ? 1.0 : s < 0 ? -1.0 : 0.0);
   if (r > 1.0) r = 1.0;
   if (r < -1.0) r = -1.0;
   const double mid = 0.5 * (b.lower + b.upper), half = 0.5 * (b.upper - b.lower);
-  return maximizes ? mid + half * r : mid - half * r;
+  return mid - half * r;
 }
 
 }  // namespace
@@ -262,7 +268,7 @@ void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double
     switch (response_kind_[j]) {
       case LawResponse::TimeToGo: t_go = v; break;
       case LawResponse::Switching:
-        u[c] = control_from_switching(v, switching_layer_[j], bounds_[c], maximizes_[c]);
+        u[c] = control_from_switching(v, switching_layer_[j], bounds_[c]);
         break;
       case LawResponse::Control:
         u[c] = c < static_cast<int>(bounds_.size())

@@ -35,8 +35,8 @@ KrigingOptions seed_table_kriging(const Problem& problem, double nugget = -1.0);
 /// A response named this prefix and a control's name predicts that control's
 /// switching function ∂H/∂u (transcribe/switching_function.hpp), computed at
 /// every site from the extremal's costates, and sets the control from its
-/// sign: the lower bound where it is positive, the upper where negative (the
-/// other way round for a game's evader, who maximizes H).
+/// sign: the lower bound where it is positive, the upper where negative. A
+/// game's evader (who maximizes H) is refused: nothing tests that case yet.
 inline constexpr const char* kSwitchingPrefix = "switching_";
 
 /// What a law's response sets.
@@ -120,9 +120,6 @@ class FeedbackLaw {
   const std::vector<double>& switching_layers() const { return switching_layer_; }
   /// True when some response is a switching function.
   bool has_switching() const;
-  /// Per control, whether it maximizes H (a game's evader): its switching
-  /// function's sign is read the other way round.
-  const std::vector<bool>& maximizes() const { return maximizes_; }
   /// Saturation applied to each predicted control (the phase-0 bounds).
   const std::vector<Interval>& control_bounds() const { return bounds_; }
 
@@ -139,7 +136,6 @@ class FeedbackLaw {
   std::vector<int> response_ctrl_;  // control index per response, −1 for t_go
   std::vector<LawResponse> response_kind_;
   std::vector<double> switching_layer_;  // per response; fitted, then stored in the law file
-  std::vector<bool> maximizes_;          // per control: a game's evader maximizes H
   int t_go_index_ = -1;
   int state_count_ = 0, control_count_ = 0;
   std::vector<Interval> bounds_;

@@ -15,8 +15,8 @@ namespace fieldguide {
 /// ∂H/∂u_k for every control k at one point of phase `phase`, with the
 /// costates λ in the convention of collocation's estimates and indirect
 /// shooting (u* minimizes H; a game's evader, control_player 1, maximizes
-/// it). Exact (forward-mode dual numbers through the user's dynamics and
-/// Lagrange term). Throws Error for arguments of the wrong sizes.
+/// it, so its sign reads the other way round). Exact (forward-mode dual numbers through the user's
+/// dynamics and Lagrange term). Throws Error for arguments of the wrong sizes.
 void switching_function(const Problem& problem, int phase, double t, std::span<const double> x,
                         std::span<const double> u, std::span<const double> lambda,
                         std::span<const double> parameters, std::span<double> out);
