@@ -93,12 +93,17 @@ fieldguide::FieldRecipe two_link_arm_field() {
 }
 
 fieldguide::LawRecipe two_link_arm_law() {
-  // Beyond the dissertation, which flies no law on 3.6: the switching
-  // functions rather than the bang-bang torques, which kriging would smooth
-  // across every switch (docs/benchmarks.md).
+  // Beyond the dissertation, which flies no law on 3.6: every extremal of
+  // the box switches u2, u1, u2, so the law predicts the time to each switch
+  // rather than the torques, which kriging would smooth across every switch
+  // (docs/methods.md, switch-time laws).
   fieldguide::LawRecipe r;
-  r.responses = {"switching_u1", "switching_u2", "t_go"};
+  r.form = fieldguide::LawForm::SwitchTimes;
   r.correlation = fieldguide::Correlation::Gaussian;
+  // Validated on undisturbed flights: with three switches for four terminal
+  // conditions no switch is left to absorb a jump of the state, so a law of
+  // this structure cannot recover from one (docs/methods.md).
+  r.validation_jump = 0.0;
   return r;
 }
 

@@ -212,7 +212,9 @@ TEST(CExport, ASwitchingFunctionLawAgreesWithTheLibrary) {
   // rounding in s is magnified by 1/layer (~1e3 of |∂H/∂u|'s range).
   const Problem arm = seed::make_two_link_arm();
   const ExtremalField arm_field = generate_field(arm, field_options(seed::two_link_arm_field()));
-  FeedbackLawOptions o = law_options(seed::two_link_arm_law(), 1e-8);
+  LawRecipe recipe;  // the arm's own recipe is a switch-time law, which has no C export
+  recipe.responses = {"switching_u1", "switching_u2", "t_go"};
+  FeedbackLawOptions o = law_options(recipe, 1e-8);
   o.kriging.search = ThetaSearch::Fixed;
   o.kriging.theta0 = {0.5};
   const FeedbackLaw law = FeedbackLaw::fit(arm, arm_field, o);

@@ -324,7 +324,7 @@ TEST(Cli, FitLawExitsOneAndWritesNoLawWhenNoModelMeetsTheTarget) {
       << r.err;
   EXPECT_NE(r.err.find("against 1e-3"), std::string::npos) << r.err;
   for (const char* advice :
-       {"more extremals", "--margin", "--correlation", "switching function", "--force"})
+       {"more extremals", "--margin", "--correlation", "--form switch-times", "--force"})
     EXPECT_NE(r.err.find(advice), std::string::npos) << advice << "\n" << r.err;
   const nlohmann::json j = read_json(info);
   EXPECT_EQ(j["validation_status"], "not-met");

@@ -151,11 +151,34 @@ void bind_field_functions(py::module_& m) {
         "The box samples generate_field would solve, one row each.");
 }
 
+std::vector<double> law_state(const FeedbackLaw& law, const py::object& x, const char* what) {
+  const std::vector<double> state = as_vector(x, "x");
+  if (static_cast<int>(state.size()) != law.state_count())
+    throw Error(std::string(what) + ": x has " + std::to_string(state.size()) +
+                " values, the law's problem has " + std::to_string(law.state_count()) + " states");
+  return state;
+}
+
+int checked_arc(const FeedbackLaw& law, int arc) {
+  const int arcs = static_cast<int>(law.arcs().size());
+  if (arc != 0 && (arc < 0 || arc >= arcs))
+    throw Error("FeedbackLaw: arc " + std::to_string(arc) + " does not exist (the law has " +
+                std::to_string(arcs) + " arcs)");
+  return arc;
+}
+
 void bind_law_recipe(py::module_& m) {
+  py::enum_<LawForm>(m, "LawForm",
+                     "KRIGING: one model of the responses; SWITCH_TIMES: bang-bang arcs, one "
+                     "model per arc of the time left to its switch.")
+      .value("KRIGING", LawForm::Kriging)
+      .value("SWITCH_TIMES", LawForm::SwitchTimes);
   py::class_<LawRecipe>(m, "LawRecipe",
-                        "A problem's recommended feedback law: inputs, responses, correlation, "
-                        "trend degree, published theta, validation jump (law_recipe(id)).")
+                        "A problem's recommended feedback law: form, inputs, responses, "
+                        "correlation, trend degree, published theta, validation jump "
+                        "(law_recipe(id)).")
       .def(py::init<>())
+      .def_readwrite("form", &LawRecipe::form)
       .def_readwrite("inputs", &LawRecipe::inputs)
       .def_readwrite("responses", &LawRecipe::responses)
       .def_readwrite("correlation", &LawRecipe::correlation)
@@ -169,6 +192,8 @@ void bind_law(py::module_& m) {
   bind_law_recipe(m);
   py::class_<FeedbackLawOptions>(m, "FeedbackLawOptions")
       .def(py::init<>())
+      .def_readwrite("form", &FeedbackLawOptions::form)
+      .def_readwrite("sites_per_arc", &FeedbackLawOptions::sites_per_arc)
       .def_readwrite("inputs", &FeedbackLawOptions::inputs)
       .def_readwrite("responses", &FeedbackLawOptions::responses)
       .def_readwrite("kriging", &FeedbackLawOptions::kriging)
@@ -191,19 +216,37 @@ void bind_law(py::module_& m) {
           py::arg("problem"), py::arg("field"), py::arg("options") = py::none())
       .def(
           "evaluate",
-          [](const FeedbackLaw& law, double t, const py::object& x) {
-            const std::vector<double> state = as_vector(x, "x");
-            if (static_cast<int>(state.size()) != law.state_count())
-              throw Error("FeedbackLaw.evaluate: x has " + std::to_string(state.size()) +
-                          " values, the law's problem has " + std::to_string(law.state_count()) +
-                          " states");
+          [](const FeedbackLaw& law, double t, const py::object& x, int arc) {
+            const std::vector<double> state = law_state(law, x, "FeedbackLaw.evaluate");
             std::vector<double> u(law.control_count());
             double t_go = 0.0;
             FeedbackLaw::Workspace ws = law.workspace();
+            ws.arc = checked_arc(law, arc);
             law.evaluate(t, state, u, t_go, ws);
             return py::make_tuple(u, t_go);
           },
-          py::arg("t"), py::arg("x"), "(u, t_go) at (t, x); t_go is nan when the law has none.")
+          py::arg("t"), py::arg("x"), py::arg("arc") = 0,
+          "(u, t_go) at (t, x); t_go is nan when the law has none. A switch-time law gives the "
+          "controls of arc `arc`.")
+      .def(
+          "time_to_switch",
+          [](const FeedbackLaw& law, double t, const py::object& x, int arc) {
+            const std::vector<double> state = law_state(law, x, "FeedbackLaw.time_to_switch");
+            FeedbackLaw::Workspace ws = law.workspace();
+            ws.arc = checked_arc(law, arc);
+            return law.time_to_switch(t, state, ws);
+          },
+          py::arg("t"), py::arg("x"), py::arg("arc"),
+          "A switch-time law's predicted time left on arc `arc` at (t, x).")
+      .def_property_readonly("form", &FeedbackLaw::form)
+      .def_property_readonly(
+          "arc_controls",
+          [](const FeedbackLaw& l) {
+            std::vector<std::vector<double>> c;
+            for (const auto& a : l.arcs()) c.push_back(a.control);
+            return c;
+          },
+          "A switch-time law's controls, arc by arc (empty for kriging).")
       .def_property_readonly("has_time_to_go", &FeedbackLaw::has_time_to_go)
       .def_property_readonly("inputs", &FeedbackLaw::inputs)
       .def_property_readonly("responses", &FeedbackLaw::responses)

@@ -130,16 +130,31 @@ def test_an_error_in_the_progress_callback_reaches_the_caller(insertion, tmp_pat
         fg.generate_field(insertion, fg.FieldOptions(extremals=2), progress=broken)
 
 
-def test_a_bang_bang_law_reads_the_switching_functions():
-    # The two-link arm's law predicts dH/du of both torques (from the
-    # extremals' costates) and t_go; the controls follow the sign.
+def test_bang_bang_laws_read_the_switching_functions_or_the_switch_times():
+    # A kriging law of the two-link arm can predict dH/du of both torques
+    # (from the extremals' costates) and t_go, the controls following the
+    # sign; the arm's own recipe predicts the time to each switch instead.
     arm = fg.problem("two-link-arm")
     field = fg.generate_field(arm, fg.field_options(fg.field_recipe("two-link-arm")))
-    law = fg.FeedbackLaw.fit(arm, field, fg.law_options(fg.law_recipe("two-link-arm")))
-    assert law.responses == ["switching_u1", "switching_u2", "t_go"]
+    recipe = fg.LawRecipe()
+    recipe.responses = ["switching_u1", "switching_u2", "t_go"]
+    law = fg.FeedbackLaw.fit(arm, field, fg.law_options(recipe))
+    assert law.form == fg.LawForm.KRIGING
     assert law.response_kinds == [fg.LawResponse.SWITCHING, fg.LawResponse.SWITCHING,
                                   fg.LawResponse.TIME_TO_GO]
     assert law.switching_layers[0] > 0 and law.switching_layers[2] == 0
     u, t_go = law.evaluate(0.0, [0.0, 0.0, 0.5, 0.0])
     assert u == [1.0, 1.0]  # both torques start at their upper bound (Table 3.9)
     assert 2.9 < t_go < 3.1  # the nominal's minimum time is 2.982
+
+    arcs = fg.FeedbackLaw.fit(arm, field, fg.law_options(fg.law_recipe("two-link-arm")))
+    assert arcs.form == fg.LawForm.SWITCH_TIMES
+    assert arcs.responses == ["t_go"]
+    # Table 3.9's structure: u2 switches, then u1, then u2 again.
+    assert arcs.arc_controls == [[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0], [-1.0, 1.0]]
+    u, t_go = arcs.evaluate(0.0, [0.0, 0.0, 0.5, 0.0], arc=1)
+    assert u == [1.0, -1.0]
+    # The nominal's first switch (u2) comes at 0.94314 of its 2.98228.
+    assert abs(arcs.time_to_switch(0.0, [0.0, 0.0, 0.5, 0.0], arc=0) - 0.94314) < 1e-3
+    with pytest.raises(ValueError, match="arc 4 does not exist"):
+        arcs.evaluate(0.0, [0.0, 0.0, 0.5, 0.0], arc=4)

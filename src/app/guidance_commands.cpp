@@ -39,6 +39,7 @@ struct FieldArgs {
 struct LawArgs {
   std::string config;  // --config: a TOML run file (applied after parsing)
   std::string field, out, json, correlation = "auto";
+  std::string form;                    // --form: empty, the recipe's
   std::vector<std::string> responses;  // --responses: empty, the problem's
   int regression = -1;
   double theta0 = 0, lower = 0, upper = 0, nugget = -1;
@@ -111,6 +112,10 @@ std::pair<std::string, std::string> law_problem(const std::string& path, const s
 // The law selection the fit-law flags ask for, from the problem's recipe.
 LawSelectionOptions selection_from_flags(const LawArgs& a, const LawRecipe& recipe) {
   LawSelectionOptions o = selection_options(recipe, a.nugget);
+  if (!a.form.empty()) o.law.form = law_form_from_string(a.form);
+  // A kriging law asked of a switch-time recipe takes the kriging defaults
+  // (every control and t_go), not the switch-time law's t_go alone.
+  if (o.law.form != recipe.form) o.law.responses.clear();
   if (!a.responses.empty()) o.law.responses = a.responses;
   o.law.switching_layer = a.switching_layer;
   if (a.correlation == "seed")
@@ -158,12 +163,14 @@ void report_missed_target(const LawSelection& s, bool written, std::ostream& err
       << (written ? "the law was written anyway (--force)" : "no law written") << "\n"
       << "  hint: more extremals (field --extremals N), a larger margin past the box (field\n"
       << "  --margin 0.2), other models (--correlation NAME, --regression d); "
-      << (s.law.has_switching()
+      << (s.law.form() == LawForm::SwitchTimes
+              ? "a switch-time\n  law has no switch to spare for a disturbance: validate it "
+                "undisturbed (a law\n  recipe's validation_jump 0)"
+          : s.law.has_switching()
               ? "this law reads\n  switching functions: the field must cover both sides of "
                 "every switching surface\n  (docs/methods.md, section 7)"
               : "if the optimal\n  control is bang-bang, a kriging law of the control smooths "
-                "its switches: predict\n  its switching function instead (--responses "
-                "switching_u1,...,t_go)")
+                "its switches: predict\n  the time to each switch instead (--form switch-times)")
       << (written ? "" : "; --force writes this law anyway") << "\n";
 }
 
@@ -183,6 +190,8 @@ nlohmann::json law_info_json(const ExtremalField& f, const LawSelection& s, doub
   j["problem"] = f.problem;
   if (!f.variant.empty()) j["variant"] = f.variant;
   j["merged_sites"] = s.summary.merged_sites;
+  j["form"] = to_string(s.law.form());
+  if (s.law.form() == LawForm::SwitchTimes) j["arcs"] = s.law.arcs().size();
   j["validation"] = vj;
   j["validation_status"] = to_string(s.status);
   j["validation_target"] = s.target;
@@ -554,6 +563,12 @@ void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& p
                   "theta with no search), or a model name (gaussian, exponential, ...).")
       ->capture_default_str();
   cmd->add_option("--regression", a->regression, "Trend degree (default: the recipe's).");
+  cmd->add_option("--form", a->form,
+                  "kriging (one model of the responses) or switch-times (bang-bang controls:\n"
+                  "each extremal read as arcs at the control bounds, its switch times solved\n"
+                  "exactly, one model per arc of the time left to its switch; every extremal\n"
+                  "must switch the same controls in the same order). Default: the recipe's.")
+      ->check(CLI::IsMember({"kriging", "switch-times"}));
   cmd->add_option("--responses", a->responses,
                   "What the law predicts (default: the recipe's, else every control and\n"
                   "t_go): control names, t_go, and switching_<control> for a bang-bang control,\n"
@@ -594,6 +609,9 @@ void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& p
       for (double t : m.theta()) out << std::setprecision(4) << t << " ";
       out << "\n  M = " << m.prediction_memory_bytes() / 1024.0 << " kB, t_pred = " << t_pred * 1e6
           << " us, fit " << sum.seconds << " s\n";
+      if (sel.law.form() == LawForm::SwitchTimes)
+        out << "  switch-time law: " << sel.law.arcs().size()
+            << " arcs, the model above predicts t_go, one more per arc the time to its switch\n";
       for (const auto& v : sel.candidates)
         out << "  closed-loop validation: " << to_string(v.correlation) << ", d = " << v.regression
             << (v.published_theta ? ", the published theta" : "") << ": score " << v.score << "\n";

@@ -248,6 +248,11 @@ void c_evaluate(std::ostringstream& c, const FeedbackLaw& law, const std::string
 }  // namespace
 
 CLawSource export_law_c(const FeedbackLaw& law, const std::string& name) {
+  if (law.form() == LawForm::SwitchTimes)
+    throw Error(
+        "export: a switch-time law cannot be exported to C yet (its arcs keep a state "
+        "between calls)",
+        "fly it with the library, or export a kriging law");
   if (!is_identifier(name))
     throw Error("export: '" + name + "' is not a C identifier",
                 "use letters, digits and '_', not starting with a digit");

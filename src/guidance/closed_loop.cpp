@@ -175,6 +175,112 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
   return total;
 }
 
+// Appends a leg's record and work to the flight so far.
+void append_leg(const SimulationResult& r, SimulationResult& total, double& lagrange) {
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i)
+    total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
+                            r.trajectory.control(i));
+  lagrange += r.lagrange;
+  total.stats.steps += r.stats.steps;
+  total.stats.evaluations += r.stats.evaluations;
+  if (total.path_max.empty()) total.path_max = r.path_max;
+  for (std::size_t i = 0; i < r.path_max.size(); ++i)
+    total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
+}
+
+// Where a flight is, and what is left of its disturbances.
+struct FlightState {
+  double t;
+  std::vector<double> x;
+  std::size_t next_jump = 0;
+  double lagrange = 0.0;
+};
+
+// Flies the held controls `level` from s until `stop` falls to zero (null:
+// until t_end), through the disturbances due on the way. False when the
+// integration failed or reached t_end without stopping.
+bool fly_held(const Problem& problem, const std::vector<double>& level, const StopFunction& stop,
+              double t_end, double max_step, const std::vector<double>& jump_times,
+              const ClosedLoopOptions& options, FlightState& s, SimulationResult& total) {
+  const ControlLaw hold = [&level](int, double, std::span<const double>, std::span<double> u) {
+    std::copy(level.begin(), level.end(), u.begin());
+  };
+  while (true) {
+    const bool jump_next = s.next_jump < jump_times.size() && jump_times[s.next_jump] < t_end;
+    const double leg_end = jump_next ? jump_times[s.next_jump] : t_end;
+    SimulationOptions so;
+    so.ode = options.ode;
+    // The stop is looked for at step ends only, and under a constant control
+    // the steps can be long enough to step over the zero and on to where an
+    // extrapolated prediction turns positive again.
+    so.ode.max_step = std::min(so.ode.max_step, max_step);
+    so.start_time = s.t;
+    so.stop_when = stop;
+    const SimulationResult r = simulate(problem, hold, std::vector<double>{leg_end}, s.x, {}, so);
+    append_leg(r, total, s.lagrange);
+    s.x = r.final_state;
+    s.t = r.final_time;
+    if (!r.ok()) {
+      total.status = r.status;
+      total.message = r.message;
+      return false;
+    }
+    if (r.stopped) return true;
+    if (!jump_next) return false;
+    const Disturbance& d = options.disturbances[s.next_jump++];
+    for (std::size_t i = 0; i < s.x.size() && i < d.relative.size(); ++i)
+      s.x[i] += d.relative[i] * s.x[i];
+  }
+}
+
+// A switch-time law's flight: each arc's controls held until its predicted
+// time-to-switch falls to zero (an arc already over when reached is passed
+// by), the last one until its own prediction, the manifold or the fixed
+// final time ends the flight.
+SimulationResult arc_flight(const Problem& problem, const FeedbackLaw& law,
+                            std::span<const double> x0, double t_end,
+                            const std::vector<double>& jump_times, const ClosedLoopOptions& options,
+                            bool free_tf, const StopFunction& manifold) {
+  const ProblemInfo& info = problem.info();
+  FlightState s{info.initial_time, std::vector<double>(x0.begin(), x0.end())};
+  SimulationResult total;
+  total.trajectory = Trajectory(info.state_names, info.control_names);
+  FeedbackLaw::Workspace ws = law.workspace();
+  const int arcs = static_cast<int>(law.arcs().size());
+  bool ended = false;
+  const double max_step = (t_end - info.initial_time) / 100;  // 2 % of the predicted flight
+  const StopFunction switch_stop = [&law, &ws](double t, std::span<const double> x) {
+    return law.time_to_switch(t, x, ws);
+  };
+  for (int k = 0; k < arcs; ++k) {
+    ws.arc = k;
+    const bool last = k + 1 == arcs;
+    // The fixed final time ends the last arc; a manifold crossing ends it
+    // where the problem says the flight is over.
+    StopFunction stop = !last ? switch_stop : manifold ? manifold : free_tf ? switch_stop : nullptr;
+    const bool predicted = stop && !(last && manifold);
+    if (predicted && !(switch_stop(s.t, s.x) > 0.0)) {
+      ended = last;  // the arc is over before it began
+      continue;
+    }
+    const bool stopped = fly_held(problem, law.arcs()[k].control, stop, t_end, max_step, jump_times,
+                                  options, s, total);
+    if (stopped && !last) continue;
+    // The end of the flight: stopped by its rule, or at a fixed final time
+    // reached in any arc; anything else is a failure.
+    ended = total.ok() && (stopped || !free_tf);
+    break;
+  }
+  finish(problem, s.t, s.x, s.lagrange, total);
+  total.stopped = ended && free_tf;
+  if (total.ok() && !ended) {
+    total.status = OdeStatus::StepLimit;
+    total.message = manifold ? "the flight never crossed the terminal manifold"
+                             : "a predicted time-to-switch never reached zero";
+  }
+  return total;
+}
+
 // The verdict on a finished flight: its miss, its inequality violation and
 // whether both are within the tolerance. A flight that did not integrate to
 // its end rule is IntegrationFailed whatever its residuals say: its end
@@ -242,6 +348,17 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
   }
   const double t_end = free_tf ? t0 + options.max_time_factor * (out.predicted_final_time - t0)
                                : out.predicted_final_time;
+  if (law.form() == LawForm::SwitchTimes) {
+    if (options.hold_period > 0)
+      throw Error(
+          "closed loop: a switch-time law is flown continuously; a hold period is not "
+          "supported",
+          "fly it with hold_period = 0");
+    out.flight =
+        arc_flight(problem, law, x0, t_end, out.disturbance_times, options, free_tf, manifold);
+    judge(out, options.target_tolerance);
+    return out;
+  }
   if (options.hold_period > 0) {
     // Zero-order hold: integrate hold interval by hold interval with the
     // control frozen at the interval's start; stop when t_go ≤ 0 there (or

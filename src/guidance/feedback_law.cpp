@@ -8,6 +8,7 @@
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/interval.hpp"
 #include "fieldguide/transcribe/switching_function.hpp"
+#include "setting_checks.hpp"
 
 namespace fieldguide {
 
@@ -43,6 +44,7 @@ KrigingOptions published_kriging(const LawRecipe& recipe, double nugget) {
 
 FeedbackLawOptions law_options(const LawRecipe& recipe, double nugget) {
   FeedbackLawOptions o;
+  o.form = recipe.form;
   o.inputs = recipe.inputs;
   o.responses = recipe.responses;
   o.kriging = law_kriging_defaults(recipe, nugget);
@@ -115,8 +117,10 @@ bool FeedbackLaw::has_switching() const {
 }
 
 FeedbackLaw::Workspace FeedbackLaw::workspace() const {
-  return {model_.workspace(), std::vector<double>(model_.dims(), 0.0),
-          std::vector<double>(model_.responses(), 0.0)};
+  Workspace ws{model_.workspace(), std::vector<double>(model_.dims(), 0.0),
+               std::vector<double>(model_.responses(), 0.0)};
+  for (const Arc& a : arcs_) ws.arcs.push_back(a.time_to_switch.workspace());
+  return ws;
 }
 
 namespace {
@@ -206,6 +210,9 @@ FeedbackLaw FeedbackLaw::fit(const Problem& problem, const ExtremalField& field,
     throw Error("feedback law: the field is of variant '" + field.variant + "' of '" +
                     field.problem + "', not '" + info.variant + "'",
                 "build the problem with the variant the field records");
+  detail::check_form_responses(options.form, options.responses, "feedback law: responses");
+  if (options.form == LawForm::SwitchTimes)
+    return fit_switch_times(problem, field, options, summary);
   std::vector<std::string> inputs = options.inputs, responses = options.responses;
   const bool free_tf = !info.phases.back().duration.is_fixed();
   if (inputs.empty()) {
@@ -264,6 +271,10 @@ void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double
     ws.inputs[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
   model_.predict(ws.inputs, ws.outputs, ws.kriging);
   t_go = std::nan("");
+  if (form_ == LawForm::SwitchTimes) {
+    const Arc& arc = arcs_[std::clamp<std::size_t>(ws.arc, 0, arcs_.size() - 1)];
+    std::copy(arc.control.begin(), arc.control.end(), u.begin());
+  }
   for (std::size_t j = 0; j < response_ctrl_.size(); ++j) {
     const int c = response_ctrl_[j];
     const double v = ws.outputs[j];
@@ -281,6 +292,16 @@ void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double
   }
 }
 
+double FeedbackLaw::time_to_switch(double t, std::span<const double> x, Workspace& ws) const {
+  if (form_ != LawForm::SwitchTimes || ws.arc < 0 || ws.arc >= static_cast<int>(arcs_.size()))
+    throw Error("feedback law: time_to_switch needs a switch-time law and an arc of it");
+  for (std::size_t k = 0; k < input_state_.size(); ++k)
+    ws.inputs[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
+  double out = 0.0;
+  arcs_[ws.arc].time_to_switch.predict(ws.inputs, std::span<double>(&out, 1), ws.arcs[ws.arc]);
+  return out;
+}
+
 std::string FeedbackLaw::to_json() const {
   nlohmann::json j = {{"format", "fieldguide-feedback-law"},
                       {"version", 1},
@@ -288,6 +309,14 @@ std::string FeedbackLaw::to_json() const {
                       {"model", nlohmann::json::parse(model_.to_json())}};
   if (!problem_variant_.empty()) j["variant"] = problem_variant_;
   if (has_switching()) j["switching_layer"] = switching_layer_;
+  if (form_ == LawForm::SwitchTimes) {
+    j["form"] = to_string(form_);
+    nlohmann::json arcs = nlohmann::json::array();
+    for (const Arc& a : arcs_)
+      arcs.push_back(
+          {{"control", a.control}, {"model", nlohmann::json::parse(a.time_to_switch.to_json())}});
+    j["arcs"] = arcs;
+  }
   return j.dump();
 }
 
@@ -313,6 +342,40 @@ std::vector<double> switching_layers_of(const nlohmann::json& j, const FeedbackL
     w.push_back(v.get<double>());
   }
   return w;
+}
+
+}  // namespace
+
+namespace {
+
+// A switch-time law file's arcs: each with one control value per control and
+// a one-response model over the law's `dims` inputs.
+std::vector<FeedbackLaw::Arc> arcs_of(const nlohmann::json& j, const std::string& source,
+                                      int controls, int dims) {
+  const auto bad = [&source](const std::string& what) {
+    return Error(source + ": " + what, "the file may be damaged; fit the law again");
+  };
+  const auto it = j.find("arcs");
+  if (it == j.end() || !it->is_array() || it->empty())
+    throw bad("a switch-time law needs a non-empty 'arcs' list");
+  std::vector<FeedbackLaw::Arc> arcs;
+  for (const auto& a : *it) {
+    if (!a.is_object() || !a.contains("control") || !a.contains("model") ||
+        !a.at("control").is_array() || a.at("control").size() != std::size_t(controls))
+      throw bad("every arc needs 'control' (" + std::to_string(controls) + " numbers) and 'model'");
+    FeedbackLaw::Arc arc;
+    for (const auto& v : a.at("control")) {
+      if (!v.is_number() || !std::isfinite(v.get<double>()))
+        throw bad("an arc's control values must be finite numbers");
+      arc.control.push_back(v.get<double>());
+    }
+    arc.time_to_switch = KrigingModel::from_json(a.at("model").dump(), source);
+    if (arc.time_to_switch.dims() != dims || arc.time_to_switch.responses() != 1)
+      throw bad("an arc's model must read the law's " + std::to_string(dims) +
+                " inputs and predict one value");
+    arcs.push_back(std::move(arc));
+  }
+  return arcs;
 }
 
 }  // namespace
@@ -346,6 +409,16 @@ FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& te
   law.model_ = KrigingModel::from_json(j.at("model").dump(), source);
   law.bind(problem);
   if (law.has_switching()) law.switching_layer_ = switching_layers_of(j, law, source);
+  if (j.contains("form") && text_of("form") != to_string(LawForm::Kriging)) {
+    if (text_of("form") != to_string(LawForm::SwitchTimes))
+      throw Error(source + ": unknown law form " + j.at("form").dump(),
+                  "use kriging or switch-times");
+    law.arcs_ = arcs_of(j, source, law.control_count_, law.model_.dims());
+    law.form_ = LawForm::SwitchTimes;
+    if (!law.has_time_to_go() || law.model_.responses() != 1)
+      throw Error(source + ": a switch-time law's model predicts t_go alone",
+                  "the file may be damaged; fit the law again");
+  }
   return law;
 }
 

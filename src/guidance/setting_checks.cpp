@@ -22,4 +22,13 @@ void check_validation_jump(double jump, const std::string& what) {
     throw Error(what + " must be in [0, 1), not " + std::to_string(jump));
 }
 
+void check_form_responses(LawForm form, const std::vector<std::string>& responses,
+                          const std::string& what) {
+  if (form != LawForm::SwitchTimes) return;
+  if (!(responses.empty() || (responses.size() == 1 && responses[0] == "t_go")))
+    throw Error(what + ": a switch-time law predicts the time to each switch and t_go, not '" +
+                    responses.front() + "'",
+                "leave the responses empty, or use the kriging form");
+}
+
 }  // namespace fieldguide::detail

@@ -6,6 +6,9 @@
 // bang-bang control is better predicted through its switching function
 // (response "switching_<control>"): kriging smooths a jumping control across
 // its switches, but ∂H/∂u is continuous there, and its sign gives the control.
+// Better still where every extremal switches the same way: a switch-time law
+// (LawForm::SwitchTimes) predicts, arc by arc, the time left to the next
+// switch, and holds the controls at their bounds in between.
 #pragma once
 
 #include <functional>
@@ -17,6 +20,7 @@
 #include "fieldguide/guidance/extremal_field.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
 #include "fieldguide/surrogate/kriging.hpp"
+#include "fieldguide/transcribe/bang_bang_arcs.hpp"
 
 namespace fieldguide {
 
@@ -51,11 +55,22 @@ enum class LawResponse {
 /// complete choice for any problem; law_options(recipe) gives a problem's
 /// recommended one.
 struct FeedbackLawOptions {
+  /// What the law predicts (see LawForm).
+  LawForm form = LawForm::Kriging;
   /// Inputs: state names and optionally "t"; responses: control names,
   /// "switching_<control>" and optionally "t_go". Empty: every state (and
   /// "t" when the problem is not autonomous) → every control (and "t_go"
-  /// when the final time is free).
+  /// when the final time is free). A switch-time law's only response is
+  /// "t_go" (its controls come from its arcs).
   std::vector<std::string> inputs, responses;
+  /// Switch-time laws: sites per arc and extremal, equally spaced in time
+  /// from the arc's start to its end (both included, so every arc model
+  /// knows where its time-to-switch is zero). At least 2.
+  int sites_per_arc = 10;
+  /// Switch-time laws: how each extremal's switch times are solved before
+  /// its arcs are sampled. An extremal whose solve does not converge is left
+  /// out of the law and named in the fit summary's warnings.
+  SwitchTimeOptions switch_times;
   /// Width of the switch of a switching-function response, relative to the
   /// largest |∂H/∂u| among the sites: within ±width the control moves
   /// linearly between its bounds. A pure sign makes the closed loop's
@@ -84,6 +99,16 @@ class FeedbackLaw {
   struct Workspace {
     KrigingModel::Workspace kriging;
     std::vector<double> inputs, outputs;
+    /// Switch-time laws: the arc the flight is on (fly_closed_loop moves it
+    /// on at each predicted switch), and a kriging workspace per arc.
+    int arc = 0;
+    std::vector<KrigingModel::Workspace> arcs;
+  };
+  /// One arc of a switch-time law: the controls held on it and the kriging
+  /// model of the time left to its end (one response, "t_switch").
+  struct Arc {
+    std::vector<double> control;
+    KrigingModel time_to_switch;
   };
   /// Fits the law (the long step: the θ search over p sites). Throws Error for
   /// a field of another problem, unknown input or response names, or no
@@ -102,7 +127,17 @@ class FeedbackLaw {
   /// True when the law predicts the time-to-go (free final time).
   bool has_time_to_go() const { return t_go_index_ >= 0; }
 
-  /// The fitted kriging model (p, d, k, ν, θ for reports).
+  /// What the law predicts (LawForm::Kriging unless fitted otherwise).
+  LawForm form() const { return form_; }
+  /// Switch-time laws: the arcs in flight order (empty for a kriging law).
+  /// evaluate() gives the controls of `ws.arc` and the time-to-go.
+  const std::vector<Arc>& arcs() const { return arcs_; }
+  /// Switch-time laws: the predicted time left on arc `ws.arc` at (t, x);
+  /// the arc ends where it falls to zero. Requires a switch-time law.
+  double time_to_switch(double t, std::span<const double> x, Workspace& ws) const;
+
+  /// The fitted kriging model (p, d, k, ν, θ for reports); of a switch-time
+  /// law, its time-to-go over every arc's sites.
   const KrigingModel& model() const { return model_; }
   /// Names of what the law reads (states, "t") and predicts (controls, "t_go").
   const std::vector<std::string>& inputs() const { return model_.input_names; }
@@ -134,7 +169,13 @@ class FeedbackLaw {
 
  private:
   void bind(const Problem& problem);  // resolves names to indices, checks them
+  // The switch-time form of fit() (switch_time_law.cpp).
+  static FeedbackLaw fit_switch_times(const Problem& problem, const ExtremalField& field,
+                                      const FeedbackLawOptions& options,
+                                      KrigingFitSummary* summary);
   KrigingModel model_;
+  LawForm form_ = LawForm::Kriging;
+  std::vector<Arc> arcs_;
   std::string problem_id_;
   std::string problem_variant_;
   std::vector<int> input_state_;    // state index per input, −1 for t

@@ -19,6 +19,23 @@
 
 namespace fieldguide {
 
+/// What a feedback law predicts and how it sets the controls.
+enum class LawForm {
+  /// Kriging of the responses themselves (controls, switching functions,
+  /// t_go), one model over the whole field: the dissertation's law.
+  Kriging,
+  /// For bang-bang controls: the field's extremals are read as arcs of
+  /// saturated controls (transcribe/bang_bang_arcs.hpp), their switch times
+  /// solved exactly, and a kriging model per arc predicts the time left to
+  /// that arc's end; the flight holds the arc's controls until it reaches
+  /// zero, then moves to the next arc. Every extremal must switch the same
+  /// controls in the same order. Beyond the dissertation.
+  SwitchTimes,
+};
+/// "kriging", "switch-times"; law_form_from_string throws Error naming both.
+const char* to_string(LawForm form);
+LawForm law_form_from_string(const std::string& text);
+
 /// A problem's recommended feedback law (see the file comment).
 struct LawRecipe {
   /// State names (and "t") the law reads; empty: every state, and "t" when
@@ -27,6 +44,7 @@ struct LawRecipe {
   /// Control names, "switching_<control>" and "t_go"; empty: every control,
   /// and "t_go" when the final time is free.
   std::vector<std::string> responses;
+  LawForm form = LawForm::Kriging;
   Correlation correlation = Correlation::Gaussian;
   int regression = 0;  ///< the trend's polynomial degree d (0, 1 or 2)
   /// θ̂ as the source published it, one value per kriging dimension; empty:
@@ -40,7 +58,8 @@ struct LawRecipe {
   double validation_jump = 0.03;
 
   /// Throws Error naming the field: a degree outside 0–2, a jump outside
-  /// [0, 1), or a published θ̂ that is not positive and finite.
+  /// [0, 1), a published θ̂ that is not positive and finite, or responses
+  /// other than "t_go" for a switch-time law.
   void validate() const;
 };
 
