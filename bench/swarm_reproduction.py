@@ -34,6 +34,8 @@ CONFIGS = {
     "v0.2+reeval": ["--velocity-limit", "0.2", "--reevaluate-bests"],
     "v0.5": ["--velocity-limit", "0.5"],
     "v0.1": ["--velocity-limit", "0.1"],
+    "epsilon": ["--constraints", "epsilon"],
+    "tuned+epsilon": ["--velocity-limit", "0.2", "--constraints", "epsilon"],
 }
 # The guess-free pipeline: best of R swarms, each refined by collocation (plus
 # collocation's naive start), at the seed's swarm settings.

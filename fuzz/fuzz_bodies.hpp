@@ -55,6 +55,10 @@ inline void model(const std::string& text) {
     const std::vector<double> x = {0.1, 0.05, 0.5, 0.1};
     FeedbackLaw::Workspace ws = law.workspace();
     law.evaluate(0.0, x, u, t_go, ws);
+    for (ws.arc = 0; ws.arc < static_cast<int>(law.arcs().size()); ++ws.arc) {
+      law.evaluate(0.0, x, u, t_go, ws);
+      (void)law.time_to_switch(0.0, x, ws);
+    }
   } catch (const Error&) {
   }
 }

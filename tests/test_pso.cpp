@@ -90,6 +90,45 @@ TEST(Pso, ConstrainedAckleyEq252) {
   EXPECT_GE(hits, 9);  // 10 of 10 seeds on the development machine
 }
 
+TEST(Pso, ConstrainedAckleyByTheEpsilonLevelRule) {
+  // The same problem with objective and violation kept apart: the ε-level
+  // swarm reaches the seed's optimum 6.55965 at (1.97445, 1.97445), exactly
+  // feasible, with no penalty weights to choose.
+  const Problem p = seed::make_ackley_constrained();
+  const PsoConstrainedFitness scored = [&p](std::span<const double> r, int) {
+    double g[1];
+    p.terminal_inequality<double>(0.0, {}, r, g);
+    return PsoScore{p.mayer<double>(0.0, {}, r), std::max(0.0, g[0])};
+  };
+  PsoOptions o;
+  o.swarm_size = 50;
+  o.iterations = 200;
+  int hits = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    o.seed = seed;
+    const PsoSummary r = minimize_pso(scored, p.info().parameter_bounds, o);
+    EXPECT_EQ(r.best_violation, 0.0);
+    EXPECT_EQ(r.final_epsilon, 0.0);
+    if (std::abs(r.best_cost - 6.55965) < 1e-4 && std::abs(r.best_decision[0] - 1.97445) < 1e-3)
+      ++hits;
+  }
+  EXPECT_GE(hits, 9);
+}
+
+TEST(Pso, TheEpsilonLevelFallsToItsFinalLevelByItsControlFraction) {
+  EpsilonLevel e;
+  e.final_level = 1e-3;
+  e.control_fraction = 0.5;
+  e.exponent = 2.0;
+  EXPECT_DOUBLE_EQ(e.at(25, 100, 4.0), 4.0 * 0.25);  // (1 − 25/50)² of the initial level
+  EXPECT_NEAR(e.at(49, 100, 4.0), 4.0 * 0.02 * 0.02, 1e-15);
+  EXPECT_EQ(e.at(50, 100, 4.0), 1e-3);
+  EXPECT_EQ(e.at(10, 100, 0.0), 1e-3);  // never below the final level
+  PsoOptions o;
+  o.epsilon.control_fraction = 0.0;
+  EXPECT_THROW(o.validate(), Error);
+}
+
 TEST(Pso, SameSeedSameResultForAnyThreadCount) {
   const Problem p = seed::make_ackley_constrained();
   PsoOptions o;

@@ -3,6 +3,7 @@
 // calculus of variations).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -223,6 +224,38 @@ TEST(SwarmSolve, PathConstraintIsPenalizedAndNeverPassesAsConverged) {
   ASSERT_TRUE(truth.swarm.has_value()) << truth.start;
   EXPECT_TRUE(truth.best.accurate()) << to_string(truth.best.mesh_status);
   EXPECT_NEAR(truth.best.objective, 4.0, 1e-4);
+}
+
+TEST(SwarmSolve, TheEpsilonLevelRuleMeetsThePathConstraintWhereThePenaltyDoesNot) {
+  // Bryson–Denham (x ≤ 1/9, J* = 4), seeds 1–5 of the problem's swarm: with
+  // objective and violation compared apart every answer is feasible to the
+  // tolerance and none beats the slack it leaves (3.67); the penalty's
+  // answers are feasible from fewer seeds and dearer (measured: 5 of 5,
+  // median J 4.77, against 3 of 5, median of all five 6.23).
+  const Problem p = classic::make_bryson_denham();
+  std::vector<double> eps_j, pen_j;
+  int pen_converged = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SwarmSolveOptions o = swarm_solve_defaults(p);
+    o.swarm.seed = seed;
+    const SwarmSolution pen = solve_by_swarm(p, o);
+    pen_converged += pen.converged() ? 1 : 0;
+    pen_j.push_back(pen.objective);
+    o.shooting.constraints = SwarmConstraints::EpsilonLevel;
+    const SwarmSolution s = solve_by_swarm(p, o);
+    ASSERT_EQ(s.status, SwarmStatus::Converged) << "seed " << seed << ": " << s.violation;
+    EXPECT_LE(s.swarm.best_violation, o.feasibility_tolerance);
+    EXPECT_EQ(s.swarm.final_epsilon, o.feasibility_tolerance);
+    EXPECT_GT(s.objective, 4.0 / (9.0 * (1.0 / 9 + o.feasibility_tolerance)));
+    eps_j.push_back(s.objective);
+  }
+  std::sort(eps_j.begin(), eps_j.end());
+  std::sort(pen_j.begin(), pen_j.end());
+  EXPECT_LT(eps_j[2], pen_j[2]);
+  EXPECT_LT(pen_converged, 5);
+  EXPECT_STREQ(to_string(SwarmConstraints::EpsilonLevel), "epsilon");
+  EXPECT_EQ(swarm_constraints_from_string("penalty"), SwarmConstraints::Penalty);
+  EXPECT_THROW(swarm_constraints_from_string("deb"), Error);
 }
 
 TEST(SwarmSolve, StateBoundsOfThePhaseArePenalizedLikePathConstraints) {

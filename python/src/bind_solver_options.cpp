@@ -47,6 +47,11 @@ void bind_enums(py::module_& m) {
   py::enum_<PathConstraintHandling>(m, "PathConstraintHandling")
       .value("PENALIZED", PathConstraintHandling::Penalized)
       .value("IGNORED", PathConstraintHandling::Ignored);
+  py::enum_<SwarmConstraints>(m, "SwarmConstraints",
+                              "PENALTY: the seed's multi-stage penalty; EPSILON_LEVEL: objective "
+                              "and violation compared apart (Takahama and Sakai).")
+      .value("PENALTY", SwarmConstraints::Penalty)
+      .value("EPSILON_LEVEL", SwarmConstraints::EpsilonLevel);
 }
 
 void bind_numeric_options(py::module_& m) {
@@ -121,6 +126,13 @@ void bind_collocation_options(py::module_& m) {
 }
 
 void bind_swarm_options(py::module_& m) {
+  py::class_<EpsilonLevel>(m, "EpsilonLevel",
+                           "The constrained swarm's epsilon-level comparison and its schedule.")
+      .def(py::init<>())
+      .def_readwrite("final_level", &EpsilonLevel::final_level)
+      .def_readwrite("initial_quantile", &EpsilonLevel::initial_quantile)
+      .def_readwrite("control_fraction", &EpsilonLevel::control_fraction)
+      .def_readwrite("exponent", &EpsilonLevel::exponent);
   py::class_<PsoOptions>(m, "PsoOptions", "Particle swarm settings (the dissertation's defaults).")
       .def(py::init<>())
       .def_readwrite("swarm_size", &PsoOptions::swarm_size)
@@ -141,6 +153,7 @@ void bind_swarm_options(py::module_& m) {
       .def_readwrite("threads", &PsoOptions::threads)
       .def_readwrite("reevaluate_bests", &PsoOptions::reevaluate_bests)
       .def_readwrite("failed_cost", &PsoOptions::failed_cost)
+      .def_readwrite("epsilon", &PsoOptions::epsilon)
       .def("validate", &PsoOptions::validate);
   py::class_<ShootingOptions>(m, "ShootingOptions", "The swarm's direct-shooting fitness.")
       .def(py::init<>())
@@ -150,6 +163,7 @@ void bind_swarm_options(py::module_& m) {
           "the multi-stage penalty's four θ levels, increasing")
       .def_readwrite("ode", &ShootingOptions::ode)
       .def_readwrite("clamp_controls", &ShootingOptions::clamp_controls)
+      .def_readwrite("constraints", &ShootingOptions::constraints)
       .def_readwrite("path_constraints", &ShootingOptions::path_constraints);
   py::class_<SwarmSolveOptions>(m, "SwarmSolveOptions",
                                 "The guess-free swarm: PSO, its fitness, the re-flight and the "

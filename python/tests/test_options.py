@@ -26,3 +26,14 @@ def test_bad_option_values_are_value_errors_with_a_hint():
     o = fg.PsoOptions(swarm_size=0)
     with pytest.raises(ValueError):
         o.validate()
+
+
+def test_the_swarm_can_compare_violations_apart_from_the_cost():
+    o = fg.SwarmSolveOptions()
+    assert o.shooting.constraints == fg.SwarmConstraints.PENALTY  # the seed's
+    o.shooting.constraints = fg.SwarmConstraints.EPSILON_LEVEL
+    o.swarm.epsilon.control_fraction = 0.8
+    assert o.swarm.epsilon.control_fraction == 0.8
+    o.swarm.epsilon.exponent = 0.0
+    with pytest.raises(ValueError, match="epsilon.exponent"):
+        o.swarm.validate()

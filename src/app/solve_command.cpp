@@ -29,6 +29,7 @@ struct SolveArgs {
   NaiveStart naive_start = CollocationOptions{}.naive_start;
   MeshRefinementOptions mesh;  // --mesh-tolerance and friends; --no-refine clears enabled
   std::vector<double> penalty_stages;
+  std::string constraints = "penalty";  // --constraints: penalty or epsilon
   std::string guess, hessian = "exact", scaling = "automatic";
   int max_nlp_iterations = 1000;
   double nlp_tolerance = 1e-8;
@@ -88,6 +89,7 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem,
   opt.swarm.velocity_limit = a.velocity_limit;
   opt.swarm.draw = a.draw == "per-particle" ? PsoDraw::PerParticle : PsoDraw::PerComponent;
   if (a.clamp) opt.shooting.clamp_controls = true;
+  opt.shooting.constraints = swarm_constraints_from_string(a.constraints);
   if (!a.penalty_stages.empty()) {
     if (a.penalty_stages.size() != 4)
       throw Error("--penalty-stages takes 4 values (upsilon 1..4), got " +
@@ -158,6 +160,7 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
         {"draw", a.draw},
         {"reevaluate_bests", opt.swarm.reevaluate_bests},
         {"clamp_controls", opt.shooting.clamp_controls},
+        {"constraints", to_string(opt.shooting.constraints)},
         {"penalty_stages", opt.shooting.penalty.stages}}},
       {"status", to_string(sol.status)},
       {"worst_violation", sol.worst_violation},
@@ -745,6 +748,13 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "problem's, {10, 20, 100, 300} when the seed gives none).")
       ->expected(4)
       ->delimiter(',');
+  cmd->add_option("--constraints", a->constraints,
+                  "How the swarm weighs constraint violations: penalty (the seed's multi-stage\n"
+                  "penalty of Eq. 2.50) or epsilon (objective and largest violation compared\n"
+                  "apart by Takahama and Sakai's epsilon-level rule, the level falling to the\n"
+                  "feasibility tolerance by half the iterations; beyond the seed).")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"penalty", "epsilon"}));
   cmd->add_option("--draw", a->draw,
                   "When the random factors of Eq. 2.3 are drawn: per-component (default) or\n"
                   "per-particle [A].")

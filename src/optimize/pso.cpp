@@ -37,6 +37,20 @@ void PsoOptions::validate() const {
   if (stall_iterations < 0 || stall_tolerance < 0) bad("stall settings must be non-negative");
   if (threads < 1) bad("threads must be at least 1");
   if (!std::isfinite(failed_cost)) bad("failed_cost must be finite");
+  if (!(epsilon.final_level >= 0) || !std::isfinite(epsilon.final_level))
+    bad("epsilon.final_level must be a non-negative number");
+  if (!(epsilon.initial_quantile >= 0 && epsilon.initial_quantile <= 1))
+    bad("epsilon.initial_quantile must be in [0, 1]");
+  if (!(epsilon.control_fraction > 0 && epsilon.control_fraction <= 1))
+    bad("epsilon.control_fraction must be in (0, 1]");
+  if (!(epsilon.exponent > 0) || !std::isfinite(epsilon.exponent))
+    bad("epsilon.exponent must be positive");
+}
+
+double EpsilonLevel::at(int j, int iterations, double initial) const {
+  const double T = control_fraction * iterations;
+  if (!(j < T)) return final_level;
+  return std::max(final_level, initial * std::pow(1.0 - j / T, exponent));
 }
 
 double constriction_factor(double c1, double c2) {
@@ -78,8 +92,8 @@ namespace {
 // Evaluates fitness for particles [0, n) on `threads` threads; results land in
 // per-particle slots, so the order of evaluation does not matter.
 // Non-finite values are left as they are; the caller scores them.
-void evaluate_batch(const PsoFitness& f, const std::vector<std::vector<double>>& x, int iteration,
-                    int threads, std::vector<double>& out) {
+void evaluate_batch(const PsoConstrainedFitness& f, const std::vector<std::vector<double>>& x,
+                    int iteration, int threads, std::vector<PsoScore>& out) {
   const int n = static_cast<int>(x.size());
   auto work = [&](int begin, int end) {
     for (int i = begin; i < end; ++i) out[i] = f(x[i], iteration);
@@ -107,9 +121,10 @@ void check_bounds(const std::vector<Interval>& bounds) {
 // The swarm's state between iterations.
 struct Swarm {
   std::vector<std::vector<double>> x, v, pbest;
-  std::vector<double> cost, pcost;
-  std::vector<std::vector<int>> hood;  // per particle; empty: the global best
-  std::vector<int> guide;              // per particle: whose personal best it follows
+  std::vector<PsoScore> cost, pcost;
+  double epsilon = 0.0, initial_epsilon = 0.0;  // the ε-level rule's, this iteration and at j = 1
+  std::vector<std::vector<int>> hood;           // per particle; empty: the global best
+  std::vector<int> guide;                       // per particle: whose personal best it follows
 };
 
 Swarm initial_swarm(const std::vector<Interval>& bounds, const PsoOptions& opt,
@@ -125,56 +140,84 @@ Swarm initial_swarm(const std::vector<Interval>& bounds, const PsoOptions& opt,
       s.x[i][k] = bounds[k].lower + U(rng) * w;  // Eq. (2.7)
       s.v[i][k] = (2.0 * U(rng) - 1.0) * w;
     }
-  s.cost.assign(N, 0.0);
-  s.pcost.assign(N, kInf);
+  s.cost.assign(N, PsoScore{});
+  // Any evaluated point beats "not yet evaluated" (a scalar swarm's
+  // violations are all 0, so there the objective decides alone).
+  s.pcost.assign(N, PsoScore{kInf, kInf});
   s.pbest = s.x;
   s.hood = pso_neighbourhoods(N, opt.topology, opt.ring_neighbours);
   s.guide.assign(N, 0);
   return s;
 }
 
+// a better than b under the ε-level rule at level eps: both within eps by
+// objective, else by violation (equal violations by objective).
+bool better(const PsoScore& a, const PsoScore& b, double eps) {
+  if (a.violation <= eps && b.violation <= eps) return a.objective < b.objective;
+  if (a.violation == b.violation) return a.objective < b.objective;
+  return a.violation < b.violation;
+}
+
+// The ⌈quantile · N⌉-th smallest violation of the swarm's first evaluation.
+double initial_level(const std::vector<PsoScore>& scores, double quantile) {
+  std::vector<double> v;
+  for (const PsoScore& c : scores) v.push_back(c.violation);
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(quantile * v.size()));
+  return v[std::min(v.size() - 1, k > 0 ? k - 1 : 0)];
+}
+
+// Each particle follows the best personal best in its neighbourhood (ties
+// to the lowest index, so the choice does not depend on the list's order).
+void choose_guides(int gbest, Swarm& s) {
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (s.hood[i].empty()) {
+      s.guide[i] = gbest;
+      continue;
+    }
+    s.guide[i] = static_cast<int>(i);
+    for (int other : s.hood[i]) {
+      const PsoScore &o = s.pcost[other], &g = s.pcost[s.guide[i]];
+      const bool tie = !better(o, g, s.epsilon) && !better(g, o, s.epsilon);
+      if (better(o, g, s.epsilon) || (tie && other < s.guide[i])) s.guide[i] = other;
+    }
+  }
+}
+
 // Evaluates the swarm at iteration j, keeps personal bests, and returns the
 // index of the global best.
-int evaluate_and_keep_bests(const PsoFitness& fitness, int j, const PsoOptions& opt, Swarm& s,
-                            PsoSummary& summary) {
+int evaluate_and_keep_bests(const PsoConstrainedFitness& fitness, int j, const PsoOptions& opt,
+                            Swarm& s, PsoSummary& summary) {
   const int N = opt.swarm_size;
-  auto score = [&](std::vector<double>& c) {
-    for (double& ci : c)
-      if (!std::isfinite(ci)) {
-        ci = opt.failed_cost;
+  auto score = [&](std::vector<PsoScore>& c) {
+    for (PsoScore& ci : c)
+      if (!std::isfinite(ci.objective) || !std::isfinite(ci.violation)) {
+        ci.objective = opt.failed_cost;
+        if (ci.violation != 0.0) ci.violation = opt.failed_cost;
         ++summary.failed_evaluations;
       }
   };
   evaluate_batch(fitness, s.x, j, opt.threads, s.cost);
   summary.evaluations += N;
   score(s.cost);
+  if (j == 1) s.initial_epsilon = initial_level(s.cost, opt.epsilon.initial_quantile);
+  s.epsilon = opt.epsilon.at(j, opt.iterations, s.initial_epsilon);
   if (opt.reevaluate_bests) {
-    std::vector<double> re(N);
+    std::vector<PsoScore> re(N);
     evaluate_batch(fitness, s.pbest, j, opt.threads, re);
     summary.evaluations += N;
     score(re);
     s.pcost = re;
   }
   for (int i = 0; i < N; ++i)
-    if (s.cost[i] < s.pcost[i]) {
+    if (better(s.cost[i], s.pcost[i], s.epsilon)) {
       s.pcost[i] = s.cost[i];
       s.pbest[i] = s.x[i];
     }
-  const int gbest =
-      static_cast<int>(std::min_element(s.pcost.begin(), s.pcost.end()) - s.pcost.begin());
-  // Each particle follows the best personal best in its neighbourhood (ties
-  // to the lowest index, so the choice does not depend on the list's order).
-  for (int i = 0; i < N; ++i) {
-    if (s.hood[i].empty()) {
-      s.guide[i] = gbest;
-      continue;
-    }
-    s.guide[i] = i;
-    for (int other : s.hood[i])
-      if (s.pcost[other] < s.pcost[s.guide[i]] ||
-          (s.pcost[other] == s.pcost[s.guide[i]] && other < s.guide[i]))
-        s.guide[i] = other;
-  }
+  int gbest = 0;
+  for (int i = 1; i < N; ++i)
+    if (better(s.pcost[i], s.pcost[gbest], s.epsilon)) gbest = i;
+  choose_guides(gbest, s);
   return gbest;
 }
 
@@ -221,6 +264,16 @@ void move(const std::vector<Interval>& bounds, const PsoOptions& opt, int j, std
 
 PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& bounds,
                         const PsoOptions& opt) {
+  // Every violation 0: the ε-level rule compares objectives alone.
+  return minimize_pso(
+      [&fitness](std::span<const double> d, int j) {
+        return PsoScore{fitness(d, j), 0.0};
+      },
+      bounds, opt);
+}
+
+PsoSummary minimize_pso(const PsoConstrainedFitness& fitness, const std::vector<Interval>& bounds,
+                        const PsoOptions& opt) {
   opt.validate();
   check_bounds(bounds);
   std::mt19937_64 rng(opt.seed);
@@ -231,13 +284,14 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
   s.termination = "iteration limit";
   for (int j = 1; j <= opt.iterations; ++j) {
     gbest = evaluate_and_keep_bests(fitness, j, opt, swarm, s);
-    s.history_best_cost.push_back(swarm.pcost[gbest]);
+    const double best = swarm.pcost[gbest].objective;
+    s.history_best_cost.push_back(best);
     s.history_best_decision.push_back(swarm.pbest[gbest]);
     s.iterations = j;
-    if (opt.on_iteration) opt.on_iteration(j, swarm.pcost[gbest]);
+    if (opt.on_iteration) opt.on_iteration(j, best);
     if (opt.stall_iterations > 0) {
-      stall = std::abs(last_best - swarm.pcost[gbest]) <= opt.stall_tolerance ? stall + 1 : 0;
-      last_best = swarm.pcost[gbest];
+      stall = std::abs(last_best - best) <= opt.stall_tolerance ? stall + 1 : 0;
+      last_best = best;
       if (stall >= opt.stall_iterations) {
         s.termination = "stalled: best cost within " + std::to_string(opt.stall_tolerance) +
                         " for " + std::to_string(stall) + " iterations";
@@ -248,9 +302,14 @@ PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& 
     move(bounds, opt, j, rng, swarm);
   }
   s.best_decision = swarm.pbest[gbest];
-  s.best_cost = swarm.pcost[gbest];
+  s.best_cost = swarm.pcost[gbest].objective;
+  s.best_violation = swarm.pcost[gbest].violation;
+  s.final_epsilon = swarm.epsilon;
   s.personal_best_decisions = std::move(swarm.pbest);
-  s.personal_best_costs = std::move(swarm.pcost);
+  for (const PsoScore& c : swarm.pcost) {
+    s.personal_best_costs.push_back(c.objective);
+    s.personal_best_violations.push_back(c.violation);
+  }
   return s;
 }
 

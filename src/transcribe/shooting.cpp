@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fieldguide/core/error.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 
 namespace fieldguide {
@@ -203,17 +204,23 @@ std::vector<double> path_and_bound_violations(const SimulationResult& flight) {
   return v;
 }
 
-double shooting_fitness(const Problem& problem, std::span<const double> decision, int iteration,
-                        const ShootingOptions& options) {
+namespace {
+
+// The flight's objective and its violations q_i (terminal, junction, and as
+// the options say path and bound); false when the flight failed or left the
+// state domain.
+bool objective_and_violations(const Problem& problem, std::span<const double> decision,
+                              const ShootingOptions& options, double& objective,
+                              std::vector<double>& q) {
   const ProblemSizes& sz = problem.sizes();
-  std::vector<double> q(sz.terminal + sz.terminal_inequality);
+  q.assign(sz.terminal + sz.terminal_inequality, 0.0);
   if (problem.is_static()) {
     std::vector<double> g(sz.terminal_inequality), h(sz.terminal);
     problem.terminal_inequality<double>(0.0, {}, decision, g);
     problem.terminal<double>(0.0, {}, decision, h);
     constraint_violations(g, h, q);
-    return problem.mayer<double>(0.0, {}, decision) +
-           multistage_penalty(q, iteration, options.penalty);
+    objective = problem.mayer<double>(0.0, {}, decision);
+    return true;
   }
   const OpenLoopProgram prog =
       decode_decision(problem, std::vector<double>(decision.begin(), decision.end()));
@@ -232,7 +239,7 @@ double shooting_fitness(const Problem& problem, std::span<const double> decision
   const SimulationResult r =
       simulate(problem, options.clamp_controls ? saturated(problem, prog.law) : prog.law,
                prog.phase_end, problem.info().initial_state, prog.parameters, sim);
-  if (!r.ok() || r.stopped) return kInf;  // stopped: the flight left the state domain
+  if (!r.ok() || r.stopped) return false;  // stopped: the flight left the state domain
   constraint_violations(r.terminal_inequality, r.terminal, q);
   // Junction conditions are boundary conditions like the terminal ones.
   const std::vector<double> junctions = junction_violations(problem, r);
@@ -241,7 +248,43 @@ double shooting_fitness(const Problem& problem, std::span<const double> decision
     const std::vector<double> along = path_and_bound_violations(r);
     q.insert(q.end(), along.begin(), along.end());
   }
-  return r.objective + multistage_penalty(q, iteration, options.penalty);
+  objective = r.objective;
+  return true;
+}
+
+}  // namespace
+
+const char* to_string(SwarmConstraints c) {
+  switch (c) {
+    case SwarmConstraints::Penalty: return "penalty";
+    case SwarmConstraints::EpsilonLevel: return "epsilon";
+  }
+  return "?";
+}
+
+SwarmConstraints swarm_constraints_from_string(const std::string& text) {
+  for (SwarmConstraints c : {SwarmConstraints::Penalty, SwarmConstraints::EpsilonLevel})
+    if (text == to_string(c)) return c;
+  throw Error("unknown swarm constraint handling '" + text + "'", "use penalty or epsilon");
+}
+
+double shooting_fitness(const Problem& problem, std::span<const double> decision, int iteration,
+                        const ShootingOptions& options) {
+  double objective = 0.0;
+  std::vector<double> q;
+  if (!objective_and_violations(problem, decision, options, objective, q)) return kInf;
+  return objective + multistage_penalty(q, iteration, options.penalty);
+}
+
+PsoScore shooting_score(const Problem& problem, std::span<const double> decision,
+                        const ShootingOptions& options) {
+  double objective = 0.0;
+  std::vector<double> q;
+  if (!objective_and_violations(problem, decision, options, objective, q)) return {kInf, kInf};
+  double worst = 0.0;
+  // NaN counts as violated (std::max would drop it).
+  for (double v : q) worst = std::isnan(v) ? kInf : std::max(worst, v);
+  return {objective, worst};
 }
 
 }  // namespace fieldguide

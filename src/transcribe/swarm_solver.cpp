@@ -31,7 +31,13 @@ std::vector<std::vector<double>> best_per_structure(const Problem& problem, cons
                                                     int count) {
   std::vector<std::size_t> order(swarm.personal_best_costs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+  // As the swarm ranked them at its end: within the final ε by cost, else by
+  // violation (a scalar swarm's violations are all 0).
+  const auto& v = swarm.personal_best_violations;
+  const double eps = swarm.final_epsilon;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (v.size() == order.size() && !(v[a] <= eps && v[b] <= eps) && v[a] != v[b])
+      return v[a] < v[b];
     return swarm.personal_best_costs[a] < swarm.personal_best_costs[b];
   });
   std::vector<std::string> seen;
@@ -125,9 +131,18 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
                 "the problem has one");
   const std::vector<Interval> bounds = shooting_bounds(problem);
   SwarmSolution sol;
-  sol.swarm = minimize_pso([&](std::span<const double> d,
-                               int j) { return shooting_fitness(problem, d, j, options.shooting); },
-                           bounds, options.swarm);
+  if (options.shooting.constraints == SwarmConstraints::EpsilonLevel) {
+    PsoOptions po = options.swarm;
+    po.epsilon.final_level = options.feasibility_tolerance;  // what `converged` holds it to
+    sol.swarm = minimize_pso([&](std::span<const double> d,
+                                 int) { return shooting_score(problem, d, options.shooting); },
+                             bounds, po);
+  } else {
+    sol.swarm =
+        minimize_pso([&](std::span<const double> d,
+                         int j) { return shooting_fitness(problem, d, j, options.shooting); },
+                     bounds, options.swarm);
+  }
   const std::vector<double>& d = sol.swarm.best_decision;
   const ProblemSizes& sz = problem.sizes();
   std::vector<double> g(sz.terminal_inequality), h(sz.terminal);

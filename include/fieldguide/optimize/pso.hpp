@@ -53,6 +53,28 @@ enum class PsoUpdate {
 /// "inertia", "constriction".
 const char* to_string(PsoUpdate update);
 
+/// How the constrained swarm (minimize_pso with a PsoConstrainedFitness)
+/// compares two points: Takahama and Sakai's ε-level comparison. Points whose
+/// violation is at most ε(j) are compared by their objective, any other pair
+/// by violation, and ε(j) falls from the violation of the
+/// ⌈initial_quantile · N⌉-th best initial particle to `final_level`:
+/// ε(j) = max(final_level, ε(0) (1 − j / T)^exponent) for j < T =
+/// control_fraction · n_iter, final_level after. Personal and global bests
+/// keep their objective and violation apart, so each iteration compares them
+/// at that iteration's ε: nothing is scored under an old rule.
+///
+///   T. Takahama, S. Sakai, "Constrained optimization by the ε constrained
+///   differential evolution with gradient-based mutation and feasible elites",
+///   IEEE CEC 2006.
+struct EpsilonLevel {
+  double final_level = 0.0;  ///< a violation at most this counts as feasible at the end
+  double initial_quantile = 0.2;
+  double control_fraction = 0.5;
+  double exponent = 5.0;
+  /// ε at iteration j (1-based) of `iterations`, from the initial level.
+  double at(int j, int iterations, double initial) const;
+};
+
 /// Swarm settings (Eqs. 2.3–2.6); defaults are the dissertation's. validate() throws
 /// Error naming a bad field.
 struct PsoOptions {
@@ -85,6 +107,8 @@ struct PsoOptions {
   double failed_cost = 1e20;
   /// Called on the calling thread after each iteration (progress reports).
   std::function<void(int iteration, double best_cost)> on_iteration;
+  /// The constrained swarm's comparison (unused by a scalar fitness).
+  EpsilonLevel epsilon;
   /// Throws fieldguide::Error naming the bad option.
   void validate() const;
 };
@@ -103,11 +127,27 @@ struct PsoSummary {
   /// Every particle's personal best at the end, with its stored cost.
   std::vector<std::vector<double>> personal_best_decisions;
   std::vector<double> personal_best_costs;
+  /// The constrained swarm: the best's violation, each personal best's, and
+  /// ε at the last iteration (all 0 for a scalar fitness).
+  double best_violation = 0.0;
+  std::vector<double> personal_best_violations;
+  double final_epsilon = 0.0;
 };
 
 /// Fitness of a decision at swarm iteration j (1-based; penalties use it).
 /// Must be safe to call concurrently from several threads.
 using PsoFitness = std::function<double(std::span<const double> decision, int iteration)>;
+
+/// A point's objective and its constraint violation (≥ 0; 0: feasible), kept
+/// apart so the swarm can compare points by feasibility first (EpsilonLevel).
+struct PsoScore {
+  double objective = 0.0;
+  double violation = 0.0;
+};
+/// Like PsoFitness; a non-finite objective or violation is a failed
+/// evaluation (scored failed_cost in both).
+using PsoConstrainedFitness =
+    std::function<PsoScore(std::span<const double> decision, int iteration)>;
 
 /// Clerc–Kennedy's χ for φ = c1 + c2 (> 4).
 double constriction_factor(double c1, double c2);
@@ -119,6 +159,13 @@ std::vector<std::vector<int>> pso_neighbourhoods(int swarm_size, PsoTopology top
 
 /// Minimizes fitness over the box `bounds` (one interval per coordinate; all finite).
 PsoSummary minimize_pso(const PsoFitness& fitness, const std::vector<Interval>& bounds,
+                        const PsoOptions& options);
+
+/// Minimizes the objective subject to violation ≤ options.epsilon's level,
+/// comparing points by the ε-level rule (EpsilonLevel); best_cost is the
+/// best's objective, best_violation its violation. With every violation 0
+/// it is the scalar swarm, draw for draw.
+PsoSummary minimize_pso(const PsoConstrainedFitness& fitness, const std::vector<Interval>& bounds,
                         const PsoOptions& options);
 
 }  // namespace fieldguide

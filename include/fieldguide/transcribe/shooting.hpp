@@ -11,6 +11,7 @@
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/optimize/penalty.hpp"
+#include "fieldguide/optimize/pso.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide {
@@ -42,9 +43,26 @@ enum class PathConstraintHandling {
   Ignored
 };
 
+/// How the swarm weighs a flight's constraint violations against its cost.
+enum class SwarmConstraints {
+  /// The dissertation's multi-stage exterior penalty (Eqs. 2.50–2.51): one
+  /// fitness F = J + h(j) Σ θ q^γ (shooting_fitness).
+  Penalty,
+  /// Objective and largest violation kept apart (shooting_score) and
+  /// compared by the ε-level rule (optimize/pso.hpp, EpsilonLevel), its
+  /// final level the swarm's feasibility tolerance: among flights within it
+  /// the cheaper wins, whatever the penalty would have said. Beyond the
+  /// dissertation.
+  EpsilonLevel,
+};
+/// "penalty", "epsilon"; swarm_constraints_from_string throws Error naming both.
+const char* to_string(SwarmConstraints c);
+SwarmConstraints swarm_constraints_from_string(const std::string& text);
+
 /// Direct-shooting fitness settings: integrator tolerances, penalty, and the
 /// cost given to a failed integration.
 struct ShootingOptions {
+  SwarmConstraints constraints = SwarmConstraints::Penalty;
   PenaltyOptions penalty;  ///< defaults to info().shooting.penalty_stages when given
   OdeOptions ode = {1e-8, 1e-10};
   /// Saturate the decoded controls at the phase's control bounds. The dissertation
@@ -75,6 +93,12 @@ ShootingOptions shooting_defaults(const Problem& problem);
 /// integration fails (NaN, step limit), which the swarm scores as its
 /// (large, finite) failed_cost and counts as a failed evaluation.
 double shooting_fitness(const Problem& problem, std::span<const double> decision, int iteration,
+                        const ShootingOptions& options);
+
+/// The flight's objective J and its largest violation max_i q_i of the same
+/// constraints shooting_fitness penalizes (each in its own units); {∞, ∞}
+/// when the integration fails. What SwarmConstraints::EpsilonLevel compares.
+PsoScore shooting_score(const Problem& problem, std::span<const double> decision,
                         const ShootingOptions& options);
 
 }  // namespace fieldguide

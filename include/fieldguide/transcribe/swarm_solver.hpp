@@ -60,7 +60,9 @@ struct SwarmSolveOptions {
   /// The largest violation accepted as meeting a constraint: |Ψ|, a path
   /// constraint's peak, a state's excess past its bounds (the swarm's answer
   /// is near-optimal, not exact: the dissertation's residuals are 1e-3 .. 1e-2); the
-  /// defaults take info().shooting.feasibility_tolerance.
+  /// defaults take info().shooting.feasibility_tolerance. Under
+  /// SwarmConstraints::EpsilonLevel it is also the ε-level's final level
+  /// (swarm.epsilon.final_level is then not read).
   double feasibility_tolerance = 1e-2;
 };
 
