@@ -258,6 +258,38 @@ TEST(SwarmSolve, TheEpsilonLevelRuleMeetsThePathConstraintWhereThePenaltyDoesNot
   EXPECT_THROW(swarm_constraints_from_string("deb"), Error);
 }
 
+TEST(SwarmSolve, TheSwitchTimePolishLandsTheArmOnItsMinimumTime) {
+  // The seed's two-link arm swarm (500 × 100, velocity limit 0.2, seed 5)
+  // ends infeasible-to-nothing at J 3.439 with u1 switching twice; polished
+  // in its own parameterization it is Table 3.9's structure at the
+  // mesh-converged minimum time 2.98228 (PSOPT's refined figure 2.98230),
+  // exactly feasible.
+  const Problem p = seed::make_two_link_arm();
+  SwarmSolveOptions o = swarm_solve_defaults(p);
+  o.swarm.seed = 5;
+  o.swarm.velocity_limit = 0.2;
+  o.polish = SwarmPolish::SwitchTimes;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  ASSERT_TRUE(s.polish.applied) << s.polish.message;
+  EXPECT_EQ(s.status, SwarmStatus::Converged) << s.violation;
+  EXPECT_NEAR(s.flight.final_time, 2.98229, 2e-5);
+  EXPECT_LE(s.worst_violation, 1e-6);
+  EXPECT_EQ(s.program.structure, "u1 starts +1, 1 switch; u2 starts +1, 2 switches");
+  EXPECT_NE(s.polish.structure_before, s.program.structure);
+  EXPECT_GT(s.polish.objective_before, 3.4);
+  EXPECT_EQ(swarm_polish_from_string("switch-times"), SwarmPolish::SwitchTimes);
+  EXPECT_THROW(swarm_polish_from_string("newton"), Error);
+  // Not a bang-bang problem: not tried, and the answer is the swarm's.
+  const Problem orbit = seed::make_max_energy_orbit();
+  SwarmSolveOptions oo = swarm_solve_defaults(orbit);
+  oo.swarm.swarm_size = 10;
+  oo.swarm.iterations = 5;
+  oo.polish = SwarmPolish::SwitchTimes;
+  const SwarmSolution so = solve_by_swarm(orbit, oo);
+  EXPECT_FALSE(so.polish.tried);
+  EXPECT_EQ(so.polish.message, "the control is not bang-bang");
+}
+
 TEST(SwarmSolve, StateBoundsOfThePhaseArePenalizedLikePathConstraints) {
   // The swarm honours a state bound as it does a path constraint, and
   // reports its excess per state.

@@ -88,6 +88,54 @@ TEST(BangBangArcs, SwitchTimesAreSolvedToTheClosedFormMinimumTime) {
   }
 }
 
+TEST(BangBangArcs, OptimizedSwitchTimesDropAnArcTheOptimumDoesNotNeed) {
+  // From (1, 0) with one switch too many (−1, +1, −1): the minimum time is
+  // 2 (switch at 1) and the third arc shrinks to nothing.
+  const Problem problem{BrakeThenAccelerate{}};
+  ControlStructure s;
+  s.kind = ControlKind::BangBang;
+  s.start_levels = {-1};
+  s.switch_times = {{0.8, 1.7}};
+  BangBangArcs arcs = arcs_from_structure(problem, s, 2.3);
+  ASSERT_EQ(arcs.durations.size(), 3u);
+  const ArcOptimization opt = optimize_switch_times(problem, arcs);
+  ASSERT_TRUE(opt.nlp.ok()) << opt.nlp.message;
+  EXPECT_NEAR(opt.objective, 2.0, 1e-6);
+  const BangBangArcs kept = without_negligible_arcs(problem, arcs, 1e-5);
+  ASSERT_EQ(kept.durations.size(), 2u);
+  BangBangArcs exact = kept;
+  ASSERT_TRUE(solve_switch_times(problem, exact).converged);
+  EXPECT_NEAR(exact.durations[0], 1.0, 1e-9);
+  EXPECT_NEAR(exact.final_time(), 2.0, 1e-9);
+  const OpenLoopProgram prog = program_from_arcs(problem, exact);
+  EXPECT_EQ(prog.structure, "u starts -1, 1 switch");
+  ASSERT_EQ(prog.chosen.switch_times[0].size(), 1u);
+  EXPECT_NEAR(prog.chosen.switch_times[0][0], 1.0, 1e-9);
+}
+
+TEST(BangBangArcs, AProgramCountsOnlyTheSwitchesThatHappen) {
+  const Problem problem{BrakeThenAccelerate{}};
+  BangBangArcs arcs;
+  arcs.start_time = 0.0;
+  arcs.initial_state = {1.0, 0.0};
+  // Off at once (a zero-length first arc), a switch pair at one instant
+  // (a zero-length middle arc) and a switch at t_f (a zero-length last
+  // arc): none of them happens, and the control is +1 throughout.
+  arcs.controls = {{-1.0}, {1.0}, {-1.0}, {1.0}, {-1.0}};
+  arcs.durations = {0.0, 0.5, 0.0, 0.5, 0.0};
+  arcs.switched = {0, 0, 0, 0};
+  const OpenLoopProgram prog = program_from_arcs(problem, arcs);
+  EXPECT_EQ(prog.structure, "u starts +1, 0 switches");
+  EXPECT_EQ(prog.chosen.start_levels, std::vector<int>{1});
+  const double x[2] = {0, 0};
+  for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    double u = 0;
+    prog.law(0, t, x, std::span<double>(&u, 1));
+    EXPECT_EQ(u, 1.0) << "t = " << t;
+  }
+  EXPECT_EQ(without_negligible_arcs(problem, arcs).durations.size(), 1u);
+}
+
 TEST(BangBangArcs, RefusesAControlThatIsNotBangBang) {
   const Problem problem{BrakeThenAccelerate{}};
   Trajectory tr({"x", "v"}, {"u"});

@@ -52,6 +52,11 @@ void bind_enums(py::module_& m) {
                               "and violation compared apart (Takahama and Sakai).")
       .value("PENALTY", SwarmConstraints::Penalty)
       .value("EPSILON_LEVEL", SwarmConstraints::EpsilonLevel);
+  py::enum_<SwarmPolish>(m, "SwarmPolish",
+                         "NONE: the swarm's best as it is; SWITCH_TIMES: a bang-bang best's "
+                         "switch times optimized in that parameterization.")
+      .value("NONE", SwarmPolish::None)
+      .value("SWITCH_TIMES", SwarmPolish::SwitchTimes);
 }
 
 void bind_numeric_options(py::module_& m) {
@@ -173,6 +178,7 @@ void bind_swarm_options(py::module_& m) {
       .def_readwrite("swarm", &SwarmSolveOptions::swarm)
       .def_readwrite("shooting", &SwarmSolveOptions::shooting)
       .def_readwrite("replay_ode", &SwarmSolveOptions::replay_ode)
+      .def_readwrite("polish", &SwarmSolveOptions::polish)
       .def_readwrite("feasibility_tolerance", &SwarmSolveOptions::feasibility_tolerance);
   py::class_<GuessFreeOptions>(m, "GuessFreeOptions",
                                "Swarm restarts, structures handed over, and the collocation "

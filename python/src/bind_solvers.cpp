@@ -83,6 +83,13 @@ void bind_swarm_solution(py::module_& m) {
       .def_readonly("failed_evaluations", &PsoSummary::failed_evaluations)
       .def_readonly("termination", &PsoSummary::termination)
       .def_readonly("history_best_cost", &PsoSummary::history_best_cost);
+  py::class_<SwarmPolishResult>(
+      m, "SwarmPolishResult", "What the polish of the swarm's best did (SwarmSolveOptions.polish).")
+      .def_readonly("tried", &SwarmPolishResult::tried)
+      .def_readonly("applied", &SwarmPolishResult::applied)
+      .def_readonly("objective_before", &SwarmPolishResult::objective_before)
+      .def_readonly("structure_before", &SwarmPolishResult::structure_before)
+      .def_readonly("message", &SwarmPolishResult::message);
   using S = SwarmSolution;
   py::class_<S>(m, "SwarmSolution",
                 "The swarm's best decision flown again: structure, trajectory, cost, the "
@@ -101,6 +108,7 @@ void bind_swarm_solution(py::module_& m) {
       .def_readonly("violation", &S::violation)
       .def_readonly("status", &S::status)
       .def_readonly("wall_seconds", &S::wall_seconds)
+      .def_readonly("polish", &S::polish)
       .def_property_readonly("converged", &S::converged)
       .def("brief_report", [](const S& s) { return brief_report(s); })
       .def("__repr__", [](const S& s) { return "<fieldguide.SwarmSolution " + one_line(s) + ">"; });

@@ -37,3 +37,4 @@ def test_the_swarm_can_compare_violations_apart_from_the_cost():
     o.swarm.epsilon.exponent = 0.0
     with pytest.raises(ValueError, match="epsilon.exponent"):
         o.swarm.validate()
+    assert o.polish == fg.SwarmPolish.NONE  # the seed's swarm reports its best as it is

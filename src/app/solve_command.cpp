@@ -30,6 +30,7 @@ struct SolveArgs {
   MeshRefinementOptions mesh;  // --mesh-tolerance and friends; --no-refine clears enabled
   std::vector<double> penalty_stages;
   std::string constraints = "penalty";  // --constraints: penalty or epsilon
+  std::string polish = "none";          // --polish: none or switch-times
   std::string guess, hessian = "exact", scaling = "automatic";
   int max_nlp_iterations = 1000;
   double nlp_tolerance = 1e-8;
@@ -90,6 +91,7 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem,
   opt.swarm.draw = a.draw == "per-particle" ? PsoDraw::PerParticle : PsoDraw::PerComponent;
   if (a.clamp) opt.shooting.clamp_controls = true;
   opt.shooting.constraints = swarm_constraints_from_string(a.constraints);
+  opt.polish = swarm_polish_from_string(a.polish);
   if (!a.penalty_stages.empty()) {
     if (a.penalty_stages.size() != 4)
       throw Error("--penalty-stages takes 4 values (upsilon 1..4), got " +
@@ -163,6 +165,13 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
         {"constraints", to_string(opt.shooting.constraints)},
         {"penalty_stages", opt.shooting.penalty.stages}}},
       {"status", to_string(sol.status)},
+      {"polish",
+       {{"asked", to_string(opt.polish)},
+        {"tried", sol.polish.tried},
+        {"applied", sol.polish.applied},
+        {"objective_before", sol.polish.objective_before},
+        {"structure_before", sol.polish.structure_before},
+        {"message", sol.polish.message}}},
       {"worst_violation", sol.worst_violation},
       {"violation", sol.violation},
       {"feasibility_tolerance", opt.feasibility_tolerance},
@@ -192,6 +201,11 @@ void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const Swa
     out << "  final time    " << sol.flight.final_time << "\n"
         << "  structure     " << sol.program.structure << "\n";
   }
+  if (sol.polish.applied)
+    out << "  polish        switch times optimized: J " << sol.polish.objective_before << " -> "
+        << sol.objective << ", structure was " << sol.polish.structure_before << "\n";
+  else if (opt.polish != SwarmPolish::None)
+    out << "  polish        not applied: " << sol.polish.message << "\n";
   out << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n";
   if (!sol.path_violation.empty())
     out << "  path/bounds   largest violation " << max_abs(sol.path_violation) << "\n";
@@ -755,6 +769,13 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "feasibility tolerance by half the iterations; beyond the seed).")
       ->capture_default_str()
       ->check(CLI::IsMember({"penalty", "epsilon"}));
+  cmd->add_option("--polish", a->polish,
+                  "What is done with the swarm's best before it is reported: none (the seed's),\n"
+                  "or switch-times (bang-bang problems: its switch times optimized in that\n"
+                  "parameterization by IPOPT on exact arc flights, arcs it does not need\n"
+                  "removed; kept when it meets the constraints exactly).")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "switch-times"}));
   cmd->add_option("--draw", a->draw,
                   "When the random factors of Eq. 2.3 are drawn: per-component (default) or\n"
                   "per-particle [A].")

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "fieldguide/core/error.hpp"
@@ -145,7 +146,11 @@ SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs, cons
   double t = arcs.start_time, lagrange = 0.0;
   SimulationResult last;
   for (std::size_t k = 0; k < arcs.durations.size(); ++k) {
-    if (arcs.durations[k] <= 0.0 && k + 1 < arcs.durations.size()) continue;
+    // Nothing to fly below the round-off limit of t (an integrator cannot
+    // take a step that short).
+    if (arcs.durations[k] <=
+        64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t)))
+      continue;
     const std::vector<double> level = arcs.controls[k];
     const ControlLaw hold = [&level](int, double, std::span<const double>, std::span<double> u) {
       std::copy(level.begin(), level.end(), u.begin());
@@ -163,6 +168,11 @@ SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs, cons
     if (!last.ok()) break;
     x = last.final_state;
     t = last.final_time;
+  }
+  if (last.final_state.empty()) {  // no arc of positive length
+    total.status = OdeStatus::StepLimit;
+    total.message = "bang-bang arcs: no arc has a positive length";
+    return total;
   }
   const Trajectory record = std::move(total.trajectory);
   const OdeStats stats = total.stats;

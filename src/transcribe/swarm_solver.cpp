@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/transcribe/bang_bang_arcs.hpp"
 
 namespace fieldguide {
 
@@ -119,6 +120,68 @@ void name_worst_violation(const Problem& problem, SwarmSolution& sol) {
 
 }  // namespace
 
+const char* to_string(SwarmPolish polish) {
+  switch (polish) {
+    case SwarmPolish::None: return "none";
+    case SwarmPolish::SwitchTimes: return "switch-times";
+  }
+  return "?";
+}
+
+SwarmPolish swarm_polish_from_string(const std::string& text) {
+  for (SwarmPolish p : {SwarmPolish::None, SwarmPolish::SwitchTimes})
+    if (text == to_string(p)) return p;
+  throw Error("unknown swarm polish '" + text + "'", "use none or switch-times");
+}
+
+namespace {
+
+// Why the switch-time polish cannot apply to this problem (empty: it can).
+std::string polish_refusal(const Problem& problem, const OpenLoopProgram& program) {
+  const ProblemInfo& info = problem.info();
+  if (program.chosen.kind != ControlKind::BangBang) return "the control is not bang-bang";
+  if (info.phases.size() != 1 || problem.sizes().parameters > 0)
+    return "only single-phase problems without static parameters are polished";
+  if (problem.sizes().path > 0 || !info.phases[0].state_bounds.empty())
+    return "path constraints and state bounds are not handled by the polish yet";
+  return {};
+}
+
+// SwarmPolish::SwitchTimes on the decoded best decision: replaces
+// sol.program when the polished arcs meet the constraints.
+void polish_switch_times(const Problem& problem, const SwarmSolveOptions& o, SwarmSolution& sol) {
+  sol.polish.message = polish_refusal(problem, sol.program);
+  if (!sol.polish.message.empty()) return;
+  sol.polish.tried = true;
+  sol.polish.structure_before = sol.program.structure;
+  SimulationOptions sim;
+  sim.ode = o.replay_ode;
+  sim.record = false;
+  const SimulationResult raw = simulate(problem, sol.program.law, sol.program.phase_end,
+                                        problem.info().initial_state, {}, sim);
+  sol.polish.objective_before = raw.objective;
+  BangBangArcs arcs = arcs_from_structure(problem, sol.program.chosen, sol.program.phase_end[0]);
+  const ArcOptimization opt = optimize_switch_times(problem, arcs);
+  if (!opt.nlp.ok()) {
+    sol.polish.message = "the switch-time NLP did not converge (" + opt.nlp.message + ")";
+    return;
+  }
+  arcs = without_negligible_arcs(problem, arcs);
+  SwitchTimeOptions root_options;
+  root_options.tolerance = std::min(root_options.tolerance, o.feasibility_tolerance);
+  const SwitchTimeSolve root = solve_switch_times(problem, arcs, root_options);
+  if (!root.converged) {
+    sol.polish.message = "the optimized switch times miss the constraints (" + root.message + ")";
+    return;
+  }
+  // Kept even where J rises: the swarm's flight met the constraints only to
+  // the feasibility tolerance, and what that slack bought is not a saving.
+  sol.program = program_from_arcs(problem, arcs);
+  sol.polish.applied = true;
+}
+
+}  // namespace
+
 SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // One swarm minimizing the common cost would answer a different question
@@ -155,6 +218,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     sol.program = decode_decision(problem, d);
     if (options.shooting.clamp_controls)
       sol.program.law = saturated(problem, std::move(sol.program.law));
+    if (options.polish == SwarmPolish::SwitchTimes) polish_switch_times(problem, options, sol);
     SimulationOptions sim;
     sim.ode = options.replay_ode;
     sol.flight = simulate(problem, sol.program.law, sol.program.phase_end,

@@ -191,6 +191,15 @@ OdeResult<T> integrate_dopri5(Rhs&& rhs, double t0, double t1, std::span<const T
     h = std::min(100.0 * h0, h1);
   }
   h = std::min({h, opt.max_step, std::abs(t1 - t0)});
+  // Hairer's estimate divides by |f|/sc, which a tight atol at a state near
+  // zero makes enormous (x ≈ 1e-16 with atol 1e-12: h ≈ 1e-18, below the
+  // round-off limit, so the integration failed before its first step). Such
+  // an h is never kept: start from a thousandth of the interval instead and
+  // let the error control shorten it. Every h the estimate gave that was
+  // usable is unchanged.
+  const double hmin0 = 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t0));
+  if (h < hmin0)
+    h = std::min({opt.max_step, std::abs(t1 - t0), std::max(hmin0, 1e-3 * std::abs(t1 - t0))});
 
   double g_prev = 0.0;
   if constexpr (kHasEvent) g_prev = event(t, std::span<const T>(x));

@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "fieldguide/optimize/nlp.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
+#include "fieldguide/transcribe/structure.hpp"
 
 namespace fieldguide {
 
@@ -76,5 +78,54 @@ struct SwitchTimeOptions {
 /// would turn negative means the structure is wrong there: not converged.
 SwitchTimeSolve solve_switch_times(const Problem& problem, BangBangArcs& arcs,
                                    const SwitchTimeOptions& options = {});
+
+/// A swarm's decoded bang-bang structure (start levels and switch times per
+/// control, decode_decision) as arcs from the problem's initial state, over
+/// [t0, t_f]; switches at or past t_f are dropped.
+BangBangArcs arcs_from_structure(const Problem& problem, const ControlStructure& structure,
+                                 double final_time);
+
+/// The arcs as an open-loop program in the swarm's terms (start level and
+/// switch times per control, its structure in words). Arcs shorter than
+/// `negligible` are removed first: a control switching twice at one instant
+/// does not switch, one switching at t0 starts at the other level, and one
+/// switching at t_f does not switch.
+OpenLoopProgram program_from_arcs(const Problem& problem, const BangBangArcs& arcs,
+                                  double negligible = 1e-7);
+
+/// The same arcs with the negligible ones removed and the controls' switches
+/// normalized as program_from_arcs does.
+BangBangArcs without_negligible_arcs(const Problem& problem, const BangBangArcs& arcs,
+                                     double negligible = 1e-7);
+
+/// How optimize_switch_times went.
+struct ArcOptimization {
+  NlpSummary nlp;
+  double objective_before = 0.0, objective = 0.0;  ///< J of the arcs as given and as optimized
+  long flights = 0;                                ///< integrations of the arcs
+};
+
+struct ArcOptimizationOptions {
+  NlpOptions nlp = [] {
+    NlpOptions o;
+    o.exact_hessian = false;  // finite differences give first derivatives only
+    o.max_iterations = 200;
+    o.tolerance = 1e-9;
+    o.constraint_tolerance = 1e-10;
+    return o;
+  }();
+  double step = 1e-6;  ///< central-difference step on the durations
+  OdeOptions ode = {1e-12, 1e-12};
+};
+
+/// Minimizes J over the arcs' durations (each ≥ 0, their sum within the
+/// phase's duration bounds) subject to the terminal equalities and
+/// inequalities, by IPOPT with finite-difference derivatives of the exact
+/// arc flights and a quasi-Newton Hessian: a local optimum of the bang-bang
+/// parameterization itself. An arc the optimum does not need shrinks to
+/// zero length (remove it with without_negligible_arcs). `arcs` is updated
+/// when IPOPT ends with a usable point (nlp.ok()).
+ArcOptimization optimize_switch_times(const Problem& problem, BangBangArcs& arcs,
+                                      const ArcOptimizationOptions& options = {});
 
 }  // namespace fieldguide

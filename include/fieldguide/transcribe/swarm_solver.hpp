@@ -26,6 +26,33 @@ enum class SwarmStatus {
 /// "converged", "infeasible", "failed".
 const char* to_string(SwarmStatus status);
 
+/// What is done with the swarm's best decision before it is reported.
+enum class SwarmPolish {
+  None,  ///< reported as the swarm left it (the dissertation's)
+  /// Bang-bang problems (one phase, no static parameters): the best decision
+  /// read as arcs and its switch times optimized in that parameterization
+  /// (optimize_switch_times: min J subject to the terminal constraints, by
+  /// IPOPT on exact arc flights), arcs the optimum does not need removed,
+  /// then the switch times solved to the constraints once more
+  /// (solve_switch_times). Kept when it meets the constraints (to 1e-10),
+  /// even at a higher J than the swarm's, whose flight met them only to the
+  /// feasibility tolerance; otherwise the swarm's own answer stands and
+  /// SwarmSolution::polish says why. Beyond the dissertation.
+  SwitchTimes,
+};
+/// "none", "switch-times"; swarm_polish_from_string throws Error naming both.
+const char* to_string(SwarmPolish polish);
+SwarmPolish swarm_polish_from_string(const std::string& text);
+
+/// What the polish did (SwarmSolveOptions::polish).
+struct SwarmPolishResult {
+  bool tried = false;             ///< the option asked for it and the problem allows it
+  bool applied = false;           ///< the polished answer replaced the swarm's
+  double objective_before = 0.0;  ///< the swarm's J (its best decision re-flown)
+  std::string structure_before;   ///< the swarm's structure in words
+  std::string message;            ///< why it was not applied (empty when it was)
+};
+
 /// A swarm solve's best decision decoded: structure in words, trajectory,
 /// objective, residuals, and the PSO summary.
 struct SwarmSolution {
@@ -47,6 +74,7 @@ struct SwarmSolution {
   /// (empty when every constraint is met).
   std::string violation;
   double wall_seconds = 0.0;
+  SwarmPolishResult polish;
   SwarmStatus status = SwarmStatus::Failed;
   bool converged() const { return status == SwarmStatus::Converged; }
 };
@@ -57,6 +85,7 @@ struct SwarmSolveOptions {
   PsoOptions swarm;
   ShootingOptions shooting;
   OdeOptions replay_ode = {1e-10, 1e-12};
+  SwarmPolish polish = SwarmPolish::None;
   /// The largest violation accepted as meeting a constraint: |Ψ|, a path
   /// constraint's peak, a state's excess past its bounds (the swarm's answer
   /// is near-optimal, not exact: the dissertation's residuals are 1e-3 .. 1e-2); the
