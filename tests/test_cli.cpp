@@ -89,6 +89,17 @@ TEST(Cli, BadInputGivesOneClearLineAndExitCode2) {
   EXPECT_EQ(r.code, 2);
 }
 
+TEST(Cli, TheSwarmsAndTheLawsChoicesAreCheckedBeforeAnythingRuns) {
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"solve", "two-link-arm", "--method", "pso", "--constraints", "deb"},
+           {"solve", "two-link-arm", "--method", "pso", "--polish", "newton"},
+           {"fit-law", "field.jsonl", "--out", "law.json", "--form", "arcs"}}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args[args.size() - 2];
+    EXPECT_NE(r.err.find(args[args.size() - 2]), std::string::npos) << r.err;
+  }
+}
+
 TEST(Cli, NumericalFailureIsExitCode1WithAMessage) {
   const TempDir d("fail");
   {
