@@ -23,6 +23,19 @@ void finish(const Problem& problem, double t, const std::vector<double>& x, doub
   problem.terminal_inequality<double>(t, x, {}, total.terminal_inequality);
 }
 
+// Appends a leg's record and work to the flight so far.
+void append_leg(const SimulationResult& r, SimulationResult& total, double& lagrange) {
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i)
+    total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
+                            r.trajectory.control(i));
+  lagrange += r.lagrange;
+  total.stats.steps += r.stats.steps;
+  total.stats.evaluations += r.stats.evaluations;
+  if (total.path_max.empty()) total.path_max = r.path_max;
+  for (std::size_t i = 0; i < r.path_max.size(); ++i)
+    total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
+}
+
 // Integrates in legs between disturbances, concatenating the legs' records
 // and accumulating the running cost.
 SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<const double> x0,
@@ -42,15 +55,7 @@ SimulationResult fly(const Problem& problem, const ControlLaw& law, std::span<co
     so.start_time = t;
     so.stop_when = stop;
     SimulationResult r = simulate(problem, law, std::vector<double>{leg_end}, x, {}, so);
-    for (std::size_t i = 0; i < r.trajectory.size(); ++i)
-      total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
-                              r.trajectory.control(i));
-    total.stats.steps += r.stats.steps;
-    total.stats.evaluations += r.stats.evaluations;
-    lagrange += r.lagrange;
-    if (total.path_max.empty()) total.path_max = r.path_max;
-    for (std::size_t i = 0; i < r.path_max.size(); ++i)
-      total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
+    append_leg(r, total, lagrange);
     x = r.final_state;
     t = r.final_time;
     if (!r.ok()) {
@@ -136,15 +141,7 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
       std::copy(held.begin(), held.end(), uu.begin());
     };
     const SimulationResult r = simulate(problem, frozen, std::vector<double>{t1}, x, {}, so);
-    for (std::size_t i = 0; i < r.trajectory.size(); ++i)
-      total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
-                              r.trajectory.control(i));
-    lagrange += r.lagrange;
-    total.stats.steps += r.stats.steps;
-    total.stats.evaluations += r.stats.evaluations;
-    if (total.path_max.empty()) total.path_max = r.path_max;
-    for (std::size_t i = 0; i < r.path_max.size(); ++i)
-      total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
+    append_leg(r, total, lagrange);
     if (!r.ok()) {
       total.status = r.status;
       total.message = r.message;
@@ -173,19 +170,6 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
                              : "the predicted time-to-go never reached zero";
   }
   return total;
-}
-
-// Appends a leg's record and work to the flight so far.
-void append_leg(const SimulationResult& r, SimulationResult& total, double& lagrange) {
-  for (std::size_t i = 0; i < r.trajectory.size(); ++i)
-    total.trajectory.append(0, r.trajectory.time(i), r.trajectory.state(i),
-                            r.trajectory.control(i));
-  lagrange += r.lagrange;
-  total.stats.steps += r.stats.steps;
-  total.stats.evaluations += r.stats.evaluations;
-  if (total.path_max.empty()) total.path_max = r.path_max;
-  for (std::size_t i = 0; i < r.path_max.size(); ++i)
-    total.path_max[i] = std::max(total.path_max[i], r.path_max[i]);
 }
 
 // Where a flight is, and what is left of its disturbances.
