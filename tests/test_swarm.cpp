@@ -260,7 +260,7 @@ TEST(SwarmSolve, TheEpsilonLevelRuleMeetsThePathConstraintWhereThePenaltyDoesNot
 
 TEST(SwarmSolve, TheSwitchTimePolishLandsTheArmOnItsMinimumTime) {
   // The seed's two-link arm swarm (500 × 100, velocity limit 0.2, seed 5)
-  // ends infeasible-to-nothing at J 3.439 with u1 switching twice; polished
+  // ends at J 3.439 with u1 switching twice; polished
   // in its own parameterization it is Table 3.9's structure at the
   // mesh-converged minimum time 2.98228 (PSOPT's refined figure 2.98230),
   // exactly feasible.

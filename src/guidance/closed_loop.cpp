@@ -132,14 +132,11 @@ SimulationResult hold_flight(const Problem& problem, const FeedbackLaw& law,
     }
     if (next_jump < jump_times.size() && jump_times[next_jump] < t1)
       t1 = jump_times[next_jump], last = false;
-    const std::vector<double> held = u;
     SimulationOptions so;
     so.ode = options.ode;
     so.start_time = t;
     so.stop_when = manifold;
-    const ControlLaw frozen = [held](int, double, std::span<const double>, std::span<double> uu) {
-      std::copy(held.begin(), held.end(), uu.begin());
-    };
+    const ControlLaw frozen = constant_control(u);
     const SimulationResult r = simulate(problem, frozen, std::vector<double>{t1}, x, {}, so);
     append_leg(r, total, lagrange);
     if (!r.ok()) {
@@ -186,9 +183,7 @@ struct FlightState {
 bool fly_held(const Problem& problem, const std::vector<double>& level, const StopFunction& stop,
               double t_end, double max_step, const std::vector<double>& jump_times,
               const ClosedLoopOptions& options, FlightState& s, SimulationResult& total) {
-  const ControlLaw hold = [&level](int, double, std::span<const double>, std::span<double> u) {
-    std::copy(level.begin(), level.end(), u.begin());
-  };
+  const ControlLaw hold = constant_control(level);
   while (true) {
     const bool jump_next = s.next_jump < jump_times.size() && jump_times[s.next_jump] < t_end;
     const double leg_end = jump_next ? jump_times[s.next_jump] : t_end;

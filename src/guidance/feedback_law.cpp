@@ -265,10 +265,14 @@ double control_from_switching(double s, double layer, Interval b) {
 
 }  // namespace
 
-void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go,
-                           Workspace& ws) const {
+void FeedbackLaw::read_inputs(double t, std::span<const double> x, Workspace& ws) const {
   for (std::size_t k = 0; k < input_state_.size(); ++k)
     ws.inputs[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
+}
+
+void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double> u, double& t_go,
+                           Workspace& ws) const {
+  read_inputs(t, x, ws);
   model_.predict(ws.inputs, ws.outputs, ws.kriging);
   t_go = std::nan("");
   if (form_ == LawForm::SwitchTimes) {
@@ -295,8 +299,7 @@ void FeedbackLaw::evaluate(double t, std::span<const double> x, std::span<double
 double FeedbackLaw::time_to_switch(double t, std::span<const double> x, Workspace& ws) const {
   if (form_ != LawForm::SwitchTimes || ws.arc < 0 || ws.arc >= static_cast<int>(arcs_.size()))
     throw Error("feedback law: time_to_switch needs a switch-time law and an arc of it");
-  for (std::size_t k = 0; k < input_state_.size(); ++k)
-    ws.inputs[k] = input_state_[k] < 0 ? t : x[input_state_[k]];
+  read_inputs(t, x, ws);
   double out = 0.0;
   arcs_[ws.arc].time_to_switch.predict(ws.inputs, std::span<double>(&out, 1), ws.arcs[ws.arc]);
   return out;
@@ -351,7 +354,8 @@ namespace {
 // A switch-time law file's arcs: each with one control value per control and
 // a one-response model over the law's `dims` inputs.
 std::vector<FeedbackLaw::Arc> arcs_of(const nlohmann::json& j, const std::string& source,
-                                      int controls, int dims) {
+                                      const std::vector<Interval>& bounds, int dims) {
+  const int controls = static_cast<int>(bounds.size());
   const auto bad = [&source](const std::string& what) {
     return Error(source + ": " + what, "the file may be damaged; fit the law again");
   };
@@ -365,8 +369,9 @@ std::vector<FeedbackLaw::Arc> arcs_of(const nlohmann::json& j, const std::string
       throw bad("every arc needs 'control' (" + std::to_string(controls) + " numbers) and 'model'");
     FeedbackLaw::Arc arc;
     for (const auto& v : a.at("control")) {
-      if (!v.is_number() || !std::isfinite(v.get<double>()))
-        throw bad("an arc's control values must be finite numbers");
+      const std::size_t c = arc.control.size();
+      if (!v.is_number() || !bounds[c].contains(v.get<double>()) || !std::isfinite(v.get<double>()))
+        throw bad("an arc's control values must be finite numbers within the controls' bounds");
       arc.control.push_back(v.get<double>());
     }
     arc.time_to_switch = KrigingModel::from_json(a.at("model").dump(), source);
@@ -413,7 +418,7 @@ FeedbackLaw FeedbackLaw::from_json(const Problem& problem, const std::string& te
     if (text_of("form") != to_string(LawForm::SwitchTimes))
       throw Error(source + ": unknown law form " + j.at("form").dump(),
                   "use kriging or switch-times");
-    law.arcs_ = arcs_of(j, source, law.control_count_, law.model_.dims());
+    law.arcs_ = arcs_of(j, source, law.bounds_, law.model_.dims());
     law.form_ = LawForm::SwitchTimes;
     if (!law.has_time_to_go() || law.model_.responses() != 1)
       throw Error(source + ": a switch-time law's model predicts t_go alone",

@@ -87,10 +87,7 @@ ArcSites sample_arcs(const Problem& problem, const std::vector<BangBangArcs>& so
     double t = a.start_time;
     const double tf = a.final_time();
     for (Eigen::Index k = 0; k < arcs; ++k) {
-      const std::vector<double> level = a.controls[k];
-      const ControlLaw hold = [&level](int, double, std::span<const double>, std::span<double> u) {
-        std::copy(level.begin(), level.end(), u.begin());
-      };
+      const ControlLaw hold = constant_control(a.controls[k]);
       const double t_begin = t, t_end = t + a.durations[k];
       for (int i = 0; i < n; ++i) {
         const double ti = t_begin + a.durations[k] * i / (n - 1);

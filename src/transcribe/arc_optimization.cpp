@@ -181,7 +181,7 @@ class ArcNlp final : public SparseNlp {
     BangBangArcs a = arcs_;
     a.durations = x;
     ++flights;
-    const SimulationResult r = fly_arcs(problem_, a, o_.ode);
+    const SimulationResult r = fly_arcs(problem_, a, o_.ode, false);
     std::vector<double> v{r.ok() ? r.objective : std::nan("")};
     const int ne = problem_.sizes().terminal, ni = problem_.sizes().terminal_inequality;
     for (int i = 0; i < ne; ++i) v.push_back(r.ok() ? r.terminal[i] : std::nan(""));

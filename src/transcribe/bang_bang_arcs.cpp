@@ -22,12 +22,15 @@ std::string BangBangArcs::structure(const std::vector<std::string>& names) const
   if (controls.empty()) return s;
   const std::vector<double>& first = controls.front();
   for (std::size_t c = 0; c < first.size(); ++c) {
-    // The level of control c on the first arc against its level after its
-    // first switch (or on every arc, when it never switches: then "+").
+    // The level of control c on the first arc against its other level; a
+    // control that never switches is given by its value.
     double other = first[c];
     for (const auto& arc : controls)
       if (arc[c] != first[c]) other = arc[c];
-    s += (c ? ", " : "") + name(static_cast<int>(c)) + (first[c] >= other ? " +" : " -");
+    const std::string level = other == first[c]  ? " = " + std::to_string(first[c])
+                              : first[c] > other ? " +"
+                                                 : " -";
+    s += (c ? ", " : "") + name(static_cast<int>(c)) + level;
   }
   s += " |";
   for (std::size_t k = 0; k < switched.size(); ++k) s += (k ? ", " : " ") + name(switched[k]);
@@ -138,7 +141,8 @@ BangBangArcs bang_bang_arcs(const Problem& problem, const Trajectory& tr, double
   return arcs;
 }
 
-SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs, const OdeOptions& ode) {
+SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs, const OdeOptions& ode,
+                          bool record) {
   const ProblemInfo& info = problem.info();
   SimulationResult total;
   total.trajectory = Trajectory(info.state_names, info.control_names);
@@ -151,14 +155,12 @@ SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs, cons
     if (arcs.durations[k] <=
         64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t)))
       continue;
-    const std::vector<double> level = arcs.controls[k];
-    const ControlLaw hold = [&level](int, double, std::span<const double>, std::span<double> u) {
-      std::copy(level.begin(), level.end(), u.begin());
-    };
     SimulationOptions so;
     so.ode = ode;
     so.start_time = t;
-    last = simulate(problem, hold, std::vector<double>{t + arcs.durations[k]}, x, {}, so);
+    so.record = record;
+    last = simulate(problem, constant_control(arcs.controls[k]),
+                    std::vector<double>{t + arcs.durations[k]}, x, {}, so);
     for (std::size_t i = 0; i < last.trajectory.size(); ++i)
       total.trajectory.append(0, last.trajectory.time(i), last.trajectory.state(i),
                               last.trajectory.control(i));
@@ -174,10 +176,10 @@ SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs, cons
     total.message = "bang-bang arcs: no arc has a positive length";
     return total;
   }
-  const Trajectory record = std::move(total.trajectory);
+  Trajectory flown = std::move(total.trajectory);
   const OdeStats stats = total.stats;
   total = std::move(last);
-  total.trajectory = std::move(record);
+  total.trajectory = std::move(flown);
   total.stats = stats;
   total.objective += lagrange - total.lagrange;
   total.lagrange = lagrange;
@@ -193,7 +195,7 @@ Eigen::VectorXd residual_of(const Problem& problem, const BangBangArcs& arcs,
   const Interval duration = problem.info().phases[0].duration;
   const int m = problem.sizes().terminal;
   Eigen::VectorXd r(m + (duration.is_fixed() ? 1 : 0));
-  const SimulationResult f = fly_arcs(problem, arcs, ode);
+  const SimulationResult f = fly_arcs(problem, arcs, ode, false);
   if (!f.ok()) return Eigen::VectorXd::Constant(r.size(), std::nan(""));
   for (int i = 0; i < m; ++i) r(i) = f.terminal[i];
   if (duration.is_fixed()) r(m) = arcs.final_time() - arcs.start_time - duration.lower;
@@ -224,7 +226,7 @@ double worst(const Eigen::VectorXd& r) {
 double inequality_violation(const Problem& problem, const BangBangArcs& arcs,
                             const OdeOptions& ode) {
   double g = 0.0;
-  for (double v : fly_arcs(problem, arcs, ode).terminal_inequality) g = std::max(g, v);
+  for (double v : fly_arcs(problem, arcs, ode, false).terminal_inequality) g = std::max(g, v);
   return g;
 }
 

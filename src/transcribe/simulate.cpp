@@ -190,6 +190,12 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
   return res;
 }
 
+ControlLaw constant_control(std::vector<double> u) {
+  return [u = std::move(u)](int, double, std::span<const double>, std::span<double> out) {
+    std::copy(u.begin(), u.end(), out.begin());
+  };
+}
+
 ControlLaw control_from_trajectory(Trajectory controls) {
   return [traj = std::move(controls)](int, double t, std::span<const double>, std::span<double> u) {
     const std::vector<double> v = traj.control_at(t);

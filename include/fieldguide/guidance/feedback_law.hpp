@@ -169,6 +169,8 @@ class FeedbackLaw {
 
  private:
   void bind(const Problem& problem);  // resolves names to indices, checks them
+  // The law's inputs at (t, x) into ws.inputs.
+  void read_inputs(double t, std::span<const double> x, Workspace& ws) const;
   // The switch-time form of fit() (switch_time_law.cpp).
   static FeedbackLaw fit_switch_times(const Problem& problem, const ExtremalField& field,
                                       const FeedbackLawOptions& options,

@@ -30,7 +30,8 @@ struct BangBangArcs {
   std::vector<int> switched;
   double final_time() const;
   /// The structure in words, e.g. "u1 +, u2 + | u2, u1, u2" (the starting
-  /// levels, then which control switches at each boundary, in order).
+  /// levels, upper + or lower −, a control that never switches by its value;
+  /// then which control switches at each boundary, in order).
   std::string structure(const std::vector<std::string>& control_names) const;
   /// True when both start at the same levels and switch the same controls in
   /// the same order (their durations may differ).
@@ -49,9 +50,11 @@ BangBangArcs bang_bang_arcs(const Problem& problem, const Trajectory& trajectory
                             double saturation = 0.02);
 
 /// Flies the arcs (each arc one integration of constant controls, so no step
-/// straddles a switch). The result's trajectory records every accepted step.
+/// straddles a switch). With `record`, the result's trajectory has every
+/// accepted step; without, it is empty (the end point, cost and residuals
+/// alone: what the switch-time solvers need, flight after flight).
 SimulationResult fly_arcs(const Problem& problem, const BangBangArcs& arcs,
-                          const OdeOptions& ode = {1e-12, 1e-12});
+                          const OdeOptions& ode = {1e-12, 1e-12}, bool record = true);
 
 /// How solve_switch_times went.
 struct SwitchTimeSolve {

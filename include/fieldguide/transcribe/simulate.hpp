@@ -71,4 +71,7 @@ SimulationResult simulate(const Problem& problem, const ControlLaw& control,
 /// jumps where two samples share a time).
 ControlLaw control_from_trajectory(Trajectory controls);
 
+/// The same controls u at every phase, time and state (a held or bang-bang arc).
+ControlLaw constant_control(std::vector<double> u);
+
 }  // namespace fieldguide
