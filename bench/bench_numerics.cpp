@@ -87,7 +87,8 @@ BENCHMARK(BM_Dynamics_AOTV_jacobian);
 
 void BM_ShootingFitness_MaxEnergyOrbit(benchmark::State& state) {
   const fieldguide::Problem p = fieldguide::seed::make_max_energy_orbit();
-  const auto prog = fieldguide::decode_decision(p, p.info().shooting.published_decision);
+  const fieldguide::ShootingDecision published = fieldguide::seed::max_energy_orbit_published();
+  const auto prog = fieldguide::decode_decision(p, published.parameterization, published.decision);
   fieldguide::SimulationOptions opt;
   opt.ode.rtol = 1e-8;
   opt.ode.atol = 1e-10;

@@ -57,8 +57,10 @@ struct Engine {
   unsigned pagmo_neighbourhood = 1;  // 1 gbest, 2 lbest, 3 von Neumann
 };
 
-Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed, const Engine& e) {
-  fieldguide::SwarmSolveOptions o = fieldguide::swarm_solve_defaults(p);
+// `setup` is the problem's own swarm (its parameterization, penalty and inertia law).
+Outcome run_ours(const fieldguide::Problem& p, const fieldguide::SwarmSolveOptions& setup, int N,
+                 int iters, unsigned seed, const Engine& e) {
+  fieldguide::SwarmSolveOptions o = setup;
   o.swarm.velocity_limit = e.velocity_limit;
   o.swarm.topology = e.topology;
   o.swarm.ring_neighbours = 2;
@@ -68,7 +70,7 @@ Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed, 
   o.swarm.iterations = iters;
   o.swarm.seed = seed;
   o.swarm.threads = 1;
-  const auto bounds = fieldguide::shooting_bounds(p);
+  const auto bounds = fieldguide::shooting_bounds(p, o.shooting.parameterization);
   const auto t0 = Clock::now();
   const auto s = fieldguide::minimize_pso(
       [&](std::span<const double> d, int j) {
@@ -78,12 +80,12 @@ Outcome run_ours(const fieldguide::Problem& p, int N, int iters, unsigned seed, 
   return {s.best_cost, std::chrono::duration<double>(Clock::now() - t0).count(), s.evaluations};
 }
 
-Outcome run_pagmo(const fieldguide::Problem& p, int N, int iters, unsigned seed,
-                  unsigned neighbourhood) {
+Outcome run_pagmo(const fieldguide::Problem& p, const fieldguide::SwarmSolveOptions& setup, int N,
+                  int iters, unsigned seed, unsigned neighbourhood) {
   PagmoAdapter a;
   a.problem = &p;
-  a.shooting = fieldguide::shooting_defaults(p);
-  for (const auto& b : fieldguide::shooting_bounds(p)) {
+  a.shooting = setup.shooting;
+  for (const auto& b : fieldguide::shooting_bounds(p, a.shooting.parameterization)) {
     a.lower.push_back(b.lower);
     a.upper.push_back(b.upper);
   }
@@ -125,12 +127,14 @@ int main(int argc, char** argv) {
   struct Case {
     const char* name;
     fieldguide::Problem problem;
+    fieldguide::SwarmSolveOptions swarm;  // the seed's (its shooting; N and n_iter are below)
     int N, iters;
   };
   std::vector<Case> cases = {
-      {"ackley D=13", fieldguide::seed::make_seed_problem("ackley", {{"dimension", "13"}}), 50,
-       200},
-      {"3.2 max-energy-orbit", fieldguide::seed::make_seed_problem("max-energy-orbit"), 200, 50}};
+      {"ackley D=13", fieldguide::seed::make_seed_problem("ackley", {{"dimension", "13"}}),
+       fieldguide::seed::swarm_options("ackley").value(), 50, 200},
+      {"3.2 max-energy-orbit", fieldguide::seed::make_seed_problem("max-energy-orbit"),
+       fieldguide::seed::swarm_options("max-energy-orbit").value(), 200, 50}};
   using fieldguide::PsoTopology, fieldguide::PsoUpdate;
   const PsoUpdate constriction = PsoUpdate::Constriction;
   const std::vector<Engine> engines = {
@@ -151,8 +155,9 @@ int main(int argc, char** argv) {
       double seconds = 0;
       long evals = 0;
       for (int r = 1; r <= runs; ++r) {
-        const Outcome o = e.pagmo ? run_pagmo(c.problem, c.N, c.iters, r, e.pagmo_neighbourhood)
-                                  : run_ours(c.problem, c.N, c.iters, r, e);
+        const Outcome o =
+            e.pagmo ? run_pagmo(c.problem, c.swarm, c.N, c.iters, r, e.pagmo_neighbourhood)
+                    : run_ours(c.problem, c.swarm, c.N, c.iters, r, e);
         J.push_back(o.best);
         seconds += o.seconds;
         evals += o.evaluations;

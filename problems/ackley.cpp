@@ -31,13 +31,6 @@ struct Ackley {
     i.title = "Ackley's function, unconstrained swarm benchmark (Eq. 2.8, Table 2.1)";
     i.source = "dissertation §2.2.1";
     i.parameter_bounds.assign(dimension, {-32.768, 32.768});
-    i.shooting.control = fieldguide::ControlKind::None;
-    i.shooting.dimension = dimension;
-    i.shooting.swarm_size = 50;
-    i.shooting.iterations = 200;
-    i.shooting.inertia = fieldguide::InertiaKind::Random;
-    i.shooting.w_up = 0.8;  // Table 2.1 run 2 uses the linear law with these limits
-    i.shooting.w_low = 0.1;
     i.references = {{"J_min", 0.0, "Table 2.1"}};
     return i;
   }
@@ -59,8 +52,6 @@ struct AckleyConstrained {
     i.parameter_names = {"r1", "r2"};
     i.terminal_inequality_names = {"g1"};
     i.parameter_bounds.assign(2, {-32.768, 32.768});
-    i.shooting.control = fieldguide::ControlKind::None;
-    i.shooting.dimension = 2;
     i.references = {{"J_pso", 6.55965, "Eq. 2.52"},
                     {"r1_pso", 1.97445, "Eq. 2.52"},
                     {"r2_pso", 1.97445, "Eq. 2.52"},
@@ -81,6 +72,18 @@ struct AckleyConstrained {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions ackley_swarm() {
+  // Table 2.1: N = 50, n_iter = 200, random inertia (run 2 uses the linear
+  // law from 0.8 to 0.1): PsoOptions' defaults.
+  fieldguide::SwarmSolveOptions o;
+  o.swarm.swarm_size = 50;
+  o.swarm.iterations = 200;
+  o.swarm.inertia = fieldguide::InertiaKind::Random;
+  o.swarm.w_up = 0.8;
+  o.swarm.w_low = 0.1;
+  return o;
+}
 
 fieldguide::Problem make_ackley(AckleyOptions options) {
   if (options.dimension < 1) throw fieldguide::Error("ackley: dimension must be at least 1");

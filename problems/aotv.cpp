@@ -68,19 +68,6 @@ struct Aotv {
     if (has_exit_floor()) i.terminal_inequality_names = {"gamma_min - gamma"};
     i.phases = {{"aeroglide", {0.0, 150.0}, {{0.0, kClMax}, {0.0, 2.0 * kPi}}, {}}};
     i.initial_state = {1.0, 0.0, kEntrySpeed / kSpeed, kEntryGamma, 0.0, 0.0};
-    auto &s = i.shooting;
-    s.control = fieldguide::ControlKind::BSpline;
-    s.dimension = 15;
-    s.swarm_size = 300;
-    s.iterations = 100;
-    s.coefficients_per_control = 7;
-    s.coefficient_bounds = {{0.0, kClMax}, {0.0, 2.0 * kPi}};
-    s.fixed_degree = 3;  // cubic for both controls, no degree genes (D = 15)
-    s.time_search = {50.0, 120.0};
-    // Table 6.3 (c_l α1..α7, σ α1..α7) and τ_f; knot vector not given [A].
-    s.published_decision = {0.12766,  0.126922, 0.164337, 0.0608648, 0.289999,
-                            0.324826, 0.132565, 2.17851,  2.24912,   2.28148,
-                            1.66691,  0.192458, 0.40649,  1.66062,   78.7483};
     i.field.box = {{0.9 * kNominalDeorbit, 1.1 * kNominalDeorbit}, {0.0, kPi / 180.0}};
     i.field.box_names = {"delta_v1 (m/s)", "psi0 (rad)"};
     // The vehicle has left the atmosphere when it climbs back through h0
@@ -105,9 +92,6 @@ struct Aotv {
                "collocation node count not given: 40 (20 misses the heat-rate peak between "
                "nodes)"};
     i.collocation_nodes = 40;
-    // Ψ2 = cos φ cos ψ − cos i_f is small in these units: missing the whole 5°
-    // plane change leaves only 0.0038.
-    i.shooting.feasibility_tolerance = 1e-4;
     if (!options.heat_rate_limit) i.notes.push_back("heat-rate limit removed (§6a)");
     i.variant = variant_text();
     if (options.heat_rate_limit && options.heat_rate_max != kHeatRateLimit)
@@ -205,6 +189,9 @@ fieldguide::FieldRecipe aotv_field() {
   r.extremals = 26;
   r.sites_per_extremal = 56;
   r.method = fieldguide::ExtremalMethod::Collocation;
+  // Collocation alone fails on the nominal from a naive start (chapter 6):
+  // the dissertation's swarm answer flown through the dynamics starts it.
+  r.nominal_fallback = aotv_published();
   return r;
 }
 
@@ -220,6 +207,29 @@ fieldguide::LawRecipe aotv_law() {
   // the AOTV law without disturbances, and so does the model choice.
   r.validation_jump = 0.0;
   return r;
+}
+
+fieldguide::SwarmSolveOptions aotv_swarm() {
+  fieldguide::SwarmSolveOptions o;  // D = 15
+  auto &s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  o.swarm.swarm_size = 300;
+  o.swarm.iterations = 100;
+  s.coefficients_per_control = 7;
+  s.coefficient_bounds = {{0.0, kClMax}, {0.0, 2.0 * kPi}};
+  s.fixed_degree = 3;  // cubic for both controls, no degree genes (D = 15)
+  s.time_search = {50.0, 120.0};
+  // Ψ2 = cos φ cos ψ − cos i_f is small in these units: missing the whole 5°
+  // plane change leaves only 0.0038.
+  o.feasibility_tolerance = 1e-4;
+  return o;
+}
+
+fieldguide::ShootingDecision aotv_published() {
+  // Table 6.3 (c_l α1..α7, σ α1..α7) and τ_f; knot vector not given [A].
+  return {aotv_swarm().shooting.parameterization,
+          {0.12766, 0.126922, 0.164337, 0.0608648, 0.289999, 0.324826, 0.132565, 2.17851, 2.24912,
+           2.28148, 1.66691, 0.192458, 0.40649, 1.66062, 78.7483}};
 }
 
 fieldguide::Problem make_aotv(AotvOptions options) {

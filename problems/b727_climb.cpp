@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "fieldguide/problems/seed_problems.hpp"
+#include "seed_swarm.hpp"
 
 namespace fieldguide::seed {
 namespace {
@@ -52,22 +53,6 @@ struct B727Climb {
     i.phases = {
         {"climb", fieldguide::Interval::fixed(kFinalTime), {{-kPi / 2, kPi / 2}, {0.0, kPi}}, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    auto &s = i.shooting;
-    s.control = fieldguide::ControlKind::BSpline;
-    s.dimension = 14;
-    s.swarm_size = 200;
-    s.iterations = 100;
-    s.inertia = fieldguide::InertiaKind::Random;
-    s.penalty_stages = std::array<double, 4>{10, 20, 100, 300};
-    s.coefficients_per_control = 6;
-    s.coefficient_bounds = {{-kPi / 2, kPi / 2}, {0.0, kPi}};
-    s.degree_gene = {-2.0, 1.0};
-    s.knots[3] = {0, 0, 0, 0, 0.25, 0.5, 1, 1, 1, 1};
-    // V → 0 and γ → ±90° are singular in the point-mass model: abandon such
-    // flights at once (half of the random first swarm stalls).
-    s.state_domain = {{0.05, fieldguide::kInf},     {-1.5, 1.5},
-                      fieldguide::Interval::free(), fieldguide::Interval::free(),
-                      fieldguide::Interval::free(), fieldguide::Interval::free()};
     i.collocation_nodes = 40;
     i.references = {{"J_pso", -0.5128, "Table 3.6"},
                     {"J_snopt", -0.5131, "Table 3.6"},
@@ -129,7 +114,6 @@ struct B727ClimbEpigraph : B727Climb {
     i.phases[0].control_bounds.push_back({-2.0, 3.0});
     i.path_names = {"c_l - (0.1667 + 6.231 alpha)",
                     "c_l - (0.1667 + 6.231 alpha - 21.65 (alpha - 12 deg))"};
-    i.shooting = {};  // collocation only: the swarm flies B727Climb itself
     i.notes.push_back("lift form: epigraph (collocation only)");
     return i;
   }
@@ -147,6 +131,21 @@ struct B727ClimbEpigraph : B727Climb {
   }
 };
 }  // namespace
+
+fieldguide::SwarmSolveOptions b727_climb_swarm() {
+  auto o = chapter3_swarm(fieldguide::ControlKind::BSpline, 200, 100);  // D = 14
+  auto &s = o.shooting.parameterization;
+  s.coefficients_per_control = 6;
+  s.coefficient_bounds = {{-kPi / 2, kPi / 2}, {0.0, kPi}};
+  s.degree_gene = {-2.0, 1.0};
+  s.knots[3] = {0, 0, 0, 0, 0.25, 0.5, 1, 1, 1, 1};
+  // V → 0 and γ → ±90° are singular in the point-mass model: abandon such
+  // flights at once (half of the random first swarm stalls).
+  s.state_domain = {{0.05, fieldguide::kInf},     {-1.5, 1.5},
+                    fieldguide::Interval::free(), fieldguide::Interval::free(),
+                    fieldguide::Interval::free(), fieldguide::Interval::free()};
+  return o;
+}
 
 fieldguide::Problem make_b727_climb(B727Options options) {
   if (options.form == LiftForm::Epigraph) {

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "fieldguide/problems/seed_problems.hpp"
+#include "seed_swarm.hpp"
 
 namespace fieldguide::seed {
 namespace {
@@ -31,20 +32,6 @@ struct MaxEnergyOrbit {
     // spline gives exactly the spec's check value J¹ = −0.095152.
     i.initial_state = {1.1, 0.0, 0.0, std::sqrt(1.0 / 1.1)};
     i.reported_objective_scale = -1.0;  // the seed reports the energy J¹ = −J
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BSpline;
-    s.dimension = 13;
-    s.swarm_size = 200;
-    s.iterations = 50;
-    s.inertia = fieldguide::InertiaKind::Random;
-    s.penalty_stages = std::array<double, 4>{10, 20, 100, 300};
-    s.coefficients_per_control = 12;
-    s.coefficient_bounds = {{-2 * pi, 2 * pi}};
-    s.degree_gene = {-2.0, 1.0};
-    s.knots[2] = {0, 0, 0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1, 1};
-    // Table 3.1: α1..α12 then m_{1,1}.
-    s.published_decision = {0.003136, 0.06828, -0.02482, 0.08414, -0.08530, 0.1643, 0.01377,
-                            -0.05852, 0.02355, 0.1449,   0.2630,  0.2947,   -0.2076};
     // ≈ 8 revolutions in 50 TU: one global polynomial cannot follow the
     // spiral; 5 segments of 20 LG nodes reproduce J_COV (the seed used no GPM here).
     i.collocation_nodes = 20;
@@ -81,6 +68,23 @@ struct MaxEnergyOrbit {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions max_energy_orbit_swarm() {
+  auto o = chapter3_swarm(fieldguide::ControlKind::BSpline, 200, 50);  // D = 13
+  auto& s = o.shooting.parameterization;
+  s.coefficients_per_control = 12;
+  s.coefficient_bounds = {{-2 * std::numbers::pi, 2 * std::numbers::pi}};
+  s.degree_gene = {-2.0, 1.0};
+  s.knots[2] = {0, 0, 0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 1, 1};
+  return o;
+}
+
+fieldguide::ShootingDecision max_energy_orbit_published() {
+  // Table 3.1: α1..α12 then m_{1,1}.
+  return {max_energy_orbit_swarm().shooting.parameterization,
+          {0.003136, 0.06828, -0.02482, 0.08414, -0.08530, 0.1643, 0.01377, -0.05852, 0.02355,
+           0.1449, 0.2630, 0.2947, -0.2076}};
+}
 
 fieldguide::Problem make_max_energy_orbit() {
   return fieldguide::Problem{MaxEnergyOrbit{}};

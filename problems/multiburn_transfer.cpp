@@ -38,25 +38,6 @@ struct MultiburnTransfer {
                 {"coast 2", phase_time, beta, {}},
                 {"burn 3", phase_time, beta, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 1.0, 0.1};
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BurnCoast;
-    s.dimension = 21;
-    s.swarm_size = 300;
-    s.iterations = 100;
-    s.inertia = fieldguide::InertiaKind::Linear;
-    s.w_up = 2.0;
-    s.w_low = 0.1;
-    s.penalty_stages = std::array<double, 4>{10, 20, 100, 300};
-    s.coefficients_per_control = 4;
-    s.coefficient_bounds = {{-pi / 2, pi / 2}};
-    s.degree_gene = {-2.0, 1.0};
-    s.knots[1] = {0, 0, 0.25, 0.5, 1, 1};
-    s.knots[3] = {0, 0, 0, 0, 1, 1, 1, 1};  // the p = 2 vector is not given (uniform, L = 2)
-    s.time_search = {0.0, 25.0};
-    // Table 3.7 ordered [α (4 per burn) | n_b, m_11, m_12, m_13 | t1, t2, t3, t4, t_f].
-    s.published_decision = {0.05805, 0.2618, 0.2588,   0.08594,  0.2618,   -0.08727, -0.08042,
-                            0.2562,  0.2548, -0.06841, -0.02446, -0.05625, 0.0,      -1.598,
-                            0.7028,  -1.935, 0.9227,   8.000,    9.257,    17.04,    18.37};
     i.collocation_nodes = 20;
     i.references = {{"J_pso", 0.3999, "Table 3.8"},
                     {"tf_pso", 18.37, "Table 3.8"},
@@ -100,6 +81,33 @@ struct MultiburnTransfer {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions multiburn_transfer_swarm() {
+  fieldguide::SwarmSolveOptions o;  // D = 21
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BurnCoast;
+  o.swarm.swarm_size = 300;
+  o.swarm.iterations = 100;
+  o.swarm.inertia = fieldguide::InertiaKind::Linear;
+  o.swarm.w_up = 2.0;
+  o.swarm.w_low = 0.1;
+  o.shooting.penalty.stages = {10, 20, 100, 300};
+  s.coefficients_per_control = 4;
+  s.coefficient_bounds = {{-std::numbers::pi / 2, std::numbers::pi / 2}};
+  s.degree_gene = {-2.0, 1.0};
+  s.knots[1] = {0, 0, 0.25, 0.5, 1, 1};
+  s.knots[3] = {0, 0, 0, 0, 1, 1, 1, 1};  // the p = 2 vector is not given (uniform, L = 2)
+  s.time_search = {0.0, 25.0};
+  return o;
+}
+
+fieldguide::ShootingDecision multiburn_transfer_published() {
+  // Table 3.7 ordered [α (4 per burn) | n_b, m_11, m_12, m_13 | t1, t2, t3, t4, t_f].
+  return {multiburn_transfer_swarm().shooting.parameterization,
+          {0.05805, 0.2618, 0.2588,   0.08594,  0.2618,   -0.08727, -0.08042,
+           0.2562,  0.2548, -0.06841, -0.02446, -0.05625, 0.0,      -1.598,
+           0.7028,  -1.935, 0.9227,   8.000,    9.257,    17.04,    18.37}};
+}
 
 fieldguide::Problem make_multiburn_transfer(MultiburnOptions options) {
   if (!(options.exhaust_velocity > 0))

@@ -13,26 +13,34 @@ std::vector<Entry> seed_problems() {
     Make make;
     fieldguide::FieldRecipe field;
     fieldguide::LawRecipe law;
+    std::optional<fieldguide::SwarmSolveOptions> swarm;
+    std::optional<fieldguide::ShootingDecision> published;
   };
   const std::vector<Recipes> makers = {
-      {[] { return make_ackley(); }, {}, {}},
-      {make_ackley_constrained, {}, {}},
-      {make_max_energy_orbit, {}, {}},
-      {make_solar_sail, {}, {}},
-      {[] { return make_b727_climb(); }, {}, {}},
-      {[] { return make_multiburn_transfer(); }, {}, {}},
-      {make_two_link_arm, two_link_arm_field(), two_link_arm_law()},
-      {make_orbit_insertion, orbit_insertion_field(), orbit_insertion_law()},
-      {make_orbit_transfer, orbit_transfer_field(), orbit_transfer_law()},
-      {make_hcv_no_fly, hcv_no_fly_field(), hcv_no_fly_law()},
-      {make_ballistic_pursuit, ballistic_pursuit_field(), ballistic_pursuit_law()},
-      {make_ballistic_pursuit_semidirect, {}, {}},
-      {make_orbital_pursuit, orbital_pursuit_field(), orbital_pursuit_law()},
-      {[] { return make_aotv(); }, aotv_field(), aotv_law()}};
+      {[] { return make_ackley(); }, {}, {}, ackley_swarm(), {}},
+      // Its swarm settings are not given: PsoOptions' defaults.
+      {make_ackley_constrained, {}, {}, fieldguide::SwarmSolveOptions{}, {}},
+      {make_max_energy_orbit, {}, {}, max_energy_orbit_swarm(), max_energy_orbit_published()},
+      {make_solar_sail, {}, {}, solar_sail_swarm(), solar_sail_published()},
+      {[] { return make_b727_climb(); }, {}, {}, b727_climb_swarm(), {}},
+      {[] { return make_multiburn_transfer(); },
+       {},
+       {},
+       multiburn_transfer_swarm(),
+       multiburn_transfer_published()},
+      {make_two_link_arm, two_link_arm_field(), two_link_arm_law(), two_link_arm_swarm(),
+       two_link_arm_published()},
+      {make_orbit_insertion, orbit_insertion_field(), orbit_insertion_law(), {}, {}},
+      {make_orbit_transfer, orbit_transfer_field(), orbit_transfer_law(), {}, {}},
+      {make_hcv_no_fly, hcv_no_fly_field(), hcv_no_fly_law(), {}, {}},
+      {make_ballistic_pursuit, ballistic_pursuit_field(), ballistic_pursuit_law(), {}, {}},
+      {make_ballistic_pursuit_semidirect, {}, {}, {}, {}},
+      {make_orbital_pursuit, orbital_pursuit_field(), orbital_pursuit_law(), {}, {}},
+      {[] { return make_aotv(); }, aotv_field(), aotv_law(), aotv_swarm(), aotv_published()}};
   std::vector<Entry> entries;
   for (const Recipes& m : makers) {
     const fieldguide::Problem p = m.make();
-    entries.push_back({p.id(), p.info().title, m.make, m.field, m.law});
+    entries.push_back({p.id(), p.info().title, m.make, m.field, m.law, m.swarm, m.published});
   }
   return entries;
 }
@@ -58,6 +66,14 @@ fieldguide::FieldRecipe field_recipe(const std::string& id) {
 
 fieldguide::LawRecipe law_recipe(const std::string& id) {
   return seed_entry(id, seed_problems()).law;
+}
+
+std::optional<fieldguide::SwarmSolveOptions> swarm_options(const std::string& id) {
+  return seed_entry(id, seed_problems()).swarm;
+}
+
+std::optional<fieldguide::ShootingDecision> published_decision(const std::string& id) {
+  return seed_entry(id, seed_problems()).published;
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "fieldguide/problems/seed_problems.hpp"
+#include "seed_swarm.hpp"
 
 namespace fieldguide::seed {
 namespace {
@@ -28,18 +29,6 @@ struct SolarSail {
     // The sail cannot face away from the Sun: |α| ≤ π/2 for the direct method.
     i.phases = {{"transfer", fieldguide::Interval::fixed(kFinalTime), {{-pi / 2, pi / 2}}, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 1.0};
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BSpline;
-    s.dimension = 8;
-    s.swarm_size = 200;
-    s.iterations = 50;
-    s.inertia = fieldguide::InertiaKind::Random;
-    s.penalty_stages = std::array<double, 4>{10, 20, 100, 300};
-    s.coefficients_per_control = 7;
-    s.coefficient_bounds = {{-2 * pi, 2 * pi}};
-    s.degree_gene = {-2.0, 1.0};  // printed −1 ≤ m ≤ 2 does not match Eq. 2.44 [A]
-    s.knots[2] = {0, 0, 0, 0.1, 0.2, 0.3, 0.6, 1, 1, 1};
-    s.published_decision = {0.4377, 0.3879, 0.1665, 1.096, 0.9228, 0.7494, 0.6798, -0.3364};
     i.collocation_nodes = 40;
     i.references = {{"J_pso", -1.527, "Table 3.4"},
                     {"J_snopt", -1.525, "Table 3.4"},
@@ -74,6 +63,21 @@ struct SolarSail {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions solar_sail_swarm() {
+  auto o = chapter3_swarm(fieldguide::ControlKind::BSpline, 200, 50);  // D = 8
+  auto& s = o.shooting.parameterization;
+  s.coefficients_per_control = 7;
+  s.coefficient_bounds = {{-2 * std::numbers::pi, 2 * std::numbers::pi}};
+  s.degree_gene = {-2.0, 1.0};  // printed −1 ≤ m ≤ 2 does not match Eq. 2.44 [A]
+  s.knots[2] = {0, 0, 0, 0.1, 0.2, 0.3, 0.6, 1, 1, 1};
+  return o;
+}
+
+fieldguide::ShootingDecision solar_sail_published() {
+  return {solar_sail_swarm().shooting.parameterization,
+          {0.4377, 0.3879, 0.1665, 1.096, 0.9228, 0.7494, 0.6798, -0.3364}};
+}
 
 fieldguide::Problem make_solar_sail() {
   return fieldguide::Problem{SolarSail{}};

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fieldguide/problems/seed_problems.hpp"
+#include "seed_swarm.hpp"
 
 namespace fieldguide::seed {
 namespace {
@@ -24,23 +25,6 @@ struct TwoLinkArm {
     i.terminal_names = {"x1", "x2", "x3 - 0.5", "x4 - 0.522"};
     i.phases = {{"move", {0.0, 10.0}, {{-1.0, 1.0}, {-1.0, 1.0}}, {}}};
     i.initial_state = {0.0, 0.0, 0.5, 0.0};
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BangBang;
-    s.dimension = 11;  // 2 × (s_val, n_s, 3 switching times) + t_f; the seed reports D = 8 used
-    s.swarm_size = 500;
-    s.iterations = 100;
-    s.inertia = fieldguide::InertiaKind::Random;
-    s.penalty_stages = std::array<double, 4>{100, 200, 400, 800};
-    s.max_switches = 3;
-    // Not given by the seed [A]. Switches anywhere in the flight (Table 3.9
-    // switches u2 at 0.945); t_f from 2: below it the arm hardly moves, and a
-    // swarm searching t_f from 1 collapses onto that cheap, infeasible corner.
-    s.time_search = {2.0, 4.0};
-    s.switch_search = {0.0, 4.0};
-    // Table 3.9 ordered [| s_val1, n_s1, s_val2, n_s2 | u1 t_sw1..3, u2 t_sw1..3, t_f];
-    // unused switching times stored as 0.
-    s.published_decision = {0.08749, -0.9684, 0.1145, 0.6152, 1.490, 0.0,
-                            0.0,     0.9450,  2.637,  0.0,    2.993};
     i.collocation_nodes = 50;
     // Beyond the dissertation, which flies no law on 3.6: a field over the
     // initial joint angles (rates zero, rest to rest); its field is
@@ -105,6 +89,26 @@ fieldguide::LawRecipe two_link_arm_law() {
   // this structure cannot recover from one (docs/methods.md).
   r.validation_jump = 0.0;
   return r;
+}
+
+fieldguide::SwarmSolveOptions two_link_arm_swarm() {
+  auto o =
+      chapter3_swarm(fieldguide::ControlKind::BangBang, 500, 100, {100, 200, 400, 800});  // D = 11
+  auto& s = o.shooting.parameterization;
+  s.max_switches = 3;
+  // Not given by the seed [A]. Switches anywhere in the flight (Table 3.9
+  // switches u2 at 0.945); t_f from 2: below it the arm hardly moves, and a
+  // swarm searching t_f from 1 collapses onto that cheap, infeasible corner.
+  s.time_search = {2.0, 4.0};
+  s.switch_search = {0.0, 4.0};
+  return o;
+}
+
+fieldguide::ShootingDecision two_link_arm_published() {
+  // Table 3.9 ordered [| s_val1, n_s1, s_val2, n_s2 | u1 t_sw1..3, u2 t_sw1..3, t_f];
+  // unused switching times stored as 0.
+  return {two_link_arm_swarm().shooting.parameterization,
+          {0.08749, -0.9684, 0.1145, 0.6152, 1.490, 0.0, 0.0, 0.9450, 2.637, 0.0, 2.993}};
 }
 
 fieldguide::Problem make_two_link_arm() {

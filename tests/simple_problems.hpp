@@ -6,6 +6,7 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::testing {
 
@@ -133,14 +134,20 @@ struct ParameterInTheDynamics {
     i.phases = {{"only", Interval::fixed(1.0), {{-5.0, 5.0}}, {}}};
     i.initial_state = {0.0};
     i.parameter_bounds = {{0.0, 2.0}};
-    i.shooting.control = ControlKind::BSpline;
-    i.shooting.fixed_degree = 1;
-    i.shooting.coefficients_per_control = 2;
-    i.shooting.coefficient_bounds = {{-2.0, 2.0}};
-    i.shooting.swarm_size = 30;
-    i.shooting.iterations = 100;
     i.collocation_nodes = 10;
     return i;
+  }
+  // Its swarm: one linear spline (the optimal u is constant).
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    ShootingParameterization& s = o.shooting.parameterization;
+    s.control = ControlKind::BSpline;
+    s.fixed_degree = 1;
+    s.coefficients_per_control = 2;
+    s.coefficient_bounds = {{-2.0, 2.0}};
+    o.swarm.swarm_size = 30;
+    o.swarm.iterations = 100;
+    return o;
   }
   template <typename T>
   void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T> p,
@@ -177,14 +184,20 @@ struct TwoPhaseMove {
     i.phases = {{"first", Interval::fixed(1.0), {{-10.0, 10.0}}, {}},
                 {"second", {0.5, 2.0}, {{-10.0, 10.0}}, {}}};
     i.initial_state = {0.0, 0.0};
-    i.shooting.control = ControlKind::BSpline;
-    i.shooting.fixed_degree = 1;
-    i.shooting.coefficients_per_control = 2;
-    i.shooting.coefficient_bounds = {{-3.0, 3.0}};
-    i.shooting.swarm_size = 40;
-    i.shooting.iterations = 150;
     i.collocation_nodes = 10;
     return i;
+  }
+  // Its swarm: one linear spline per phase (which represents the optimum exactly).
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    ShootingParameterization& s = o.shooting.parameterization;
+    s.control = ControlKind::BSpline;
+    s.fixed_degree = 1;
+    s.coefficients_per_control = 2;
+    s.coefficient_bounds = {{-3.0, 3.0}};
+    o.swarm.swarm_size = 40;
+    o.swarm.iterations = 150;
+    return o;
   }
   template <typename T>
   void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
@@ -220,12 +233,18 @@ struct ThereAndBack : DoubleIntegratorMinTime {
     i.junction_names = {"x - 1"};
     i.phases = {{"out", {0.5, 5.0}, {{-1.0, 1.0}}, {}}, {"back", {0.5, 5.0}, {{-1.0, 1.0}}, {}}};
     i.initial_state = {0.0, 0.0};
-    i.shooting.control = ControlKind::BangBang;
-    i.shooting.max_switches = 2;
-    i.shooting.switch_search = {0.0, 6.0};
-    i.shooting.swarm_size = 40;
-    i.shooting.iterations = 150;
     return i;
+  }
+  // Its swarm: bang-bang, switches searched over the whole flight (t_f = 4).
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    ShootingParameterization& s = o.shooting.parameterization;
+    s.control = ControlKind::BangBang;
+    s.max_switches = 2;
+    s.switch_search = {0.0, 6.0};
+    o.swarm.swarm_size = 40;
+    o.swarm.iterations = 150;
+    return o;
   }
   template <typename T>
   void junction(int, const T&, std::span<const T> x, std::span<const T>, std::span<T> c) const {

@@ -8,6 +8,7 @@
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 #include "simple_problems.hpp"
@@ -25,8 +26,9 @@ CollocationOptions nodes(int n) {
   return o;
 }
 
-Trajectory published_flight(const Problem& p) {
-  const OpenLoopProgram prog = decode_decision(p, p.info().shooting.published_decision);
+// The dissertation's printed swarm decision flown through the dynamics.
+Trajectory published_flight(const Problem& p, const ShootingDecision& published) {
+  const OpenLoopProgram prog = decode_decision(p, published.parameterization, published.decision);
   SimulationOptions o;
   o.ode = {1e-10, 1e-12};
   return simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, o).trajectory;
@@ -226,7 +228,8 @@ TEST(GaussCollocation, B727PrintedLinearLiftSolvedExactlyAsItsEpigraph) {
 TEST(GaussCollocation, MultiburnThreeBurnsFromPublishedStructure) {
   // Table 3.8: three burns, J = 0.3955 at t_f = 19.45 (20 nodes per phase).
   const Problem p = seed::make_multiburn_transfer();
-  const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
+  const CollocationSolution s =
+      solve_gauss_collocation(p, published_flight(p, seed::multiburn_transfer_published()), {});
   ASSERT_TRUE(s.ok()) << s.nlp.message;
   EXPECT_NEAR(s.objective, 0.3955, 1e-4);
   EXPECT_NEAR(s.phase_end.back(), 19.45, 0.01);
@@ -237,7 +240,8 @@ TEST(GaussCollocation, MultiburnThreeBurnsFromPublishedStructure) {
 TEST(GaussCollocation, AotvUnconstrainedMatchesTable64) {
   // Table 6.4 GPM: τ_f = 78.5611, v_s = 0.950618, started from a flown swarm-like program.
   const Problem p = seed::make_aotv({.heat_rate_limit = false});
-  const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
+  const CollocationSolution s =
+      solve_gauss_collocation(p, published_flight(p, seed::aotv_published()), {});
   ASSERT_TRUE(s.ok()) << s.nlp.message;
   EXPECT_NEAR(-s.objective, 0.950618, 2e-5);
   EXPECT_NEAR(s.phase_end.back(), 78.5611, 0.1);
@@ -245,7 +249,8 @@ TEST(GaussCollocation, AotvUnconstrainedMatchesTable64) {
 
 TEST(GaussCollocation, AotvHeatRateLimitIsActive) {
   const Problem p = seed::make_aotv();
-  const CollocationSolution s = solve_gauss_collocation(p, published_flight(p), {});
+  const CollocationSolution s =
+      solve_gauss_collocation(p, published_flight(p, seed::aotv_published()), {});
   ASSERT_TRUE(s.ok()) << s.nlp.message;
   EXPECT_LT(-s.objective, 0.950618);  // the limit costs final speed
   EXPECT_GT(s.path_max, -1e-3);       // Q̇ − Q̇_max reaches zero (active)

@@ -20,6 +20,8 @@
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "fieldguide/guidance/remote_workers.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 #include "fieldguide/transcribe/switching_function.hpp"
 #include "loopback_workers.hpp"
 #include "simple_problems.hpp"
@@ -343,10 +345,15 @@ struct MinimumTimeDoubleIntegrator : fieldguide::testing::DoubleIntegratorMinTim
   ProblemInfo info() const {
     ProblemInfo i = DoubleIntegratorMinTime::info();
     i.id = "double-integrator-min-time";
-    i.shooting.control = ControlKind::BangBang;
-    i.shooting.max_switches = 1;
     i.field.box = {{0.5, 1.5}, {-0.5, 0.5}};
     return i;
+  }
+  // Its swarm: bang-bang, one switch.
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    o.shooting.parameterization.control = ControlKind::BangBang;
+    o.shooting.parameterization.max_switches = 1;
+    return o;
   }
   // 8 extremals by collocation, 32 sites each.
   static FieldRecipe field() {
@@ -525,8 +532,13 @@ TEST(LawSelection, ASwitchingFunctionLawNeedsFiniteBoundsAndCostates) {
     ProblemInfo info() const {
       ProblemInfo i = MinimumTimeDoubleIntegrator::info();
       i.phases[0].control_bounds[0] = {-kInf, kInf};
-      i.shooting.control = ControlKind::BSpline;  // a bang-bang control must be bounded
       return i;
+    }
+    // A bang-bang parameterization needs finite bounds: a spline for this one.
+    static SwarmSolveOptions swarm() {
+      SwarmSolveOptions o = MinimumTimeDoubleIntegrator::swarm();
+      o.shooting.parameterization.control = ControlKind::BSpline;
+      return o;
     }
   };
   const Problem unbounded{Unbounded{}};

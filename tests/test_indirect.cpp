@@ -11,6 +11,7 @@
 #include "fieldguide/transcribe/games.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "fieldguide/transcribe/switching_function.hpp"
 #include "simple_problems.hpp"
@@ -385,13 +386,19 @@ struct TugOfWar {
     i.phases = {{"only", Interval::fixed(1.0), {{-2.0, 2.0}, {-1.0, 1.0}}, {}}};
     i.initial_state = {1.0};
     i.control_player = {0, 1};
-    i.shooting.control = ControlKind::BSpline;
-    i.shooting.coefficients_per_control = 4;
-    i.shooting.coefficient_bounds = {{-2.0, 2.0}, {-1.0, 1.0}};
-    i.shooting.swarm_size = 30;
-    i.shooting.iterations = 150;
     i.collocation_nodes = 16;
     return i;
+  }
+  // Its swarm: a B-spline per control, each over its own control's bounds.
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    ShootingParameterization& s = o.shooting.parameterization;
+    s.control = ControlKind::BSpline;
+    s.coefficients_per_control = 4;
+    s.coefficient_bounds = {{-2.0, 2.0}, {-1.0, 1.0}};
+    o.swarm.swarm_size = 30;
+    o.swarm.iterations = 150;
+    return o;
   }
   template <typename T>
   void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
@@ -405,7 +412,7 @@ struct TugOfWar {
 };
 }  // namespace
 
-TEST(Games, ABestResponseKeepsTheSwarmSetupAndAgreesWithCollocation) {
+TEST(Games, ABestResponseTakesTheGamesSwarmSetupAndAgreesWithCollocation) {
   const Problem game{TugOfWar{}};
   // The evader's program frozen at u_E = 0.5; the pursuer responds.
   Trajectory program({"x"}, {"u_P", "u_E"});
@@ -413,10 +420,13 @@ TEST(Games, ABestResponseKeepsTheSwarmSetupAndAgreesWithCollocation) {
   program.append(0, 0.0, x, u);
   program.append(0, 1.0, x, u);
   const Problem response = best_response_problem(game, 0, program);
-  const std::vector<Interval> box = shooting_bounds(response);
+  // The game's swarm, its parameterization cut down to the pursuer's controls.
+  SwarmSolveOptions o = TugOfWar::swarm();
+  o.shooting.parameterization =
+      best_response_parameterization(game, 0, o.shooting.parameterization);
+  const std::vector<Interval> box = shooting_bounds(response, o.shooting.parameterization);
   ASSERT_EQ(box.size(), 5u);  // the pursuer's 4 coefficients and its degree gene
   EXPECT_EQ(box[0].lower, -2.0);
-  SwarmSolveOptions o = swarm_solve_defaults(response);
   o.swarm.seed = 1;
   const SwarmSolution swarm = solve_by_swarm(response, o);
   ASSERT_EQ(swarm.status, SwarmStatus::Converged) << swarm.violation;

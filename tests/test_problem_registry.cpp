@@ -42,9 +42,17 @@ nlohmann::json read_json(const fs::path& p) {
 }
 ProblemRegistry user_problems() {
   ProblemRegistry r;
-  r.add("parameter-in-the-dynamics", [] { return Problem{ParameterInTheDynamics{}}; });
-  r.add(
-      "two-phase-move", [] { return Problem{TwoPhaseMove{}}; }, "a move in two phases", "tests");
+  // Each with its swarm, which `solve` runs unless told otherwise.
+  r.add({.id = "parameter-in-the-dynamics",
+         .make = [](const auto&) { return Problem{ParameterInTheDynamics{}}; },
+         .swarm = ParameterInTheDynamics::swarm(),
+         .swarm_by_default = true});
+  r.add({.id = "two-phase-move",
+         .title = "a move in two phases",
+         .make = [](const auto&) { return Problem{TwoPhaseMove{}}; },
+         .group = "tests",
+         .swarm = TwoPhaseMove::swarm(),
+         .swarm_by_default = true});
   r.add({.id = "hop",
          .make = [](const auto&) { return Problem{BallisticHop{}}; },
          .field = BallisticHop::field(),

@@ -7,8 +7,10 @@
 #include <numbers>
 
 #include "fieldguide/problems/seed_problems.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 #include "fieldguide/transcribe/structure.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 #include "simple_problems.hpp"
 
 using namespace fieldguide;
@@ -290,9 +292,14 @@ struct BangBang {
     i.control_names = {"thrust"};
     i.phases = {{"accelerate", {0, 5}, {{-1.0, 1.0}}, {}}, {"brake", {0, 5}, bounds, {}}};
     i.initial_state = {1.0, 0.0};
-    i.shooting.control = ControlKind::BangBang;
-    i.shooting.max_switches = 1;
     return i;
+  }
+  // Its swarm: bang-bang, one switch.
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    o.shooting.parameterization.control = ControlKind::BangBang;
+    o.shooting.parameterization.max_switches = 1;
+    return o;
   }
   template <typename T>
   void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
@@ -302,9 +309,13 @@ struct BangBang {
   }
 };
 
+// What the bang-bang parameterization's validation says of these bounds ("" when
+// it takes them). The problem itself is built whatever they are: the bounds a
+// bang-bang control needs are the shooting's requirement, not the problem's.
 std::string refusal(std::vector<Interval> bounds) {
+  const Problem p{BangBang{std::move(bounds)}};
   try {
-    const Problem p{BangBang{std::move(bounds)}};
+    BangBang::swarm().shooting.parameterization.validate(p);
     return "";
   } catch (const Error& e) {
     return e.what();
@@ -323,13 +334,13 @@ TEST(ProblemValidation, BangBangControlNeedsFiniteBoundsInEveryPhase) {
   EXPECT_EQ(refusal({{-2.0, 2.0}}), "");
   // The same control unbounded is fine when the swarm parameterizes it otherwise.
   struct Smooth : BangBang {
-    ProblemInfo info() const {
-      ProblemInfo i = BangBang::info();
-      i.shooting.control = ControlKind::BSpline;
-      return i;
+    static SwarmSolveOptions swarm() {
+      SwarmSolveOptions o = BangBang::swarm();
+      o.shooting.parameterization.control = ControlKind::BSpline;
+      return o;
     }
   };
-  EXPECT_NO_THROW(Problem{Smooth{}});
+  EXPECT_NO_THROW(Smooth::swarm().shooting.parameterization.validate(Problem{Smooth{}}));
 }
 
 TEST(ProblemValidation, GamePlayerRolesAreChecked) {
@@ -361,8 +372,9 @@ TEST(ProblemValidation, GamePlayerRolesAreChecked) {
 // ---- the seed's printed optimal solutions through our dynamics ([V] in problems.md)
 
 namespace {
-SimulationResult replay(const Problem& p) {
-  const auto prog = decode_decision(p, p.info().shooting.published_decision);
+// The printed decision, decoded in the parameterization it was printed in.
+SimulationResult replay(const Problem& p, const ShootingDecision& published) {
+  const auto prog = decode_decision(p, published.parameterization, published.decision);
   SimulationOptions opt;
   opt.ode.rtol = 1e-11;
   opt.ode.atol = 1e-13;
@@ -372,14 +384,14 @@ SimulationResult replay(const Problem& p) {
 }  // namespace
 
 TEST(PublishedSolutions, MaxEnergyOrbitGivesTheSeedsEnergy) {
-  const auto r = replay(seed::make_max_energy_orbit());
+  const auto r = replay(seed::make_max_energy_orbit(), seed::max_energy_orbit_published());
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(-r.objective, -0.095152, 1e-6);  // [V]
   EXPECT_NEAR(-r.objective, -9.515e-2, 5e-6);  // Table 3.2, J¹_PSO
 }
 
 TEST(PublishedSolutions, SolarSailGivesTheSeedsRadiusAndResiduals) {
-  const auto r = replay(seed::make_solar_sail());
+  const auto r = replay(seed::make_solar_sail(), seed::solar_sail_published());
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r.final_state[0], 1.52673, 5e-6);
   EXPECT_NEAR(r.terminal[0], 5.9e-6, 1e-6);
@@ -388,23 +400,25 @@ TEST(PublishedSolutions, SolarSailGivesTheSeedsRadiusAndResiduals) {
 
 TEST(PublishedSolutions, MultiburnGivesTheSeedsDeltaVWithC15) {
   const Problem p = seed::make_multiburn_transfer();
-  const auto prog = decode_decision(p, p.info().shooting.published_decision);
+  const ShootingDecision published = seed::multiburn_transfer_published();
+  const auto prog = decode_decision(p, published.parameterization, published.decision);
   EXPECT_EQ(prog.structure, "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear");
-  const auto r = replay(p);
+  const auto r = replay(p, published);
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r.objective, 0.39982, 1e-5);
   expect_vec(r.terminal, {-1.8e-4, -1.2e-4, -1.2e-4}, 0.1e-4);
   EXPECT_NEAR(r.final_state[4], 0.1305, 1e-4);
   // With the printed c = 0.15, Γ = Γ0/(1 − Γ0 t/c) diverges after 1.5 TU of burning.
-  const auto bad = replay(seed::make_multiburn_transfer({0.15}));
+  const auto bad = replay(seed::make_multiburn_transfer({0.15}), published);
   EXPECT_FALSE(bad.ok() && std::abs(bad.objective - 0.3999) < 0.01);
 }
 
 TEST(PublishedSolutions, TwoLinkArmSwitchingStructure) {
   const Problem p = seed::make_two_link_arm();
-  const auto prog = decode_decision(p, p.info().shooting.published_decision);
+  const ShootingDecision published = seed::two_link_arm_published();
+  const auto prog = decode_decision(p, published.parameterization, published.decision);
   EXPECT_EQ(prog.structure, "u1 starts +1, 1 switch; u2 starts +1, 2 switches");
-  const auto r = replay(p);
+  const auto r = replay(p, published);
   ASSERT_TRUE(r.ok());
   expect_vec(r.terminal, {-0.0042, 0.0008, 0.0014, 0.00004}, 1e-4);
 }
@@ -425,15 +439,17 @@ TEST(Structure, CategoricalRulesIncludeTheUpperBound) {
 
 TEST(Structure, TwoBurnDecisionIgnoresTheMiddleBurnGenes) {
   const Problem p = seed::make_multiburn_transfer();
-  std::vector<double> d = p.info().shooting.published_decision;
+  const ShootingDecision published = seed::multiburn_transfer_published();
+  const ShootingParameterization& s = published.parameterization;
+  std::vector<double> d = published.decision;
   d[12] = -0.5;  // n_b → 2 burns
-  const auto two_burn = decode_decision(p, d);
+  const auto two_burn = decode_decision(p, s, d);
   const auto r1 = simulate(p, two_burn.law, two_burn.phase_end, p.info().initial_state);
   for (int i = 4; i < 8; ++i) d[i] += 0.3;  // middle-burn coefficients
   d[14] = -1.5;                             // middle-burn degree gene
   d[17] += 0.5;                             // t2, t3 are unused with two burns
   d[18] += 0.5;
-  const auto prog = decode_decision(p, d);
+  const auto prog = decode_decision(p, s, d);
   EXPECT_EQ(prog.structure.substr(0, 7), "2 burns");
   const auto r2 = simulate(p, prog.law, prog.phase_end, p.info().initial_state);
   EXPECT_EQ(r1.objective, r2.objective);

@@ -47,7 +47,7 @@ TEST(Penalty, StagesAndPowersFollowEq251) {
 
 TEST(Pso, AckleyTable21BothInertiaLaws) {
   const Problem p = seed::make_ackley();
-  const auto& s = p.info().shooting;
+  const PsoOptions s = seed::ackley_swarm().swarm;
   for (InertiaKind inertia : {InertiaKind::Random, InertiaKind::Linear}) {
     PsoOptions o;
     o.swarm_size = s.swarm_size;  // 50
@@ -233,31 +233,42 @@ TEST(Pso, StallStopAndFailedEvaluationsAreReported) {
 
 #include "fieldguide/transcribe/shooting.hpp"
 #include "fieldguide/transcribe/structure.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace {
-PsoSummary shoot(const Problem& p, int swarm, int iterations, std::uint64_t seed) {
-  const ShootingOptions so = shooting_defaults(p);
+// The problem's own shooting (parameterization, penalty) and inertia law on
+// a swarm of the given size.
+PsoSummary shoot(const Problem& p, const SwarmSolveOptions& setup, int swarm, int iterations,
+                 std::uint64_t seed) {
+  const ShootingOptions& so = setup.shooting;
   PsoOptions o;
   o.swarm_size = swarm;
   o.iterations = iterations;
-  o.inertia = p.info().shooting.inertia;
-  o.w_up = p.info().shooting.w_up;
-  o.w_low = p.info().shooting.w_low;
+  o.inertia = setup.swarm.inertia;
+  o.w_up = setup.swarm.w_up;
+  o.w_low = setup.swarm.w_low;
   o.seed = seed;
   o.threads = 2;
   return minimize_pso(
       [&](std::span<const double> r, int j) { return shooting_fitness(p, r, j, so); },
-      shooting_bounds(p), o);
+      shooting_bounds(p, so.parameterization), o);
+}
+
+// The size of a seed problem's search box in the dissertation's parameterization.
+std::size_t dimension(const Problem& p, const SwarmSolveOptions& setup) {
+  return shooting_bounds(p, setup.shooting.parameterization).size();
 }
 }  // namespace
 
 TEST(DirectShooting, BoundsFollowTheSeedsLayout) {
-  EXPECT_EQ(shooting_bounds(seed::make_max_energy_orbit()).size(), 13u);    // D = 13
-  EXPECT_EQ(shooting_bounds(seed::make_solar_sail()).size(), 8u);           // D = 8
-  EXPECT_EQ(shooting_bounds(seed::make_b727_climb()).size(), 14u);          // D = 14
-  EXPECT_EQ(shooting_bounds(seed::make_multiburn_transfer()).size(), 21u);  // D = 21
-  EXPECT_EQ(shooting_bounds(seed::make_two_link_arm()).size(), 11u);        // 11 at most
-  EXPECT_EQ(shooting_bounds(seed::make_aotv()).size(), 15u);                // D = 15
+  // D as the dissertation gives it; the two-link arm's 11 is its most, 2 × (s_val, n_s,
+  // three switching times) + t_f (the dissertation reports 8 used).
+  EXPECT_EQ(dimension(seed::make_max_energy_orbit(), seed::max_energy_orbit_swarm()), 13u);
+  EXPECT_EQ(dimension(seed::make_solar_sail(), seed::solar_sail_swarm()), 8u);
+  EXPECT_EQ(dimension(seed::make_b727_climb(), seed::b727_climb_swarm()), 14u);
+  EXPECT_EQ(dimension(seed::make_multiburn_transfer(), seed::multiburn_transfer_swarm()), 21u);
+  EXPECT_EQ(dimension(seed::make_two_link_arm(), seed::two_link_arm_swarm()), 11u);
+  EXPECT_EQ(dimension(seed::make_aotv(), seed::aotv_swarm()), 15u);
 }
 
 TEST(DirectShooting, SwarmFindsTheMaxEnergyTransferFromBoundsAlone) {
@@ -265,9 +276,10 @@ TEST(DirectShooting, SwarmFindsTheMaxEnergyTransferFromBoundsAlone) {
   // several runs; it used 10). J¹_COV = −0.09512 (Table 3.2). On the
   // development machine seed 1 gives −0.09569 and seeds 2–3 stall near −0.116.
   const Problem p = seed::make_max_energy_orbit();
+  const SwarmSolveOptions setup = seed::max_energy_orbit_swarm();
   double best = kInf;
   for (std::uint64_t seed = 1; seed <= 3; ++seed)
-    best = std::min(best, shoot(p, 200, 50, seed).best_cost);
+    best = std::min(best, shoot(p, setup, 200, 50, seed).best_cost);
   const double energy = -best;
   EXPECT_LT(std::abs(energy - (-0.09512)) / 0.09512, 0.01) << "J1 = " << energy;
 }

@@ -47,7 +47,7 @@ TEST(SolutionReports, AnInfeasibleSwarmAnswerSaysWhichConstraintItBreaks) {
   // Bryson–Denham with 4 particles for 2 iterations (seed 1): far from the
   // terminal conditions, so the report must name the constraint and warn.
   const Problem p = classic::make_bryson_denham();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = classic::bryson_denham_swarm();
   o.swarm.swarm_size = 4;
   o.swarm.iterations = 2;
   const SwarmSolution s = solve_by_swarm(p, o);

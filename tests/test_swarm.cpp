@@ -10,6 +10,7 @@
 #include "fieldguide/problems/classic_problems.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "simple_problems.hpp"
 #include "test_support.hpp"
@@ -21,7 +22,7 @@ TEST(SwarmSolve, MaxEnergyOrbitNearCalculusOfVariations) {
   // J_COV = −0.09512 (seed §3.2). The seed's N × n_iter = 200 × 50 with a
   // tighter velocity clamp reaches it within 0.5 % (10 seeds: 0.05–0.25 %).
   const Problem p = seed::make_max_energy_orbit();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = seed::max_energy_orbit_swarm();
   o.swarm.velocity_limit = 0.2;
   o.swarm.threads = 2;
   const SwarmSolution s = solve_by_swarm(p, o);
@@ -36,7 +37,7 @@ TEST(SwarmSolve, MaxEnergyOrbitNearCalculusOfVariations) {
 
 TEST(SwarmSolve, SameSeedSameAnswerForAnyThreadCount) {
   const Problem p = seed::make_solar_sail();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = seed::solar_sail_swarm();
   o.swarm.swarm_size = 40;
   o.swarm.iterations = 10;
   o.swarm.threads = 1;
@@ -49,7 +50,7 @@ TEST(SwarmSolve, SameSeedSameAnswerForAnyThreadCount) {
 
 TEST(SwarmSolve, StaticProblemHasNoFlight) {
   const Problem p = seed::make_ackley_constrained();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o;  // no parameterization: a static problem's decision is its parameters
   o.swarm.swarm_size = 50;
   o.swarm.iterations = 100;
   const SwarmSolution s = solve_by_swarm(p, o);
@@ -61,7 +62,7 @@ TEST(SwarmSolve, FailedIntegrationsAreCountedAndFinite) {
   // The B-727 box contains controls that stall the aircraft (V → 0): those
   // evaluations fail, are scored finite, and are counted.
   const Problem p = seed::make_b727_climb();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = seed::b727_climb_swarm();
   o.swarm.swarm_size = 40;
   o.swarm.iterations = 3;
   const SwarmSolution s = solve_by_swarm(p, o);
@@ -70,19 +71,21 @@ TEST(SwarmSolve, FailedIntegrationsAreCountedAndFinite) {
 }
 
 TEST(SwarmSolve, GeneHistoryNamesEveryCategoricalGene) {
-  const std::vector<GeneSlot> g = categorical_genes(seed::make_multiburn_transfer());
+  const std::vector<GeneSlot> g = categorical_genes(
+      seed::make_multiburn_transfer(), seed::multiburn_transfer_swarm().shooting.parameterization);
   ASSERT_EQ(g.size(), 4u);
   EXPECT_EQ(g[0].name, "burn count");
   EXPECT_EQ(g[0].index, 12);
-  const std::vector<GeneSlot> arm = categorical_genes(seed::make_two_link_arm());
+  const std::vector<GeneSlot> arm = categorical_genes(
+      seed::make_two_link_arm(), seed::two_link_arm_swarm().shooting.parameterization);
   ASSERT_EQ(arm.size(), 4u);
   EXPECT_EQ(arm[3].name, "switches u2");
 }
 
 namespace {
-// A reduced swarm with the tighter velocity clamp of docs/benchmarks.md's "tuned" rows.
-SwarmSolveOptions tuned_swarm(const Problem& p, int size, std::uint64_t seed) {
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+// The problem's swarm reduced, with the tighter velocity clamp of docs/benchmarks.md's
+// "tuned" rows.
+SwarmSolveOptions tuned_swarm(SwarmSolveOptions o, int size, std::uint64_t seed) {
   o.swarm.swarm_size = size;
   o.swarm.velocity_limit = 0.2;
   o.swarm.seed = seed;
@@ -97,7 +100,7 @@ TEST(SwarmSolve, TwoLinkArmChoosesTheSeedsSwitchingStructure) {
   // 2.982). A 200-particle swarm with a tighter velocity clamp finds the
   // structure from bounds alone (at this seed; 10 seeds: docs/benchmarks.md).
   const Problem p = seed::make_two_link_arm();
-  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(p, 200, 4));
+  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(seed::two_link_arm_swarm(), 200, 4));
   EXPECT_EQ(s.status, SwarmStatus::Converged) << s.violation;
   ASSERT_EQ(s.program.chosen.kind, ControlKind::BangBang);
   EXPECT_EQ(s.program.chosen.start_levels, (std::vector<int>{1, 1}));
@@ -107,7 +110,8 @@ TEST(SwarmSolve, TwoLinkArmChoosesTheSeedsSwitchingStructure) {
   EXPECT_NEAR(s.objective, 2.98174, 0.005 * 2.98174);
   EXPECT_LT(max_abs(s.terminal_residual), 5e-3);  // the seed's own: 2.7e-3
   // u2's first switch precedes the earliest final time searched (t_sw 0.945).
-  EXPECT_LT(s.program.chosen.switch_times[1][0], p.info().shooting.time_search.lower);
+  EXPECT_LT(s.program.chosen.switch_times[1][0],
+            seed::two_link_arm_swarm().shooting.parameterization.time_search.lower);
 }
 
 TEST(SwarmSolve, MultiburnTransferChoosesThreeBurns) {
@@ -115,7 +119,7 @@ TEST(SwarmSolve, MultiburnTransferChoosesThreeBurns) {
   // J = 0.395494 at t_f 19.4539 (seed 0.3955). A 50-particle swarm picks 3
   // burns too and lands within 15 % of it, feasible to the seed's tolerance.
   const Problem p = seed::make_multiburn_transfer();
-  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(p, 50, 4));
+  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(seed::multiburn_transfer_swarm(), 50, 4));
   EXPECT_EQ(s.status, SwarmStatus::Converged) << s.violation;
   ASSERT_EQ(s.program.chosen.kind, ControlKind::BurnCoast);
   EXPECT_EQ(s.program.structure.substr(0, 7), "3 burns");
@@ -129,7 +133,7 @@ TEST(SwarmSolve, SolarSailLandsNearTheCollocationOptimum) {
   // swarm meets the constraints and lands within 15 % (seed's best of 10 at
   // 200 × 50: 17 %, docs/benchmarks.md).
   const Problem p = seed::make_solar_sail();
-  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(p, 100, 1));
+  const SwarmSolution s = solve_by_swarm(p, tuned_swarm(seed::solar_sail_swarm(), 100, 1));
   EXPECT_EQ(s.status, SwarmStatus::Converged) << s.violation;
   EXPECT_LT(max_abs(s.terminal_residual), 2e-3);
   EXPECT_LT(-s.objective, 1.523784 + 2e-3);  // no shooting answer beats the optimum
@@ -145,15 +149,15 @@ TEST(SwarmSolve, AFlightThatLeavesTheStateDomainIsAbandonedAsFailed) {
   for (int i = 0; i < 6; ++i) d[i] = 0.8;   // α coefficients
   for (int i = 6; i < 12; ++i) d[i] = 1.5;  // σ coefficients
   d[12] = d[13] = 0.5;                      // cubic degree genes
-  const ShootingOptions so = shooting_defaults(p);
+  const ShootingOptions so = seed::b727_climb_swarm().shooting;
   EXPECT_EQ(shooting_fitness(p, d, 1, so), kInf);
   // The same flight without the domain runs on until the step size underflows.
-  const OpenLoopProgram prog = decode_decision(p, d);
+  const OpenLoopProgram prog = decode_decision(p, so.parameterization, d);
   SimulationOptions sim;
   sim.ode = so.ode;
   const SimulationResult r = simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, sim);
   EXPECT_FALSE(r.ok()) << r.message;
-  const std::vector<Interval>& domain = p.info().shooting.state_domain;
+  const std::vector<Interval>& domain = so.parameterization.state_domain;
   bool outside = false;
   for (std::size_t i = 0; i < domain.size(); ++i)
     outside = outside || !domain[i].contains(r.final_state[i]);
@@ -161,20 +165,24 @@ TEST(SwarmSolve, AFlightThatLeavesTheStateDomainIsAbandonedAsFailed) {
 }
 
 namespace {
-// The one-state minimum-energy problem (x(0) = 0) with a swarm domain per test.
+// The one-state minimum-energy problem (x(0) = 0); its swarm's domain is given per test.
 struct DomainProblem : fieldguide::testing::MinimumEnergy {
-  std::vector<Interval> domain;
   ProblemInfo info() const {
     ProblemInfo i = MinimumEnergy::info();
     i.id = "domain-check";
-    i.shooting.state_domain = domain;
     return i;
   }
 };
 
-std::string construction_error(std::vector<Interval> domain) {
+// The domain belongs to the shooting, not the problem: the problem is built
+// whatever the domain, and the parameterization's validate (which
+// shooting_bounds calls before any swarm flies) refuses one that does not fit.
+std::string validation_error(std::vector<Interval> domain) {
+  const Problem p{DomainProblem{}};
+  ShootingParameterization s;
+  s.state_domain = std::move(domain);
   try {
-    const Problem p{DomainProblem{{}, std::move(domain)}};
+    s.validate(p);
   } catch (const Error& e) {
     return e.what();
   }
@@ -182,11 +190,11 @@ std::string construction_error(std::vector<Interval> domain) {
 }
 }  // namespace
 
-TEST(SwarmSolve, StateDomainIsValidatedWithTheProblem) {
-  EXPECT_EQ(construction_error({{-1.0, 1.0}}), "");
-  EXPECT_NE(construction_error({{-1.0, 1.0}, {0.0, 1.0}}).find("shooting.state_domain has 2"),
+TEST(SwarmSolve, StateDomainIsValidatedBeforeTheSwarmFlies) {
+  EXPECT_EQ(validation_error({{-1.0, 1.0}}), "");
+  EXPECT_NE(validation_error({{-1.0, 1.0}, {0.0, 1.0}}).find("the shooting's state_domain has 2"),
             std::string::npos);
-  EXPECT_NE(construction_error({{0.5, 1.0}}).find("initial_state[0] lies outside"),
+  EXPECT_NE(validation_error({{0.5, 1.0}}).find("initial_state[0] lies outside"),
             std::string::npos);
 }
 
@@ -194,7 +202,7 @@ TEST(SwarmSolve, PathConstraintIsPenalizedAndNeverPassesAsConverged) {
   // Bryson–Denham, x ≤ 1/9: J* = 4 exactly; without the constraint the
   // optimum (u = −2, J = 2) peaks at x = 1/4. Fixed seed, 60 × 150 swarm.
   const Problem p = classic::make_bryson_denham();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = classic::bryson_denham_swarm();
   o.swarm.seed = 1;
   const SwarmSolution penalized = solve_by_swarm(p, o);
   ASSERT_EQ(penalized.status, SwarmStatus::Converged) << penalized.violation;
@@ -217,7 +225,7 @@ TEST(SwarmSolve, PathConstraintIsPenalizedAndNeverPassesAsConverged) {
 
   // From the penalized swarm's start collocation reaches J* = 4.
   GuessFreeOptions g;
-  g.swarm = swarm_solve_defaults(p);
+  g.swarm = classic::bryson_denham_swarm();
   g.swarm.swarm.seed = 1;
   g.naive_candidate = false;
   const GuessFreeSolution truth = solve_guess_free(p, g);
@@ -236,7 +244,7 @@ TEST(SwarmSolve, TheEpsilonLevelRuleMeetsThePathConstraintWhereThePenaltyDoesNot
   std::vector<double> eps_j, pen_j;
   int pen_converged = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    SwarmSolveOptions o = swarm_solve_defaults(p);
+    SwarmSolveOptions o = classic::bryson_denham_swarm();
     o.swarm.seed = seed;
     const SwarmSolution pen = solve_by_swarm(p, o);
     pen_converged += pen.converged() ? 1 : 0;
@@ -265,7 +273,7 @@ TEST(SwarmSolve, TheSwitchTimePolishLandsTheArmOnItsMinimumTime) {
   // mesh-converged minimum time 2.98228 (PSOPT's refined figure 2.98230),
   // exactly feasible.
   const Problem p = seed::make_two_link_arm();
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = seed::two_link_arm_swarm();
   o.swarm.seed = 5;
   o.swarm.velocity_limit = 0.2;
   o.polish = SwarmPolish::SwitchTimes;
@@ -281,7 +289,7 @@ TEST(SwarmSolve, TheSwitchTimePolishLandsTheArmOnItsMinimumTime) {
   EXPECT_THROW(swarm_polish_from_string("newton"), Error);
   // Not a bang-bang problem: not tried, and the answer is the swarm's.
   const Problem orbit = seed::make_max_energy_orbit();
-  SwarmSolveOptions oo = swarm_solve_defaults(orbit);
+  SwarmSolveOptions oo = seed::max_energy_orbit_swarm();
   oo.swarm.swarm_size = 10;
   oo.swarm.iterations = 5;
   oo.polish = SwarmPolish::SwitchTimes;
@@ -294,7 +302,7 @@ TEST(SwarmSolve, StateBoundsOfThePhaseArePenalizedLikePathConstraints) {
   // The swarm honours a state bound as it does a path constraint, and
   // reports its excess per state.
   const Problem p = classic::make_bryson_denham(classic::LimitForm::StateBound);
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = classic::bryson_denham_swarm();
   o.swarm.seed = 1;
   const SwarmSolution s = solve_by_swarm(p, o);
   ASSERT_EQ(s.path_violation.size(), 2u);  // no path constraint, two states
@@ -324,13 +332,19 @@ struct AroundAnObstacle {
     i.path_names = {"inside the disc"};
     i.phases = {{"move", {1.0, 1.0}, {{-5.0, 5.0}, {-5.0, 5.0}}, {}}};
     i.initial_state = {0.0, 0.0};
-    i.shooting.control = ControlKind::BSpline;
-    i.shooting.swarm_size = 40;
-    i.shooting.iterations = 60;
-    i.shooting.coefficients_per_control = 5;
-    i.shooting.coefficient_bounds = {{-3.0, 3.0}, {-3.0, 3.0}};
-    i.shooting.fixed_degree = 3;
     return i;
+  }
+  // Its swarm: one cubic spline per control, a small swarm.
+  static SwarmSolveOptions swarm() {
+    SwarmSolveOptions o;
+    ShootingParameterization& s = o.shooting.parameterization;
+    s.control = ControlKind::BSpline;
+    o.swarm.swarm_size = 40;
+    o.swarm.iterations = 60;
+    s.coefficients_per_control = 5;
+    s.coefficient_bounds = {{-3.0, 3.0}, {-3.0, 3.0}};
+    s.fixed_degree = 3;
+    return o;
   }
   template <class T>
   void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
@@ -378,7 +392,7 @@ TEST(GuessFree, TheBestAccurateCandidateWinsWhateverItsOrder) {
   ASSERT_TRUE(below.accurate() && above.accurate());
   ASSERT_GT(above.objective, below.objective + 0.05);  // 0.6334 against 0.5469 (measured)
   GuessFreeOptions g;
-  g.swarm = swarm_solve_defaults(p);
+  g.swarm = AroundAnObstacle::swarm();
   g.swarm.swarm.seed = 2;
   const GuessFreeSolution s = solve_guess_free(p, g);
   ASSERT_EQ(s.candidates.size(), 2u);
@@ -393,7 +407,7 @@ TEST(GuessFree, TheBestAccurateCandidateWinsWhateverItsOrder) {
 TEST(GuessFree, MoreSwarmsRunOnlyWhileNoStartIsAccurate) {
   const Problem p = classic::make_bryson_denham();
   GuessFreeOptions g;
-  g.swarm = swarm_solve_defaults(p);
+  g.swarm = classic::bryson_denham_swarm();
   g.swarm.swarm.seed = 1;
   g.swarm.swarm.iterations = 20;
   g.structures = 1;
@@ -433,11 +447,11 @@ GuessFreeSolution collocation_from_the_swarm(const Problem& p, const SwarmSolveO
 TEST(SwarmSolve, StaticParametersAreInTheDecisionAndReachCollocation) {
   // x' = p + u, J = ∫u² + p²: p* = 1/2, J* = 1/2 (simple_problems.hpp).
   const Problem p{fieldguide::testing::ParameterInTheDynamics{}};
-  const std::vector<Interval> box = shooting_bounds(p);
+  SwarmSolveOptions o = fieldguide::testing::ParameterInTheDynamics::swarm();
+  const std::vector<Interval> box = shooting_bounds(p, o.shooting.parameterization);
   ASSERT_EQ(box.size(), 3u);  // two spline coefficients, then p
   EXPECT_EQ(box.back().lower, 0.0);
   EXPECT_EQ(box.back().upper, 2.0);
-  SwarmSolveOptions o = swarm_solve_defaults(p);
   o.swarm.seed = 3;
   const SwarmSolution s = solve_by_swarm(p, o);
   ASSERT_EQ(s.status, SwarmStatus::Converged) << s.violation;
@@ -456,12 +470,12 @@ TEST(SwarmSolve, StaticParametersAreInTheDecisionAndReachCollocation) {
 TEST(SwarmSolve, EveryPhaseHasItsOwnControlAndDuration) {
   // Two phases of one move, J = ∫u² + t_f: t_f* = √6, J* = 8/√6.
   const Problem p{fieldguide::testing::TwoPhaseMove{}};
+  SwarmSolveOptions o = fieldguide::testing::TwoPhaseMove::swarm();
   // Two coefficients per phase, then phase 1's duration within its bounds.
-  const std::vector<Interval> box = shooting_bounds(p);
+  const std::vector<Interval> box = shooting_bounds(p, o.shooting.parameterization);
   ASSERT_EQ(box.size(), 5u);
   EXPECT_EQ(box.back().lower, 0.5);
   EXPECT_EQ(box.back().upper, 2.0);
-  SwarmSolveOptions o = swarm_solve_defaults(p);
   o.swarm.seed = 1;
   const SwarmSolution s = solve_by_swarm(p, o);
   ASSERT_EQ(s.status, SwarmStatus::Converged) << s.violation;
@@ -484,16 +498,16 @@ TEST(SwarmSolve, EveryPhaseHasItsOwnControlAndDuration) {
 TEST(SwarmSolve, ASplineWithTooFewCoefficientsIsRefusedBeforeTheSwarmRuns) {
   // A free degree gene can pick a cubic, which needs four coefficients.
   struct ThreeCoefficients : fieldguide::testing::ParameterInTheDynamics {
-    ProblemInfo info() const {
-      ProblemInfo i = ParameterInTheDynamics::info();
-      i.shooting.fixed_degree = 0;
-      i.shooting.coefficients_per_control = 3;
-      return i;
+    static SwarmSolveOptions swarm() {
+      SwarmSolveOptions o = ParameterInTheDynamics::swarm();
+      o.shooting.parameterization.fixed_degree = 0;
+      o.shooting.parameterization.coefficients_per_control = 3;
+      return o;
     }
   };
   const Problem p{ThreeCoefficients{}};
   try {
-    shooting_bounds(p);
+    shooting_bounds(p, ThreeCoefficients::swarm().shooting.parameterization);
     FAIL() << "expected an Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("needs at least 4"), std::string::npos) << e.what();
@@ -506,7 +520,7 @@ TEST(GuessFree, AProblemTheSwarmRefusesFallsBackToTheNaiveStartAndSaysSo) {
   // swarm refuses, and collocation from its naive start reaches Betts' t_f*.
   const Problem p = classic::make_particle_steering();
   GuessFreeOptions g;
-  g.swarm = swarm_solve_defaults(p);
+  g.swarm = classic::particle_steering_swarm();
   g.naive_candidate = false;  // not asked for, but the only start left
   const GuessFreeSolution s = solve_guess_free(p, g);
   EXPECT_EQ(s.swarms, 0);
@@ -521,7 +535,7 @@ TEST(GuessFree, AProblemTheSwarmRefusesFallsBackToTheNaiveStartAndSaysSo) {
 TEST(SwarmSolve, AJunctionConditionIsPenalizedAndHandedToCollocation) {
   // There and back through x = 1 at the junction: t_f* = 4.
   const Problem p{fieldguide::testing::ThereAndBack{}};
-  SwarmSolveOptions o = swarm_solve_defaults(p);
+  SwarmSolveOptions o = fieldguide::testing::ThereAndBack::swarm();
   // Seed 1's best flight misses the junction (measured: x(t_1) off by 0.43,
   // a weak swarm, issue #23): the status says so and names the condition.
   o.swarm.seed = 1;
@@ -550,24 +564,25 @@ TEST(SwarmSolve, AJunctionConditionIsPenalizedAndHandedToCollocation) {
 TEST(SwarmSolve, DegreeGenesFollowEveryPhasesCoefficients) {
   // Two phases with a free degree: 2 × 4 coefficients, then the degree gene.
   struct FreeDegree : fieldguide::testing::TwoPhaseMove {
-    ProblemInfo info() const {
-      ProblemInfo i = TwoPhaseMove::info();
-      i.shooting.fixed_degree = 0;
-      i.shooting.coefficients_per_control = 4;
-      return i;
+    static SwarmSolveOptions swarm() {
+      SwarmSolveOptions o = TwoPhaseMove::swarm();
+      o.shooting.parameterization.fixed_degree = 0;
+      o.shooting.parameterization.coefficients_per_control = 4;
+      return o;
     }
   };
   const Problem p{FreeDegree{}};
-  const std::vector<GeneSlot> genes = categorical_genes(p);
+  const ShootingParameterization s = FreeDegree::swarm().shooting.parameterization;
+  const std::vector<GeneSlot> genes = categorical_genes(p, s);
   ASSERT_EQ(genes.size(), 1u);
   EXPECT_EQ(genes[0].index, 8);
-  std::vector<double> d(shooting_bounds(p).size(), 0.0);  // 8 + 1 + one duration
+  std::vector<double> d(shooting_bounds(p, s).size(), 0.0);  // 8 + 1 + one duration
   ASSERT_EQ(d.size(), 10u);
   d.back() = 1.0;
   d[genes[0].index] = -1.5;  // Eq. 2.44: linear
-  EXPECT_EQ(decode_decision(p, d).chosen.degrees, std::vector<int>{1});
+  EXPECT_EQ(decode_decision(p, s, d).chosen.degrees, std::vector<int>{1});
   d[genes[0].index] = 0.5;  // cubic
-  EXPECT_EQ(decode_decision(p, d).chosen.degrees, std::vector<int>{3});
+  EXPECT_EQ(decode_decision(p, s, d).chosen.degrees, std::vector<int>{3});
 }
 
 TEST(Simulate, AZeroLengthPhaseStillRecordsItsJunction) {

@@ -8,6 +8,7 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fg = fieldguide;
 
@@ -33,13 +34,6 @@ struct Brachistochrone {
     i.phases = {{"descent", {0.1, 5.0}, {{0.0, pi}}, {}}};
     i.initial_state = {0.0, 0.0, 0.0};
     i.collocation_nodes = 30;
-    // The particle swarm: a B-spline control, its degree chosen by the swarm.
-    i.shooting.control = fg::ControlKind::BSpline;
-    i.shooting.swarm_size = 60;
-    i.shooting.iterations = 60;
-    i.shooting.coefficients_per_control = 5;
-    i.shooting.coefficient_bounds = {{0.0, pi}};
-    i.shooting.time_search = {0.5, 3.0};  // where the swarm looks for t_f
     // The uncertain start: anywhere in this box, from rest.
     i.field.box = {{0.0, 0.1}, {0.0, 0.05}, {0.0, 0.0}};
     return i;
@@ -74,6 +68,21 @@ inline double cycloid_time(double x0, double y0) {
   }
   const double phi = 0.5 * (lo + hi), radius = dy / (1 - std::cos(phi));
   return phi * std::sqrt(radius / kGravity);
+}
+
+// How the particle swarm searches it, beside the problem rather than in it:
+// a B-spline control of 5 coefficients in [0, pi], its degree chosen by the
+// swarm, t_f searched in [0.5, 3]; 60 particles, 60 iterations.
+inline fg::SwarmSolveOptions brachistochrone_swarm() {
+  fg::SwarmSolveOptions o;
+  fg::ShootingParameterization& s = o.shooting.parameterization;
+  s.control = fg::ControlKind::BSpline;
+  s.coefficients_per_control = 5;
+  s.coefficient_bounds = {{0.0, std::numbers::pi}};
+  s.time_search = {0.5, 3.0};
+  o.swarm.swarm_size = 60;
+  o.swarm.iterations = 60;
+  return o;
 }
 
 // The field of extremals recommended for it, beside the problem rather than

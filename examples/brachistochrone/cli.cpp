@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   problems.add({.id = "brachistochrone",
                 .make = [](const auto&) { return fieldguide::Problem{Brachistochrone{}}; },
                 .field = brachistochrone_field(),
-                .law = brachistochrone_law()});
+                .law = brachistochrone_law(),
+                .swarm = brachistochrone_swarm()});
   return fieldguide::app::run_cli(argc, argv, problems);
 }

@@ -29,7 +29,7 @@ int run() {
   };
 
   // 2. Guess-free: the particle swarm needs nothing but the bounds.
-  fg::SwarmSolveOptions swarm = fg::swarm_solve_defaults(problem);
+  fg::SwarmSolveOptions swarm = brachistochrone_swarm();
   swarm.swarm.seed = 1;
   swarm.swarm.velocity_limit = 0.2;  // a fifth of each search width per step
   const fg::SwarmSolution s = fg::solve_by_swarm(problem, swarm);

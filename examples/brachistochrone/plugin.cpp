@@ -8,5 +8,6 @@ FIELDGUIDE_PROBLEM_PLUGIN(registry) {
   registry.add({.id = "brachistochrone",
                 .make = [](const auto&) { return fieldguide::Problem{Brachistochrone{}}; },
                 .field = brachistochrone_field(),
-                .law = brachistochrone_law()});
+                .law = brachistochrone_law(),
+                .swarm = brachistochrone_swarm()});
 }

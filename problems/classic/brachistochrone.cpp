@@ -44,8 +44,6 @@ struct Brachistochrone {
     // φ_f < π, so x and y grow monotonically to the target and v = √(2 g y) ≤ √40.
     i.phases = {{"slide", {0.1, 2.0}, {{0.0, pi}}, {{0.0, 3.0}, {0.0, 3.0}, {0.0, 8.0}}}};
     i.initial_state = {0.0, 0.0, 0.0};
-    i.shooting.control = fieldguide::ControlKind::BSpline;
-    i.shooting.time_search = {0.5, 1.5};
     i.collocation_nodes = 40;
     i.references = {{"J_ref", cycloid_time(),
                      "analytic cycloid through (2, 2) with g = 10 (t_f = 0.8164699), "
@@ -73,6 +71,14 @@ struct Brachistochrone {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions brachistochrone_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  s.time_search = {0.5, 1.5};
+  return o;
+}
 
 fieldguide::Problem make_brachistochrone() {
   return fieldguide::Problem{Brachistochrone{}};

@@ -39,12 +39,6 @@ struct BrysonDenham {
     i.initial_state = {0.0, 1.0};
     // A swarm setup of our own (the problem is not the seed's): a cubic or
     // lower B-spline of 8 coefficients; the optimum's u runs from −6 to 0.
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BSpline;
-    s.swarm_size = 60;
-    s.iterations = 150;
-    s.coefficients_per_control = 8;
-    s.coefficient_bounds = {{-10.0, 10.0}};
     i.collocation_nodes = 40;
     i.references = {{"J_ref", 4.0,
                      "analytic, J = 4/(9 l) for l <= 1/6 (Bryson & Ho 1975, sec. 3.11), "
@@ -77,6 +71,17 @@ struct BrysonDenham {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions bryson_denham_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  o.swarm.swarm_size = 60;
+  o.swarm.iterations = 150;
+  s.coefficients_per_control = 8;
+  s.coefficient_bounds = {{-10.0, 10.0}};
+  return o;
+}
 
 fieldguide::Problem make_bryson_denham(LimitForm form) {
   return fieldguide::Problem{BrysonDenham{form}};

@@ -24,7 +24,6 @@ struct CatalystMixing {
     i.phases = {
         {"reactor", fieldguide::Interval::fixed(1.0), {{0.0, 1.0}}, {{0.0, 1.0}, {0.0, 1.0}}}};
     i.initial_state = {1.0, 0.0};
-    i.shooting.control = fieldguide::ControlKind::BSpline;
     i.collocation_nodes = 40;
     i.references = {{"J_ref", -0.0480557,
                      "COPS 3.0 results table, catmix (COPS's discretization optimum; "
@@ -45,6 +44,13 @@ struct CatalystMixing {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions catalyst_mixing_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  return o;
+}
 
 fieldguide::Problem make_catalyst_mixing() {
   return fieldguide::Problem{CatalystMixing{}};

@@ -9,13 +9,14 @@
 namespace fieldguide::classic {
 namespace {
 
-ClassicEntry entry(std::function<fieldguide::Problem()> make, int digits, bool fast,
-                   std::string covers) {
+ClassicEntry entry(std::function<fieldguide::Problem()> make, fieldguide::SwarmSolveOptions swarm,
+                   int digits, bool fast, std::string covers) {
   const fieldguide::Problem problem = make();
   const fieldguide::ProblemInfo& info = problem.info();
   ClassicEntry e;
   e.id = info.id;
   e.make = std::move(make);
+  e.swarm = std::move(swarm);
   for (const auto& r : info.references)
     if (r.key == "J_ref") {
       e.reference = r.value;
@@ -33,18 +34,21 @@ ClassicEntry entry(std::function<fieldguide::Problem()> make, int digits, bool f
 
 std::vector<ClassicEntry> classic_suite() {
   return {
-      entry(make_hypersensitive, 7, true, "boundary layer"),
-      entry(make_goddard_rocket, 6, true, "singular arc, free final time"),
-      entry(make_catalyst_mixing, 6, true, "singular arc"),
-      entry([] { return make_bryson_denham(); }, 6, true, "state path constraint"),
-      entry(make_double_integrator_min_time, 7, true, "bang-bang, free final time"),
-      entry(make_brachistochrone, 6, true, "free final time"),
-      entry(make_particle_steering, 9, false, "static parameter"),
-      entry(make_moon_lander, 7, true, "multi-phase, free final time"),
-      entry(make_spring_chain_lq, 11, false, ">10 states"),
-      entry(make_robot_arm, 6, false, "bang-bang, free final time"),
-      entry(make_free_flying_robot, 4, false, "bang-bang, mixed path constraint"),
-      entry(make_hang_glider, 6, true, "free final time, SI units"),
+      entry(make_hypersensitive, hypersensitive_swarm(), 7, true, "boundary layer"),
+      entry(make_goddard_rocket, goddard_rocket_swarm(), 6, true, "singular arc, free final time"),
+      entry(make_catalyst_mixing, catalyst_mixing_swarm(), 6, true, "singular arc"),
+      entry([] { return make_bryson_denham(); }, bryson_denham_swarm(), 6, true,
+            "state path constraint"),
+      entry(make_double_integrator_min_time, double_integrator_min_time_swarm(), 7, true,
+            "bang-bang, free final time"),
+      entry(make_brachistochrone, brachistochrone_swarm(), 6, true, "free final time"),
+      entry(make_particle_steering, particle_steering_swarm(), 9, false, "static parameter"),
+      entry(make_moon_lander, moon_lander_swarm(), 7, true, "multi-phase, free final time"),
+      entry(make_spring_chain_lq, spring_chain_lq_swarm(), 11, false, ">10 states"),
+      entry(make_robot_arm, robot_arm_swarm(), 6, false, "bang-bang, free final time"),
+      entry(make_free_flying_robot, free_flying_robot_swarm(), 4, false,
+            "bang-bang, mixed path constraint"),
+      entry(make_hang_glider, hang_glider_swarm(), 6, true, "free final time, SI units"),
   };
 }
 

@@ -26,10 +26,6 @@ struct DoubleIntegratorMinTime {
     // x stays in [0, 1.75] and v in [-1.23, 1] on the optimum.
     i.phases = {{"move", {0.5, 10.0}, {{-1.0, 1.0}}, {{-3.0, 3.0}, {-3.0, 3.0}}}};
     i.initial_state = {1.0, 1.0};
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BangBang;
-    s.max_switches = 1;
-    s.time_search = {1.0, 6.0};
     i.collocation_nodes = 40;
     i.references = {{"J_ref", 1.0 + std::sqrt(6.0),
                      "analytic, t_f = 1 + sqrt(6) = 3.449490 (switching-curve synthesis, "
@@ -55,6 +51,15 @@ struct DoubleIntegratorMinTime {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions double_integrator_min_time_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BangBang;
+  s.max_switches = 1;
+  s.time_search = {1.0, 6.0};
+  return o;
+}
 
 fieldguide::Problem make_double_integrator_min_time() {
   return fieldguide::Problem{DoubleIntegratorMinTime{}};

@@ -39,9 +39,6 @@ struct FreeFlyingRobot {
                  {thrust, thrust, thrust, thrust},
                  {{-10.0, 10.0}, {-10.0, 10.0}, {-pi, pi}, {-3.0, 3.0}, {-3.0, 3.0}, {-2.0, 2.0}}}};
     i.initial_state = {-10.0, -10.0, pi / 2, 0.0, 0.0, 0.0};
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BangBang;
-    s.max_switches = 3;
     i.collocation_nodes = 60;
     i.notes = {
         "Gauss collocation at 40-160 nodes (1 to 8 segments) ends at J = 7.69-7.72, "
@@ -81,6 +78,14 @@ struct FreeFlyingRobot {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions free_flying_robot_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BangBang;
+  s.max_switches = 3;
+  return o;
+}
 
 fieldguide::Problem make_free_flying_robot() {
   return fieldguide::Problem{FreeFlyingRobot{}};

@@ -34,8 +34,6 @@ struct GoddardRocket {
     i.phases = {{"ascent", {0.1, 1.0}, {{0.0, kThrustMax}}, {{1.0, 1.05}, {0.0, 1.0}, {0.6, 1.0}}}};
     i.initial_state = {1.0, 0.0, 1.0};
     i.reported_objective_scale = -1.0;  // J = −h(t_f); COPS prints the height
-    i.shooting.control = fieldguide::ControlKind::BSpline;
-    i.shooting.time_search = {0.1, 0.4};  // the optimum's t_f is about 0.199
     i.collocation_nodes = 60;
     i.references = {{"J_ref", 1.01283,
                      "COPS 3.0 results table, final height h(t_f) (COPS's own "
@@ -64,6 +62,14 @@ struct GoddardRocket {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions goddard_rocket_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto &s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  s.time_search = {0.1, 0.4};  // the optimum's t_f is about 0.199
+  return o;
+}
 
 fieldguide::Problem make_goddard_rocket() {
   return fieldguide::Problem{GoddardRocket{}};

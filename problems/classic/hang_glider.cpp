@@ -39,8 +39,6 @@ struct HangGlider {
                  {{0.0, 1500.0}, {0.0, 1500.0}, {0.0, 20.0}, {-5.0, 5.0}}}};
     i.initial_state = {0.0, 1000.0, kGlideVx, kGlideVy};
     i.reported_objective_scale = -1.0;  // J = −x(t_f); COPS prints the range
-    i.shooting.control = fieldguide::ControlKind::BSpline;
-    i.shooting.time_search = {60.0, 140.0};
     i.collocation_nodes = 60;
     i.references = {{"J_ref", 1248.03,
                      "COPS 3.0 results table, glider, x(t_f) in metres (COPS's "
@@ -80,6 +78,14 @@ struct HangGlider {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions hang_glider_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  s.time_search = {60.0, 140.0};
+  return o;
+}
 
 fieldguide::Problem make_hang_glider() {
   return fieldguide::Problem{HangGlider{}};

@@ -28,7 +28,6 @@ struct Hypersensitive {
     // gives the collocation a finite width to scale by.
     i.phases = {{"flight", fieldguide::Interval::fixed(kFinalTime), {}, {{-1.0, 2.0}}}};
     i.initial_state = {1.5};
-    i.shooting.control = fieldguide::ControlKind::BSpline;
     // LG nodes cluster at the ends, where the layers are: 40 already resolve them.
     i.collocation_nodes = 40;
     i.references = {{"J_ref", 1.330805,
@@ -56,6 +55,13 @@ struct Hypersensitive {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions hypersensitive_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  return o;
+}
 
 fieldguide::Problem make_hypersensitive() {
   return fieldguide::Problem{Hypersensitive{}};

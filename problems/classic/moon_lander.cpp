@@ -38,8 +38,6 @@ struct MoonLander {
     i.phases = {{"coast", {0.0, 5.0}, {{0.0, 0.0}}, states},
                 {"burn", {0.0, 5.0}, {{kThrustMax, kThrustMax}}, states}};
     i.initial_state = {10.0, -2.0};
-    i.shooting.control = fieldguide::ControlKind::BSpline;
-    i.shooting.time_search = {0.0, 5.0};
     i.collocation_nodes = 20;
     i.references = {{"J_ref", 2.0 * std::sqrt(17.0),
                      "analytic, J = 2 sqrt(17) = 8.246211 (coast then full thrust, t_f = "
@@ -65,6 +63,14 @@ struct MoonLander {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions moon_lander_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  s.time_search = {0.0, 5.0};
+  return o;
+}
 
 fieldguide::Problem make_moon_lander() {
   return fieldguide::Problem{MoonLander{}};

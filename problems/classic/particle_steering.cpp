@@ -39,7 +39,6 @@ struct ParticleSteering {
                  {{0.0, 30.0}, {0.0, 10.0}, {0.0, 60.0}, {-60.0, 60.0}}}};
     i.initial_state = {0.0, 0.0, 0.0, 0.0};
     i.parameter_bounds = {{0.1, 1.0}};  // a tenth of a second to a second
-    i.shooting.control = fieldguide::ControlKind::BSpline;
     i.collocation_nodes = 40;
     i.references = {{"J_ref", 0.554570879,
                      "Betts (2010), linear tangent steering, t_f* = 0.554570879 (COPS 3.0 "
@@ -70,6 +69,13 @@ struct ParticleSteering {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions particle_steering_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  return o;
+}
 
 fieldguide::Problem make_particle_steering() {
   return fieldguide::Problem{ParticleSteering{}};

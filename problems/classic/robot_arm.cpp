@@ -38,10 +38,6 @@ struct RobotArm {
                  {{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}},
                  {{0.0, kLength}, {-2.0, 2.0}, {-pi, pi}, {-2.0, 2.0}, {0.0, pi}, {-2.0, 2.0}}}};
     i.initial_state = {kRho0, 0.0, 0.0, 0.0, pi / 4, 0.0};
-    auto& s = i.shooting;
-    s.control = fieldguide::ControlKind::BangBang;
-    s.max_switches = 3;
-    s.time_search = {5.0, 15.0};
     i.collocation_nodes = 60;
     i.references = {{"J_ref", 9.14101,
                      "COPS 3.0 results table, robot (COPS's discretization optimum at its "
@@ -81,6 +77,15 @@ struct RobotArm {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions robot_arm_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BangBang;
+  s.max_switches = 3;
+  s.time_search = {5.0, 15.0};
+  return o;
+}
 
 fieldguide::Problem make_robot_arm() {
   return fieldguide::Problem{RobotArm{}};

@@ -35,7 +35,6 @@ struct SpringChainLq {
                  {},
                  std::vector<fieldguide::Interval>(kStates, {-3.0, 3.0})}};
     i.initial_state = {1.0, 0.5, 0.0, 0.0, -0.5, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    i.shooting.control = fieldguide::ControlKind::BSpline;
     i.collocation_nodes = 40;
     i.references = {{"J_ref", 4.0601970585,
                      "0.5 x0' P(0) x0 from the Riccati equation (RK4, step 1e-4), "
@@ -64,6 +63,13 @@ struct SpringChainLq {
 };
 
 }  // namespace
+
+fieldguide::SwarmSolveOptions spring_chain_lq_swarm() {
+  fieldguide::SwarmSolveOptions o;
+  auto& s = o.shooting.parameterization;
+  s.control = fieldguide::ControlKind::BSpline;
+  return o;
+}
 
 fieldguide::Problem make_spring_chain_lq() {
   return fieldguide::Problem{SpringChainLq{}};

@@ -36,7 +36,8 @@ __all__ = [name for name in dir(_ext) if not name.startswith("_")]
 _OPTION_CLASSES = tuple(
     getattr(_ext, name)
     for name in __all__
-    if name.endswith("Options") or name in ("IndirectGuess", "FieldRecipe", "LawRecipe")
+    if name.endswith("Options") or name in ("IndirectGuess", "FieldRecipe", "LawRecipe",
+                                            "ShootingParameterization")
 )
 
 
@@ -204,6 +205,31 @@ def law_recipe(id):
     return _entry(id).law
 
 
+def swarm_defaults(problem):
+    """The SwarmSolveOptions problem's registry entry gives (the swarm its source ran and
+    its control parameterization; the same registries as problem()). Default options
+    without a parameterization, which only a static problem can use, when it gives none."""
+    for registry in _registries():
+        for entry in registry.entries():
+            if entry.id == problem.id:
+                return entry.swarm if entry.swarm is not None else SwarmSolveOptions()
+    return SwarmSolveOptions()
+
+
+def solve_swarm(problem, options=None):
+    """The guess-free swarm over the problem's control structures (default options:
+    swarm_defaults(problem)). Ctrl-C stops it after the swarm iteration in hand."""
+    return _ext.solve_swarm(problem, swarm_defaults(problem) if options is None else options)
+
+
+def solve_guess_free(problem, options=None):
+    """Swarm restarts, each structure handed to collocation (default options: the swarm of
+    swarm_defaults(problem)); the best accurate answer, or why none was."""
+    if options is None:
+        options = GuessFreeOptions(swarm=swarm_defaults(problem))
+    return _ext.solve_guess_free(problem, options)
+
+
 def load_problems(path):
     """Loads a problem plugin (a shared library built with CMake's
     fieldguide_add_problem_plugin) and returns the ids of its problems, which
@@ -224,4 +250,6 @@ def load_problems(path):
     _plugin_registries.insert(0, registry)
     return ids
 
-__all__ += ["problems", "problem", "load_problems"]
+__all__ += [
+    "problems", "problem", "load_problems", "swarm_defaults", "solve_swarm", "solve_guess_free"
+]

@@ -117,6 +117,8 @@ void bind_registry(py::module_& m) {
                     "the FieldRecipe its source recommends (a default one where none is stated)")
       .def_readonly("law", &app::RegisteredProblem::law,
                     "the LawRecipe its source recommends (a default one where none is stated)")
+      .def_readonly("swarm", &app::RegisteredProblem::swarm,
+                    "the SwarmSolveOptions its source ran (None where none is stated)")
       .def("__repr__", [](const app::RegisteredProblem& e) {
         return "RegisteredProblem(id='" + e.id + "', group='" + e.group + "')";
       });

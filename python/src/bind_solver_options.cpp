@@ -34,6 +34,11 @@ void bind_enums(py::module_& m) {
   py::enum_<InertiaKind>(m, "Inertia")
       .value("RANDOM", InertiaKind::Random)
       .value("LINEAR", InertiaKind::Linear);
+  py::enum_<ControlKind>(m, "ControlKind", "How the swarm parameterizes the controls.")
+      .value("NONE", ControlKind::None)
+      .value("BSPLINE", ControlKind::BSpline)
+      .value("BANG_BANG", ControlKind::BangBang)
+      .value("BURN_COAST", ControlKind::BurnCoast);
   py::enum_<PsoTopology>(m, "PsoTopology")
       .value("GLOBAL", PsoTopology::Global)
       .value("RING", PsoTopology::Ring)
@@ -160,8 +165,24 @@ void bind_swarm_options(py::module_& m) {
       .def_readwrite("failed_cost", &PsoOptions::failed_cost)
       .def_readwrite("epsilon", &PsoOptions::epsilon)
       .def("validate", &PsoOptions::validate);
+  py::class_<ShootingParameterization>(
+      m, "ShootingParameterization",
+      "The swarm's decision vector: control structure, search box, knots, state domain.")
+      .def(py::init<>())
+      .def_readwrite("control", &ShootingParameterization::control)
+      .def_readwrite("coefficients_per_control",
+                     &ShootingParameterization::coefficients_per_control)
+      .def_readwrite("coefficient_bounds", &ShootingParameterization::coefficient_bounds)
+      .def_readwrite("degree_gene", &ShootingParameterization::degree_gene)
+      .def_readwrite("knots", &ShootingParameterization::knots)
+      .def_readwrite("fixed_degree", &ShootingParameterization::fixed_degree)
+      .def_readwrite("time_search", &ShootingParameterization::time_search)
+      .def_readwrite("switch_search", &ShootingParameterization::switch_search)
+      .def_readwrite("max_switches", &ShootingParameterization::max_switches)
+      .def_readwrite("state_domain", &ShootingParameterization::state_domain);
   py::class_<ShootingOptions>(m, "ShootingOptions", "The swarm's direct-shooting fitness.")
       .def(py::init<>())
+      .def_readwrite("parameterization", &ShootingOptions::parameterization)
       .def_property(
           "penalty_stages", [](const ShootingOptions& o) { return o.penalty.stages; },
           [](ShootingOptions& o, const std::array<double, 4>& s) { o.penalty.stages = s; },
@@ -172,8 +193,8 @@ void bind_swarm_options(py::module_& m) {
       .def_readwrite("path_constraints", &ShootingOptions::path_constraints);
   py::class_<SwarmSolveOptions>(m, "SwarmSolveOptions",
                                 "The guess-free swarm: PSO, its fitness, the re-flight and the "
-                                "feasibility tolerance (swarm_defaults(problem) starts from the "
-                                "problem's own settings).")
+                                "feasibility tolerance (swarm_defaults(problem) gives a built-in "
+                                "problem's own).")
       .def(py::init<>())
       .def_readwrite("swarm", &SwarmSolveOptions::swarm)
       .def_readwrite("shooting", &SwarmSolveOptions::shooting)

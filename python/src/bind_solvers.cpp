@@ -182,9 +182,6 @@ std::optional<Trajectory> optional_guess(const py::object& guess) {
 
 void bind_solve_functions(py::module_& m) {
   m.def(
-      "swarm_defaults", &swarm_solve_defaults, py::arg("problem"),
-      "SwarmSolveOptions from the problem's own settings (the dissertation's, for its problems).");
-  m.def(
       "solve_collocation",
       [](const Problem& p, const py::object& guess, const std::optional<CollocationOptions>& o) {
         const std::optional<Trajectory> g = optional_guess(guess);
@@ -201,7 +198,7 @@ void bind_solve_functions(py::module_& m) {
   m.def(
       "solve_swarm",
       [](const Problem& p, const std::optional<SwarmSolveOptions>& o) {
-        SwarmSolveOptions options = o ? *o : swarm_solve_defaults(p);
+        SwarmSolveOptions options = o.value_or(SwarmSolveOptions{});
         const Interruption stop("solve_swarm");
         options.swarm.on_iteration = stop.iteration_hook();
         return run_interruptibly(stop, [&] { return solve_by_swarm(p, options); });
@@ -212,11 +209,7 @@ void bind_solve_functions(py::module_& m) {
   m.def(
       "solve_guess_free",
       [](const Problem& p, const std::optional<GuessFreeOptions>& o) {
-        GuessFreeOptions options;
-        if (o)
-          options = *o;
-        else
-          options.swarm = swarm_solve_defaults(p);
+        GuessFreeOptions options = o.value_or(GuessFreeOptions{});
         const Interruption stop("solve_guess_free");
         options.swarm.swarm.on_iteration = stop.iteration_hook();
         options.collocation.nlp.stop_requested = stop.nlp_hook();

@@ -19,6 +19,9 @@ ProblemRegistry& ProblemRegistry::add(std::string id, std::function<Problem()> m
 
 ProblemRegistry& ProblemRegistry::add(RegisteredProblem entry) {
   if (entry.id.empty()) throw Error("a problem is registered without an id");
+  if (entry.swarm_by_default && !entry.swarm)
+    throw Error("problem '" + entry.id + "' is registered to be solved by its swarm, but has none",
+                "give the entry a swarm (RegisteredProblem::swarm)");
   if (!entry.make) throw Error("problem '" + entry.id + "' is registered without a factory");
   if (contains(entry.id))
     throw Error("problem id '" + entry.id + "' is registered twice",
@@ -74,11 +77,19 @@ ProblemRegistry builtin_problems() {
     entry.group = "seed";
     entry.field = e.field;
     entry.law = e.law;
+    entry.swarm = e.swarm;
+    entry.swarm_by_default = e.swarm.has_value();
     entry.make = [id = e.id](const ProblemVariants& v) { return seed::make_seed_problem(id, v); };
     registry.add(std::move(entry));
   }
-  for (const classic::ClassicEntry& e : classic::classic_suite())
-    registry.add(e.id, e.make, {}, "classic");
+  for (const classic::ClassicEntry& e : classic::classic_suite()) {
+    RegisteredProblem entry;
+    entry.id = e.id;
+    entry.group = "classic";
+    entry.swarm = e.swarm;
+    entry.make = [make = e.make](const ProblemVariants&) { return make(); };
+    registry.add(std::move(entry));
+  }
   return registry;
 }
 

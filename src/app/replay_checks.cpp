@@ -1,6 +1,7 @@
 #include "replay_checks.hpp"
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::app {
 
@@ -30,11 +31,10 @@ std::vector<std::string> replay_notes() {
 }
 
 ReplayOutcome replay_published(const Problem& problem) {
-  const auto& decision = problem.info().shooting.published_decision;
-  if (decision.empty())
-    throw Error("'" + problem.id() + "' has no published decision vector to replay");
+  const std::optional<ShootingDecision> published = seed::published_decision(problem.id());
+  if (!published) throw Error("'" + problem.id() + "' has no published decision vector to replay");
   ReplayOutcome o;
-  o.program = decode_decision(problem, decision);
+  o.program = decode_decision(problem, published->parameterization, published->decision);
   SimulationOptions opt;
   opt.ode.rtol = 1e-10;
   opt.ode.atol = 1e-12;

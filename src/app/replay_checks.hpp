@@ -29,8 +29,8 @@ struct ReplayOutcome {
   SimulationResult flight;
 };
 
-/// Decodes info().shooting.published_decision and flies it at rtol 1e-10,
-/// atol 1e-12. Throws Error when the problem has no printed decision.
+/// Decodes the problem's printed decision (seed::published_decision) and
+/// flies it at rtol 1e-10, atol 1e-12. Throws Error when it has none.
 ReplayOutcome replay_published(const Problem& problem);
 
 }  // namespace fieldguide::app

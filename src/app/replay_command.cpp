@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/shooting.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 #include "output.hpp"
@@ -32,7 +33,7 @@ void add_replay_command(CLI::App& app, Action& action, const ProblemRegistry& pr
       std::vector<std::string> ids = a->ids;
       if (ids.empty())
         for (const RegisteredProblem& e : problems.entries())
-          if (!problems.make(e.id).info().shooting.published_decision.empty()) ids.push_back(e.id);
+          if (e.group == "seed" && seed::published_decision(e.id)) ids.push_back(e.id);
       nlohmann::json runs = nlohmann::json::array();
       char line[512];
       std::snprintf(line, sizeof line, "%-20s %-12s %14s %14s %10s %10s %12s  %s\n", "problem",
@@ -47,10 +48,11 @@ void add_replay_command(CLI::App& app, Action& action, const ProblemRegistry& pr
         j["structure"] = prog.structure;
         // The penalized fitness (Eq. 2.50) this decision has at the seed's last
         // swarm iteration: what the swarm compared it with.
-        const ShootingDefaults& sd = problem.info().shooting;
-        const double fitness = sd.iterations > 0
-                                   ? shooting_fitness(problem, sd.published_decision, sd.iterations,
-                                                      shooting_defaults(problem))
+        const std::optional<SwarmSolveOptions> swarm = seed::swarm_options(id);
+        const std::optional<ShootingDecision> published = seed::published_decision(id);
+        const double fitness = swarm && published
+                                   ? shooting_fitness(problem, published->decision,
+                                                      swarm->swarm.iterations, swarm->shooting)
                                    : NAN;
         j["fitness_last_iteration"] = fitness;
         for (const ReplayCheck& c : replay_checks()) {

@@ -122,6 +122,11 @@ void control_figure(Experiment& e, const ReproduceContext& c, const OpenLoopSpec
   add_figure(e, c, f, "Controls: swarm against collocation");
 }
 
+// The swarm the dissertation ran on the experiment's problem.
+SwarmSolveOptions swarm_of(const OpenLoopSpec& s) {
+  return seed::swarm_options(s.problem).value_or(SwarmSolveOptions{});
+}
+
 void history_figures(Experiment& e, const ReproduceContext& c, const OpenLoopSpec& s,
                      const Problem& problem, const SwarmSolution& sol) {
   Figure f;
@@ -133,7 +138,7 @@ void history_figures(Experiment& e, const ReproduceContext& c, const OpenLoopSpe
   for (std::size_t i = 0; i < b.y.size(); ++i) b.x.push_back(double(i + 1));
   f.series.push_back(b);
   add_figure(e, c, f, "Best cost against iteration");
-  const auto genes = categorical_genes(problem);
+  const auto genes = categorical_genes(problem, swarm_of(s).shooting.parameterization);
   if (genes.empty()) return;
   Figure g;
   g.name = "genes";
@@ -200,7 +205,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   }
 
   GuessFreeOptions g;
-  g.swarm = swarm_solve_defaults(problem);
+  g.swarm = swarm_of(s);
   g.swarm.swarm.threads = c.threads;
   g.swarm.swarm.seed = 1;
   g.restarts = runs;

@@ -64,10 +64,31 @@ nlohmann::json structure_json(const OpenLoopProgram& p) {
   return j;
 }
 
+// The swarm the registry gives the problem; PsoOptions' defaults and no
+// parameterization (static problems only) when it gives none.
+SwarmSolveOptions registered_swarm(const ProblemRegistry& problems, const std::string& id) {
+  const RegisteredProblem* entry = problems.find(id);
+  return entry && entry->swarm ? *entry->swarm : SwarmSolveOptions{};
+}
+
+// pso for an entry that asks for its swarm first and whose parameterization
+// fits the problem as built (a variant may change its controls), else gpm.
+std::string default_method(const ProblemRegistry& problems, const std::string& id,
+                           const std::vector<std::string>& variants) {
+  const RegisteredProblem* entry = problems.find(id);
+  if (!entry || !entry->swarm_by_default) return "gpm";
+  const Problem problem = problems.make(id, variants_from_list(variants));
+  try {
+    shooting_bounds(problem, entry->swarm->shooting.parameterization);
+  } catch (const Error&) {
+    return "gpm";
+  }
+  return "pso";
+}
+
 // The swarm's progress goes to `bar` (closed by the caller after each swarm).
-SwarmSolveOptions swarm_options(const SolveArgs& a, const Problem& problem,
+SwarmSolveOptions swarm_options(const SolveArgs& a, SwarmSolveOptions opt,
                                 const std::shared_ptr<ProgressSlot>& bar) {
-  SwarmSolveOptions opt = swarm_solve_defaults(problem);
   if (a.swarm) opt.swarm.swarm_size = a.swarm;
   if (a.iterations) opt.swarm.iterations = a.iterations;
   if (!a.inertia.empty()) {
@@ -116,7 +137,7 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
   const double reported = info.reported_objective_scale * sol.objective;
 
   // History: best cost and the categorical genes of the best particle.
-  const std::vector<GeneSlot> genes = categorical_genes(problem);
+  const std::vector<GeneSlot> genes = categorical_genes(problem, opt.shooting.parameterization);
   nlohmann::json gene_names = nlohmann::json::array(), gene_hist = nlohmann::json::array();
   for (const auto& g : genes) gene_names.push_back(g.name);
   for (const auto& d : sol.swarm.history_best_decision) {
@@ -230,7 +251,7 @@ int run_swarm(const SolveArgs& a, const ProblemRegistry& problems, std::ostream&
               std::ostream& err) {
   const Problem problem = problems.make(a.id, variants_from_list(a.variants));
   const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "swarm");
-  SwarmSolveOptions opt = swarm_options(a, problem, bar);
+  SwarmSolveOptions opt = swarm_options(a, registered_swarm(problems, a.id), bar);
   std::optional<SwarmSolution> best;
   std::uint64_t best_seed = a.seed;
   nlohmann::json rows = nlohmann::json::array();
@@ -372,7 +393,7 @@ int run_collocation(const SolveArgs& a, const ProblemRegistry& problems, std::os
       throw Error("--guess and --method pso+gpm both give the start", "use one of them");
     GuessFreeOptions g;
     const auto bar = std::make_shared<ProgressSlot>(err, progress_mode(err, a.quiet), "swarm");
-    g.swarm = swarm_options(a, problem, bar);
+    g.swarm = swarm_options(a, registered_swarm(problems, a.id), bar);
     g.swarm.swarm.seed = a.seed;
     g.collocation = copt;
     g.restarts = a.restarts;
@@ -647,8 +668,8 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "indirect: shooting on the minimum principle's boundary-value problem (costates\n"
                   "from collocation, or the problem's guess for games). semi-direct: a game's\n"
                   "semi-direct form (one player's necessary conditions) on collocation.\n"
-                  "Default: pso when the problem states a swarm setup (shooting.swarm_size),\n"
-                  "else gpm.")
+                  "Default: pso when the problem's registry entry asks for its swarm first (the\n"
+                  "dissertation's swarm problems) and it fits the problem as built, else gpm.")
       ->check(CLI::IsMember({"pso", "gpm", "pso+gpm", "indirect", "semi-direct"}));
   cmd->add_option("--nodes", a->nodes,
                   "LG nodes per segment for gpm (one value for all phases, or one per phase).\n"
@@ -807,11 +828,7 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
   add_config_option(*cmd, a->config);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
-      if (a->method.empty())
-        a->method =
-            problems.make(a->id, variants_from_list(a->variants)).info().shooting.swarm_size > 0
-                ? "pso"
-                : "gpm";
+      if (a->method.empty()) a->method = default_method(problems, a->id, a->variants);
       if (a->method == "pso") return run_swarm(*a, problems, out, err);
       if (a->method == "indirect") return run_indirect(*a, problems, out, err);
       if (a->method == "semi-direct") return run_semi_direct(*a, problems, out, err);

@@ -110,7 +110,7 @@ int run_suite(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
       g.collocation = copt;
       g.max_restarts = args.max_restarts;
       free = timed(p, e.reference, [&] {
-        g.swarm = swarm_solve_defaults(p);
+        g.swarm = e.swarm;
         return solve_guess_free(p, g).best;
       });
       print_row(out, "", "guess-free", e.reference, free);

@@ -30,38 +30,6 @@ void check_bounds(const std::vector<Interval>& b, int n, const std::string& wher
       throw Error(where + "[" + std::to_string(i) + "] is not an interval (lower > upper or NaN)");
 }
 
-// A bang-bang control sits at one of its bounds, so both must be finite
-// numbers: the swarm's decoder would otherwise fly ±∞ (or invent ±1).
-void check_bang_bang_bounds(const ProblemInfo& info, const ProblemSizes& s, const std::string& id) {
-  if (info.shooting.control != ControlKind::BangBang) return;
-  const std::string hint =
-      "give every phase's control_bounds a finite interval per control: a bang-bang control "
-      "takes one of its two bounds";
-  for (std::size_t k = 0; k < info.phases.size(); ++k) {
-    const PhaseInfo& ph = info.phases[k];
-    const std::string phase =
-        "phase " + std::to_string(k) + (ph.name.empty() ? "" : " '" + ph.name + "'");
-    for (int c = 0; c < s.controls; ++c) {
-      // Names are filled in (u1, u2, ...) before a Problem validates; a
-      // caller of validate() may not have done so.
-      std::string control = std::to_string(c + 1);
-      control.insert(0, 1, 'u');
-      if (std::size_t(c) < info.control_names.size() && !info.control_names[c].empty())
-        control = info.control_names[c];
-      if (ph.control_bounds.empty())
-        throw Error(
-            "problem '" + id + "': bang-bang control '" + control + "' has no bounds in " + phase,
-            hint);
-      const Interval& b = ph.control_bounds[c];
-      if (!std::isfinite(b.lower) || !std::isfinite(b.upper))
-        throw Error("problem '" + id + "': bang-bang control '" + control + "' in " + phase +
-                        " has a bound that is not a finite number [" + std::to_string(b.lower) +
-                        ", " + std::to_string(b.upper) + "]",
-                    hint);
-    }
-  }
-}
-
 // Player roles of a game: 0 (the pursuer, minimizing) or 1 (the evader,
 // maximizing), and both players must own a control, or it is no game.
 void check_players(const ProblemInfo& info, const std::string& id) {
@@ -118,14 +86,7 @@ void validate_impl(const ProblemInfo& info, const ProblemSizes& s) {
     if (ph.duration.lower < 0 || ph.duration.lower > ph.duration.upper)
       throw Error(where + ".duration must satisfy 0 <= lower <= upper");
   }
-  check_bang_bang_bounds(info, s, id);
   check_bounds(info.parameter_bounds, s.parameters, "problem '" + id + "': parameter_bounds");
-  check_bounds(info.shooting.state_domain, s.states, "problem '" + id + "': shooting.state_domain");
-  for (std::size_t i = 0; i < info.shooting.state_domain.size() && i < info.initial_state.size();
-       ++i)
-    if (!info.shooting.state_domain[i].contains(info.initial_state[i]))
-      throw Error("problem '" + id + "': initial_state[" + std::to_string(i) +
-                  "] lies outside shooting.state_domain");
   if (!info.field.box_names.empty() && info.field.box_names.size() != info.field.box.size())
     throw Error("problem '" + id + "': field.box_names and field.box differ in length");
   check_bounds(info.field.box, static_cast<int>(info.field.box.size()),

@@ -179,6 +179,7 @@ FieldOptions field_options(const FieldRecipe& recipe) {
   o.sites = recipe.sites;
   o.margin = recipe.margin;
   o.sites_per_extremal = recipe.sites_per_extremal;
+  o.nominal_fallback = recipe.nominal_fallback;
   o.validate();
   return o;
 }

@@ -54,7 +54,7 @@ class CollocationExtremals final : public ExtremalSolver {
     if (copt_.nodes.empty()) copt_.nodes = {default_nodes(problem, options)};
     if (coarse_.nodes.empty() && problem.info().collocation_nodes > 0)
       coarse_.nodes = {problem.info().collocation_nodes};
-    solve_nominal_problem(options.nominal_guess);
+    solve_nominal_problem(options.nominal_guess, options.nominal_fallback);
   }
   bool from_nominal(Extremal& e) override { return try_start(e, "nominal", nominal_.trajectory); }
   void retry(Extremal& e, const std::vector<Extremal>& field) override {
@@ -96,14 +96,14 @@ class CollocationExtremals final : public ExtremalSolver {
     if (!s.ok() && from_coarse) s = solve_gauss_collocation(problem_, start, copt_);
     return s;
   }
-  void solve_nominal_problem(const std::optional<Trajectory>& guess) {
+  void solve_nominal_problem(const std::optional<Trajectory>& guess,
+                             const std::optional<ShootingDecision>& fallback) {
     nominal_ = solve_nominal(guess);
-    // Without a guess, the problem's published swarm solution flown through
-    // the dynamics is the seed's own start (chapter 6: GPM alone fails on the
-    // AOTV from a naive start).
-    const std::vector<double>& published = problem_.info().shooting.published_decision;
-    if (!nominal_.ok() && !guess && !published.empty()) {
-      const OpenLoopProgram program = decode_decision(problem_, published);
+    // Without a guess, a known swarm decision flown through the dynamics
+    // (the AOTV's: collocation alone fails on it from a naive start).
+    if (!nominal_.ok() && !guess && fallback) {
+      const OpenLoopProgram program =
+          decode_decision(problem_, fallback->parameterization, fallback->decision);
       const SimulationResult flown = simulate(problem_, program.law, program.phase_end,
                                               problem_.info().initial_state, program.parameters);
       if (flown.ok()) {

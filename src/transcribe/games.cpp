@@ -148,19 +148,23 @@ Problem best_response_problem(const Problem& game, int player, const Trajectory&
   info.control_player.clear();  // an ordinary problem now: no roles
   info.state_player.clear();
   info.field = {};  // the response is one engagement, not a field
-  // The swarm's setup carries over for the responding player's controls: a
-  // best response is an ordinary problem the swarm can fly.
-  if (!gi.shooting.coefficient_bounds.empty()) {
-    std::vector<Interval> own_bounds;
-    for (int c : br.own)
-      if (static_cast<std::size_t>(c) < gi.shooting.coefficient_bounds.size())
-        own_bounds.push_back(gi.shooting.coefficient_bounds[c]);
-    info.shooting.coefficient_bounds = own_bounds;
-  }
-  info.shooting.published_decision.clear();  // the game's, with both players' genes
   info.autonomous = false;
   info.reported_objective_scale = player == 0 ? 1.0 : -1.0;
   return Problem{std::move(br)};
+}
+
+ShootingParameterization best_response_parameterization(const Problem& game, int player,
+                                                        ShootingParameterization shooting) {
+  const ProblemInfo& gi = game.info();
+  if (!gi.is_game()) throw Error("best response: '" + gi.id + "' is not a game");
+  if (shooting.coefficient_bounds.empty()) return shooting;
+  std::vector<Interval> own;
+  for (int c = 0; c < game.sizes().controls; ++c)
+    if (gi.control_player[c] == player &&
+        static_cast<std::size_t>(c) < shooting.coefficient_bounds.size())
+      own.push_back(shooting.coefficient_bounds[c]);
+  shooting.coefficient_bounds = std::move(own);
+  return shooting;
 }
 
 Trajectory player_trajectory(const Problem& game, int player, const Trajectory& solution) {

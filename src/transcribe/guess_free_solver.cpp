@@ -76,8 +76,9 @@ struct Search {
     }
     ++out.swarms;
     if (options.on_swarm) options.on_swarm(index, s);
-    for (const auto& d : best_per_structure(problem, s.swarm, std::max(1, options.structures))) {
-      const OpenLoopProgram prog = decode_decision(problem, d);
+    for (const auto& d : best_per_structure(problem, sopt.shooting.parameterization, s.swarm,
+                                            std::max(1, options.structures))) {
+      const OpenLoopProgram prog = decode_decision(problem, sopt.shooting.parameterization, d);
       GuessFreeCandidate c;
       c.seed = sopt.swarm.seed;
       c.structure = prog.structure;

@@ -9,21 +9,76 @@
 namespace fieldguide {
 
 namespace {
+
+// A bang-bang control sits at one of its bounds, so both must be finite
+// numbers: the swarm's decoder would otherwise fly ±∞ (or invent ±1).
+void check_bang_bang_bounds(const ProblemInfo& info, const ProblemSizes& s, const std::string& id) {
+  const std::string hint =
+      "give every phase's control_bounds a finite interval per control: a bang-bang control "
+      "takes one of its two bounds";
+  for (std::size_t k = 0; k < info.phases.size(); ++k) {
+    const PhaseInfo& ph = info.phases[k];
+    const std::string phase =
+        "phase " + std::to_string(k) + (ph.name.empty() ? "" : " '" + ph.name + "'");
+    for (int c = 0; c < s.controls; ++c) {
+      // Names are filled in (u1, u2, ...) before a Problem validates; a
+      // caller of validate() may not have done so.
+      std::string control = std::to_string(c + 1);
+      control.insert(0, 1, 'u');
+      if (std::size_t(c) < info.control_names.size() && !info.control_names[c].empty())
+        control = info.control_names[c];
+      if (ph.control_bounds.empty())
+        throw Error(
+            "problem '" + id + "': bang-bang control '" + control + "' has no bounds in " + phase,
+            hint);
+      const Interval& b = ph.control_bounds[c];
+      if (!std::isfinite(b.lower) || !std::isfinite(b.upper))
+        throw Error("problem '" + id + "': bang-bang control '" + control + "' in " + phase +
+                        " has a bound that is not a finite number [" + std::to_string(b.lower) +
+                        ", " + std::to_string(b.upper) + "]",
+                    hint);
+    }
+  }
+}
+
+}  // namespace
+
+void ShootingParameterization::validate(const Problem& problem) const {
+  const ProblemInfo& info = problem.info();
+  const std::string where = "problem '" + problem.id() + "': the shooting's state_domain";
+  const std::string hint = "give state_domain one interval per state, or none";
+  if (!state_domain.empty() && static_cast<int>(state_domain.size()) != problem.sizes().states)
+    throw Error(where + " has " + std::to_string(state_domain.size()) + " entries, expected " +
+                    std::to_string(problem.sizes().states),
+                hint);
+  for (std::size_t i = 0; i < state_domain.size(); ++i) {
+    if (!(state_domain[i].lower <= state_domain[i].upper))
+      throw Error(where + "[" + std::to_string(i) + "] is not an interval (lower > upper or NaN)",
+                  hint);
+    if (i < info.initial_state.size() && !state_domain[i].contains(info.initial_state[i]))
+      throw Error("problem '" + problem.id() + "': initial_state[" + std::to_string(i) +
+                      "] lies outside the shooting's state_domain",
+                  "widen state_domain to contain the initial state");
+  }
+  if (control == ControlKind::BangBang) check_bang_bang_bounds(info, problem.sizes(), problem.id());
+}
+
+namespace {
 Interval need(const Interval& b, const std::string& what, const Problem& p) {
   if (!b.is_bounded())
     throw Error("problem '" + p.id() + "': the swarm needs finite bounds for " + what,
-                "set info().shooting (coefficient_bounds, time_search), the phase durations or "
-                "the parameter bounds");
+                "set the shooting parameterization's coefficient_bounds and time_search, the "
+                "phase durations or the parameter bounds");
   return b;
 }
 
 // Bounds of the time genes (structure.hpp: time_gene_count): the final time
 // of one phase over time_search, or each free phase's duration over its bounds.
-void append_time_genes(const Problem& problem, std::vector<Interval>& b) {
+void append_time_genes(const Problem& problem, const ShootingParameterization& s,
+                       std::vector<Interval>& b) {
   const ProblemInfo& info = problem.info();
   if (info.phases.size() == 1) {
-    if (time_gene_count(problem) == 1)
-      b.push_back(need(info.shooting.time_search, "the final time", problem));
+    if (time_gene_count(problem) == 1) b.push_back(need(s.time_search, "the final time", problem));
     return;
   }
   for (const PhaseInfo& ph : info.phases)
@@ -33,9 +88,8 @@ void append_time_genes(const Problem& problem, std::vector<Interval>& b) {
 
 // Where bang-bang switches are searched: switch_search, time_search, or the
 // whole horizon when every phase's duration is bounded.
-Interval switch_range(const Problem& problem) {
+Interval switch_range(const Problem& problem, const ShootingParameterization& s) {
   const ProblemInfo& info = problem.info();
-  const ShootingDefaults& s = info.shooting;
   if (s.switch_search.is_bounded()) return s.switch_search;
   if (s.time_search.is_bounded()) return s.time_search;
   double horizon = 0.0;
@@ -45,39 +99,38 @@ Interval switch_range(const Problem& problem) {
 
 // A B-spline needs more coefficients than its degree, for every degree the
 // gene can pick: caught here rather than part way into the swarm.
-void check_spline_coefficients(const Problem& problem) {
-  const ShootingDefaults& s = problem.info().shooting;
+void check_spline_coefficients(const Problem& problem, const ShootingParameterization& s) {
   const int highest = s.fixed_degree > 0 ? s.fixed_degree : 3;
   if (s.coefficients_per_control <= highest)
-    throw Error("problem '" + problem.id() + "': shooting.coefficients_per_control is " +
+    throw Error("problem '" + problem.id() + "': coefficients_per_control is " +
                     std::to_string(s.coefficients_per_control) + ", but a degree-" +
                     std::to_string(highest) + " spline needs at least " +
                     std::to_string(highest + 1),
                 s.fixed_degree > 0 ? "raise coefficients_per_control"
                                    : "raise coefficients_per_control to 4 or more, or fix the "
-                                     "degree with shooting.fixed_degree");
+                                     "degree with fixed_degree");
 }
 
-void append_spline_genes(const Problem& problem, std::vector<Interval>& b) {
-  const ShootingDefaults& s = problem.info().shooting;
+void append_spline_genes(const Problem& problem, const ShootingParameterization& s,
+                         std::vector<Interval>& b) {
   const int nu = problem.sizes().controls;
-  check_spline_coefficients(problem);
+  check_spline_coefficients(problem, s);
   for (int k = 0; k < nu; ++k)
     if (static_cast<int>(s.coefficient_bounds.size()) <= k)
       throw Error(
           "problem '" + problem.id() + "': no coefficient bounds for control " + std::to_string(k),
-          "set info().shooting.coefficient_bounds, one interval per control");
+          "set the parameterization's coefficient_bounds, one interval per control");
   for (std::size_t phase = 0; phase < problem.info().phases.size(); ++phase)
     for (int k = 0; k < nu; ++k)
       for (int i = 0; i < s.coefficients_per_control; ++i)
         b.push_back(need(s.coefficient_bounds[k], "spline coefficients", problem));
   if (s.fixed_degree == 0)
     for (int k = 0; k < nu; ++k) b.push_back(s.degree_gene);
-  append_time_genes(problem, b);
+  append_time_genes(problem, s, b);
 }
 
-void append_burn_coast_genes(const Problem& problem, std::vector<Interval>& b) {
-  const ShootingDefaults& s = problem.info().shooting;
+void append_burn_coast_genes(const Problem& problem, const ShootingParameterization& s,
+                             std::vector<Interval>& b) {
   // The structure flies burn, coast, burn, coast, burn: five phases, one control.
   if (problem.info().phases.size() != 5 || problem.sizes().controls != 1)
     throw Error("problem '" + problem.id() +
@@ -86,8 +139,8 @@ void append_burn_coast_genes(const Problem& problem, std::vector<Interval>& b) {
                 "use ControlKind::BSpline or BangBang for other problems");
   if (s.coefficient_bounds.empty())
     throw Error("problem '" + problem.id() + "': no coefficient bounds for the burns",
-                "set info().shooting.coefficient_bounds");
-  check_spline_coefficients(problem);
+                "set the parameterization's coefficient_bounds");
+  check_spline_coefficients(problem, s);
   for (int i = 0; i < 3 * s.coefficients_per_control; ++i)
     b.push_back(need(s.coefficient_bounds[0], "spline coefficients", problem));
   b.push_back({-1.0, 1.0});  // burn-count gene (Eq. 3.30)
@@ -95,35 +148,37 @@ void append_burn_coast_genes(const Problem& problem, std::vector<Interval>& b) {
   for (int k = 0; k < 5; ++k) b.push_back(need(s.time_search, "switching times", problem));
 }
 
-void append_bang_bang_genes(const Problem& problem, std::vector<Interval>& b) {
-  const ShootingDefaults& s = problem.info().shooting;
+void append_bang_bang_genes(const Problem& problem, const ShootingParameterization& s,
+                            std::vector<Interval>& b) {
   const int nu = problem.sizes().controls;
   if (s.max_switches < 1)
     throw Error("problem '" + problem.id() + "': a bang-bang structure needs max_switches >= 1",
-                "set info().shooting.max_switches");
+                "set the parameterization's max_switches");
   for (int k = 0; k < nu; ++k) {
     b.push_back({-1.0, 1.0});  // start level (Eq. 3.45)
     b.push_back({-1.0, 2.0});  // switch count (Eq. 3.46)
   }
-  const Interval switches = switch_range(problem);
+  const Interval switches = switch_range(problem, s);
   for (int i = 0; i < nu * s.max_switches; ++i) b.push_back(switches);
-  append_time_genes(problem, b);
+  append_time_genes(problem, s, b);
 }
 
 }  // namespace
 
-std::vector<Interval> shooting_bounds(const Problem& problem) {
+std::vector<Interval> shooting_bounds(const Problem& problem, const ShootingParameterization& s) {
+  s.validate(problem);
   const ProblemInfo& info = problem.info();
   std::vector<Interval> b;
-  switch (info.shooting.control) {
+  switch (s.control) {
     case ControlKind::None:
       if (!problem.is_static())
         throw Error("problem '" + problem.id() + "' has no swarm parameterization of its controls",
-                    "set info().shooting.control, or solve it by collocation (--method gpm)");
+                    "give the shooting a parameterization (ShootingOptions::parameterization: "
+                    "control and its bounds), or solve it by collocation");
       break;
-    case ControlKind::BSpline: append_spline_genes(problem, b); break;
-    case ControlKind::BurnCoast: append_burn_coast_genes(problem, b); break;
-    case ControlKind::BangBang: append_bang_bang_genes(problem, b); break;
+    case ControlKind::BSpline: append_spline_genes(problem, s, b); break;
+    case ControlKind::BurnCoast: append_burn_coast_genes(problem, s, b); break;
+    case ControlKind::BangBang: append_bang_bang_genes(problem, s, b); break;
   }
   // The static parameters close every layout (decode_decision).
   for (std::size_t l = 0; l < static_cast<std::size_t>(problem.sizes().parameters); ++l)
@@ -135,8 +190,7 @@ std::vector<Interval> shooting_bounds(const Problem& problem) {
   return b;
 }
 
-std::vector<GeneSlot> categorical_genes(const Problem& problem) {
-  const ShootingDefaults& s = problem.info().shooting;
+std::vector<GeneSlot> categorical_genes(const Problem& problem, const ShootingParameterization& s) {
   const int nu = problem.sizes().controls, P = s.coefficients_per_control;
   const auto& names = problem.info().control_names;
   std::vector<GeneSlot> g;
@@ -174,13 +228,6 @@ ControlLaw saturated(const Problem& problem, ControlLaw law) {
     for (std::size_t k = 0; k < b.size() && k < u.size(); ++k)
       u[k] = std::clamp(u[k], b[k].lower, b[k].upper);
   };
-}
-
-ShootingOptions shooting_defaults(const Problem& problem) {
-  ShootingOptions o;
-  if (problem.info().shooting.penalty_stages)
-    o.penalty.stages = *problem.info().shooting.penalty_stages;
-  return o;
 }
 
 std::vector<double> junction_violations(const Problem& problem, const SimulationResult& flight) {
@@ -222,12 +269,12 @@ bool objective_and_violations(const Problem& problem, std::span<const double> de
     objective = problem.mayer<double>(0.0, {}, decision);
     return true;
   }
-  const OpenLoopProgram prog =
-      decode_decision(problem, std::vector<double>(decision.begin(), decision.end()));
+  const OpenLoopProgram prog = decode_decision(
+      problem, options.parameterization, std::vector<double>(decision.begin(), decision.end()));
   SimulationOptions sim;
   sim.ode = options.ode;
   sim.record = false;
-  const std::vector<Interval>& domain = problem.info().shooting.state_domain;
+  const std::vector<Interval>& domain = options.parameterization.state_domain;
   if (!domain.empty())
     sim.stop_when = [&domain](double, std::span<const double> x) {
       // Signed distance to the nearest side: continuous, so the crossing is located.

@@ -32,7 +32,7 @@ std::string degree_name(int p) {
   }
 }
 
-BSplineBasis spline_basis_for(const ShootingDefaults& shooting, int degree) {
+BSplineBasis spline_basis_for(const ShootingParameterization& shooting, int degree) {
   auto it = shooting.knots.find(degree);
   if (it != shooting.knots.end()) {
     BSplineBasis b(degree, it->second);
@@ -58,8 +58,8 @@ std::vector<double> phase_starts(const Problem& problem, const std::vector<doubl
   return starts;
 }
 
-OpenLoopProgram decode_bspline(const Problem& problem, const std::vector<double>& d) {
-  const ShootingDefaults& s = problem.info().shooting;
+OpenLoopProgram decode_bspline(const Problem& problem, const ShootingParameterization& s,
+                               const std::vector<double>& d) {
   const int nu = problem.sizes().controls, P = s.coefficients_per_control;
   const int K = static_cast<int>(problem.info().phases.size());
   const bool genes = s.fixed_degree == 0;
@@ -96,11 +96,11 @@ OpenLoopProgram decode_bspline(const Problem& problem, const std::vector<double>
   return prog;
 }
 
-OpenLoopProgram decode_burn_coast(const Problem& problem, const std::vector<double>& d) {
+OpenLoopProgram decode_burn_coast(const Problem& problem, const ShootingParameterization& s,
+                                  const std::vector<double>& d) {
   // [α: P per burn × 3 | n_b, m_1..m_3 | t1, t2, t3, t4, t_f]. With 2 burns
   // the middle burn (and its coast) has zero length and burns 1 and 3 are
   // flown: burn [0, t1], coast [t1, t4], burn [t4, t_f].
-  const ShootingDefaults& s = problem.info().shooting;
   const int P = s.coefficients_per_control;
   constexpr int kBurns = 3;
   expect_length(problem, d, kBurns * P + 1 + kBurns + 5,
@@ -148,9 +148,9 @@ OpenLoopProgram decode_burn_coast(const Problem& problem, const std::vector<doub
   return prog;
 }
 
-OpenLoopProgram decode_bang_bang(const Problem& problem, const std::vector<double>& d) {
+OpenLoopProgram decode_bang_bang(const Problem& problem, const ShootingParameterization& s,
+                                 const std::vector<double>& d) {
   // [| s_val, n_s per control | max_switches times per control, t_f].
-  const ShootingDefaults& s = problem.info().shooting;
   const int nu = problem.sizes().controls, ns = s.max_switches;
   const int nt = time_gene_count(problem);
   expect_length(problem, d, 2 * nu + nu * ns + nt,
@@ -225,7 +225,8 @@ std::vector<double> phase_ends_from_genes(const Problem& problem, std::span<cons
   return ends;
 }
 
-OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double>& decision) {
+OpenLoopProgram decode_decision(const Problem& problem, const ShootingParameterization& shooting,
+                                const std::vector<double>& decision) {
   // The static parameters close every layout; the structure decodes the rest.
   const int np = problem.sizes().parameters;
   if (static_cast<int>(decision.size()) < np)
@@ -233,12 +234,13 @@ OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double
                 " values, fewer than its " + std::to_string(np) + " parameters");
   const std::vector<double> head(decision.begin(), decision.end() - np);
   OpenLoopProgram prog;
-  switch (problem.info().shooting.control) {
-    case ControlKind::BSpline: prog = decode_bspline(problem, head); break;
-    case ControlKind::BurnCoast: prog = decode_burn_coast(problem, head); break;
-    case ControlKind::BangBang: prog = decode_bang_bang(problem, head); break;
+  switch (shooting.control) {
+    case ControlKind::BSpline: prog = decode_bspline(problem, shooting, head); break;
+    case ControlKind::BurnCoast: prog = decode_burn_coast(problem, shooting, head); break;
+    case ControlKind::BangBang: prog = decode_bang_bang(problem, shooting, head); break;
     case ControlKind::None:
-      throw Error("problem '" + problem.id() + "' has no control parameterization to decode");
+      throw Error("problem '" + problem.id() + "' has no control parameterization to decode",
+                  "give the shooting a parameterization (ShootingOptions::parameterization)");
   }
   prog.parameters.assign(decision.end() - np, decision.end());
   return prog;

@@ -9,27 +9,9 @@
 
 namespace fieldguide {
 
-PsoOptions swarm_defaults(const Problem& problem) {
-  const ShootingDefaults& s = problem.info().shooting;
-  PsoOptions o;
-  if (s.swarm_size > 0) o.swarm_size = s.swarm_size;
-  if (s.iterations > 0) o.iterations = s.iterations;
-  o.inertia = s.inertia;
-  o.w_up = s.w_up;
-  o.w_low = s.w_low;
-  return o;
-}
-
-SwarmSolveOptions swarm_solve_defaults(const Problem& problem) {
-  SwarmSolveOptions o;
-  o.swarm = swarm_defaults(problem);
-  o.shooting = shooting_defaults(problem);
-  o.feasibility_tolerance = problem.info().shooting.feasibility_tolerance;
-  return o;
-}
-
-std::vector<std::vector<double>> best_per_structure(const Problem& problem, const PsoSummary& swarm,
-                                                    int count) {
+std::vector<std::vector<double>> best_per_structure(const Problem& problem,
+                                                    const ShootingParameterization& shooting,
+                                                    const PsoSummary& swarm, int count) {
   std::vector<std::size_t> order(swarm.personal_best_costs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   // As the swarm ranked them at its end: within the final ε by cost, else by
@@ -46,7 +28,8 @@ std::vector<std::vector<double>> best_per_structure(const Problem& problem, cons
   for (std::size_t i : order) {
     if (static_cast<int>(out.size()) >= count) break;
     const std::vector<double>& d = swarm.personal_best_decisions[i];
-    const std::string key = problem.is_static() ? "" : decode_decision(problem, d).structure;
+    const std::string key =
+        problem.is_static() ? "" : decode_decision(problem, shooting, d).structure;
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
     seen.push_back(key);
     out.push_back(d);
@@ -192,7 +175,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
                     "cannot find",
                 "solve it by indirect shooting (solve_indirect), or its semi-direct form where "
                 "the problem has one");
-  const std::vector<Interval> bounds = shooting_bounds(problem);
+  const std::vector<Interval> bounds = shooting_bounds(problem, options.shooting.parameterization);
   SwarmSolution sol;
   if (options.shooting.constraints == SwarmConstraints::EpsilonLevel) {
     PsoOptions po = options.swarm;
@@ -215,7 +198,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     problem.terminal<double>(0.0, {}, d, h);
     sol.objective = problem.mayer<double>(0.0, {}, d);
   } else {
-    sol.program = decode_decision(problem, d);
+    sol.program = decode_decision(problem, options.shooting.parameterization, d);
     if (options.shooting.clamp_controls)
       sol.program.law = saturated(problem, std::move(sol.program.law));
     if (options.polish == SwarmPolish::SwitchTimes) polish_switch_times(problem, options, sol);

@@ -19,12 +19,14 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::app {
 
@@ -55,6 +57,16 @@ struct RegisteredProblem {
   /// default recipe reads every state and predicts every control (and
   /// t_go), its kriging model chosen in closed loop.
   LawRecipe law;
+  /// The swarm `solve --method pso` and `pso+gpm` run on it unless told
+  /// otherwise: its control parameterization (which a dynamic problem needs
+  /// for the swarm) and the swarm's settings. Empty: none stated; `solve`
+  /// then defaults to collocation, and `--method pso` runs PsoOptions'
+  /// defaults, which only a static problem can use.
+  std::optional<SwarmSolveOptions> swarm;
+  /// `solve` without --method runs this swarm (the dissertation's swarm
+  /// problems) when it can parameterize the problem as built, rather than
+  /// collocation. Needs `swarm`.
+  bool swarm_by_default = false;
 };
 
 /// An ordered set of problems with unique ids. Cheap to copy; not modified

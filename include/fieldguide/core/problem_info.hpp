@@ -4,8 +4,6 @@
 // defaults from the problem instead of hard-coding them).
 #pragma once
 
-#include <array>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,58 +19,6 @@ struct PhaseInfo {
   Interval duration = Interval::free();  ///< bounds on t_end - t_start (fixed if lower == upper)
   std::vector<Interval> control_bounds;  ///< one per control; empty = unbounded
   std::vector<Interval> state_bounds;    ///< one per state; empty = unbounded
-};
-
-/// PSO inertia weight law (docs/methods.md §2).
-enum class InertiaKind { Random, Linear };
-
-/// How the swarm parameterizes the controls (docs/methods.md §2).
-enum class ControlKind {
-  None,      ///< static optimization (no dynamics): the decision is the parameter vector
-  BSpline,   ///< B-spline per control and phase, degree chosen by a categorical gene
-  BangBang,  ///< start level and switch count genes plus switching times
-  BurnCoast  ///< multi-phase burn/coast structure with a burn-count gene
-};
-
-/// The dissertation's direct-shooting / swarm setup for this problem (chapter 3 tables).
-/// Zero or empty means "not given by the dissertation".
-struct ShootingDefaults {
-  ControlKind control = ControlKind::None;
-  int dimension = 0;   ///< D as reported by the dissertation
-  int swarm_size = 0;  ///< N
-  int iterations = 0;  ///< n_iter
-  InertiaKind inertia = InertiaKind::Random;
-  double w_up = 0.8, w_low = 0.1;                       ///< linear inertia limits (Eq. 2.6)
-  std::optional<std::array<double, 4>> penalty_stages;  ///< υ1..υ4; nullopt = not given
-  int coefficients_per_control = 0;                     ///< P (per control, per burn)
-  std::vector<Interval> coefficient_bounds;             ///< search range, one per control
-  Interval degree_gene = {-2.0, 1.0};                   ///< range of m (Eq. 2.44)
-  /// Full clamped knot vectors the dissertation printed, by spline degree; a degree
-  /// without an entry uses equally spaced breakpoints with L = P − p.
-  std::map<int, std::vector<double>> knots;
-  int fixed_degree = 0;  ///< > 0: degree fixed (no degree gene), as for the AOTV
-  /// One phase: the search range of a free final time (and of the
-  /// switching times). Several phases: unused for durations, which the swarm
-  /// searches over each free phase's own duration bounds.
-  Interval time_search = Interval::free();
-  /// Bang-bang only: search range of the switching times, when it differs
-  /// from t_f's (a switch may come before the earliest final time worth
-  /// searching); free = time_search, or else the whole horizon when every
-  /// phase's duration is bounded.
-  Interval switch_search = Interval::free();
-  int max_switches = 0;  ///< bang-bang: most switches per control
-  /// Where the dynamics mean something (one interval per state; empty = the
-  /// whole space). A swarm flight that leaves it is abandoned at the crossing
-  /// and scored as a failed integration, rather than integrated on into a
-  /// singularity (e.g. an aircraft's speed through zero) until the step size
-  /// underflows. Collocation does not use it: state bounds belong in phases.
-  std::vector<Interval> state_domain;
-  /// Max |Ψ| at which a swarm answer counts as meeting the terminal
-  /// constraints (scale it to the constraints' units).
-  double feasibility_tolerance = 1e-2;
-  /// The dissertation's printed best decision vector, ordered [α | m | s] (coefficients,
-  /// categorical genes, times); empty if not printed or not reproducible.
-  std::vector<double> published_decision;
 };
 
 /// Where the problem's initial state is uncertain: the box a field of
@@ -149,7 +95,6 @@ struct ProblemInfo {
   std::vector<int> control_player;
   std::vector<int> state_player;
 
-  ShootingDefaults shooting;
   UncertaintyBox field;  ///< the uncertain start (the box a field samples)
   TerminalEvent terminal_event;
   IndirectDefaults indirect;

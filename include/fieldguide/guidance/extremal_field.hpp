@@ -97,6 +97,9 @@ struct FieldOptions {
   /// Start of the nominal solve (e.g. a swarm or replay trajectory); empty:
   /// collocation's naive start. Problems with several local optima need one.
   std::optional<Trajectory> nominal_guess;
+  /// Tried when the nominal fails from the naive start (no nominal_guess):
+  /// this swarm decision flown from the nominal initial state (FieldRecipe::nominal_fallback).
+  std::optional<ShootingDecision> nominal_fallback;
   /// Extremals solved at once; the field is the same for any count. Shooting
   /// uses threads; collocation uses forked worker processes (IPOPT 3.11 with
   /// MUMPS is not thread-safe), each result returned through a pipe.

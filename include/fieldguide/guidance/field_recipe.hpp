@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
+
 namespace fieldguide {
 
 /// Where an extremal's observation sites go [A] (the dissertation gives only their
@@ -53,6 +55,10 @@ struct FieldRecipe {
   /// Extremals sampled this fraction of each side's width past the box (a
   /// law is least accurate at its field's edge); the law is flown inside it.
   double margin = 0.0;
+  /// Where the nominal extremal starts when collocation fails from its naive
+  /// start: this swarm decision (e.g. the source's printed best) flown from
+  /// the nominal initial state. Empty: none.
+  std::optional<ShootingDecision> nominal_fallback;
 
   /// Throws Error as FieldOptions::validate does for the options it makes.
   void validate() const;

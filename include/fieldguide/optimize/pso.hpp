@@ -22,9 +22,12 @@
 #include <vector>
 
 #include "fieldguide/core/interval.hpp"
-#include "fieldguide/core/problem_info.hpp"
 
 namespace fieldguide {
+
+/// The inertia weight w of Eq. (2.3): random in [0.5, 1) each iteration
+/// (Eq. 2.5) or decreasing linearly from w_up to w_low (Eq. 2.6).
+enum class InertiaKind { Random, Linear };
 
 /// When the ε1, ε2 of Eq. (2.3) are drawn [A]: per component (default) or once per particle.
 enum class PsoDraw { PerComponent, PerParticle };

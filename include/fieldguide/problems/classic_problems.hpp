@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fieldguide/core/problem.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::classic {
 
@@ -36,10 +37,27 @@ fieldguide::Problem make_robot_arm();
 fieldguide::Problem make_free_flying_robot();
 fieldguide::Problem make_hang_glider();
 
+/// Each problem's swarm: its control parameterization and search box (the
+/// sources state none; chosen so that the guess-free pipeline can start),
+/// PsoOptions' defaults unless said otherwise in the file.
+fieldguide::SwarmSolveOptions hypersensitive_swarm();
+fieldguide::SwarmSolveOptions goddard_rocket_swarm();
+fieldguide::SwarmSolveOptions catalyst_mixing_swarm();
+fieldguide::SwarmSolveOptions bryson_denham_swarm();
+fieldguide::SwarmSolveOptions double_integrator_min_time_swarm();
+fieldguide::SwarmSolveOptions brachistochrone_swarm();
+fieldguide::SwarmSolveOptions particle_steering_swarm();
+fieldguide::SwarmSolveOptions moon_lander_swarm();
+fieldguide::SwarmSolveOptions spring_chain_lq_swarm();
+fieldguide::SwarmSolveOptions robot_arm_swarm();
+fieldguide::SwarmSolveOptions free_flying_robot_swarm();
+fieldguide::SwarmSolveOptions hang_glider_swarm();
+
 /// One benchmark of the suite with what a test needs to judge a solution.
 struct ClassicEntry {
   std::string id;  ///< the problem's info().id
   std::function<fieldguide::Problem()> make;
+  fieldguide::SwarmSolveOptions swarm;  ///< the problem's swarm (the *_swarm() function)
   /// The published optimum as printed. Compare it with
   /// info().reported_objective_scale × (the minimized J): the scale is −1
   /// where the source maximizes (final height, range).

@@ -1,22 +1,26 @@
 // The dissertation's test problems, each written in its own file against
 // the public API only — exactly as a user writes a problem of their own.
 //
-// Every factory returns a fieldguide::Problem carrying the dissertation's settings
-// (swarm sizes, knots, bounds, uncertainty box, reference figures) in its
-// info(). The field and the feedback law each problem's source recommends
-// are typed data beside it (the *_field() and *_law() functions,
-// field_recipe(id), law_recipe(id)), not in the problem.
+// Every factory returns a fieldguide::Problem: its statement (bounds, phases,
+// uncertainty box) and the dissertation's reference figures in its info().
+// How the dissertation solved each one is typed data beside it, not in the
+// problem: the swarm's settings and parameterization (the *_swarm()
+// functions, swarm_options(id)), its printed best swarm decision
+// (published_decision(id)), the field and the feedback law (the *_field()
+// and *_law() functions, field_recipe(id), law_recipe(id)).
 #pragma once
 
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::seed {
 
@@ -93,6 +97,22 @@ struct EntryState {
 };
 EntryState aotv_entry_from_deorbit(double delta_v1);
 
+// ---- the swarms the dissertation ran (chapters 2, 3 and 6: N, n_iter,
+// inertia, penalty stages, the control parameterization and its search
+// box), and the best decisions it printed ----
+fieldguide::SwarmSolveOptions ackley_swarm();
+fieldguide::SwarmSolveOptions max_energy_orbit_swarm();
+fieldguide::SwarmSolveOptions solar_sail_swarm();
+fieldguide::SwarmSolveOptions b727_climb_swarm();
+fieldguide::SwarmSolveOptions multiburn_transfer_swarm();
+fieldguide::SwarmSolveOptions two_link_arm_swarm();
+fieldguide::SwarmSolveOptions aotv_swarm();
+fieldguide::ShootingDecision max_energy_orbit_published();
+fieldguide::ShootingDecision solar_sail_published();
+fieldguide::ShootingDecision multiburn_transfer_published();
+fieldguide::ShootingDecision two_link_arm_published();
+fieldguide::ShootingDecision aotv_published();
+
 // ---- the fields of extremals the dissertation built (§5.2–§5.6, §6: the
 // extremal count, sites per extremal, method) and the two-link arm's ----
 fieldguide::FieldRecipe two_link_arm_field();
@@ -122,6 +142,10 @@ struct Entry {
   /// none is stated.
   fieldguide::FieldRecipe field;
   fieldguide::LawRecipe law;
+  /// The swarm it was solved with; empty: none stated (solve it by collocation).
+  std::optional<fieldguide::SwarmSolveOptions> swarm;
+  /// The best swarm decision the dissertation printed; empty: none.
+  std::optional<fieldguide::ShootingDecision> published;
 };
 /// All seed problems in the order of the dissertation.
 std::vector<Entry> seed_problems();
@@ -131,6 +155,10 @@ fieldguide::Problem make_seed_problem(const std::string& id);
 /// throw fieldguide::Error listing the known ids.
 fieldguide::FieldRecipe field_recipe(const std::string& id);
 fieldguide::LawRecipe law_recipe(const std::string& id);
+/// Entry::swarm and Entry::published of seed problem `id`; throw
+/// fieldguide::Error listing the known ids.
+std::optional<fieldguide::SwarmSolveOptions> swarm_options(const std::string& id);
+std::optional<fieldguide::ShootingDecision> published_decision(const std::string& id);
 
 /// The spec's [A] alternatives by name, e.g. {"lift", "quadratic"} for
 /// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic,

@@ -16,6 +16,7 @@
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/core/trajectory.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 
 namespace fieldguide {
 
@@ -25,6 +26,13 @@ namespace fieldguide {
 /// interpolation in t; held constant past its end). Throws Error if the
 /// problem is not a game or the program's controls do not match.
 Problem best_response_problem(const Problem& game, int player, const Trajectory& program);
+
+/// The game's shooting parameterization made one for `player`'s
+/// best_response_problem: the coefficient bounds of that player's controls
+/// only (the rest is per control kind, not per control). Throws Error if the
+/// problem is not a game.
+ShootingParameterization best_response_parameterization(const Problem& game, int player,
+                                                        ShootingParameterization shooting);
 
 /// `solution` with only `player`'s controls (and no costates): the guess for
 /// its best_response_problem.

@@ -12,14 +12,16 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/optimize/penalty.hpp"
 #include "fieldguide/optimize/pso.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide {
 
-/// The swarm's search box for a problem, built from info().shooting (and the
-/// parameter bounds for static problems), in the layout of decode_decision.
-/// Throws Error when a needed bound is missing or infinite.
-std::vector<Interval> shooting_bounds(const Problem& problem);
+/// The swarm's search box for a problem in a parameterization (and the
+/// parameter bounds), in the layout of decode_decision. Throws Error when a
+/// needed bound is missing or infinite, naming the field to set.
+std::vector<Interval> shooting_bounds(const Problem& problem,
+                                      const ShootingParameterization& parameterization);
 
 /// Positions of the categorical genes in the decision vector, with a name each
 /// (e.g. "degree u1", "burn count", "start u2", "switches u2").
@@ -27,9 +29,10 @@ struct GeneSlot {
   int index;
   std::string name;
 };
-/// The categorical genes (structure choices) a problem's parameterization
-/// has, in decision-vector order.
-std::vector<GeneSlot> categorical_genes(const Problem& problem);
+/// The categorical genes (structure choices) of a parameterization, in
+/// decision-vector order.
+std::vector<GeneSlot> categorical_genes(const Problem& problem,
+                                        const ShootingParameterization& parameterization);
 
 /// Whether the swarm's fitness penalizes the path constraints C ≤ 0 and the
 /// phases' state_bounds along the flight, as it does the terminal constraints.
@@ -59,11 +62,15 @@ enum class SwarmConstraints {
 const char* to_string(SwarmConstraints c);
 SwarmConstraints swarm_constraints_from_string(const std::string& text);
 
-/// Direct-shooting fitness settings: integrator tolerances, penalty, and the
-/// cost given to a failed integration.
+/// Direct-shooting fitness settings: the parameterization, integrator
+/// tolerances, the constraint handling and its penalty.
 struct ShootingOptions {
+  /// How a decision vector becomes controls and times (none by default: a
+  /// dynamic problem must be given one; the problems library has the
+  /// dissertation's, seed::swarm_options).
+  ShootingParameterization parameterization;
   SwarmConstraints constraints = SwarmConstraints::Penalty;
-  PenaltyOptions penalty;  ///< defaults to info().shooting.penalty_stages when given
+  PenaltyOptions penalty;
   OdeOptions ode = {1e-8, 1e-10};
   /// Saturate the decoded controls at the phase's control bounds. The dissertation
   /// does not say it does [A]; without it a spline may leave the admissible
@@ -85,9 +92,6 @@ std::vector<double> path_and_bound_violations(const SimulationResult& flight);
 
 /// The law with each control saturated at the phase's control bounds (finite ones).
 ControlLaw saturated(const Problem& problem, ControlLaw law);
-
-/// ShootingOptions with the problem's own penalty stages, when the dissertation gives them.
-ShootingOptions shooting_defaults(const Problem& problem);
 
 /// Penalized fitness F = J + h(j) Σ θ q^γ at swarm iteration j; +∞ when the
 /// integration fails (NaN, step limit), which the swarm scores as its

@@ -10,6 +10,7 @@
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/numerics/bspline.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide {
@@ -27,7 +28,7 @@ int switch_count_from_gene(double ns);
 /// The B-spline basis of a given degree with P coefficients for a problem:
 /// the dissertation's printed knot vector for that degree if it has one, otherwise
 /// equally spaced breakpoints (L = P − p) on [0, 1].
-BSplineBasis spline_basis_for(const ShootingDefaults& shooting, int degree);
+BSplineBasis spline_basis_for(const ShootingParameterization& shooting, int degree);
 
 /// The structure a decision vector selects, as data (for reports and for
 /// handing a swarm solution to collocation).
@@ -57,12 +58,13 @@ int time_gene_count(const Problem& problem);
 /// flies as zero). Throws Error when the count is not time_gene_count.
 std::vector<double> phase_ends_from_genes(const Problem& problem, std::span<const double> genes);
 
-/// Decodes a decision vector for the problem's ControlKind (BSpline, BurnCoast,
-/// BangBang) with the layout documented in docs/cli.md: B-spline coefficients
+/// Decodes a decision vector in the parameterization's ControlKind (BSpline,
+/// BurnCoast, BangBang) with the layout documented in docs/cli.md: B-spline coefficients
 /// per phase, then the categorical genes, the time genes, and last the static
 /// parameters. Throws Error on a length mismatch or a problem without a
 /// control parameterization.
-OpenLoopProgram decode_decision(const Problem& problem, const std::vector<double>& decision);
+OpenLoopProgram decode_decision(const Problem& problem, const ShootingParameterization& shooting,
+                                const std::vector<double>& decision);
 
 /// Name of a spline degree: "linear", "quadratic", "cubic", or "degree p".
 std::string degree_name(int p);

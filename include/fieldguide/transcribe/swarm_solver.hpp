@@ -10,10 +10,6 @@
 
 namespace fieldguide {
 
-/// The problem's swarm settings (N, n_iter, inertia law and limits) from
-/// info().shooting; everything else keeps PsoOptions' defaults.
-PsoOptions swarm_defaults(const Problem& problem);
-
 /// What a swarm answer met. The swarm gives no optimality certificate: its
 /// best is a near-optimal start for collocation, so `Converged` says only
 /// that the re-flown best decision meets every constraint of the problem
@@ -79,8 +75,11 @@ struct SwarmSolution {
   bool converged() const { return status == SwarmStatus::Converged; }
 };
 
-/// `solve --method pso` settings; zero fields take the problem's own settings (the dissertation's,
-/// for its problems).
+/// How solve_by_swarm searches: the swarm, the shooting (its
+/// parameterization first: a dynamic problem needs one), the re-flight and
+/// the polish. The problems library gives the dissertation's for each of its
+/// problems (seed::swarm_options, classic::swarm_options), a registry entry
+/// carries one for the command line (app::RegisteredProblem::swarm).
 struct SwarmSolveOptions {
   PsoOptions swarm;
   ShootingOptions shooting;
@@ -88,29 +87,28 @@ struct SwarmSolveOptions {
   SwarmPolish polish = SwarmPolish::None;
   /// The largest violation accepted as meeting a constraint: |Ψ|, a path
   /// constraint's peak, a state's excess past its bounds (the swarm's answer
-  /// is near-optimal, not exact: the dissertation's residuals are 1e-3 .. 1e-2); the
-  /// defaults take info().shooting.feasibility_tolerance. Under
+  /// is near-optimal, not exact: the dissertation's residuals are 1e-3 .. 1e-2); scale
+  /// it to the constraints' units. Under
   /// SwarmConstraints::EpsilonLevel it is also the ε-level's final level
   /// (swarm.epsilon.final_level is then not read).
   double feasibility_tolerance = 1e-2;
 };
 
-/// Defaults from the problem (swarm_defaults, shooting_defaults).
-SwarmSolveOptions swarm_solve_defaults(const Problem& problem);
-
 /// The best personal best of each distinct control structure (spline
 /// degrees, burn count, bang-bang start levels and switch counts) the swarm
 /// holds at the end, best first, at most `count`: candidates to hand to
 /// collocation when the swarm's overall best has the wrong structure.
-std::vector<std::vector<double>> best_per_structure(const Problem& problem, const PsoSummary& swarm,
-                                                    int count);
+std::vector<std::vector<double>> best_per_structure(const Problem& problem,
+                                                    const ShootingParameterization& shooting,
+                                                    const PsoSummary& swarm, int count);
 
 /// Ranks swarm answers as the dissertation ranks its best of 10: converged before
 /// infeasible before failed, then the lower cost.
 bool swarm_preferred(const SwarmSolution& a, const SwarmSolution& b);
 
 /// Runs the swarm on the direct-shooting fitness. Throws Error only for bad
-/// options or a problem without a shooting setup; numerical trouble is in status.
+/// options or a dynamic problem without a parameterization
+/// (options.shooting.parameterization); numerical trouble is in status.
 SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& options);
 
 }  // namespace fieldguide
