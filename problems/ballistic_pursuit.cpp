@@ -31,10 +31,6 @@ struct BallisticPursuit {
     i.initial_state = {0.0, 0.0, 1.0, 0.0};
     i.control_player = {0, 1};
     i.state_player = {0, 0, 1, 1};
-    // P heads along +x (λ_xP < 0), E away from P (λ_xE > 0), t_f ≈ 1.
-    i.indirect.costate = {-1.0, 0.0, 1.0, 0.0};
-    i.indirect.multipliers = {-1.0, 0.0};
-    i.indirect.final_time = 1.0;
     i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.5}, {-0.5, 0.0}};
     i.field.box_names = {"x_P", "y_P", "x_E", "y_E"};
     // P closes on E from behind: capture is where x_P − x_E rises through zero
@@ -150,6 +146,9 @@ fieldguide::FieldRecipe ballistic_pursuit_field() {
   r.extremals = 26;
   r.sites_per_extremal = 27;
   r.method = fieldguide::ExtremalMethod::Indirect;
+  // P heads along +x (λ_xP < 0), E away from P (λ_xE > 0), t_f ≈ 1.
+  r.shooting_guess =
+      fieldguide::IndirectGuess{{-1.0, 0.0, 1.0, 0.0}, {-1.0, 0.0}, 1.0, std::nullopt};
   return r;
 }
 

@@ -31,11 +31,6 @@ struct OrbitalPursuit {
     i.initial_state = initial_state_from(std::vector<double>{1.0, dms(20)});
     i.control_player = {0, 1};
     i.state_player = {0, 0, 0, 0, 1, 1, 1, 1};
-    // Transversality (5.68)–(5.70) in shape: λ_u = λ_v = 0, λ_rE = −λ_rP,
-    // λ_ϑE = −λ_ϑP; shooting converges from t_f anywhere in [2, 4].
-    i.indirect.costate = {1.0, 0, 0, 1.0, -1.0, 0, 0, -1.0};
-    i.indirect.multipliers = {1.0, 1.0};
-    i.indirect.final_time = 3.0;
     i.field.box = {{1.0, 1.02}, {dms(15), dms(25)}};
     i.field.box_names = {"r_P0", "theta_E0"};
     i.references = {{"p", 1281, "Table 5.12"}, {"M_kB", 30.86, "Table 5.12"}};
@@ -93,6 +88,10 @@ fieldguide::FieldRecipe orbital_pursuit_field() {
   r.extremals = 21;
   r.sites_per_extremal = 61;
   r.method = fieldguide::ExtremalMethod::Indirect;
+  // Transversality (5.68)–(5.70) in shape: λ_u = λ_v = 0, λ_rE = −λ_rP,
+  // λ_ϑE = −λ_ϑP; shooting converges from t_f anywhere in [2, 4].
+  r.shooting_guess =
+      fieldguide::IndirectGuess{{1.0, 0, 0, 1.0, -1.0, 0, 0, -1.0}, {1.0, 1.0}, 3.0, std::nullopt};
   return r;
 }
 

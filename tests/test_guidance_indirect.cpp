@@ -90,12 +90,13 @@ TEST(IndirectGuidance, BallisticGameMeetsTable59) {
   ASSERT_EQ(field.failed(), 0);
   // The seed's model of Table 5.10: spline correlation, constant trend.
   LawSelectionOptions table_model = selection_options(seed::ballistic_pursuit_law());
+  table_model.shooting_guess = seed::ballistic_pursuit_field().shooting_guess;
   table_model.correlations = {Correlation::Spline};
   table_model.regressions = {0};
   const FeedbackLaw law = select_validated_law(p, field, table_model).law;
   EXPECT_EQ(law.model().sites(), 702);  // Table 5.10
   EXPECT_EQ(law.model().trend_terms(), 1);
-  const OpenLoopReference ref(p, {});
+  const OpenLoopReference ref(p, {}, std::nullopt, seed::ballistic_pursuit_field().shooting_guess);
   // Table 5.9 (the seed: |Ψ_PE| ≤ 2.5e-4, |ΔJ| ≤ 1.4e-4).
   for (const auto& e : std::vector<std::array<double, 2>>{
            {1.3541, -0.0377}, {1.1758, -0.3466}, {1.1082, -0.2393}, {1.4445, -0.2501}}) {
@@ -171,7 +172,7 @@ TEST(IndirectGuidance, OrbitalGameMeetsTable511) {
   const FeedbackLaw law =
       FeedbackLaw::fit(p, field, fixed_model(seed::orbital_pursuit_law(), Correlation::Spline, 0));
   EXPECT_EQ(law.model().sites(), 1281);  // Table 5.12: 21 × 61
-  const OpenLoopReference ref(p, {});
+  const OpenLoopReference ref(p, {}, std::nullopt, seed::orbital_pursuit_field().shooting_guess);
   // Table 5.11 {r_P, ϑ_P, r_E, ϑ_E} (the seed: |Ψ_PE| ≤ 7e-4, |ΔJ| ≤ 4.9e-3).
   for (const auto& s : std::vector<std::array<double, 2>>{
            {1.0125, 21.79}, {1.0024, 24.39}, {1.011, 17.3}, {1.0069, 21.6}}) {

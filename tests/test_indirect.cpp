@@ -15,6 +15,7 @@
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "fieldguide/transcribe/switching_function.hpp"
 #include "simple_problems.hpp"
+#include "test_support.hpp"
 
 using namespace fieldguide;
 using fieldguide::testing::MinimumEnergy;
@@ -259,7 +260,8 @@ TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   const Problem game = seed::make_orbital_pursuit();
   IndirectOptions fine;
   fine.output_points = 2001;  // the frozen programs are interpolated linearly
-  const IndirectSolution s = solve_indirect(game, problem_guess(game), fine);
+  const IndirectSolution s =
+      solve_indirect(game, *seed::orbital_pursuit_field().shooting_guess, fine);
   ASSERT_TRUE(s.ok()) << s.root.message;
   EXPECT_EQ(s.unknowns, 11);
   for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
@@ -290,10 +292,22 @@ TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   EXPECT_NEAR(ge.phase_end[0], s.final_time, 1e-6);
 }
 
+TEST(Games, ShootingAGameStartsFromAGuessOfItsOwn) {
+  // Collocation minimizes over every control, so it has no saddle-point
+  // costates to start a game's shooting from: without a stated guess the
+  // start is refused, naming what to give; a stated one is used as it is.
+  const Problem game = seed::make_ballistic_pursuit();
+  EXPECT_THROW_MSG(starting_guess(game, std::nullopt), "is a game and no shooting guess");
+  const std::optional<IndirectGuess> stated = seed::ballistic_pursuit_field().shooting_guess;
+  ASSERT_TRUE(stated.has_value());
+  EXPECT_EQ(starting_guess(game, stated).costate, stated->costate);
+  EXPECT_EQ(starting_guess(game, stated).final_time, stated->final_time);
+}
+
 TEST(Games, BallisticSemiDirectAgreesWithIndirectSaddlePoint) {
   // §5.5 nominal: P at the origin (v_P = 2), E at (1, 0) (v_E = 1), g = 1.
   const Problem game = seed::make_ballistic_pursuit();
-  const IndirectSolution s = solve_indirect(game, problem_guess(game));
+  const IndirectSolution s = solve_indirect(game, *seed::ballistic_pursuit_field().shooting_guess);
   ASSERT_TRUE(s.ok()) << s.root.message;
   for (double v : s.terminal_residual) EXPECT_LT(std::abs(v), 1e-9);
   // Semi-direct on collocation, from the seed's NLP guess: states at their

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/core/problem.hpp"
@@ -39,10 +40,6 @@ struct SimplePursuit {
     // Player 0 (P) minimizes the cost, player 1 (E) maximizes it.
     i.control_player = {0, 1};
     i.state_player = {0, 0, 1, 1};
-    // Where shooting starts: P heading at E, E heading away, t_f about 1.
-    i.indirect.costate = {-0.7, -0.7, 0.7, 0.7};
-    i.indirect.multipliers = {-0.7, -0.7};
-    i.indirect.final_time = 1.0;
     // Feedback from any start of E in this box.
     i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {0.8, 1.2}, {0.8, 1.2}};
     // A flight ends at capture: x_P − x_E rising through zero.
@@ -78,6 +75,11 @@ struct SimplePursuit {
   }
 };
 
+// Where shooting starts (λ(t0), ν, t_f): P heading at E, E heading away,
+// capture after about 1. Collocation cannot supply a game's costates, so a
+// game's shooting needs a guess of its own.
+const fg::IndirectGuess kShootingGuess{{-0.7, -0.7, 0.7, 0.7}, {-0.7, -0.7}, 1.0, std::nullopt};
+
 // The game's value from a state: the distance closed at v_P − v_E.
 double capture_time(const std::vector<double>& x) {
   return std::hypot(x[2] - x[0], x[3] - x[1]) / (kPursuerSpeed - kEvaderSpeed);
@@ -97,7 +99,7 @@ int run() {
   // 2. The open-loop saddle point by indirect shooting: the costate
   //    equations come from the struct by dual numbers; each player's
   //    optimal_control extremizes the common Hamiltonian.
-  const fg::IndirectSolution saddle = fg::solve_indirect(game, fg::problem_guess(game));
+  const fg::IndirectSolution saddle = fg::solve_indirect(game, kShootingGuess);
   std::printf("shooting: %s in %d iterations\n", fg::to_string(saddle.root.status),
               saddle.root.iterations);
   failures += !saddle.ok();
@@ -121,6 +123,7 @@ int run() {
   field_recipe.extremals = 16;
   field_recipe.sites_per_extremal = 20;
   field_recipe.method = fg::ExtremalMethod::Indirect;
+  field_recipe.shooting_guess = kShootingGuess;  // the nominal's start
   const fg::ExtremalField field = fg::generate_field(game, fg::field_options(field_recipe));
   fg::LawRecipe recipe;  // Gaussian, linear trend; every state → both headings and t_go
   recipe.regression = 1;

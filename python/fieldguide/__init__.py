@@ -230,6 +230,18 @@ def solve_guess_free(problem, options=None):
     return _ext.solve_guess_free(problem, options)
 
 
+def solve_indirect(problem, guess=None, options=None):
+    """Indirect shooting on the necessary conditions (needs the problem's optimal_control).
+    Without a guess: the shooting guess of the problem's field recipe (field_recipe(id);
+    games state one), else the costates of a collocation solve."""
+    if guess is None:
+        try:
+            guess = _entry(problem.id).field.shooting_guess
+        except ValueError:
+            guess = None  # a problem of no registry
+    return _ext.solve_indirect(problem, guess, options)
+
+
 def load_problems(path):
     """Loads a problem plugin (a shared library built with CMake's
     fieldguide_add_problem_plugin) and returns the ids of its problems, which

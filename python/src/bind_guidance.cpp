@@ -68,6 +68,8 @@ void bind_field(py::module_& m) {
       .def_readwrite("indirect", &FieldOptions::indirect)
       .def_readwrite("sites", &FieldOptions::sites)
       .def_readwrite("nominal_guess", &FieldOptions::nominal_guess)
+      .def_readwrite("shooting_guess", &FieldOptions::shooting_guess,
+                     "where shooting starts the nominal (an IndirectGuess; a game needs one)")
       .def_readwrite("threads", &FieldOptions::threads);
   py::class_<FieldRecipe>(m, "FieldRecipe",
                           "A problem's recommended field: extremals, sites per extremal, method, "
@@ -78,6 +80,8 @@ void bind_field(py::module_& m) {
       .def_readwrite("method", &FieldRecipe::method)
       .def_readwrite("sites", &FieldRecipe::sites)
       .def_readwrite("margin", &FieldRecipe::margin)
+      .def_readwrite("shooting_guess", &FieldRecipe::shooting_guess,
+                     "where shooting starts the nominal extremal (an IndirectGuess; games)")
       .def("validate", &FieldRecipe::validate);
   m.def("field_options", &field_options, py::arg("recipe"),
         "The FieldOptions of the field a recipe describes.");
@@ -287,7 +291,9 @@ void bind_law_selection(py::module_& m) {
       .def_readwrite("correlations", &LawSelectionOptions::correlations)
       .def_readwrite("regressions", &LawSelectionOptions::regressions)
       .def_readwrite("published_theta", &LawSelectionOptions::published_theta)
-      .def_readwrite("validation_jump", &LawSelectionOptions::validation_jump);
+      .def_readwrite("validation_jump", &LawSelectionOptions::validation_jump)
+      .def_readwrite("shooting_guess", &LawSelectionOptions::shooting_guess,
+                     "where shooting starts the validation optima's nominal (games)");
   m.def("selection_options", &selection_options, py::arg("recipe"), py::arg("nugget") = -1.0,
         "The LawSelectionOptions of a recipe: its law, published theta and validation jump.");
   py::class_<LawSelection>(m, "LawSelection", "The law chosen in closed loop and the evidence.")
@@ -393,7 +399,8 @@ void bind_evaluation(py::module_& m) {
       "evaluate_law",
       [](const Problem& p, const FeedbackLaw& law, const std::optional<LawEvaluationOptions>& o,
          const std::optional<CollocationOptions>& reference,
-         const std::optional<ExtremalField>& field) {
+         const std::optional<ExtremalField>& field,
+         const std::optional<IndirectGuess>& shooting_guess) {
         const Interruption stop("evaluate_law");
         LawEvaluationOptions options = o.value_or(LawEvaluationOptions{});
         options.on_trial = [hook = stop.iteration_hook()](int i, const LawTrial&) { hook(i, 0.0); };
@@ -401,17 +408,19 @@ void bind_evaluation(py::module_& m) {
         collocation.nlp.stop_requested = stop.nlp_hook();
         return run_interruptibly(stop, [&] {
           // Re-solved as the field's extremals were, when there is one.
-          OpenLoopReference optimum(p, collocation,
-                                    field ? std::optional(field->method) : std::nullopt);
+          OpenLoopReference optimum(
+              p, collocation, field ? std::optional(field->method) : std::nullopt, shooting_guess);
           if (field) optimum.use_field(*field);
           return evaluate_law(p, law, optimum, options);
         });
       },
       py::arg("problem"), py::arg("law"), py::arg("options") = py::none(),
       py::arg("reference") = py::none(), py::arg("field") = py::none(),
+      py::arg("shooting_guess") = py::none(),
       "Flies the law from every start and re-solves each start's open-loop optimum (collocation "
-      "with `reference` options, warm-started from `field` and solved by its method) to judge "
-      "the cost. Ctrl-C stops it after the trial in hand.");
+      "with `reference` options, warm-started from `field` and solved by its method; shooting "
+      "from `shooting_guess`, which a game needs) to judge the cost. Ctrl-C stops it after the "
+      "trial in hand.");
   m.def("random_starts", &random_starts, py::arg("problem"), py::arg("trials"),
         py::arg("seed") = 1);
 }

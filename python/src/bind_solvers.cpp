@@ -228,19 +228,17 @@ void bind_solve_functions(py::module_& m) {
         CollocationOptions collocation;  // for the costates when no guess is given
         collocation.nlp.stop_requested = stop.nlp_hook();
         return run_interruptibly(stop, [&] {
-          return solve_indirect(p, guess ? *guess : starting_guess(p, collocation), options);
+          return solve_indirect(p, starting_guess(p, guess, collocation), options);
         });
       },
       py::arg("problem"), py::arg("guess") = py::none(), py::arg("options") = py::none(),
       "Indirect shooting on the necessary conditions (needs the problem's optimal_control). "
-      "Without a guess: the problem's own, else the costates of a collocation solve.");
+      "Without a guess: the costates of a collocation solve (a game needs a guess).");
   m.def("indirect_guess_from", &indirect_guess_from, py::arg("problem"), py::arg("solution"),
         "Shooting unknowns from a trajectory with costates (a collocation solution's).");
 }
 
 void bind_game_functions(py::module_& m) {
-  m.def("problem_guess", &problem_guess, py::arg("problem"),
-        "The problem's own starting values for shooting (games state one).");
   m.def("best_response_problem", &best_response_problem, py::arg("game"), py::arg("player"),
         py::arg("program"),
         "The optimal control problem of `player` (0 minimizes, 1 maximizes) against the other "

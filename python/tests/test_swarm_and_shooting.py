@@ -66,7 +66,9 @@ def test_a_games_saddle_point_is_each_players_best_response():
     # other's frozen program must capture at the same time.
     game = fg.problem("orbital-pursuit")
     assert game.is_game
-    s = fg.solve_indirect(game, fg.problem_guess(game), fg.IndirectOptions(output_points=2001))
+    s = fg.solve_indirect(
+        game, fg.field_recipe("orbital-pursuit").shooting_guess, fg.IndirectOptions(output_points=2001)
+    )
     assert s.ok and max(abs(v) for v in s.terminal_residual) < 1e-9
     for player in (0, 1):
         response = fg.best_response_problem(game, player, s.trajectory)

@@ -110,8 +110,10 @@ std::pair<std::string, std::string> law_problem(const std::string& path, const s
 }
 
 // The law selection the fit-law flags ask for, from the problem's recipe.
-LawSelectionOptions selection_from_flags(const LawArgs& a, const LawRecipe& recipe) {
+LawSelectionOptions selection_from_flags(const LawArgs& a, const RegisteredProblem& entry) {
+  const LawRecipe& recipe = entry.law;
   LawSelectionOptions o = selection_options(recipe, a.nugget);
+  o.shooting_guess = entry.field.shooting_guess;
   if (!a.form.empty()) o.law.form = law_form_from_string(a.form);
   // A kriging law asked of a switch-time recipe takes the kriging defaults
   // (every control and t_go), not the switch-time law's t_go alone.
@@ -340,10 +342,10 @@ GuideSetup guide_setup(const GuideArgs& a, const ProblemRegistry& problems) {
                   "'");
   }
   // The optima are re-solved as the field was solved, else as the recipe says.
-  const std::optional<ExtremalMethod> method =
-      field ? std::optional(field->method) : problems.find(a.id)->field.method;
+  const FieldRecipe& recipe = problems.find(a.id)->field;
+  const std::optional<ExtremalMethod> method = field ? std::optional(field->method) : recipe.method;
   GuideSetup s{problem, FeedbackLaw::from_json(problem, law_text, a.model),
-               OpenLoopReference(problem, ol, method), eo};
+               OpenLoopReference(problem, ol, method, recipe.shooting_guess), eo};
   if (field) s.reference.use_field(*field);
   return s;
 }
@@ -597,7 +599,7 @@ void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& p
       const ExtremalField f = read_field(a->field);
       const Problem problem = problems.make(f.problem, variants_from_text(f.variant));
       const LawSelection sel =
-          select_validated_law(problem, f, selection_from_flags(*a, problems.find(f.problem)->law));
+          select_validated_law(problem, f, selection_from_flags(*a, *problems.find(f.problem)));
       const bool missed = sel.status == LawSelectionStatus::NotMet;
       if (!missed || a->force) write_file_atomic(a->out, sel.law.to_json());
       const KrigingModel& m = sel.law.model();

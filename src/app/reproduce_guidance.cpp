@@ -27,7 +27,7 @@ struct TestPoint {
   double seed_gap = NAN;         ///< the seed's |J_fb − J*| (5.2: |t_f,fb − t_f,ol|)
   double seed_peak = NAN;        ///< the seed's path peak of the feedback flight (as printed)
   /// The seed's nominal open-loop program flown from this start (Table 6.7).
-  std::vector<double> seed_program_psi;
+  std::vector<double> seed_program_psi = {};
   double seed_program_peak = NAN;
 };
 
@@ -180,6 +180,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
   // Feedback law.
   const LawRecipe recipe = seed::law_recipe(s.problem);
   LawSelectionOptions law_choice = selection_options(recipe);
+  law_choice.shooting_guess = fo.shooting_guess;
   law_choice.correlations = s.models;
   law_choice.regressions = s.regressions;
   const LawSelection selection = select_validated_law(problem, field, law_choice);
@@ -222,7 +223,7 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
 
   // Closed loop from the seed's test states. The re-solves start from the
   // field's nearest extremal too, so a naive start cannot land elsewhere.
-  OpenLoopReference reference(problem, {}, field.method);
+  OpenLoopReference reference(problem, {}, field.method, fo.shooting_guess);
   reference.use_field(field);
   auto peak_of = [&s](const SimulationResult& r) { return printed_peak(s, r); };
   std::optional<OpenLoopOptimum> nominal_program;

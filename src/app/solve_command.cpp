@@ -525,7 +525,7 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
   const Problem problem = problems.make(a.id, variants_from_list(a.variants));
   const ProblemInfo& info = problem.info();
   IndirectOptions o;
-  o.segments = a.shooting_segments > 0 ? a.shooting_segments : info.indirect.segments;
+  o.segments = a.shooting_segments > 0 ? a.shooting_segments : 1;
   o.root.tolerance = a.shooting_tolerance;
   o.root.max_iterations = a.max_shooting_iterations;
   o.validate(problem);  // before any collocation work
@@ -537,8 +537,8 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
     guess.multipliers = a.multiplier_guess;
     guess.final_time = a.final_time_guess;
     start = "given";
-  } else if (!info.indirect.empty()) {
-    guess = problem_guess(problem);
+  } else if (const auto& stated = problems.find(a.id)->field.shooting_guess) {
+    guess = *stated;
     start = "problem's guess";
   } else {
     if (!a.quiet) err << "  collocation for the starting costates...\n";
@@ -816,7 +816,7 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
   cmd->add_option("--final-time-guess", a->final_time_guess,
                   "indirect: guess of a free final time.");
   cmd->add_option("--shooting-segments", a->shooting_segments,
-                  "indirect: multiple-shooting segments (default: the problem's, usually 1).")
+                  "indirect: multiple-shooting segments (default 1: simple shooting).")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--max-shooting-iterations", a->max_shooting_iterations,
                   "indirect: Levenberg-Marquardt iteration limit.")

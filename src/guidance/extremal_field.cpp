@@ -180,6 +180,7 @@ FieldOptions field_options(const FieldRecipe& recipe) {
   o.margin = recipe.margin;
   o.sites_per_extremal = recipe.sites_per_extremal;
   o.nominal_fallback = recipe.nominal_fallback;
+  o.shooting_guess = recipe.shooting_guess;
   o.validate();
   return o;
 }

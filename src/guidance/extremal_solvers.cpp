@@ -164,12 +164,14 @@ class ShootingExtremals final : public ExtremalSolver {
     sites_ = options_.output_points > 0 ? options_.output_points : 201;
     CollocationOptions copt = options.collocation;
     if (copt.nodes.empty()) copt.nodes = {default_nodes(problem, options)};
-    const IndirectSolution s =
-        solve_indirect(problem, starting_guess(problem, copt, options.nominal_guess), options_);
+    const IndirectSolution s = solve_indirect(
+        problem, starting_guess(problem, options.shooting_guess, copt, options.nominal_guess),
+        options_);
     if (!s.ok())
       throw Error(
           "field: the nominal extremal did not converge by shooting (" + s.root.message + ")",
-          "give the problem a shooting guess (info().indirect) or use --method gpm");
+          "give the field a shooting guess (FieldOptions::shooting_guess) or solve it by "
+          "collocation");
     nominal_ = last_ = s.as_guess();
   }
   bool from_nominal(Extremal& e) override {

@@ -118,7 +118,7 @@ bool FeedbackLaw::has_switching() const {
 
 FeedbackLaw::Workspace FeedbackLaw::workspace() const {
   Workspace ws{model_.workspace(), std::vector<double>(model_.dims(), 0.0),
-               std::vector<double>(model_.responses(), 0.0)};
+               std::vector<double>(model_.responses(), 0.0), 0, {}};
   for (const Arc& a : arcs_) ws.arcs.push_back(a.time_to_switch.workspace());
   return ws;
 }

@@ -66,12 +66,14 @@ struct Check {
 // Validation starts nobody solved for: a second maximin design of the box.
 // Their open-loop optima are solved once; every candidate law is fitted on
 // the whole field and flown from them.
-std::vector<Check> validation_checks(const Problem& problem, const ExtremalField& field) {
+std::vector<Check> validation_checks(const Problem& problem, const ExtremalField& field,
+                                     const std::optional<IndirectGuess>& shooting_guess) {
   FieldOptions fo;
   fo.extremals = kValidationStarts;
   fo.seed = 0x5eed + field.extremals.size();
   fo.margin = 0.0;  // flown inside the box, whatever the field sampled
-  OpenLoopReference reference(problem, {}, field.method);  // solved as the field was
+  OpenLoopReference reference(problem, {}, field.method,
+                              shooting_guess);  // solved as the field was
   reference.use_field(field);
   std::vector<Check> checks;
   for (const auto& sample : field_samples(problem, fo)) {
@@ -146,7 +148,7 @@ LawSelection select_validated_law(const Problem& problem, const ExtremalField& f
   LawSelection out;
   std::vector<Check> checks;
   if (unique.size() > 1 && field.extremals.size() >= std::size_t{kValidationStarts})
-    checks = validation_checks(problem, field);
+    checks = validation_checks(problem, field, options.shooting_guess);
   out.validation_starts = static_cast<int>(checks.size());
   if (unique.size() < 2 || checks.empty()) {
     // Without validation, the first maximum-likelihood candidate.

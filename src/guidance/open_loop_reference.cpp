@@ -26,7 +26,8 @@ std::string OpenLoopOptimum::describe() const {
 }
 
 OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions collocation,
-                                     std::optional<ExtremalMethod> method)
+                                     std::optional<ExtremalMethod> method,
+                                     const std::optional<IndirectGuess>& shooting_guess)
     : problem_(problem),
       collocation_(std::move(collocation)),
       method_(problem.has_optimal_control() ? method.value_or(extremal_method(problem))
@@ -36,7 +37,8 @@ OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions 
                     "' is a game, whose saddle point collocation cannot find directly",
                 "define optimal_control(t, x, λ) for both players (indirect shooting)");
   if (method_ == ExtremalMethod::Indirect) {
-    const IndirectSolution s = solve_indirect(problem, starting_guess(problem, collocation_));
+    const IndirectSolution s =
+        solve_indirect(problem, starting_guess(problem, shooting_guess, collocation_));
     if (s.ok()) {
       nominal_ = s.as_guess();
     } else if (problem.info().is_game()) {

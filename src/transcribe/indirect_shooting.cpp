@@ -383,25 +383,19 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
   return sol;
 }
 
-IndirectGuess problem_guess(const Problem& problem) {
-  const IndirectDefaults& d = problem.info().indirect;
-  if (d.empty())
-    throw Error("indirect: problem '" + problem.id() + "' states no shooting guess",
-                "start from collocation costates (indirect_guess_from) or give one");
-  IndirectGuess g;
-  g.costate = d.costate;
-  g.multipliers = d.multipliers;
-  g.final_time = d.final_time;
-  return g;
-}
-
 IndirectGuess IndirectSolution::as_guess() const {
   return {costate, multipliers, final_time, std::nullopt};
 }
 
-IndirectGuess starting_guess(const Problem& problem, const CollocationOptions& collocation,
+IndirectGuess starting_guess(const Problem& problem, const std::optional<IndirectGuess>& stated,
+                             const CollocationOptions& collocation,
                              const std::optional<Trajectory>& collocation_guess) {
-  if (!problem.info().indirect.empty()) return problem_guess(problem);
+  if (stated) return *stated;
+  // Collocation minimizes one cost over every control, so it has no costates
+  // of a saddle point to offer.
+  if (problem.info().is_game())
+    throw Error("indirect: '" + problem.id() + "' is a game and no shooting guess was given",
+                "give an IndirectGuess (λ(t0), ν, t_f) near the saddle point");
   const CollocationSolution c = solve_gauss_collocation(problem, collocation_guess, collocation);
   IndirectGuess g = indirect_guess_from(problem, c.trajectory);
   g.trajectory = c.trajectory;

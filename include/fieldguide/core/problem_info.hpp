@@ -47,16 +47,6 @@ struct TerminalEvent {
   bool defined() const { return constraint >= 0; }
 };
 
-/// Starting values for indirect shooting, when the problem has a known good
-/// guess (games, where collocation cannot supply costates). Empty: none.
-struct IndirectDefaults {
-  std::vector<double> costate;      ///< λ(t0)
-  std::vector<double> multipliers;  ///< ν
-  double final_time = 0.0;          ///< free t_f guess (0: none)
-  int segments = 1;                 ///< shooting segments
-  bool empty() const { return costate.empty() && multipliers.empty() && final_time == 0.0; }
-};
-
 /// A reference figure from the dissertation, for tests and the reproduction report.
 struct Reference {
   std::string key;    ///< e.g. "J_pso"
@@ -97,7 +87,6 @@ struct ProblemInfo {
 
   UncertaintyBox field;  ///< the uncertain start (the box a field samples)
   TerminalEvent terminal_event;
-  IndirectDefaults indirect;
   int collocation_nodes = 0;  ///< LG nodes per phase the dissertation used (0 = not stated)
   /// Equal collocation mesh segments per phase (each with collocation_nodes).
   int collocation_segments = 1;

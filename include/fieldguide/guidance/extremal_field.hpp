@@ -100,6 +100,9 @@ struct FieldOptions {
   /// Tried when the nominal fails from the naive start (no nominal_guess):
   /// this swarm decision flown from the nominal initial state (FieldRecipe::nominal_fallback).
   std::optional<ShootingDecision> nominal_fallback;
+  /// Where shooting starts the nominal (FieldRecipe::shooting_guess); empty:
+  /// the costates of a collocation solve, which a game cannot have.
+  std::optional<IndirectGuess> shooting_guess;
   /// Extremals solved at once; the field is the same for any count. Shooting
   /// uses threads; collocation uses forked worker processes (IPOPT 3.11 with
   /// MUMPS is not thread-safe), each result returned through a pipe.

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "fieldguide/transcribe/indirect_guess.hpp"
 #include "fieldguide/transcribe/shooting_parameterization.hpp"
 
 namespace fieldguide {
@@ -59,6 +60,11 @@ struct FieldRecipe {
   /// start: this swarm decision (e.g. the source's printed best) flown from
   /// the nominal initial state. Empty: none.
   std::optional<ShootingDecision> nominal_fallback;
+  /// Where shooting starts the nominal extremal (ExtremalMethod::Indirect):
+  /// a game needs one, since collocation has no saddle-point costates to
+  /// offer; empty: collocation's costates. The open-loop optima a law is
+  /// judged against start from it too (LawSelectionOptions, OpenLoopReference).
+  std::optional<IndirectGuess> shooting_guess;
 
   /// Throws Error as FieldOptions::validate does for the options it makes.
   void validate() const;

@@ -6,11 +6,13 @@
 // because that is how a failed law passes silently.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "fieldguide/guidance/closed_loop.hpp"
 #include "fieldguide/guidance/feedback_law.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/transcribe/indirect_guess.hpp"
 
 namespace fieldguide {
 
@@ -35,6 +37,9 @@ struct LawSelectionOptions {
   /// Relative jump of every state at half of each second validation flight
   /// (LawRecipe::validation_jump); 0: undisturbed flights only.
   double validation_jump = 0.03;
+  /// Where shooting starts the validation starts' nominal when the field was
+  /// solved by shooting (FieldRecipe::shooting_guess; a game needs one).
+  std::optional<IndirectGuess> shooting_guess;
 
   /// Throws Error naming the field: a jump outside [0, 1), a degree outside
   /// 0–2, a published θ̂ that is not positive and finite.

@@ -41,8 +41,11 @@ class OpenLoopReference {
   /// problem states optimal_control; collocation otherwise) solves the
   /// nominal once here, and its unknowns start every later solve; when that
   /// nominal fails, a problem that is not a game falls back to collocation.
+  /// shooting_guess starts that nominal (a game needs one:
+  /// FieldRecipe::shooting_guess); empty: collocation's costates.
   OpenLoopReference(const Problem& problem, CollocationOptions collocation,
-                    std::optional<ExtremalMethod> method = std::nullopt);
+                    std::optional<ExtremalMethod> method = std::nullopt,
+                    const std::optional<IndirectGuess>& shooting_guess = std::nullopt);
   /// Solves from x0; `warm` (e.g. the feedback flight) starts collocation,
   /// and so does the extremal of the field (if given) whose initial state is
   /// nearest x0; the better converged answer wins. With neither, the naive

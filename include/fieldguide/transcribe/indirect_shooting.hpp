@@ -22,19 +22,9 @@
 #include "fieldguide/numerics/ode.hpp"
 #include "fieldguide/numerics/root_finding.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/indirect_guess.hpp"
 
 namespace fieldguide {
-
-/// Starting values for the shooting unknowns.
-struct IndirectGuess {
-  std::vector<double> costate;      ///< λ(t0), one per state (empty: zeros)
-  std::vector<double> multipliers;  ///< ν, one per terminal constraint (empty: zeros)
-  double final_time = 0.0;          ///< free t_f (≤ t0: the middle of its bounds)
-  /// For multiple shooting: states and costates at the interior nodes are read
-  /// from this trajectory when it has costates; otherwise they are integrated
-  /// from the guess.
-  std::optional<Trajectory> trajectory;
-};
 
 /// Indirect shooting settings: unknowns' start, multiple-shooting segments,
 /// root-finder options and output sampling.
@@ -83,14 +73,13 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
 /// transversality condition to λ(t_f).
 IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution);
 
-/// The usual start: the problem's own guess when it states one (games),
-/// otherwise the costates of a collocation solve (from collocation_guess),
-/// whose trajectory also seeds multiple shooting.
-IndirectGuess starting_guess(const Problem& problem, const CollocationOptions& collocation = {},
+/// The usual start: `stated` when the caller has one (a game's, whose
+/// costates collocation cannot supply), otherwise the costates of a
+/// collocation solve (from collocation_guess), whose trajectory also seeds
+/// multiple shooting. Throws Error for a game without `stated`.
+IndirectGuess starting_guess(const Problem& problem, const std::optional<IndirectGuess>& stated,
+                             const CollocationOptions& collocation = {},
                              const std::optional<Trajectory>& collocation_guess = std::nullopt);
-
-/// The problem's own starting values (info().indirect); throws Error if it has none.
-IndirectGuess problem_guess(const Problem& problem);
 
 /// The Hamiltonian H = L + λᵀf at one point, with u = u*(t, x, λ).
 double hamiltonian(const Problem& problem, double t, std::span<const double> x,
