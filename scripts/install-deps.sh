@@ -12,9 +12,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
-  libopenmpi-dev openmpi-bin procps
+  libopenmpi-dev openmpi-bin procps pmccabe
 )
-# procps: pgrep, for the MPI kill-and-resume test.
+# procps: pgrep, for the MPI kill-and-resume test; pmccabe: the function-length test.
 # --with-browser: Chromium, for the test that renders the report as a user sees it.
 # --with-fuzz: clang and its libFuzzer runtime, for scripts/fuzz-smoke.sh.
 for option in "$@"; do

@@ -94,3 +94,10 @@ fieldguide_compile_fail(JunctionWrongSignature junction_wrong_signature.cpp
 add_test(NAME CompileFail.ValidProblemCompiles
   COMMAND ${FIELDGUIDE_SYNTAX_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/valid_problem.cpp)
 set_tests_properties(CompileFail.ValidProblemCompiles PROPERTIES LABELS compile_fail)
+
+# Functions short enough to read at once: none of the library's, the
+# problems' or the Python bindings' longer than 80 lines, as pmccabe counts
+# them (skipped, not passed, where pmccabe is not installed).
+add_test(NAME Style.NoFunctionLongerThan80Lines
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/function-lengths.sh ${PROJECT_SOURCE_DIR} 80)
+set_tests_properties(Style.NoFunctionLongerThan80Lines PROPERTIES LABELS style SKIP_RETURN_CODE 77)

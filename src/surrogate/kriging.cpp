@@ -166,14 +166,11 @@ struct FitAt {
   bool pos_def = false;
 };
 
-FitAt fit_at(const Eigen::MatrixXd& S, const Eigen::MatrixXd& Y, const Eigen::MatrixXd& F,
-             Correlation corr, std::span<const double> theta, double nugget, bool keep,
-             int threads = 1) {
-  FitAt out;
+// The lower triangle of R + μI over the sites S (m × n), columns in
+// parallel over `threads` (rows of S contiguous in Sᵀ).
+Eigen::MatrixXd correlation_lower(const Eigen::MatrixXd& S, Correlation corr,
+                                  std::span<const double> theta, double mu, int threads) {
   const int m = static_cast<int>(S.rows()), n = static_cast<int>(S.cols());
-  const int p = static_cast<int>(F.cols());
-  const double mu = nugget >= 0 ? nugget : (10.0 + m) * kEps;
-  // Lower triangle of R, columns in parallel (rows of S contiguous in Sᵀ).
   const Eigen::MatrixXd St = S.transpose();
   Eigen::MatrixXd R(m, m);
   const bool exp_family = corr == Correlation::Exponential || corr == Correlation::Gaussian ||
@@ -211,6 +208,17 @@ FitAt fit_at(const Eigen::MatrixXd& S, const Eigen::MatrixXd& Y, const Eigen::Ma
     for (int t = 1; t < threads; ++t) pool.emplace_back(fill, t, threads);
     fill(0, threads);
   }
+  return R;
+}
+
+FitAt fit_at(const Eigen::MatrixXd& S, const Eigen::MatrixXd& Y, const Eigen::MatrixXd& F,
+             Correlation corr, std::span<const double> theta, double nugget, bool keep,
+             int threads = 1) {
+  FitAt out;
+  const int m = static_cast<int>(S.rows());
+  const int p = static_cast<int>(F.cols());
+  const double mu = nugget >= 0 ? nugget : (10.0 + m) * kEps;
+  Eigen::MatrixXd R = correlation_lower(S, corr, theta, mu, threads);
   if (!cholesky_in_place(R, threads)) return out;
   out.pos_def = true;
   const Eigen::MatrixXd& Lm = R;

@@ -858,58 +858,101 @@ CollocationMesh collocation_mesh_for(const Problem& problem, const CollocationOp
 
 namespace {
 
-CollocationSolution solve_on_mesh_from(const Problem& problem,
-                                       const std::optional<Trajectory>& guess,
-                                       const CollocationMesh& mesh,
-                                       const CollocationOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  options.validate(problem);
+// Refuses what one collocation NLP cannot state: a problem without states,
+// and a game (the transcription minimizes one cost over all controls: for a
+// game that is both players minimizing, a different problem from its saddle
+// point).
+void require_collocatable(const Problem& problem) {
   if (problem.is_static())
     throw Error("collocation: '" + problem.id() + "' has no states",
                 "static problems are solved by the swarm alone");
-  // The transcription minimizes one cost over all controls: for a game that
-  // is both players minimizing, a different problem from its saddle point.
   if (problem.info().is_game())
     throw Error("collocation: '" + problem.id() +
                     "' is a game, and collocation would make "
                     "both players minimize its cost instead of finding its saddle point",
                 "solve it by indirect shooting (solve_indirect), or its semi-direct form where "
                 "the problem has one; a best_response_problem is an ordinary problem");
-  const ProblemInfo& info = problem.info();
-  const ProblemSizes& sz = problem.sizes();
-  mesh.validate(static_cast<int>(info.phases.size()));
+}
+
+// Without a guess, a mesh wider than presolve_above solved from a coarse
+// solve's answer (CollocationOptions::presolve_nodes); empty when no
+// presolve applies or neither solve converged (the caller then starts the
+// fine mesh from the naive start, as without a presolve).
+std::optional<CollocationSolution> solve_presolved(const Problem& problem,
+                                                   const CollocationMesh& mesh,
+                                                   const CollocationOptions& options) {
   int widest = 0;
   for (const PhaseMesh& m : mesh.phases)
     for (int n : m.nodes) widest = std::max(widest, n);
-  if (!guess && options.presolve_nodes > 0 && widest > options.presolve_above)
-    if (const auto c = coarse_presolve(problem, mesh, options)) {
-      CollocationOptions fine = options;
-      fine.presolve_nodes = 0;
-      CollocationSolution s = solve_gauss_collocation_on_mesh(problem, c->trajectory, mesh, fine);
-      if (s.ok()) {
-        s.presolved_nodes = options.presolve_nodes;
-        s.wall_seconds += c->wall_seconds;
-        s.naive_start = c->naive_start;  // the coarse mesh's start
-        return s;
-      }
-      // Neither helped: the fine mesh from the naive start, as without a presolve.
-    }
+  if (options.presolve_nodes <= 0 || widest <= options.presolve_above) return std::nullopt;
+  const auto c = coarse_presolve(problem, mesh, options);
+  if (!c) return std::nullopt;
+  CollocationOptions fine = options;
+  fine.presolve_nodes = 0;
+  CollocationSolution s = solve_gauss_collocation_on_mesh(problem, c->trajectory, mesh, fine);
+  if (!s.ok()) return std::nullopt;
+  s.presolved_nodes = options.presolve_nodes;
+  s.wall_seconds += c->wall_seconds;
+  s.naive_start = c->naive_start;  // the coarse mesh's start
+  return s;
+}
+
+// The guess with the problem's columns in the problem's order (columns are
+// read by position: a guess of another problem, or with its columns in
+// another order, is matched by name); throws Error for a guess of the wrong
+// shape.
+std::optional<Trajectory> guess_in_problem_order(const Problem& problem,
+                                                 const std::optional<Trajectory>& guess) {
+  if (!guess) return std::nullopt;
+  const ProblemInfo& info = problem.info();
+  const ProblemSizes& sz = problem.sizes();
+  if (guess->num_states() != sz.states || guess->num_controls() != sz.controls)
+    throw Error("collocation guess has " + std::to_string(guess->num_states()) + " states and " +
+                    std::to_string(guess->num_controls()) + " controls, '" + problem.id() +
+                    "' has " + std::to_string(sz.states) + " and " + std::to_string(sz.controls),
+                "give a trajectory of this problem (e.g. the CSV of an earlier solve)");
+  if (guess->size() < 2) throw Error("collocation guess needs at least two samples");
+  if (guess->state_names() != info.state_names || guess->control_names() != info.control_names)
+    return match_names(*guess, info.state_names, info.control_names);
+  return guess;
+}
+
+// Everything the solution reports, read from the NLP's answer x: objective,
+// phase ends, parameters, node trajectory with costates, residuals, the
+// solved mesh, its polynomials and error estimates.
+void read_solution(GaussNlp& nlp, const Problem& problem, const CollocationMesh& mesh,
+                   CollocationSolution& sol) {
+  const std::vector<double>& x = sol.nlp.x;
+  nlp.objective(x.data(), sol.objective);
+  for (int k = 0; k < nlp.phases(); ++k)
+    if (nlp.last_of_phase(k)) sol.phase_end.push_back(x[nlp.time_index(k + 1)]);
+  for (int l = 0; l < problem.sizes().parameters; ++l)
+    sol.parameters.push_back(x[nlp.param_index(l)]);
+  sol.trajectory = node_trajectory(nlp, problem, x, sol.nlp.lambda, sol.path_max);
+  sol.terminal_residual = terminal_residuals(nlp, problem, x);
+  sol.junction_residual = junction_residuals(nlp, problem, x);
+  sol.mesh = solved_mesh(nlp, mesh, x);
+  sol.polynomial =
+      CollocationPolynomial(sol.trajectory, sol.mesh, control_bounds_of(problem.info()));
+  sol.segment_errors = estimate_segment_errors(problem, sol.polynomial, sol.parameters);
+  sol.mesh_error = 0.0;
+  for (double e : sol.segment_errors) sol.mesh_error = std::max(sol.mesh_error, e);
+}
+
+CollocationSolution solve_on_mesh_from(const Problem& problem,
+                                       const std::optional<Trajectory>& guess,
+                                       const CollocationMesh& mesh,
+                                       const CollocationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  options.validate(problem);
+  require_collocatable(problem);
+  const ProblemInfo& info = problem.info();
+  mesh.validate(static_cast<int>(info.phases.size()));
+  if (!guess)
+    if (auto s = solve_presolved(problem, mesh, options)) return std::move(*s);
   std::vector<double> x0 =
       options.initial_state.empty() ? info.initial_state : options.initial_state;
-  if (guess) {
-    if (guess->num_states() != sz.states || guess->num_controls() != sz.controls)
-      throw Error("collocation guess has " + std::to_string(guess->num_states()) + " states and " +
-                      std::to_string(guess->num_controls()) + " controls, '" + problem.id() +
-                      "' has " + std::to_string(sz.states) + " and " + std::to_string(sz.controls),
-                  "give a trajectory of this problem (e.g. the CSV of an earlier solve)");
-    if (guess->size() < 2) throw Error("collocation guess needs at least two samples");
-  }
-  // Columns are read by position below: a guess of another problem (or with
-  // its columns in another order) is matched by name first.
-  std::optional<Trajectory> named = guess;
-  if (guess &&
-      (guess->state_names() != info.state_names || guess->control_names() != info.control_names))
-    named = match_names(*guess, info.state_names, info.control_names);
+  const std::optional<Trajectory> named = guess_in_problem_order(problem, guess);
   GaussNlp nlp(problem, mesh, x0);
   NaiveStart naive = options.naive_start;
   const std::vector<double> xs =
@@ -921,19 +964,7 @@ CollocationSolution solve_on_mesh_from(const Problem& problem,
   sol.nlp = solve_with_ipopt(nlp, options.nlp);
   if (sol.nlp.x.empty()) sol.nlp.x = xs;
   if (sol.nlp.lambda.empty()) sol.nlp.lambda.assign(nlp.num_constraints(), 0.0);
-  const std::vector<double>& x = sol.nlp.x;
-  nlp.objective(x.data(), sol.objective);
-  for (int k = 0; k < nlp.phases(); ++k)
-    if (nlp.last_of_phase(k)) sol.phase_end.push_back(x[nlp.time_index(k + 1)]);
-  for (int l = 0; l < sz.parameters; ++l) sol.parameters.push_back(x[nlp.param_index(l)]);
-  sol.trajectory = node_trajectory(nlp, problem, x, sol.nlp.lambda, sol.path_max);
-  sol.terminal_residual = terminal_residuals(nlp, problem, x);
-  sol.junction_residual = junction_residuals(nlp, problem, x);
-  sol.mesh = solved_mesh(nlp, mesh, x);
-  sol.polynomial = CollocationPolynomial(sol.trajectory, sol.mesh, control_bounds_of(info));
-  sol.segment_errors = estimate_segment_errors(problem, sol.polynomial, sol.parameters);
-  sol.mesh_error = 0.0;
-  for (double e : sol.segment_errors) sol.mesh_error = std::max(sol.mesh_error, e);
+  read_solution(nlp, problem, mesh, sol);
   sol.mesh_history.push_back({sol.mesh.segments(), sol.mesh.total_nodes(), sol.mesh_error,
                               sol.nlp.iterations, sol.nlp.status, 0.0});
   if (options.verify) verify_by_reflight(problem, sol, options.verify_tolerance);
