@@ -103,7 +103,9 @@ def main():
             # The penalized fitness with the last iteration's weight: what the
             # swarm itself minimizes (compare with `fieldguide replay`'s F for
             # the seed's printed decision).
-            fit = [r.get("fitness_last_iteration", float("nan")) for r in results]
+            # (null under the ε-level rule, which scores no penalized F)
+            fit = [r.get("fitness_last_iteration") for r in results]
+            fit = [float("nan") if f is None else f for f in fit]
             name = case[0] + (" (" + ",".join(case[1]) + ")" if case[1] else "")
             print(f"| {name} | {cfg} | {case[2]:.6g} | {J[0]:.6g} | {J[len(J) // 2]:.6g} | "
                   f"{J[-1]:.6g} | {viol:.2e} | {best['final_time']:.6g} | "

@@ -68,6 +68,32 @@ TEST(Cli, SimulateSolarSailWithConstantControl) {
   EXPECT_EQ(header, "phase,t,r,theta,v_r,v_t,alpha");
 }
 
+TEST(Cli, SwarmJsonWritesAPenalizedFitnessOnlyWhereThePenaltyScoredOne) {
+  // Under the penalty the best particle has an F (stored and re-scored at
+  // the last weight); the ε-level rule scores none, so there the keys are
+  // null and the best's objective and violation stand apart.
+  const TempDir d("eps");
+  for (const char* rule : {"penalty", "epsilon"}) {
+    const fs::path out = d / (std::string(rule) + ".json");
+    const CliRun r =
+        run({"solve", "ackley-constrained", "--method", "pso", "--swarm", "20", "--iterations",
+             "10", "--constraints", rule, "--quiet", "--json", out.string()});
+    ASSERT_NE(r.code, 2) << r.err;
+    const auto j = read_json(out);
+    if (std::string(rule) == "penalty") {
+      EXPECT_TRUE(j["fitness_last_iteration"].is_number());
+      EXPECT_TRUE(j["penalized_cost"].is_number());
+      EXPECT_FALSE(j.contains("epsilon_best"));
+    } else {
+      EXPECT_TRUE(j["fitness_last_iteration"].is_null());
+      EXPECT_TRUE(j["penalized_cost"].is_null());
+      EXPECT_DOUBLE_EQ(j["epsilon_best"]["objective"].get<double>(),
+                       j["objective_minimized"].get<double>());
+      EXPECT_GE(j["epsilon_best"]["violation"].get<double>(), 0.0);
+    }
+  }
+}
+
 TEST(Cli, BadInputGivesOneClearLineAndExitCode2) {
   const TempDir d("bad");
   {

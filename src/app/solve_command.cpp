@@ -145,63 +145,71 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
     for (const auto& g : genes) row.push_back(d[g.index]);
     gene_hist.push_back(row);
   }
-  nlohmann::json j = {
-      {"problem", problem.id()},
-      {"method", "pso"},
-      {"variants", a.variants},
-      {"objective", reported},
-      {"objective_minimized", sol.objective},
-      {"final_time", problem.is_static() ? 0.0 : sol.flight.final_time},
-      {"terminal_residual", sol.terminal_residual},
-      {"terminal_names", info.terminal_names},
-      {"structure",
-       problem.is_static() ? nlohmann::json{{"kind", "parameters"}} : structure_json(sol.program)},
-      {"decision", sol.swarm.best_decision},
-      {"penalized_cost", sol.swarm.best_cost},
-      // F of the best decision with the last iteration's penalty weight:
-      // comparable across runs and with a published decision's (replay).
-      {"fitness_last_iteration",
-       shooting_fitness(problem, sol.swarm.best_decision, sol.swarm.iterations, opt.shooting)},
-      {"evaluations", sol.swarm.evaluations},
-      {"failed_evaluations", sol.swarm.failed_evaluations},
-      {"iterations", sol.swarm.iterations},
-      {"termination", sol.swarm.termination},
-      {"wall_seconds", sol.wall_seconds},
-      {"seed", a.seed},
-      {"threads", a.threads},
-      {"swarm",
-       {{"swarm_size", opt.swarm.swarm_size},
-        {"iterations", opt.swarm.iterations},
-        {"inertia", opt.swarm.inertia == InertiaKind::Random ? "random" : "linear"},
-        {"w_up", opt.swarm.w_up},
-        {"w_low", opt.swarm.w_low},
-        {"c1", opt.swarm.c1},
-        {"c2", opt.swarm.c2},
-        {"velocity_limit", opt.swarm.velocity_limit},
-        {"topology", to_string(opt.swarm.topology)},
-        {"velocity_update", to_string(opt.swarm.update)},
-        {"draw", a.draw},
-        {"reevaluate_bests", opt.swarm.reevaluate_bests},
-        {"clamp_controls", opt.shooting.clamp_controls},
-        {"constraints", to_string(opt.shooting.constraints)},
-        {"penalty_stages", opt.shooting.penalty.stages}}},
-      {"status", to_string(sol.status)},
-      {"polish",
-       {{"asked", to_string(opt.polish)},
-        {"tried", sol.polish.tried},
-        {"applied", sol.polish.applied},
-        {"objective_before", sol.polish.objective_before},
-        {"structure_before", sol.polish.structure_before},
-        {"message", sol.polish.message}}},
-      {"worst_violation", sol.worst_violation},
-      {"violation", sol.violation},
-      {"feasibility_tolerance", opt.feasibility_tolerance},
-      {"path_violation", sol.path_violation},
-      {"history",
-       {{"best_cost", sol.swarm.history_best_cost},
-        {"gene_names", gene_names},
-        {"genes", gene_hist}}}};
+  nlohmann::json j = {{"problem", problem.id()},
+                      {"method", "pso"},
+                      {"variants", a.variants},
+                      {"objective", reported},
+                      {"objective_minimized", sol.objective},
+                      {"final_time", problem.is_static() ? 0.0 : sol.flight.final_time},
+                      {"terminal_residual", sol.terminal_residual},
+                      {"terminal_names", info.terminal_names},
+                      {"structure", problem.is_static() ? nlohmann::json{{"kind", "parameters"}}
+                                                        : structure_json(sol.program)},
+                      {"decision", sol.swarm.best_decision},
+                      {"evaluations", sol.swarm.evaluations},
+                      {"failed_evaluations", sol.swarm.failed_evaluations},
+                      {"iterations", sol.swarm.iterations},
+                      {"termination", sol.swarm.termination},
+                      {"wall_seconds", sol.wall_seconds},
+                      {"seed", a.seed},
+                      {"threads", a.threads},
+                      {"swarm",
+                       {{"swarm_size", opt.swarm.swarm_size},
+                        {"iterations", opt.swarm.iterations},
+                        {"inertia", opt.swarm.inertia == InertiaKind::Random ? "random" : "linear"},
+                        {"w_up", opt.swarm.w_up},
+                        {"w_low", opt.swarm.w_low},
+                        {"c1", opt.swarm.c1},
+                        {"c2", opt.swarm.c2},
+                        {"velocity_limit", opt.swarm.velocity_limit},
+                        {"topology", to_string(opt.swarm.topology)},
+                        {"velocity_update", to_string(opt.swarm.update)},
+                        {"draw", a.draw},
+                        {"reevaluate_bests", opt.swarm.reevaluate_bests},
+                        {"clamp_controls", opt.shooting.clamp_controls},
+                        {"constraints", to_string(opt.shooting.constraints)},
+                        {"penalty_stages", opt.shooting.penalty.stages}}},
+                      {"status", to_string(sol.status)},
+                      {"polish",
+                       {{"asked", to_string(opt.polish)},
+                        {"tried", sol.polish.tried},
+                        {"applied", sol.polish.applied},
+                        {"objective_before", sol.polish.objective_before},
+                        {"structure_before", sol.polish.structure_before},
+                        {"message", sol.polish.message}}},
+                      {"worst_violation", sol.worst_violation},
+                      {"violation", sol.violation},
+                      {"feasibility_tolerance", opt.feasibility_tolerance},
+                      {"path_violation", sol.path_violation},
+                      {"history",
+                       {{"best_cost", sol.swarm.history_best_cost},
+                        {"gene_names", gene_names},
+                        {"genes", gene_hist}}}};
   if (!problem.is_static()) j["flight"] = simulation_json(problem, sol.flight);
+  if (opt.shooting.constraints == SwarmConstraints::Penalty) {
+    j["penalized_cost"] = sol.swarm.best_cost;
+    // F of the best decision with the last iteration's penalty weight:
+    // comparable across runs and with a published decision's (replay).
+    j["fitness_last_iteration"] =
+        shooting_fitness(problem, sol.swarm.best_decision, sol.swarm.iterations, opt.shooting);
+  } else {
+    // The ε-level rule scores no penalized F: the best's objective and
+    // violation, as the swarm compared them.
+    j["penalized_cost"] = nullptr;
+    j["fitness_last_iteration"] = nullptr;
+    j["epsilon_best"] = {{"objective", sol.swarm.best_cost},
+                         {"violation", sol.swarm.best_violation}};
+  }
   return j;
 }
 
