@@ -495,6 +495,55 @@ TEST(SwarmSolve, EveryPhaseHasItsOwnControlAndDuration) {
   EXPECT_NEAR(truth.best.objective, 8.0 / std::sqrt(6.0), 1e-7);
 }
 
+TEST(SwarmSolve, TheDecisionPolishReachesTheOptimumItsParameterizationHolds) {
+  // One linear spline per phase represents the two-phase move's optimum
+  // exactly (u linear in t), so the polished decision must reach it:
+  // t_f* = √6, J* = 8/√6, from the swarm's J = 9.07 (seed 1, above).
+  const Problem p{fieldguide::testing::TwoPhaseMove{}};
+  SwarmSolveOptions o = fieldguide::testing::TwoPhaseMove::swarm();
+  o.swarm.seed = 1;
+  o.polish = SwarmPolish::Decision;
+  const SwarmSolution s = solve_by_swarm(p, o);
+  ASSERT_TRUE(s.polish.applied) << s.polish.message;
+  EXPECT_EQ(s.status, SwarmStatus::Converged) << s.violation;
+  EXPECT_GT(s.polish.objective_before, 8.0 / std::sqrt(6.0) + 1.0);
+  EXPECT_NEAR(s.objective, 8.0 / std::sqrt(6.0), 1e-6);
+  EXPECT_NEAR(s.program.phase_end.back(), std::sqrt(6.0), 1e-4);
+  EXPECT_LT(max_abs(s.terminal_residual), 1e-7);
+  EXPECT_EQ(s.polish.decision.size(), s.swarm.best_decision.size());
+  EXPECT_GT(s.polish.flights, 0);
+
+  // A static parameter is a continuous gene too: p* = 1/2, J* = 1/2.
+  const Problem q{fieldguide::testing::ParameterInTheDynamics{}};
+  SwarmSolveOptions oq = fieldguide::testing::ParameterInTheDynamics::swarm();
+  oq.swarm.seed = 3;
+  oq.polish = SwarmPolish::Decision;
+  const SwarmSolution sq = solve_by_swarm(q, oq);
+  ASSERT_TRUE(sq.polish.applied) << sq.polish.message;
+  ASSERT_EQ(sq.program.parameters.size(), 1u);
+  EXPECT_NEAR(sq.program.parameters[0], 0.5, 1e-5);
+  EXPECT_NEAR(sq.objective, 0.5, 1e-8);
+}
+
+TEST(SwarmSolve, TheDecisionPolishSaysWhyItDoesNotApply) {
+  // Bang-bang decisions have their own polish; a path constraint is not a
+  // smooth function of a flight's values, so it is refused, not ignored.
+  const Problem arm{fieldguide::testing::ThereAndBack{}};
+  SwarmSolveOptions o = fieldguide::testing::ThereAndBack::swarm();
+  o.swarm.iterations = 5;
+  o.polish = SwarmPolish::Decision;
+  const SwarmSolution s = solve_by_swarm(arm, o);
+  EXPECT_FALSE(s.polish.tried);
+  EXPECT_NE(s.polish.message.find("switch-times"), std::string::npos) << s.polish.message;
+  const Problem limited = fieldguide::classic::make_bryson_denham();
+  SwarmSolveOptions b = fieldguide::classic::bryson_denham_swarm();
+  b.swarm.iterations = 5;
+  b.polish = SwarmPolish::Decision;
+  const SwarmSolution sb = solve_by_swarm(limited, b);
+  EXPECT_FALSE(sb.polish.applied);
+  EXPECT_NE(sb.polish.message.find("path constraints"), std::string::npos) << sb.polish.message;
+}
+
 TEST(SwarmSolve, ASplineWithTooFewCoefficientsIsRefusedBeforeTheSwarmRuns) {
   // A free degree gene can pick a cubic, which needs four coefficients.
   struct ThreeCoefficients : fieldguide::testing::ParameterInTheDynamics {

@@ -61,7 +61,8 @@ void bind_enums(py::module_& m) {
                          "NONE: the swarm's best as it is; SWITCH_TIMES: a bang-bang best's "
                          "switch times optimized in that parameterization.")
       .value("NONE", SwarmPolish::None)
-      .value("SWITCH_TIMES", SwarmPolish::SwitchTimes);
+      .value("SWITCH_TIMES", SwarmPolish::SwitchTimes)
+      .value("DECISION", SwarmPolish::Decision);
 }
 
 void bind_numeric_options(py::module_& m) {

@@ -89,7 +89,10 @@ void bind_swarm_solution(py::module_& m) {
       .def_readonly("applied", &SwarmPolishResult::applied)
       .def_readonly("objective_before", &SwarmPolishResult::objective_before)
       .def_readonly("structure_before", &SwarmPolishResult::structure_before)
-      .def_readonly("message", &SwarmPolishResult::message);
+      .def_readonly("message", &SwarmPolishResult::message)
+      .def_readonly("decision", &SwarmPolishResult::decision,
+                    "the polished decision (SwarmPolish.DECISION, when applied)")
+      .def_readonly("flights", &SwarmPolishResult::flights);
   using S = SwarmSolution;
   py::class_<S>(m, "SwarmSolution",
                 "The swarm's best decision flown again: structure, trajectory, cost, the "

@@ -18,6 +18,24 @@ def test_the_swarm_is_reproducible_and_matches_the_command_line(run_cli):
     assert j["objective_minimized"] == a.objective
 
 
+def test_the_decision_polish_moves_the_answer_and_matches_the_command_line(run_cli):
+    # The same small swarm, its best decision polished with its spline degree
+    # held: the polished decision differs from the swarm's, meets the
+    # terminal conditions, and the command line reports the same answer.
+    p = fg.problem("solar-sail")
+    o = fg.swarm_defaults(p)
+    o.swarm.swarm_size, o.swarm.iterations, o.swarm.seed = 20, 20, 3
+    o.polish = fg.SwarmPolish.DECISION
+    s = fg.solve_swarm(p, o)
+    assert s.polish.applied, s.polish.message
+    assert len(s.polish.decision) == len(s.swarm.best_decision)
+    assert s.polish.decision != s.swarm.best_decision
+    assert max(abs(v) for v in s.terminal_residual) < 1e-6
+    j = run_cli("solve", "solar-sail", "--method", "pso", "--swarm", "20",
+                "--iterations", "20", "--seed", "3", "--polish", "decision")
+    assert j["polish"]["applied"] and j["objective_minimized"] == s.objective
+
+
 def test_the_swarm_never_calls_a_broken_state_constraint_converged():
     # Bryson–Denham with x <= 1/9: 10 particles for 5 iterations (seed 1)
     # break the bound, and the answer must say so.

@@ -30,7 +30,7 @@ struct SolveArgs {
   MeshRefinementOptions mesh;  // --mesh-tolerance and friends; --no-refine clears enabled
   std::vector<double> penalty_stages;
   std::string constraints = "penalty";  // --constraints: penalty or epsilon
-  std::string polish = "none";          // --polish: none or switch-times
+  std::string polish = "none";          // --polish: none, switch-times or decision
   std::string guess, hessian = "exact", scaling = "automatic";
   int max_nlp_iterations = 1000;
   double nlp_tolerance = 1e-8;
@@ -186,7 +186,9 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
                         {"applied", sol.polish.applied},
                         {"objective_before", sol.polish.objective_before},
                         {"structure_before", sol.polish.structure_before},
-                        {"message", sol.polish.message}}},
+                        {"message", sol.polish.message},
+                        {"decision", sol.polish.decision},
+                        {"flights", sol.polish.flights}}},
                       {"worst_violation", sol.worst_violation},
                       {"violation", sol.violation},
                       {"feasibility_tolerance", opt.feasibility_tolerance},
@@ -231,8 +233,10 @@ void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const Swa
         << "  structure     " << sol.program.structure << "\n";
   }
   if (sol.polish.applied)
-    out << "  polish        switch times optimized: J " << sol.polish.objective_before << " -> "
-        << sol.objective << ", structure was " << sol.polish.structure_before << "\n";
+    out << "  polish        "
+        << (opt.polish == SwarmPolish::Decision ? "decision's continuous genes" : "switch times")
+        << " optimized: J " << sol.polish.objective_before << " -> " << sol.objective
+        << ", structure was " << sol.polish.structure_before << "\n";
   else if (opt.polish != SwarmPolish::None)
     out << "  polish        not applied: " << sol.polish.message << "\n";
   out << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n";
@@ -802,9 +806,12 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "What is done with the swarm's best before it is reported: none (the seed's),\n"
                   "or switch-times (bang-bang problems: its switch times optimized in that\n"
                   "parameterization by IPOPT on exact arc flights, arcs it does not need\n"
-                  "removed; kept when it meets the constraints exactly).")
+                  "removed; kept when it meets the constraints exactly), or decision (B-spline\n"
+                  "and burn/coast problems: its coefficients, times and parameters optimized by\n"
+                  "IPOPT with its structure genes held, on flights; kept when it meets the\n"
+                  "constraints to the feasibility tolerance).")
       ->capture_default_str()
-      ->check(CLI::IsMember({"none", "switch-times"}));
+      ->check(CLI::IsMember({"none", "switch-times", "decision"}));
   cmd->add_option("--draw", a->draw,
                   "When the random factors of Eq. 2.3 are drawn: per-component (default) or\n"
                   "per-particle [A].")

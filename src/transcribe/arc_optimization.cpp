@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/optimize/difference_nlp.hpp"
 #include "fieldguide/transcribe/bang_bang_arcs.hpp"
 
 namespace fieldguide {
@@ -121,114 +122,38 @@ OpenLoopProgram program_from_arcs(const Problem& problem, const BangBangArcs& ar
 
 namespace {
 
-// min J(d) s.t. Ψ(d) = 0, g(d) ≤ 0, Σd within the phase's duration bounds,
-// d ≥ 0; every value from an exact flight of the arcs, derivatives by
-// central differences, one set of flights for the gradient and the Jacobian.
-class ArcNlp final : public SparseNlp {
- public:
-  ArcNlp(const Problem& problem, const BangBangArcs& arcs, const ArcOptimizationOptions& o)
-      : problem_(problem), arcs_(arcs), o_(o) {}
-  long flights = 0;
+// [J, Ψ, g, Σd] of the arcs with durations d: what the switch-time NLP
+// (min J s.t. Ψ = 0, g ≤ 0, Σd within the phase's duration bounds, d ≥ 0)
+// reads, from one exact flight of the arcs.
+std::vector<double> arc_values(const Problem& problem, BangBangArcs arcs,
+                               const std::vector<double>& d, const OdeOptions& ode) {
+  arcs.durations = d;
+  const SimulationResult r = fly_arcs(problem, arcs, ode, false);
+  std::vector<double> v{r.ok() ? r.objective : std::nan("")};
+  const int ne = problem.sizes().terminal, ni = problem.sizes().terminal_inequality;
+  for (int i = 0; i < ne; ++i) v.push_back(r.ok() ? r.terminal[i] : std::nan(""));
+  for (int i = 0; i < ni; ++i) v.push_back(r.ok() ? r.terminal_inequality[i] : std::nan(""));
+  v.push_back(arcs.final_time() - arcs.start_time);
+  return v;
+}
 
-  int num_variables() const override { return static_cast<int>(arcs_.durations.size()); }
-  int num_constraints() const override {
-    return problem_.sizes().terminal + problem_.sizes().terminal_inequality + 1;
-  }
-  void bounds(std::vector<double>& xl, std::vector<double>& xu, std::vector<double>& gl,
-              std::vector<double>& gu) const override {
-    xl.assign(num_variables(), 0.0);
-    xu.assign(num_variables(), 1e19);
-    const int ne = problem_.sizes().terminal, ni = problem_.sizes().terminal_inequality;
-    gl.assign(ne, 0.0);
-    gu.assign(ne, 0.0);
-    gl.insert(gl.end(), ni, -1e19);
-    gu.insert(gu.end(), ni, 0.0);
-    const Interval d = problem_.info().phases[0].duration;
-    gl.push_back(std::isfinite(d.lower) ? d.lower : -1e19);
-    gu.push_back(std::isfinite(d.upper) ? d.upper : 1e19);
-  }
-  std::vector<double> starting_point() const override { return arcs_.durations; }
-  bool objective(const double* x, double& f) override {
-    const std::vector<double>& v = values(x);
-    f = v[0];
-    return std::isfinite(f);
-  }
-  bool constraints(const double* x, double* g) override {
-    const std::vector<double>& v = values(x);
-    std::copy(v.begin() + 1, v.end(), g);
-    return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
-  }
-  bool gradient(const double* x, double* grad) override {
-    const Derivatives& d = derivatives(x);
-    for (int k = 0; k < num_variables(); ++k) grad[k] = d.columns[k][0];
-    return d.finite;
-  }
-  void jacobian_pattern(std::vector<int>& rows, std::vector<int>& cols) const override {
-    for (int i = 0; i < num_constraints(); ++i)
-      for (int k = 0; k < num_variables(); ++k) rows.push_back(i), cols.push_back(k);
-  }
-  bool jacobian(const double* x, double* values) override {
-    const Derivatives& d = derivatives(x);
-    for (int i = 0; i < num_constraints(); ++i)
-      for (int k = 0; k < num_variables(); ++k) *values++ = d.columns[k][i + 1];
-    return d.finite;
-  }
-  void hessian_pattern(std::vector<int>&, std::vector<int>&) const override {}
-  bool hessian(const double*, double, const double*, double*) override { return false; }
-
-  // [J, Ψ, g, Σd] of the arcs with durations x.
-  std::vector<double> flown(const std::vector<double>& x) {
-    BangBangArcs a = arcs_;
-    a.durations = x;
-    ++flights;
-    const SimulationResult r = fly_arcs(problem_, a, o_.ode, false);
-    std::vector<double> v{r.ok() ? r.objective : std::nan("")};
-    const int ne = problem_.sizes().terminal, ni = problem_.sizes().terminal_inequality;
-    for (int i = 0; i < ne; ++i) v.push_back(r.ok() ? r.terminal[i] : std::nan(""));
-    for (int i = 0; i < ni; ++i) v.push_back(r.ok() ? r.terminal_inequality[i] : std::nan(""));
-    v.push_back(a.final_time() - a.start_time);
-    return v;
-  }
-
- private:
-  struct Derivatives {
-    std::vector<std::vector<double>> columns;  // per variable, ∂[J, Ψ, g, Σd]/∂d_k
-    bool finite = true;
-  };
-  const std::vector<double>& values(const double* x) {
-    std::vector<double> key(x, x + num_variables());
-    auto it = values_.find(key);
-    if (it == values_.end()) it = values_.emplace(key, flown(key)).first;
-    return it->second;
-  }
-  const Derivatives& derivatives(const double* x) {
-    std::vector<double> key(x, x + num_variables());
-    if (key == derivatives_at_) return derivatives_;
-    derivatives_ = {};
-    for (int k = 0; k < num_variables(); ++k) {
-      std::vector<double> plus = key, minus = key;
-      const double down = std::min(o_.step, key[k]);  // one-sided at a zero-length arc
-      plus[k] += o_.step;
-      minus[k] -= down;
-      const std::vector<double> a = flown(plus), b = flown(minus);
-      std::vector<double> col(a.size());
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        col[i] = (a[i] - b[i]) / (o_.step + down);
-        derivatives_.finite = derivatives_.finite && std::isfinite(col[i]);
-      }
-      derivatives_.columns.push_back(std::move(col));
-    }
-    derivatives_at_ = key;
-    if (values_.size() > 64) values_.clear();  // only the latest few points are asked again
-    return derivatives_;
-  }
-  const Problem& problem_;
-  BangBangArcs arcs_;
-  ArcOptimizationOptions o_;
-  std::map<std::vector<double>, std::vector<double>> values_;
-  std::vector<double> derivatives_at_;
-  Derivatives derivatives_;
-};
+DifferenceNlpSetup arc_nlp_setup(const Problem& problem, const BangBangArcs& arcs, double step) {
+  DifferenceNlpSetup s;
+  const std::size_t n = arcs.durations.size();
+  s.start = arcs.durations;
+  s.lower.assign(n, 0.0);
+  s.upper.assign(n, 1e19);
+  s.step.assign(n, step);
+  const int ne = problem.sizes().terminal, ni = problem.sizes().terminal_inequality;
+  s.constraint_lower.assign(ne, 0.0);
+  s.constraint_upper.assign(ne, 0.0);
+  s.constraint_lower.insert(s.constraint_lower.end(), ni, -1e19);
+  s.constraint_upper.insert(s.constraint_upper.end(), ni, 0.0);
+  const Interval d = problem.info().phases[0].duration;
+  s.constraint_lower.push_back(std::isfinite(d.lower) ? d.lower : -1e19);
+  s.constraint_upper.push_back(std::isfinite(d.upper) ? d.upper : 1e19);
+  return s;
+}
 
 }  // namespace
 
@@ -236,16 +161,18 @@ ArcOptimization optimize_switch_times(const Problem& problem, BangBangArcs& arcs
                                       const ArcOptimizationOptions& options) {
   if (problem.info().phases.size() != 1 || problem.sizes().parameters > 0)
     throw Error("switch times: only single-phase problems without static parameters");
-  ArcNlp nlp(problem, arcs, options);
+  DifferenceNlp nlp(
+      [&](const std::vector<double>& d) { return arc_values(problem, arcs, d, options.ode); },
+      arc_nlp_setup(problem, arcs, options.step));
   ArcOptimization out;
-  out.objective_before = nlp.flown(arcs.durations)[0];
+  out.objective_before = nlp.evaluate(arcs.durations)[0];
   out.nlp = solve_with_ipopt(nlp, options.nlp);
-  out.flights = nlp.flights;
+  out.flights = nlp.evaluations();
   if (out.nlp.ok() && static_cast<int>(out.nlp.x.size()) == nlp.num_variables()) {
     arcs.durations = out.nlp.x;
     for (double& d : arcs.durations) d = std::max(0.0, d);
   }
-  out.objective = nlp.flown(arcs.durations)[0];
+  out.objective = nlp.evaluate(arcs.durations)[0];
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/transcribe/bang_bang_arcs.hpp"
+#include "fieldguide/transcribe/decision_polish.hpp"
 
 namespace fieldguide {
 
@@ -107,14 +108,15 @@ const char* to_string(SwarmPolish polish) {
   switch (polish) {
     case SwarmPolish::None: return "none";
     case SwarmPolish::SwitchTimes: return "switch-times";
+    case SwarmPolish::Decision: return "decision";
   }
   return "?";
 }
 
 SwarmPolish swarm_polish_from_string(const std::string& text) {
-  for (SwarmPolish p : {SwarmPolish::None, SwarmPolish::SwitchTimes})
+  for (SwarmPolish p : {SwarmPolish::None, SwarmPolish::SwitchTimes, SwarmPolish::Decision})
     if (text == to_string(p)) return p;
-  throw Error("unknown swarm polish '" + text + "'", "use none or switch-times");
+  throw Error("unknown swarm polish '" + text + "'", "use none, switch-times or decision");
 }
 
 namespace {
@@ -125,7 +127,7 @@ std::string polish_refusal(const Problem& problem, const OpenLoopProgram& progra
   if (program.chosen.kind != ControlKind::BangBang) return "the control is not bang-bang";
   if (info.phases.size() != 1 || problem.sizes().parameters > 0)
     return "only single-phase problems without static parameters are polished";
-  if (problem.sizes().path > 0 || !info.phases[0].state_bounds.empty())
+  if (problem.sizes().path > 0 || info.has_state_bounds())
     return "path constraints and state bounds are not handled by the polish yet";
   return {};
 }
@@ -160,6 +162,54 @@ void polish_switch_times(const Problem& problem, const SwarmSolveOptions& o, Swa
   // Kept even where J rises: the swarm's flight met the constraints only to
   // the feasibility tolerance, and what that slack bought is not a saving.
   sol.program = program_from_arcs(problem, arcs);
+  sol.polish.applied = true;
+}
+
+// Why the decision polish cannot apply (empty: it can).
+std::string decision_polish_refusal(const Problem& problem, const OpenLoopProgram& program) {
+  if (program.chosen.kind == ControlKind::BangBang)
+    return "a bang-bang decision is polished by its switch times (switch-times)";
+  if (problem.sizes().path > 0 || problem.info().has_state_bounds())
+    return "path constraints and state bounds are not handled by the polish yet";
+  return {};
+}
+
+// SwarmPolish::Decision on the best decision: replaces sol.program when the
+// polished decision's flight meets every constraint.
+void polish_decision_genes(const Problem& problem, const SwarmSolveOptions& o, SwarmSolution& sol) {
+  sol.polish.message = decision_polish_refusal(problem, sol.program);
+  if (!sol.polish.message.empty()) return;
+  sol.polish.tried = true;
+  sol.polish.structure_before = sol.program.structure;
+  DecisionPolishOptions po;
+  po.clamp_controls = o.shooting.clamp_controls;
+  const ShootingParameterization& shooting = o.shooting.parameterization;
+  const DecisionPolish r = polish_decision(problem, shooting, sol.swarm.best_decision, po);
+  sol.polish.objective_before = r.objective_before;
+  sol.polish.flights = r.flights;
+  if (!r.nlp.ok()) {
+    sol.polish.message = "the decision NLP did not converge (" + r.nlp.message + ")";
+    return;
+  }
+  OpenLoopProgram polished = decode_decision(problem, shooting, r.decision);
+  if (o.shooting.clamp_controls) polished.law = saturated(problem, std::move(polished.law));
+  SimulationOptions sim;
+  sim.ode = o.replay_ode;
+  sim.record = false;
+  const SimulationResult f = simulate(problem, polished.law, polished.phase_end,
+                                      problem.info().initial_state, polished.parameters, sim);
+  double worst = f.ok() ? 0.0 : kInf;
+  for (double v : f.terminal) worst = std::max(worst, std::abs(v));
+  for (double v : f.terminal_inequality) worst = std::max(worst, v);
+  if (!(worst <= o.feasibility_tolerance)) {
+    sol.polish.message =
+        "the polished decision misses the constraints (worst " + std::to_string(worst) + ")";
+    return;
+  }
+  // Kept even where J rises, as the switch-time polish: the swarm's flight
+  // met the constraints only to the feasibility tolerance.
+  sol.program = std::move(polished);
+  sol.polish.decision = r.decision;
   sol.polish.applied = true;
 }
 
@@ -202,6 +252,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     if (options.shooting.clamp_controls)
       sol.program.law = saturated(problem, std::move(sol.program.law));
     if (options.polish == SwarmPolish::SwitchTimes) polish_switch_times(problem, options, sol);
+    if (options.polish == SwarmPolish::Decision) polish_decision_genes(problem, options, sol);
     SimulationOptions sim;
     sim.ode = options.replay_ode;
     sol.flight = simulate(problem, sol.program.law, sol.program.phase_end,

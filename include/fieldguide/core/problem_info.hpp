@@ -111,6 +111,13 @@ struct ProblemInfo {
     }
     return t;
   }
+  /// True when some phase bounds its states (what a flight can only check
+  /// along the way, like a path constraint).
+  bool has_state_bounds() const {
+    for (const auto& ph : phases)
+      if (!ph.state_bounds.empty()) return true;
+    return false;
+  }
   /// True when controls belong to players (a pursuit–evasion game).
   bool is_game() const { return !control_player.empty(); }
 };

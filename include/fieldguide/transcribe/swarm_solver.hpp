@@ -35,8 +35,17 @@ enum class SwarmPolish {
   /// feasibility tolerance; otherwise the swarm's own answer stands and
   /// SwarmSolution::polish says why. Beyond the dissertation.
   SwitchTimes,
+  /// B-spline and burn/coast problems: the best decision's continuous genes
+  /// (coefficients, burn times, durations, parameters) optimized with its
+  /// structure genes held (polish_decision: min J subject to the terminal
+  /// constraints within the swarm's box). Kept when its flight meets every
+  /// constraint to feasibility_tolerance; otherwise the swarm's answer
+  /// stands and SwarmSolution::polish says why. Path constraints and state
+  /// bounds are not handled yet (refused with that reason). Beyond the
+  /// dissertation.
+  Decision,
 };
-/// "none", "switch-times"; swarm_polish_from_string throws Error naming both.
+/// "none", "switch-times", "decision"; swarm_polish_from_string throws Error naming them.
 const char* to_string(SwarmPolish polish);
 SwarmPolish swarm_polish_from_string(const std::string& text);
 
@@ -47,6 +56,10 @@ struct SwarmPolishResult {
   double objective_before = 0.0;  ///< the swarm's J (its best decision re-flown)
   std::string structure_before;   ///< the swarm's structure in words
   std::string message;            ///< why it was not applied (empty when it was)
+  /// SwarmPolish::Decision: the polished decision (empty unless applied);
+  /// SwarmSolution::swarm.best_decision stays the swarm's own.
+  std::vector<double> decision;
+  long flights = 0;  ///< integrations the polish made
 };
 
 /// A swarm solve's best decision decoded: structure in words, trajectory,
