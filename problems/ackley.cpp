@@ -31,7 +31,6 @@ struct Ackley {
     i.title = "Ackley's function, unconstrained swarm benchmark (Eq. 2.8, Table 2.1)";
     i.source = "dissertation §2.2.1";
     i.parameter_bounds.assign(dimension, {-32.768, 32.768});
-    i.references = {{"J_min", 0.0, "Table 2.1"}};
     return i;
   }
   template <typename T>
@@ -52,10 +51,6 @@ struct AckleyConstrained {
     i.parameter_names = {"r1", "r2"};
     i.terminal_inequality_names = {"g1"};
     i.parameter_bounds.assign(2, {-32.768, 32.768});
-    i.references = {{"J_pso", 6.55965, "Eq. 2.52"},
-                    {"r1_pso", 1.97445, "Eq. 2.52"},
-                    {"r2_pso", 1.97445, "Eq. 2.52"},
-                    {"J_snopt", 11.5626, "§2.4.3"}};
     i.notes = {"[R] denominators read as 2^2 and 1.2^2",
                "swarm size, iterations and penalty stages are not given by the seed"};
     return i;
@@ -91,6 +86,17 @@ fieldguide::Problem make_ackley(AckleyOptions options) {
 }
 fieldguide::Problem make_ackley_constrained() {
   return fieldguide::Problem{AckleyConstrained{}};
+}
+
+std::vector<fieldguide::PublishedFigure> ackley_figures() {
+  return {{"J_min", 0.0, "Table 2.1"}};
+}
+
+std::vector<fieldguide::PublishedFigure> ackley_constrained_figures() {
+  return {{"J_pso", 6.55965, "Eq. 2.52"},
+          {"r1_pso", 1.97445, "Eq. 2.52"},
+          {"r2_pso", 1.97445, "Eq. 2.52"},
+          {"J_snopt", 11.5626, "§2.4.3"}};
 }
 
 }  // namespace fieldguide::seed

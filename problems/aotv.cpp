@@ -77,15 +77,6 @@ struct Aotv {
     // flight: it ends there (the free problem's grazing exit makes t_go and
     // the crossing both uncertain).
     i.terminal_event.ends_flight = has_exit_floor();
-    i.references = {{"tauf_pso", 78.7483, "Table 6.4"},
-                    {"tauf_gpm", 78.5611, "Table 6.4"},
-                    {"vf_pso", 0.94999, "Table 6.4"},
-                    {"vf_gpm", 0.950618, "Table 6.4"},
-                    {"psi1_pso", 0.0547962, "Table 6.4"},
-                    {"psi2_pso", 0.0004767, "Table 6.4"},
-                    {"Qdot_max", kHeatRateLimit, "Table 6.2"},
-                    {"p", 1456, "Table 6.5"},
-                    {"M_kB", 35.09, "Table 6.5"}};
     i.notes = {"[A] swarm knot vector, penalty stages, inertia and bounds not given",
                "[A] D = 15 leaves no room for degree genes: cubic splines fixed",
                "[A] Table 6.2 entry and nominal delta-V1 differ slightly from (6.18)-(6.19)",
@@ -234,6 +225,18 @@ fieldguide::ShootingDecision aotv_published() {
 
 fieldguide::Problem make_aotv(AotvOptions options) {
   return fieldguide::Problem{Aotv{options}};
+}
+
+std::vector<fieldguide::PublishedFigure> aotv_figures() {
+  return {{"tauf_pso", 78.7483, "Table 6.4"},
+          {"tauf_gpm", 78.5611, "Table 6.4"},
+          {"vf_pso", 0.94999, "Table 6.4"},
+          {"vf_gpm", 0.950618, "Table 6.4"},
+          {"psi1_pso", 0.0547962, "Table 6.4"},
+          {"psi2_pso", 0.0004767, "Table 6.4"},
+          {"Qdot_max", kHeatRateLimit, "Table 6.2"},
+          {"p", 1456, "Table 6.5"},
+          {"M_kB", 35.09, "Table 6.5"}};
 }
 
 }  // namespace fieldguide::seed

@@ -54,10 +54,6 @@ struct B727Climb {
         {"climb", fieldguide::Interval::fixed(kFinalTime), {{-kPi / 2, kPi / 2}, {0.0, kPi}}, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     i.collocation_nodes = 40;
-    i.references = {{"J_pso", -0.5128, "Table 3.6"},
-                    {"J_snopt", -0.5131, "Table 3.6"},
-                    {"psi1_pso", 0.0029, "Table 3.6"},
-                    {"psi2_pso", 0.0003, "Table 3.6"}};
     i.notes = {
         "[A][R] lift above 12 deg printed linear in (alpha - 12 deg); Bryson's code uses the "
         "square",
@@ -155,6 +151,13 @@ fieldguide::Problem make_b727_climb(B727Options options) {
     return fieldguide::Problem{B727ClimbEpigraph{}};
   }
   return fieldguide::Problem{B727Climb{options.lift, options.lift_smoothing}};
+}
+
+std::vector<fieldguide::PublishedFigure> b727_climb_figures() {
+  return {{"J_pso", -0.5128, "Table 3.6"},
+          {"J_snopt", -0.5131, "Table 3.6"},
+          {"psi1_pso", 0.0029, "Table 3.6"},
+          {"psi2_pso", 0.0003, "Table 3.6"}};
 }
 
 }  // namespace fieldguide::seed

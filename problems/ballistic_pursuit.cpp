@@ -36,7 +36,6 @@ struct BallisticPursuit {
     // P closes on E from behind: capture is where x_P − x_E rises through zero
     // (`guide --end manifold` ends flights there; y_P − y_E is then the miss).
     i.terminal_event = {0, +1};
-    i.references = {{"p", 702, "Table 5.10"}, {"M_kB", 16.78, "Table 5.10"}};
     i.notes = {"[A] box read as x_E(0) in [1, 1.5], y_E(0) in [-0.5, 0]",
                "[A] 26 extremals x 27 sites for the seed's p = 702 (count not stated)"};
     return i;
@@ -169,6 +168,10 @@ fieldguide::Problem make_ballistic_pursuit() {
 
 fieldguide::Problem make_ballistic_pursuit_semidirect() {
   return fieldguide::Problem{BallisticPursuitSemiDirect{}};
+}
+
+std::vector<fieldguide::PublishedFigure> ballistic_pursuit_figures() {
+  return {{"p", 702, "Table 5.10"}, {"M_kB", 16.78, "Table 5.10"}};
 }
 
 }  // namespace fieldguide::seed

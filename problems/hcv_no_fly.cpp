@@ -45,8 +45,6 @@ struct HcvNoFly {
                    {-dms(2), dms(2)}};
     i.field.box_names = {"x", "y", "v", "psi"};
     i.collocation_nodes = 40;  // not printed; 40 and 60 agree to 1.5e-4
-    i.references = {
-        {"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"}, {"M_kB", 22.19, "Table 5.8"}};
     i.notes = {"[R] x, y = longitude, latitude in radians",
                "[A] the speed floor V_min is never active and not imposed",
                "[A] field size not printed: 21 extremals x 66 sites (p = 1386)",
@@ -120,6 +118,10 @@ fieldguide::LawRecipe hcv_no_fly_law() {
 
 fieldguide::Problem make_hcv_no_fly() {
   return fieldguide::Problem{HcvNoFly{}};
+}
+
+std::vector<fieldguide::PublishedFigure> hcv_no_fly_figures() {
+  return {{"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"}, {"M_kB", 22.19, "Table 5.8"}};
 }
 
 }  // namespace fieldguide::seed

@@ -36,9 +36,6 @@ struct MaxEnergyOrbit {
     // spiral; 5 segments of 20 LG nodes reproduce J_COV (the seed used no GPM here).
     i.collocation_nodes = 20;
     i.collocation_segments = 5;
-    i.references = {{"J1_cov", -9.512e-2, "Table 3.2"},
-                    {"J1_pso", -9.515e-2, "Table 3.2"},
-                    {"J1_published_simulated", -0.095152, "problems.md §3.2 [V]"}};
     return i;
   }
 
@@ -88,6 +85,12 @@ fieldguide::ShootingDecision max_energy_orbit_published() {
 
 fieldguide::Problem make_max_energy_orbit() {
   return fieldguide::Problem{MaxEnergyOrbit{}};
+}
+
+std::vector<fieldguide::PublishedFigure> max_energy_orbit_figures() {
+  return {{"J1_cov", -9.512e-2, "Table 3.2"},
+          {"J1_pso", -9.515e-2, "Table 3.2"},
+          {"J1_published_simulated", -0.095152, "problems.md §3.2 [V]"}};
 }
 
 }  // namespace fieldguide::seed

@@ -39,13 +39,6 @@ struct MultiburnTransfer {
                 {"burn 3", phase_time, beta, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 1.0, 0.1};
     i.collocation_nodes = 20;
-    i.references = {{"J_pso", 0.3999, "Table 3.8"},
-                    {"tf_pso", 18.37, "Table 3.8"},
-                    {"J_snopt", 0.3955, "Table 3.8"},
-                    {"tf_snopt", 19.45, "Table 3.8"},
-                    {"J_hohmann", 0.3938, "§3.5"},
-                    {"J_2burn_sqp", 0.3995, "§3.5"},
-                    {"J_published_simulated", 0.39982, "problems.md §3.5 [V]"}};
     i.notes = {
         "[A][V] exhaust velocity printed 0.15; 1.5 reproduces the published solution",
         "search bounds for coefficients, switching times and t_f are not given (chosen here)",
@@ -113,6 +106,16 @@ fieldguide::Problem make_multiburn_transfer(MultiburnOptions options) {
   if (!(options.exhaust_velocity > 0))
     throw fieldguide::Error("multiburn-transfer: exhaust velocity must be positive");
   return fieldguide::Problem{MultiburnTransfer{options.exhaust_velocity}};
+}
+
+std::vector<fieldguide::PublishedFigure> multiburn_transfer_figures() {
+  return {{"J_pso", 0.3999, "Table 3.8"},
+          {"tf_pso", 18.37, "Table 3.8"},
+          {"J_snopt", 0.3955, "Table 3.8"},
+          {"tf_snopt", 19.45, "Table 3.8"},
+          {"J_hohmann", 0.3938, "§3.5"},
+          {"J_2burn_sqp", 0.3995, "§3.5"},
+          {"J_published_simulated", 0.39982, "problems.md §3.5 [V]"}};
 }
 
 }  // namespace fieldguide::seed

@@ -32,7 +32,6 @@ struct OrbitInsertion {
     i.initial_state = {0.0, 0.0, 0.0, 0.0};
     i.field.box = {{0.0, 0.2}, {0.0, 0.1}, {0.0, 0.0}, {0.0, 0.0}};
     i.field.box_names = {"X", "Y", "U", "V"};
-    i.references = {{"p", 630, "Table 5.3"}, {"M_kB", 9.92, "Table 5.3"}};
     return i;
   }
 
@@ -82,6 +81,10 @@ fieldguide::LawRecipe orbit_insertion_law() {
 
 fieldguide::Problem make_orbit_insertion() {
   return fieldguide::Problem{OrbitInsertion{}};
+}
+
+std::vector<fieldguide::PublishedFigure> orbit_insertion_figures() {
+  return {{"p", 630, "Table 5.3"}, {"M_kB", 9.92, "Table 5.3"}};
 }
 
 }  // namespace fieldguide::seed

@@ -43,7 +43,6 @@ struct OrbitTransfer {
     i.collocation_segments = 4;
     i.field.box = {{1.0, 1.1}};
     i.field.box_names = {"r0"};
-    i.references = {{"p", 1092, "Table 5.5"}, {"M_kB", 17.71, "Table 5.5"}};
     i.notes = {"[R] m0 = 1 (not stated)", "[A] order of the theta components not stated"};
     return i;
   }
@@ -117,6 +116,10 @@ fieldguide::LawRecipe orbit_transfer_law() {
 
 fieldguide::Problem make_orbit_transfer() {
   return fieldguide::Problem{OrbitTransfer{}};
+}
+
+std::vector<fieldguide::PublishedFigure> orbit_transfer_figures() {
+  return {{"p", 1092, "Table 5.5"}, {"M_kB", 17.71, "Table 5.5"}};
 }
 
 }  // namespace fieldguide::seed

@@ -33,7 +33,6 @@ struct OrbitalPursuit {
     i.state_player = {0, 0, 0, 0, 1, 1, 1, 1};
     i.field.box = {{1.0, 1.02}, {dms(15), dms(25)}};
     i.field.box_names = {"r_P0", "theta_E0"};
-    i.references = {{"p", 1281, "Table 5.12"}, {"M_kB", 30.86, "Table 5.12"}};
     i.notes = {"[R] box r_P0 in [1, 1.02], theta_E0 in [15, 25] deg, r_E0 = 1.08"};
     return i;
   }
@@ -108,6 +107,10 @@ fieldguide::LawRecipe orbital_pursuit_law() {
 
 fieldguide::Problem make_orbital_pursuit() {
   return fieldguide::Problem{OrbitalPursuit{}};
+}
+
+std::vector<fieldguide::PublishedFigure> orbital_pursuit_figures() {
+  return {{"p", 1281, "Table 5.12"}, {"M_kB", 30.86, "Table 5.12"}};
 }
 
 }  // namespace fieldguide::seed

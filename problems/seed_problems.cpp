@@ -15,32 +15,66 @@ std::vector<Entry> seed_problems() {
     fieldguide::LawRecipe law;
     std::optional<fieldguide::SwarmSolveOptions> swarm;
     std::optional<fieldguide::ShootingDecision> published;
+    std::vector<fieldguide::PublishedFigure> figures;
   };
   const std::vector<Recipes> makers = {
-      {[] { return make_ackley(); }, {}, {}, ackley_swarm(), {}},
+      {[] { return make_ackley(); }, {}, {}, ackley_swarm(), {}, ackley_figures()},
       // Its swarm settings are not given: PsoOptions' defaults.
-      {make_ackley_constrained, {}, {}, fieldguide::SwarmSolveOptions{}, {}},
-      {make_max_energy_orbit, {}, {}, max_energy_orbit_swarm(), max_energy_orbit_published()},
-      {make_solar_sail, {}, {}, solar_sail_swarm(), solar_sail_published()},
-      {[] { return make_b727_climb(); }, {}, {}, b727_climb_swarm(), {}},
+      {make_ackley_constrained,
+       {},
+       {},
+       fieldguide::SwarmSolveOptions{},
+       {},
+       ackley_constrained_figures()},
+      {make_max_energy_orbit,
+       {},
+       {},
+       max_energy_orbit_swarm(),
+       max_energy_orbit_published(),
+       max_energy_orbit_figures()},
+      {make_solar_sail, {}, {}, solar_sail_swarm(), solar_sail_published(), solar_sail_figures()},
+      {[] { return make_b727_climb(); }, {}, {}, b727_climb_swarm(), {}, b727_climb_figures()},
       {[] { return make_multiburn_transfer(); },
        {},
        {},
        multiburn_transfer_swarm(),
-       multiburn_transfer_published()},
+       multiburn_transfer_published(),
+       multiburn_transfer_figures()},
       {make_two_link_arm, two_link_arm_field(), two_link_arm_law(), two_link_arm_swarm(),
-       two_link_arm_published()},
-      {make_orbit_insertion, orbit_insertion_field(), orbit_insertion_law(), {}, {}},
-      {make_orbit_transfer, orbit_transfer_field(), orbit_transfer_law(), {}, {}},
-      {make_hcv_no_fly, hcv_no_fly_field(), hcv_no_fly_law(), {}, {}},
-      {make_ballistic_pursuit, ballistic_pursuit_field(), ballistic_pursuit_law(), {}, {}},
-      {make_ballistic_pursuit_semidirect, {}, {}, {}, {}},
-      {make_orbital_pursuit, orbital_pursuit_field(), orbital_pursuit_law(), {}, {}},
-      {[] { return make_aotv(); }, aotv_field(), aotv_law(), aotv_swarm(), aotv_published()}};
+       two_link_arm_published(), two_link_arm_figures()},
+      {make_orbit_insertion,
+       orbit_insertion_field(),
+       orbit_insertion_law(),
+       {},
+       {},
+       orbit_insertion_figures()},
+      {make_orbit_transfer,
+       orbit_transfer_field(),
+       orbit_transfer_law(),
+       {},
+       {},
+       orbit_transfer_figures()},
+      {make_hcv_no_fly, hcv_no_fly_field(), hcv_no_fly_law(), {}, {}, hcv_no_fly_figures()},
+      {make_ballistic_pursuit,
+       ballistic_pursuit_field(),
+       ballistic_pursuit_law(),
+       {},
+       {},
+       ballistic_pursuit_figures()},
+      {make_ballistic_pursuit_semidirect, {}, {}, {}, {}, {}},
+      {make_orbital_pursuit,
+       orbital_pursuit_field(),
+       orbital_pursuit_law(),
+       {},
+       {},
+       orbital_pursuit_figures()},
+      {[] { return make_aotv(); }, aotv_field(), aotv_law(), aotv_swarm(), aotv_published(),
+       aotv_figures()}};
   std::vector<Entry> entries;
   for (const Recipes& m : makers) {
     const fieldguide::Problem p = m.make();
-    entries.push_back({p.id(), p.info().title, m.make, m.field, m.law, m.swarm, m.published});
+    entries.push_back(
+        {p.id(), p.info().title, m.make, m.field, m.law, m.swarm, m.published, m.figures});
   }
   return entries;
 }
@@ -74,6 +108,15 @@ std::optional<fieldguide::SwarmSolveOptions> swarm_options(const std::string& id
 
 std::optional<fieldguide::ShootingDecision> published_decision(const std::string& id) {
   return seed_entry(id, seed_problems()).published;
+}
+
+std::vector<fieldguide::PublishedFigure> published_figures(const std::string& id) {
+  return seed_entry(id, seed_problems()).figures;
+}
+
+std::optional<fieldguide::PublishedFigure> published_figure(const std::string& id,
+                                                            const std::string& key) {
+  return fieldguide::find_figure(published_figures(id), key);
 }
 
 namespace {

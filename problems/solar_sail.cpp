@@ -30,11 +30,6 @@ struct SolarSail {
     i.phases = {{"transfer", fieldguide::Interval::fixed(kFinalTime), {{-pi / 2, pi / 2}}, {}}};
     i.initial_state = {1.0, 0.0, 0.0, 1.0};
     i.collocation_nodes = 40;
-    i.references = {{"J_pso", -1.527, "Table 3.4"},
-                    {"J_snopt", -1.525, "Table 3.4"},
-                    {"psi1_pso", 2.22e-8, "Table 3.4"},
-                    {"psi2_pso", 0.006, "Table 3.4"},
-                    {"rf_published_simulated", 1.52673, "problems.md §3.3 [V]"}};
     i.notes = {"[A] degree gene printed as [-1, 2]; [-2, 1] (Eq. 2.44) used"};
     return i;
   }
@@ -81,6 +76,14 @@ fieldguide::ShootingDecision solar_sail_published() {
 
 fieldguide::Problem make_solar_sail() {
   return fieldguide::Problem{SolarSail{}};
+}
+
+std::vector<fieldguide::PublishedFigure> solar_sail_figures() {
+  return {{"J_pso", -1.527, "Table 3.4"},
+          {"J_snopt", -1.525, "Table 3.4"},
+          {"psi1_pso", 2.22e-8, "Table 3.4"},
+          {"psi2_pso", 0.006, "Table 3.4"},
+          {"rf_published_simulated", 1.52673, "problems.md §3.3 [V]"}};
 }
 
 }  // namespace fieldguide::seed

@@ -31,9 +31,6 @@ struct TwoLinkArm {
     // two_link_arm_field(), its law two_link_arm_law().
     i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {0.4, 0.6}, {-0.1, 0.1}};
     i.field.box_names = {"x1", "x2", "x3", "x4"};
-    i.references = {{"tf_pso", 2.993, "Table 3.10"},        {"tf_snopt", 2.982, "Table 3.10"},
-                    {"psi1_pso", 0.002697, "Table 3.10"},   {"psi2_pso", 0.0009684, "Table 3.10"},
-                    {"psi3_pso", 0.00002178, "Table 3.10"}, {"psi4_pso", 0.0006451, "Table 3.10"}};
     i.notes = {"search bounds for switching times and t_f are not given: [0, 4] and [2, 4] chosen"};
     return i;
   }
@@ -113,6 +110,12 @@ fieldguide::ShootingDecision two_link_arm_published() {
 
 fieldguide::Problem make_two_link_arm() {
   return fieldguide::Problem{TwoLinkArm{}};
+}
+
+std::vector<fieldguide::PublishedFigure> two_link_arm_figures() {
+  return {{"tf_pso", 2.993, "Table 3.10"},        {"tf_snopt", 2.982, "Table 3.10"},
+          {"psi1_pso", 0.002697, "Table 3.10"},   {"psi2_pso", 0.0009684, "Table 3.10"},
+          {"psi3_pso", 0.00002178, "Table 3.10"}, {"psi4_pso", 0.0006451, "Table 3.10"}};
 }
 
 }  // namespace fieldguide::seed

@@ -383,6 +383,25 @@ SimulationResult replay(const Problem& p, const ShootingDecision& published) {
 }
 }  // namespace
 
+TEST(PublishedSolutions, TheSeedsFiguresAreKeptBesideEachProblem) {
+  // What the dissertation printed is looked up by id, not read from the
+  // problem: the figure, its table, none for a key it did not print, and an
+  // unknown id refused with the known ones.
+  const auto j = seed::published_figure("max-energy-orbit", "J1_pso");
+  ASSERT_TRUE(j.has_value());
+  EXPECT_DOUBLE_EQ(j->value, -9.515e-2);  // Table 3.2
+  EXPECT_EQ(j->where, "Table 3.2");
+  EXPECT_FALSE(seed::published_figure("max-energy-orbit", "no-such-key").has_value());
+  EXPECT_TRUE(seed::published_figures("ballistic-pursuit-semidirect").empty());
+  EXPECT_EQ(seed::published_figure("orbital-pursuit", "p")->value, 1281);  // Table 5.12: 21 × 61
+  for (const seed::Entry& e : seed::seed_problems())
+    for (const PublishedFigure& f : e.figures) {
+      EXPECT_FALSE(f.where.empty()) << e.id << " " << f.key;
+      EXPECT_TRUE(std::isfinite(f.value)) << e.id << " " << f.key;
+    }
+  EXPECT_THROW(seed::published_figures("no-such-problem"), Error);
+}
+
 TEST(PublishedSolutions, MaxEnergyOrbitGivesTheSeedsEnergy) {
   const auto r = replay(seed::make_max_energy_orbit(), seed::max_energy_orbit_published());
   ASSERT_TRUE(r.ok()) << r.message;

@@ -45,9 +45,6 @@ struct Brachistochrone {
     i.phases = {{"slide", {0.1, 2.0}, {{0.0, pi}}, {{0.0, 3.0}, {0.0, 3.0}, {0.0, 8.0}}}};
     i.initial_state = {0.0, 0.0, 0.0};
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", cycloid_time(),
-                     "analytic cycloid through (2, 2) with g = 10 (t_f = 0.8164699), "
-                     "stated to 6 significant digits"}};
     return i;
   }
 
@@ -82,6 +79,13 @@ fieldguide::SwarmSolveOptions brachistochrone_swarm() {
 
 fieldguide::Problem make_brachistochrone() {
   return fieldguide::Problem{Brachistochrone{}};
+}
+
+fieldguide::PublishedFigure brachistochrone_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", cycloid_time(),
+      "analytic cycloid through (2, 2) with g = 10 (t_f = 0.8164699), "
+      "stated to 6 significant digits"};
 }
 
 }  // namespace fieldguide::classic

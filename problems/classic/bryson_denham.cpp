@@ -40,9 +40,6 @@ struct BrysonDenham {
     // A swarm setup of our own (the problem is not the seed's): a cubic or
     // lower B-spline of 8 coefficients; the optimum's u runs from −6 to 0.
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", 4.0,
-                     "analytic, J = 4/(9 l) for l <= 1/6 (Bryson & Ho 1975, sec. 3.11), "
-                     "l = 1/9; stated to 6 significant digits"}};
     return i;
   }
 
@@ -85,6 +82,13 @@ fieldguide::SwarmSolveOptions bryson_denham_swarm() {
 
 fieldguide::Problem make_bryson_denham(LimitForm form) {
   return fieldguide::Problem{BrysonDenham{form}};
+}
+
+fieldguide::PublishedFigure bryson_denham_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", 4.0,
+      "analytic, J = 4/(9 l) for l <= 1/6 (Bryson & Ho 1975, sec. 3.11), "
+      "l = 1/9; stated to 6 significant digits"};
 }
 
 }  // namespace fieldguide::classic

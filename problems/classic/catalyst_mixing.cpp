@@ -25,9 +25,6 @@ struct CatalystMixing {
         {"reactor", fieldguide::Interval::fixed(1.0), {{0.0, 1.0}}, {{0.0, 1.0}, {0.0, 1.0}}}};
     i.initial_state = {1.0, 0.0};
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", -0.0480557,
-                     "COPS 3.0 results table, catmix (COPS's discretization optimum; "
-                     "Vassiliadis 1993 reports the same x3(1) = 0.0480557)"}};
     return i;
   }
 
@@ -54,6 +51,13 @@ fieldguide::SwarmSolveOptions catalyst_mixing_swarm() {
 
 fieldguide::Problem make_catalyst_mixing() {
   return fieldguide::Problem{CatalystMixing{}};
+}
+
+fieldguide::PublishedFigure catalyst_mixing_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", -0.0480557,
+      "COPS 3.0 results table, catmix (COPS's discretization optimum; "
+      "Vassiliadis 1993 reports the same x3(1) = 0.0480557)"};
 }
 
 }  // namespace fieldguide::classic

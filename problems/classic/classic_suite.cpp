@@ -1,7 +1,7 @@
 // The suite's table: what each problem covers, how precisely its source
 // prints the optimum, and whether it belongs to the quick CI subset. The
-// reference value, its source and the id are read from the problem itself,
-// so they are written once.
+// reference value and its source are each problem file's *_optimum(), the id
+// the problem's own, so they are written once.
 #include <stdexcept>
 
 #include "fieldguide/problems/classic_problems.hpp"
@@ -10,20 +10,18 @@ namespace fieldguide::classic {
 namespace {
 
 ClassicEntry entry(std::function<fieldguide::Problem()> make, fieldguide::SwarmSolveOptions swarm,
-                   int digits, bool fast, std::string covers) {
+                   const fieldguide::PublishedFigure& optimum, int digits, bool fast,
+                   std::string covers) {
   const fieldguide::Problem problem = make();
   const fieldguide::ProblemInfo& info = problem.info();
   ClassicEntry e;
   e.id = info.id;
   e.make = std::move(make);
   e.swarm = std::move(swarm);
-  for (const auto& r : info.references)
-    if (r.key == "J_ref") {
-      e.reference = r.value;
-      e.reference_source = info.source + "; " + r.where;
-    }
-  // Every problem of the folder states J_ref: a missing one is a coding slip.
-  if (e.reference_source.empty()) throw std::logic_error(info.id + " has no J_ref reference");
+  // Every problem of the folder states J_ref: another key is a coding slip.
+  if (optimum.key != "J_ref") throw std::logic_error(info.id + "'s optimum is not J_ref");
+  e.reference = optimum.value;
+  e.reference_source = info.source + "; " + optimum.where;
   e.reference_digits = digits;
   e.fast = fast;
   e.covers = std::move(covers);
@@ -34,21 +32,30 @@ ClassicEntry entry(std::function<fieldguide::Problem()> make, fieldguide::SwarmS
 
 std::vector<ClassicEntry> classic_suite() {
   return {
-      entry(make_hypersensitive, hypersensitive_swarm(), 7, true, "boundary layer"),
-      entry(make_goddard_rocket, goddard_rocket_swarm(), 6, true, "singular arc, free final time"),
-      entry(make_catalyst_mixing, catalyst_mixing_swarm(), 6, true, "singular arc"),
-      entry([] { return make_bryson_denham(); }, bryson_denham_swarm(), 6, true,
-            "state path constraint"),
-      entry(make_double_integrator_min_time, double_integrator_min_time_swarm(), 7, true,
+      entry(make_hypersensitive, hypersensitive_swarm(), hypersensitive_optimum(), 7, true,
+            "boundary layer"),
+      entry(make_goddard_rocket, goddard_rocket_swarm(), goddard_rocket_optimum(), 6, true,
+            "singular arc, free final time"),
+      entry(make_catalyst_mixing, catalyst_mixing_swarm(), catalyst_mixing_optimum(), 6, true,
+            "singular arc"),
+      entry([] { return make_bryson_denham(); }, bryson_denham_swarm(), bryson_denham_optimum(), 6,
+            true, "state path constraint"),
+      entry(make_double_integrator_min_time, double_integrator_min_time_swarm(),
+            double_integrator_min_time_optimum(), 7, true, "bang-bang, free final time"),
+      entry(make_brachistochrone, brachistochrone_swarm(), brachistochrone_optimum(), 6, true,
+            "free final time"),
+      entry(make_particle_steering, particle_steering_swarm(), particle_steering_optimum(), 9,
+            false, "static parameter"),
+      entry(make_moon_lander, moon_lander_swarm(), moon_lander_optimum(), 7, true,
+            "multi-phase, free final time"),
+      entry(make_spring_chain_lq, spring_chain_lq_swarm(), spring_chain_lq_optimum(), 11, false,
+            ">10 states"),
+      entry(make_robot_arm, robot_arm_swarm(), robot_arm_optimum(), 6, false,
             "bang-bang, free final time"),
-      entry(make_brachistochrone, brachistochrone_swarm(), 6, true, "free final time"),
-      entry(make_particle_steering, particle_steering_swarm(), 9, false, "static parameter"),
-      entry(make_moon_lander, moon_lander_swarm(), 7, true, "multi-phase, free final time"),
-      entry(make_spring_chain_lq, spring_chain_lq_swarm(), 11, false, ">10 states"),
-      entry(make_robot_arm, robot_arm_swarm(), 6, false, "bang-bang, free final time"),
-      entry(make_free_flying_robot, free_flying_robot_swarm(), 4, false,
-            "bang-bang, mixed path constraint"),
-      entry(make_hang_glider, hang_glider_swarm(), 6, true, "free final time, SI units"),
+      entry(make_free_flying_robot, free_flying_robot_swarm(), free_flying_robot_optimum(), 4,
+            false, "bang-bang, mixed path constraint"),
+      entry(make_hang_glider, hang_glider_swarm(), hang_glider_optimum(), 6, true,
+            "free final time, SI units"),
   };
 }
 

@@ -27,9 +27,6 @@ struct DoubleIntegratorMinTime {
     i.phases = {{"move", {0.5, 10.0}, {{-1.0, 1.0}}, {{-3.0, 3.0}, {-3.0, 3.0}}}};
     i.initial_state = {1.0, 1.0};
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", 1.0 + std::sqrt(6.0),
-                     "analytic, t_f = 1 + sqrt(6) = 3.449490 (switching-curve synthesis, "
-                     "Bryson & Ho 1975 sec. 7.3); stated to 7 significant digits"}};
     return i;
   }
 
@@ -63,6 +60,13 @@ fieldguide::SwarmSolveOptions double_integrator_min_time_swarm() {
 
 fieldguide::Problem make_double_integrator_min_time() {
   return fieldguide::Problem{DoubleIntegratorMinTime{}};
+}
+
+fieldguide::PublishedFigure double_integrator_min_time_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", 1.0 + std::sqrt(6.0),
+      "analytic, t_f = 1 + sqrt(6) = 3.449490 (switching-curve synthesis, "
+      "Bryson & Ho 1975 sec. 7.3); stated to 7 significant digits"};
 }
 
 }  // namespace fieldguide::classic

@@ -44,8 +44,6 @@ struct FreeFlyingRobot {
         "Gauss collocation at 40-160 nodes (1 to 8 segments) ends at J = 7.69-7.72, "
         "below 7.910, with a failed re-flight check: the thrusts switch several times "
         "inside one polynomial, and the discrete optimum is not a flyable one"};
-    i.references = {
-        {"J_ref", 7.910, "Betts (2010) sec. 6.13, J* = 7.910 (four significant digits)"}};
     return i;
   }
 
@@ -89,6 +87,11 @@ fieldguide::SwarmSolveOptions free_flying_robot_swarm() {
 
 fieldguide::Problem make_free_flying_robot() {
   return fieldguide::Problem{FreeFlyingRobot{}};
+}
+
+fieldguide::PublishedFigure free_flying_robot_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", 7.910, "Betts (2010) sec. 6.13, J* = 7.910 (four significant digits)"};
 }
 
 }  // namespace fieldguide::classic

@@ -35,9 +35,6 @@ struct GoddardRocket {
     i.initial_state = {1.0, 0.0, 1.0};
     i.reported_objective_scale = -1.0;  // J = −h(t_f); COPS prints the height
     i.collocation_nodes = 60;
-    i.references = {{"J_ref", 1.01283,
-                     "COPS 3.0 results table, final height h(t_f) (COPS's own "
-                     "discretization optimum; maximized, so J = -1.01283)"}};
     return i;
   }
 
@@ -73,6 +70,12 @@ fieldguide::SwarmSolveOptions goddard_rocket_swarm() {
 
 fieldguide::Problem make_goddard_rocket() {
   return fieldguide::Problem{GoddardRocket{}};
+}
+
+fieldguide::PublishedFigure goddard_rocket_optimum() {
+  return fieldguide::PublishedFigure{"J_ref", 1.01283,
+                                     "COPS 3.0 results table, final height h(t_f) (COPS's own "
+                                     "discretization optimum; maximized, so J = -1.01283)"};
 }
 
 }  // namespace fieldguide::classic

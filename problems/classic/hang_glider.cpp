@@ -40,9 +40,6 @@ struct HangGlider {
     i.initial_state = {0.0, 1000.0, kGlideVx, kGlideVy};
     i.reported_objective_scale = -1.0;  // J = −x(t_f); COPS prints the range
     i.collocation_nodes = 60;
-    i.references = {{"J_ref", 1248.03,
-                     "COPS 3.0 results table, glider, x(t_f) in metres (COPS's "
-                     "discretization optimum; maximized, so J = -1248.03)"}};
     return i;
   }
 
@@ -89,6 +86,12 @@ fieldguide::SwarmSolveOptions hang_glider_swarm() {
 
 fieldguide::Problem make_hang_glider() {
   return fieldguide::Problem{HangGlider{}};
+}
+
+fieldguide::PublishedFigure hang_glider_optimum() {
+  return fieldguide::PublishedFigure{"J_ref", 1248.03,
+                                     "COPS 3.0 results table, glider, x(t_f) in metres (COPS's "
+                                     "discretization optimum; maximized, so J = -1248.03)"};
 }
 
 }  // namespace fieldguide::classic

@@ -30,9 +30,6 @@ struct Hypersensitive {
     i.initial_state = {1.5};
     // LG nodes cluster at the ends, where the layers are: 40 already resolve them.
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", 1.330805,
-                     "PSOPT manual, hypersensitive example, t_f = 50 (its own "
-                     "pseudospectral solution, not a closed form)"}};
     i.notes = {
         "longer horizons (t_f = 10000 in the GPOPS-II version) sharpen the layers; t_f = 50 is "
         "PSOPT's"};
@@ -65,6 +62,12 @@ fieldguide::SwarmSolveOptions hypersensitive_swarm() {
 
 fieldguide::Problem make_hypersensitive() {
   return fieldguide::Problem{Hypersensitive{}};
+}
+
+fieldguide::PublishedFigure hypersensitive_optimum() {
+  return fieldguide::PublishedFigure{"J_ref", 1.330805,
+                                     "PSOPT manual, hypersensitive example, t_f = 50 (its own "
+                                     "pseudospectral solution, not a closed form)"};
 }
 
 }  // namespace fieldguide::classic

@@ -39,9 +39,6 @@ struct MoonLander {
                 {"burn", {0.0, 5.0}, {{kThrustMax, kThrustMax}}, states}};
     i.initial_state = {10.0, -2.0};
     i.collocation_nodes = 20;
-    i.references = {{"J_ref", 2.0 * std::sqrt(17.0),
-                     "analytic, J = 2 sqrt(17) = 8.246211 (coast then full thrust, t_f = "
-                     "4.164); stated to 7 significant digits"}};
     return i;
   }
 
@@ -74,6 +71,13 @@ fieldguide::SwarmSolveOptions moon_lander_swarm() {
 
 fieldguide::Problem make_moon_lander() {
   return fieldguide::Problem{MoonLander{}};
+}
+
+fieldguide::PublishedFigure moon_lander_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", 2.0 * std::sqrt(17.0),
+      "analytic, J = 2 sqrt(17) = 8.246211 (coast then full thrust, t_f = "
+      "4.164); stated to 7 significant digits"};
 }
 
 }  // namespace fieldguide::classic

@@ -40,9 +40,6 @@ struct ParticleSteering {
     i.initial_state = {0.0, 0.0, 0.0, 0.0};
     i.parameter_bounds = {{0.1, 1.0}};  // a tenth of a second to a second
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", 0.554570879,
-                     "Betts (2010), linear tangent steering, t_f* = 0.554570879 (COPS 3.0 "
-                     "prints 0.554570)"}};
     return i;
   }
 
@@ -79,6 +76,13 @@ fieldguide::SwarmSolveOptions particle_steering_swarm() {
 
 fieldguide::Problem make_particle_steering() {
   return fieldguide::Problem{ParticleSteering{}};
+}
+
+fieldguide::PublishedFigure particle_steering_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", 0.554570879,
+      "Betts (2010), linear tangent steering, t_f* = 0.554570879 (COPS 3.0 "
+      "prints 0.554570)"};
 }
 
 }  // namespace fieldguide::classic

@@ -39,9 +39,6 @@ struct RobotArm {
                  {{0.0, kLength}, {-2.0, 2.0}, {-pi, pi}, {-2.0, 2.0}, {0.0, pi}, {-2.0, 2.0}}}};
     i.initial_state = {kRho0, 0.0, 0.0, 0.0, pi / 4, 0.0};
     i.collocation_nodes = 60;
-    i.references = {{"J_ref", 9.14101,
-                     "COPS 3.0 results table, robot (COPS's discretization optimum at its "
-                     "finest mesh)"}};
     return i;
   }
 
@@ -89,6 +86,13 @@ fieldguide::SwarmSolveOptions robot_arm_swarm() {
 
 fieldguide::Problem make_robot_arm() {
   return fieldguide::Problem{RobotArm{}};
+}
+
+fieldguide::PublishedFigure robot_arm_optimum() {
+  return fieldguide::PublishedFigure{
+      "J_ref", 9.14101,
+      "COPS 3.0 results table, robot (COPS's discretization optimum at its "
+      "finest mesh)"};
 }
 
 }  // namespace fieldguide::classic

@@ -36,9 +36,6 @@ struct SpringChainLq {
                  std::vector<fieldguide::Interval>(kStates, {-3.0, 3.0})}};
     i.initial_state = {1.0, 0.5, 0.0, 0.0, -0.5, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     i.collocation_nodes = 40;
-    i.references = {{"J_ref", 4.0601970585,
-                     "0.5 x0' P(0) x0 from the Riccati equation (RK4, step 1e-4), "
-                     "computed for this suite"}};
     return i;
   }
 
@@ -73,6 +70,12 @@ fieldguide::SwarmSolveOptions spring_chain_lq_swarm() {
 
 fieldguide::Problem make_spring_chain_lq() {
   return fieldguide::Problem{SpringChainLq{}};
+}
+
+fieldguide::PublishedFigure spring_chain_lq_optimum() {
+  return fieldguide::PublishedFigure{"J_ref", 4.0601970585,
+                                     "0.5 x0' P(0) x0 from the Riccati equation (RK4, step 1e-4), "
+                                     "computed for this suite"};
 }
 
 }  // namespace fieldguide::classic

@@ -14,7 +14,7 @@ namespace fieldguide::app {
 struct ReplayCheck {
   const char* id;
   const char* what;
-  const char* reference;  ///< ProblemInfo::references key
+  const char* reference;  ///< seed::published_figure key
   double (*ours)(const SimulationResult&);
 };
 

@@ -57,7 +57,8 @@ void add_replay_command(CLI::App& app, Action& action, const ProblemRegistry& pr
         j["fitness_last_iteration"] = fitness;
         for (const ReplayCheck& c : replay_checks()) {
           if (id != c.id) continue;
-          const double seed_value = problem.info().reference(c.reference).value_or(NAN);
+          const auto figure = seed::published_figure(id, c.reference);
+          const double seed_value = figure ? figure->value : NAN;
           const double ours = r.ok() ? c.ours(r) : NAN;
           const double rel = std::abs(ours - seed_value) / std::abs(seed_value);
           std::snprintf(line, sizeof line, "%-20s %-12s %14.6g %14.6g %10.2e %10.2e %12.6g  %s\n",

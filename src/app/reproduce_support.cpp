@@ -4,17 +4,18 @@
 #include <cmath>
 
 #include "fieldguide/core/error.hpp"
+#include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::app {
 
 double seed_value(const Problem& problem, const std::string& key) {
-  return problem.info().reference(key).value_or(NAN);
+  const auto f = seed::published_figure(problem.id(), key);
+  return f ? f->value : NAN;
 }
 
 std::string seed_source(const Problem& problem, const std::string& key) {
-  for (const auto& r : problem.info().references)
-    if (r.key == key) return r.where;
-  return {};
+  const auto f = seed::published_figure(problem.id(), key);
+  return f ? f->where : std::string();
 }
 
 ReportRow number_row(std::string quantity, double seed, double ours, std::string note) {

@@ -33,7 +33,7 @@ struct ExperimentEntry {
 std::vector<ExperimentEntry> open_loop_experiments();
 std::vector<ExperimentEntry> guidance_experiments();
 
-/// The seed's printed value for `key` (ProblemInfo::references), NaN when absent.
+/// The seed's printed value for `key` (seed::published_figure), NaN when absent.
 double seed_value(const Problem& problem, const std::string& key);
 /// "Table 3.2" etc. for a reference key, empty when absent.
 std::string seed_source(const Problem& problem, const std::string& key);

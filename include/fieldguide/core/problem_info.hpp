@@ -1,7 +1,8 @@
 // Everything about an optimal control problem that is data rather than a
 // function: names, bounds, phases, the initial state and its uncertainty box,
-// and the settings the dissertation used for it (so solvers read their
-// defaults from the problem instead of hard-coding them).
+// the caveats of its reading (notes) and its starting collocation mesh. How a solver searches it is
+// not the problem's: each solver's options carry that, and a problem's recommended settings are
+// typed data beside it (a SwarmSolveOptions, FieldRecipe, LawRecipe; docs/architecture.md).
 #pragma once
 
 #include <optional>
@@ -47,20 +48,14 @@ struct TerminalEvent {
   bool defined() const { return constraint >= 0; }
 };
 
-/// A reference figure from the dissertation, for tests and the reproduction report.
-struct Reference {
-  std::string key;    ///< e.g. "J_pso"
-  double value = 0;   ///< as printed
-  std::string where;  ///< e.g. "Table 3.2"
-};
-
 /// Everything about a problem that is data rather than code: names, phases
-/// and bounds, initial state and its uncertainty box, and the dissertation's solver
-/// settings. A definition's info() returns it; Problem validates it.
+/// and bounds, initial state and its uncertainty box, notes and a starting
+/// mesh. What its source published about it is kept beside it
+/// (problems/published_figure.hpp). A definition's info() returns it; Problem validates it.
 struct ProblemInfo {
   std::string id;      ///< CLI id, e.g. "max-energy-orbit"
   std::string title;   ///< one line for `fieldguide list`
-  std::string source;  ///< where in the dissertation, e.g. "dissertation §3.2"
+  std::string source;  ///< where it is published, e.g. "dissertation §3.2"
   /// The options this instance was built with, "KEY=VALUE[,KEY=VALUE]";
   /// empty for the problem as stated. Field and law files record it, so a
   /// later step rebuilds the same problem and refuses another.
@@ -87,21 +82,16 @@ struct ProblemInfo {
 
   UncertaintyBox field;  ///< the uncertain start (the box a field samples)
   TerminalEvent terminal_event;
-  int collocation_nodes = 0;  ///< LG nodes per phase the dissertation used (0 = not stated)
+  /// LG nodes per phase of the starting (or, with refinement off, the fixed)
+  /// collocation mesh; 0: the refinement's own start (CollocationOptions).
+  int collocation_nodes = 0;
   /// Equal collocation mesh segments per phase (each with collocation_nodes).
   int collocation_segments = 1;
-  std::vector<Reference> references;
   std::vector<std::string> notes;  ///< the spec's [A]/[R] caveats that apply
-  /// The objective as the dissertation prints it = scale × (the minimized J); −1 for
-  /// problems the dissertation states as maximizations of a positive-looking quantity.
+  /// The objective as the problem's source prints it = scale × (the
+  /// minimized J); −1 for a problem stated as a maximization.
   double reported_objective_scale = 1.0;
 
-  /// Value of a reference figure by key, or nullopt.
-  std::optional<double> reference(const std::string& key) const {
-    for (const auto& r : references)
-      if (r.key == key) return r.value;
-    return std::nullopt;
-  }
   /// Total final-time bounds implied by the phase durations.
   Interval final_time() const {
     Interval t{initial_time, initial_time};

@@ -5,9 +5,9 @@
 // arcs, active state constraints, bang-bang controls, several phases, free
 // final times, static parameters and many states.
 //
-// Every problem carries its published optimum in info().references under
-// the key "J_ref" (with the table or equation in `where`) and the
-// publication in info().source.
+// Every problem's published optimum is its *_optimum() function's figure
+// "J_ref" (with the table or equation in `where`), the publication
+// info().source.
 #pragma once
 
 #include <functional>
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fieldguide/core/problem.hpp"
+#include "fieldguide/problems/published_figure.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::classic {
@@ -52,6 +53,21 @@ fieldguide::SwarmSolveOptions spring_chain_lq_swarm();
 fieldguide::SwarmSolveOptions robot_arm_swarm();
 fieldguide::SwarmSolveOptions free_flying_robot_swarm();
 fieldguide::SwarmSolveOptions hang_glider_swarm();
+
+/// Each problem's published optimum as printed (key "J_ref"; `where` names
+/// the table or equation and how many digits it states).
+fieldguide::PublishedFigure hypersensitive_optimum();
+fieldguide::PublishedFigure goddard_rocket_optimum();
+fieldguide::PublishedFigure catalyst_mixing_optimum();
+fieldguide::PublishedFigure bryson_denham_optimum();
+fieldguide::PublishedFigure double_integrator_min_time_optimum();
+fieldguide::PublishedFigure brachistochrone_optimum();
+fieldguide::PublishedFigure particle_steering_optimum();
+fieldguide::PublishedFigure moon_lander_optimum();
+fieldguide::PublishedFigure spring_chain_lq_optimum();
+fieldguide::PublishedFigure robot_arm_optimum();
+fieldguide::PublishedFigure free_flying_robot_optimum();
+fieldguide::PublishedFigure hang_glider_optimum();
 
 /// One benchmark of the suite with what a test needs to judge a solution.
 struct ClassicEntry {

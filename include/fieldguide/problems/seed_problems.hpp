@@ -20,6 +20,7 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/problems/published_figure.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::seed {
@@ -134,6 +135,22 @@ fieldguide::LawRecipe ballistic_pursuit_law();
 fieldguide::LawRecipe orbital_pursuit_law();
 fieldguide::LawRecipe aotv_law();
 
+// ---- what the dissertation printed about each problem (its tables' optima,
+// residuals, site counts, memory), for the reproduction report and tests ----
+std::vector<fieldguide::PublishedFigure> ackley_figures();
+std::vector<fieldguide::PublishedFigure> ackley_constrained_figures();
+std::vector<fieldguide::PublishedFigure> max_energy_orbit_figures();
+std::vector<fieldguide::PublishedFigure> solar_sail_figures();
+std::vector<fieldguide::PublishedFigure> b727_climb_figures();
+std::vector<fieldguide::PublishedFigure> multiburn_transfer_figures();
+std::vector<fieldguide::PublishedFigure> two_link_arm_figures();
+std::vector<fieldguide::PublishedFigure> orbit_insertion_figures();
+std::vector<fieldguide::PublishedFigure> orbit_transfer_figures();
+std::vector<fieldguide::PublishedFigure> hcv_no_fly_figures();
+std::vector<fieldguide::PublishedFigure> ballistic_pursuit_figures();
+std::vector<fieldguide::PublishedFigure> orbital_pursuit_figures();
+std::vector<fieldguide::PublishedFigure> aotv_figures();
+
 struct Entry {
   std::string id;
   std::string title;
@@ -146,6 +163,8 @@ struct Entry {
   std::optional<fieldguide::SwarmSolveOptions> swarm;
   /// The best swarm decision the dissertation printed; empty: none.
   std::optional<fieldguide::ShootingDecision> published;
+  /// The figures the dissertation printed about it (the *_figures() function).
+  std::vector<fieldguide::PublishedFigure> figures;
 };
 /// All seed problems in the order of the dissertation.
 std::vector<Entry> seed_problems();
@@ -159,6 +178,11 @@ fieldguide::LawRecipe law_recipe(const std::string& id);
 /// fieldguide::Error listing the known ids.
 std::optional<fieldguide::SwarmSolveOptions> swarm_options(const std::string& id);
 std::optional<fieldguide::ShootingDecision> published_decision(const std::string& id);
+/// Entry::figures of seed problem `id`, and the one of `key` among them
+/// (nullopt when it printed none); throw fieldguide::Error listing the known ids.
+std::vector<fieldguide::PublishedFigure> published_figures(const std::string& id);
+std::optional<fieldguide::PublishedFigure> published_figure(const std::string& id,
+                                                            const std::string& key);
 
 /// The spec's [A] alternatives by name, e.g. {"lift", "quadratic"} for
 /// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic,
