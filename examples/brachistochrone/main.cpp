@@ -40,6 +40,16 @@ int run() {
   check("t_f by the swarm", s.flight.final_time, exact, 0.2 * exact);
   failures += !s.converged();  // the terminal point reached to 1e-2
 
+  // 2b. The same answer polished in its own parameterization: the spline
+  //     coefficients and t_f optimized by IPOPT with the degree held. The
+  //     optimal wire angle is linear in time, so a spline holds it exactly.
+  fg::SwarmSolveOptions polished = swarm;
+  polished.polish = fg::SwarmPolish::Decision;
+  const fg::SwarmSolution sp = fg::solve_by_swarm(problem, polished);
+  if (!sp.polish.applied) std::printf("polish not applied: %s\n", sp.polish.message.c_str());
+  failures += !sp.polish.applied || !sp.converged();
+  check("t_f by the polished swarm", sp.flight.final_time, exact, 1e-8);  // measured 5e-12
+
   // 3. The truth: Gauss collocation on IPOPT, started from the swarm's flight.
   const fg::CollocationSolution c =
       fg::solve_gauss_collocation(problem, s.flight.trajectory, fg::CollocationOptions{});
