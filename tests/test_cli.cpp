@@ -94,6 +94,21 @@ TEST(Cli, SwarmJsonWritesAPenalizedFitnessOnlyWhereThePenaltyScoredOne) {
   }
 }
 
+TEST(Cli, SuiteSaysWhereAGuessFreeAnswerStarted) {
+  // A guess-free row names its start. Today the brachistochrone's swarm
+  // states no coefficient count, so the swarm refuses it and the naive start
+  // answers: the row says so, with the swarm's reason.
+  const TempDir d("suite");
+  const CliRun r =
+      run({"suite", "--filter", "brachistochrone", "--json", (d / "suite.json").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = read_json(d / "suite.json");
+  const std::string status = j["problems"][0]["guess_free"]["status"].get<std::string>();
+  EXPECT_NE(status.find("; from "), std::string::npos) << status;
+  if (status.find("refused") != std::string::npos)
+    EXPECT_NE(status.find("coefficients_per_control"), std::string::npos) << status;
+}
+
 TEST(Cli, BadInputGivesOneClearLineAndExitCode2) {
   const TempDir d("bad");
   {

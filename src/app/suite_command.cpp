@@ -64,6 +64,16 @@ Attempt timed(const Problem& p, double reference, Solve solve) {
   }
 }
 
+// Where a guess-free answer started: a row that reads "guess-free" must not
+// hide that no swarm answer started it (the swarm refused the problem, or
+// the naive start won).
+std::string started_from(const GuessFreeSolution& s) {
+  for (const GuessFreeCandidate& c : s.candidates)
+    if (c.status == CandidateStatus::SwarmRefused)
+      return "from the naive start: the swarm refused (" + c.detail + ")";
+  return "from " + s.start;
+}
+
 nlohmann::json attempt_json(const Attempt& a) {
   if (!a.ran) return nullptr;
   return {{"status", a.status},
@@ -109,10 +119,14 @@ int run_suite(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
       GuessFreeOptions g;
       g.collocation = copt;
       g.max_restarts = args.max_restarts;
+      std::string started;
       free = timed(p, e.reference, [&] {
         g.swarm = e.swarm;
-        return solve_guess_free(p, g).best;
+        GuessFreeSolution s = solve_guess_free(p, g);
+        started = started_from(s);
+        return std::move(s.best);
       });
+      if (!started.empty()) free.status += "; " + started;
       print_row(out, "", "guess-free", e.reference, free);
     }
     ++solved;
