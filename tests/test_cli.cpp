@@ -95,9 +95,8 @@ TEST(Cli, SwarmJsonWritesAPenalizedFitnessOnlyWhereThePenaltyScoredOne) {
 }
 
 TEST(Cli, SuiteSaysWhereAGuessFreeAnswerStarted) {
-  // A guess-free row names its start. Today the brachistochrone's swarm
-  // states no coefficient count, so the swarm refuses it and the naive start
-  // answers: the row says so, with the swarm's reason.
+  // A guess-free row names its start: a swarm answer, or the naive start
+  // with the reason the swarm refused the problem.
   const TempDir d("suite");
   const CliRun r =
       run({"suite", "--filter", "brachistochrone", "--json", (d / "suite.json").string()});

@@ -565,11 +565,12 @@ TEST(SwarmSolve, ASplineWithTooFewCoefficientsIsRefusedBeforeTheSwarmRuns) {
 }
 
 TEST(GuessFree, AProblemTheSwarmRefusesFallsBackToTheNaiveStartAndSaysSo) {
-  // Particle steering declares a B-spline but no coefficient bounds: the
+  // Particle steering with a B-spline that states no coefficient count: the
   // swarm refuses, and collocation from its naive start reaches Betts' t_f*.
   const Problem p = classic::make_particle_steering();
   GuessFreeOptions g;
   g.swarm = classic::particle_steering_swarm();
+  g.swarm.shooting.parameterization.coefficients_per_control = 0;
   g.naive_candidate = false;  // not asked for, but the only start left
   const GuessFreeSolution s = solve_guess_free(p, g);
   EXPECT_EQ(s.swarms, 0);

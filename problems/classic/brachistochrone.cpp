@@ -74,6 +74,8 @@ fieldguide::SwarmSolveOptions brachistochrone_swarm() {
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
   s.time_search = {0.5, 1.5};
+  s.coefficients_per_control = 5;
+  s.coefficient_bounds = {{0.0, std::numbers::pi}};
   return o;
 }
 

@@ -46,6 +46,8 @@ fieldguide::SwarmSolveOptions catalyst_mixing_swarm() {
   fieldguide::SwarmSolveOptions o;
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
+  s.coefficients_per_control = 6;
+  s.coefficient_bounds = {{0.0, 1.0}};
   return o;
 }
 

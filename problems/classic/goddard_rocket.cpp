@@ -65,6 +65,8 @@ fieldguide::SwarmSolveOptions goddard_rocket_swarm() {
   auto &s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
   s.time_search = {0.1, 0.4};  // the optimum's t_f is about 0.199
+  s.coefficients_per_control = 6;
+  s.coefficient_bounds = {{0.0, kThrustMax}};
   return o;
 }
 

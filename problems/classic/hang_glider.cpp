@@ -81,6 +81,8 @@ fieldguide::SwarmSolveOptions hang_glider_swarm() {
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
   s.time_search = {60.0, 140.0};
+  s.coefficients_per_control = 6;
+  s.coefficient_bounds = {{0.0, 1.4}};  // the lift coefficient's bounds
   return o;
 }
 

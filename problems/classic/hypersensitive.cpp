@@ -57,6 +57,10 @@ fieldguide::SwarmSolveOptions hypersensitive_swarm() {
   fieldguide::SwarmSolveOptions o;
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
+  // u is unbounded: the search box is a choice, wide enough for the boundary
+  // layers' controls (the optimum's |u| stays below 2).
+  s.coefficients_per_control = 8;
+  s.coefficient_bounds = {{-5.0, 5.0}};
   return o;
 }
 

@@ -66,6 +66,13 @@ fieldguide::SwarmSolveOptions moon_lander_swarm() {
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
   s.time_search = {0.0, 5.0};
+  // Each phase's control is fixed by its bounds (coast 0, burn full
+  // thrust): one linear spline, saturated onto them; only the durations
+  // are searched in effect.
+  s.fixed_degree = 1;
+  s.coefficients_per_control = 2;
+  s.coefficient_bounds = {{0.0, kThrustMax}};
+  o.shooting.clamp_controls = true;
   return o;
 }
 

@@ -71,6 +71,8 @@ fieldguide::SwarmSolveOptions particle_steering_swarm() {
   fieldguide::SwarmSolveOptions o;
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
+  s.coefficients_per_control = 5;
+  s.coefficient_bounds = {{-std::numbers::pi / 2, std::numbers::pi / 2}};
   return o;
 }
 

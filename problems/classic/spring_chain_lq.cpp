@@ -65,6 +65,9 @@ fieldguide::SwarmSolveOptions spring_chain_lq_swarm() {
   fieldguide::SwarmSolveOptions o;
   auto& s = o.shooting.parameterization;
   s.control = fieldguide::ControlKind::BSpline;
+  // The controls are unbounded: the search box is a choice.
+  s.coefficients_per_control = 6;
+  s.coefficient_bounds = {{-5.0, 5.0}, {-5.0, 5.0}};
   return o;
 }
 
