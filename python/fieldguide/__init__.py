@@ -209,11 +209,11 @@ def swarm_defaults(problem):
     """The SwarmSolveOptions problem's registry entry gives (the swarm its source ran and
     its control parameterization; the same registries as problem()). Default options
     without a parameterization, which only a static problem can use, when it gives none."""
-    for registry in _registries():
-        for entry in registry.entries():
-            if entry.id == problem.id:
-                return entry.swarm if entry.swarm is not None else SwarmSolveOptions()
-    return SwarmSolveOptions()
+    try:
+        entry = _entry(problem.id)
+    except ValueError:
+        return SwarmSolveOptions()  # a problem of no registry
+    return entry.swarm if entry.swarm is not None else SwarmSolveOptions()
 
 
 def solve_swarm(problem, options=None):

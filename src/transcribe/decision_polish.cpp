@@ -73,14 +73,22 @@ DifferenceNlpSetup decision_nlp_setup(const Problem& problem, const std::vector<
 
 }  // namespace
 
+std::string decision_polish_refusal(const Problem& problem) {
+  if (problem.is_static()) return "'" + problem.id() + "' has no flight";
+  if (problem.sizes().path > 0 || problem.info().has_state_bounds())
+    return "path constraints and state bounds are not handled by the polish yet";
+  if (problem.sizes().junction + problem.sizes().junction_inequality > 0)
+    return "junction conditions are not handled by the polish yet";
+  return {};
+}
+
 DecisionPolish polish_decision(const Problem& problem, const ShootingParameterization& shooting,
                                const std::vector<double>& decision,
                                const DecisionPolishOptions& options) {
   options.validate();
-  if (problem.is_static()) throw Error("decision polish: '" + problem.id() + "' has no flight");
-  if (problem.sizes().path > 0 || problem.info().has_state_bounds())
-    throw Error("decision polish: path constraints and state bounds are not handled yet",
-                "polish the answer by collocation instead (solve --method pso+gpm)");
+  if (const std::string why = decision_polish_refusal(problem); !why.empty())
+    throw Error("decision polish: " + why,
+                "refine the swarm's answer by collocation instead (solve_guess_free)");
   const std::vector<Interval> box = shooting_bounds(problem, shooting);
   if (decision.size() != box.size())
     throw Error("decision polish: the decision has " + std::to_string(decision.size()) +

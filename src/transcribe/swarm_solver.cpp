@@ -147,6 +147,7 @@ void polish_switch_times(const Problem& problem, const SwarmSolveOptions& o, Swa
   sol.polish.objective_before = raw.objective;
   BangBangArcs arcs = arcs_from_structure(problem, sol.program.chosen, sol.program.phase_end[0]);
   const ArcOptimization opt = optimize_switch_times(problem, arcs);
+  sol.polish.flights = opt.flights;
   if (!opt.nlp.ok()) {
     sol.polish.message = "the switch-time NLP did not converge (" + opt.nlp.message + ")";
     return;
@@ -165,19 +166,12 @@ void polish_switch_times(const Problem& problem, const SwarmSolveOptions& o, Swa
   sol.polish.applied = true;
 }
 
-// Why the decision polish cannot apply (empty: it can).
-std::string decision_polish_refusal(const Problem& problem, const OpenLoopProgram& program) {
-  if (program.chosen.kind == ControlKind::BangBang)
-    return "a bang-bang decision is polished by its switch times (switch-times)";
-  if (problem.sizes().path > 0 || problem.info().has_state_bounds())
-    return "path constraints and state bounds are not handled by the polish yet";
-  return {};
-}
-
 // SwarmPolish::Decision on the best decision: replaces sol.program when the
 // polished decision's flight meets every constraint.
 void polish_decision_genes(const Problem& problem, const SwarmSolveOptions& o, SwarmSolution& sol) {
-  sol.polish.message = decision_polish_refusal(problem, sol.program);
+  sol.polish.message = sol.program.chosen.kind == ControlKind::BangBang
+                           ? "a bang-bang decision is polished by its switch times (switch-times)"
+                           : decision_polish_refusal(problem);
   if (!sol.polish.message.empty()) return;
   sol.polish.tried = true;
   sol.polish.structure_before = sol.program.structure;

@@ -63,7 +63,9 @@ struct FieldRecipe {
   /// Where shooting starts the nominal extremal (ExtremalMethod::Indirect):
   /// a game needs one, since collocation has no saddle-point costates to
   /// offer; empty: collocation's costates. The open-loop optima a law is
-  /// judged against start from it too (LawSelectionOptions, OpenLoopReference).
+  /// judged against need it as well: pass it to
+  /// LawSelectionOptions::shooting_guess and OpenLoopReference (field_options
+  /// copies it into FieldOptions::shooting_guess).
   std::optional<IndirectGuess> shooting_guess;
 
   /// Throws Error as FieldOptions::validate does for the options it makes.

@@ -291,20 +291,21 @@ OdeResult<T> stopped(OdeResult<T>& res, OdeStatus s, double t, std::string messa
 
 // Why the step loop stops before a step of size h from t (the step limit,
 // or a step below round-off at t, hmin); Success to go on.
-inline OdeStatus step_refused(long steps, double t, double t1, double h, double hmin,
-                              const OdeOptions& opt, std::string& message) {
-  if (steps >= opt.max_steps) {
-    message = "step limit of " + std::to_string(opt.max_steps) +
-              " reached at t = " + std::to_string(t) + " before t1 = " + std::to_string(t1) +
-              "; raise max_steps or loosen rtol/atol";
-    return OdeStatus::StepLimit;
-  }
-  if (h < hmin) {
-    message = "step size underflow at t = " + std::to_string(t) +
-              " (the solution may blow up or the problem is stiff there)";
-    return OdeStatus::StepUnderflow;
-  }
+inline OdeStatus step_refused(long steps, double h, double hmin, const OdeOptions& opt) {
+  if (steps >= opt.max_steps) return OdeStatus::StepLimit;
+  if (h < hmin) return OdeStatus::StepUnderflow;
   return OdeStatus::Success;
+}
+
+// What to tell the caller about a step_refused status at t (built only
+// when the integration stops, not on every step).
+inline std::string refusal_message(OdeStatus s, double t, double t1, const OdeOptions& opt) {
+  if (s == OdeStatus::StepLimit)
+    return "step limit of " + std::to_string(opt.max_steps) +
+           " reached at t = " + std::to_string(t) + " before t1 = " + std::to_string(t1) +
+           "; raise max_steps or loosen rtol/atol";
+  return "step size underflow at t = " + std::to_string(t) +
+         " (the solution may blow up or the problem is stiff there)";
 }
 
 // True when g changed sign over the accepted `step` (ending at t_new): res
@@ -362,10 +363,9 @@ OdeResult<T> integrate_dopri5(Rhs&& rhs, double t0, double t1, std::span<const T
   bool last_rejected = false;
   for (;;) {
     const double hmin = 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t));
-    std::string why;
-    if (const OdeStatus s = detail::step_refused(res.stats.steps, t, t1, h, hmin, opt, why);
+    if (const OdeStatus s = detail::step_refused(res.stats.steps, h, hmin, opt);
         s != OdeStatus::Success)
-      return fail(s, t, std::move(why));
+      return fail(s, t, detail::refusal_message(s, t, t1, opt));
     const bool final_step = std::abs(t1 - t) <= h * (1.0 + 1e-12);
     if (final_step) h = std::abs(t1 - t);
     const double hs = dir * h;

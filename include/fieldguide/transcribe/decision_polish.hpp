@@ -9,6 +9,7 @@
 // a swarm stops at.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "fieldguide/core/problem.hpp"
@@ -49,10 +50,14 @@ struct DecisionPolish {
   long flights = 0;                                ///< integrations, the differences included
 };
 
-/// Polishes `decision` (of decode_decision's layout). Throws Error for a
-/// static problem, a problem with path constraints or state bounds (which a
-/// flight's values do not make smooth constraints of: not handled yet), or a
-/// decision of the wrong length.
+/// Why the problem's decisions cannot be polished, empty when they can: a
+/// static problem (no flight), path constraints or state bounds (a peak
+/// along a flight is not a smooth function of the genes), junction
+/// conditions (not among the NLP's constraints yet).
+std::string decision_polish_refusal(const Problem& problem);
+
+/// Polishes `decision` (of decode_decision's layout). Throws Error with
+/// decision_polish_refusal's reason, or for a decision of the wrong length.
 DecisionPolish polish_decision(const Problem& problem, const ShootingParameterization& shooting,
                                const std::vector<double>& decision,
                                const DecisionPolishOptions& options = {});

@@ -39,10 +39,10 @@ enum class SwarmPolish {
   /// (coefficients, burn times, durations, parameters) optimized with its
   /// structure genes held (polish_decision: min J subject to the terminal
   /// constraints within the swarm's box). Kept when its flight meets every
-  /// constraint to feasibility_tolerance; otherwise the swarm's answer
-  /// stands and SwarmSolution::polish says why. Path constraints and state
-  /// bounds are not handled yet (refused with that reason). Beyond the
-  /// dissertation.
+  /// terminal constraint to feasibility_tolerance; otherwise the swarm's
+  /// answer stands and SwarmSolution::polish says why. Path constraints,
+  /// state bounds and junction conditions are not handled yet (refused with
+  /// that reason: decision_polish_refusal). Beyond the dissertation.
   Decision,
 };
 /// "none", "switch-times", "decision"; swarm_polish_from_string throws Error naming them.
@@ -59,7 +59,7 @@ struct SwarmPolishResult {
   /// SwarmPolish::Decision: the polished decision (empty unless applied);
   /// SwarmSolution::swarm.best_decision stays the swarm's own.
   std::vector<double> decision;
-  long flights = 0;  ///< integrations the polish made
+  long flights = 0;  ///< integrations the polish's NLP made
 };
 
 /// A swarm solve's best decision decoded: structure in words, trajectory,
