@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area; every test is registered with CTest.
-set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli problem_registry pso collocation mesh_refinement classic swarm kriging surrogate guidance switch_time_law guidance_constrained indirect guidance_indirect report resume determinism fuzz_regressions c_export faults solution_reports)
+set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli problem_registry pso collocation transcription mesh_refinement classic swarm kriging surrogate guidance switch_time_law guidance_constrained indirect guidance_indirect report resume determinism fuzz_regressions c_export faults solution_reports)
 foreach(name ${FIELDGUIDE_TESTS})
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE fieldguide_app GTest::gtest_main)
@@ -91,6 +91,8 @@ fieldguide_compile_fail(LagrangeReturnsDouble lagrange_returns_double.cpp
   "fieldguide::Problem: `lagrange` must be `template <class T> T lagrange.*works for double only")
 fieldguide_compile_fail(JunctionWrongSignature junction_wrong_signature.cpp
   "fieldguide::Problem: `junction` must be `template <class T> void junction")
+fieldguide_compile_fail(TranscriptionTermForDoubleOnly term_double_only.cpp
+  "a transcription term must be a copyable callable")
 add_test(NAME CompileFail.ValidProblemCompiles
   COMMAND ${FIELDGUIDE_SYNTAX_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/valid_problem.cpp)
 set_tests_properties(CompileFail.ValidProblemCompiles PROPERTIES LABELS compile_fail)

@@ -44,8 +44,26 @@ std::vector<std::vector<double>> integration_matrix(const Quadrature& sigma) {
   return A;
 }
 
+// How far the added node constraints of the segment's phase are from their
+// bounds at z (0 when all hold, ∞ when one is not finite).
+double added_violation(const TranscriptionAdditions& additions, int phase,
+                       std::span<const double> z) {
+  double worst = 0.0;
+  std::vector<double> c;
+  for (const NodeConstraint& a : additions.node_constraints) {
+    if (!a.phases.empty() && std::find(a.phases.begin(), a.phases.end(), phase) == a.phases.end())
+      continue;
+    c.assign(a.function.outputs(), 0.0);
+    a.function(z, std::span<double>(c));
+    for (std::size_t r = 0; r < c.size(); ++r)
+      worst =
+          std::isfinite(c[r]) ? std::max({worst, a.lower[r] - c[r], c[r] - a.upper[r]}) : INFINITY;
+  }
+  return worst;
+}
+
 double segment_error(const Problem& problem, const CollocationPolynomial& sol, int k,
-                     std::span<const double> p) {
+                     std::span<const double> p, const TranscriptionAdditions& additions) {
   const CollocationPolynomial::Segment& s = sol.segment(k);
   const int nx = problem.sizes().states, nu = problem.sizes().controls;
   const int M = static_cast<int>(s.nodes.size()) + 1;
@@ -54,7 +72,7 @@ double segment_error(const Problem& problem, const CollocationPolynomial& sol, i
   const double h = 0.5 * (s.t1 - s.t0);
   std::vector<std::vector<double>> f(M, std::vector<double>(nx)), X(M + 1);
   std::vector<double> z(problem.node_arguments()), path(problem.sizes().path);
-  double violation = 0.0;  // path constraints C ≤ 0 between the nodes
+  double violation = 0.0;  // path and added node constraints between the nodes
   for (int m = 0; m <= M; ++m) {
     const double tau = m < M ? sigma.nodes[m] : 1.0;
     X[m] = m < M ? sol.state(k, tau) : s.final_state;
@@ -69,6 +87,7 @@ double segment_error(const Problem& problem, const CollocationPolynomial& sol, i
       problem.evaluate<double>(NodeFunction::Path, s.phase, z, path);
       for (double c : path) violation = std::isfinite(c) ? std::max(violation, c) : INFINITY;
     }
+    violation = std::max(violation, added_violation(additions, s.phase, z));
   }
   double worst = violation;
   for (int r = 0; r < nx; ++r) {
@@ -143,10 +162,11 @@ void jumps_of(const std::vector<double>& t, const std::vector<int>& seg,
 
 std::vector<double> estimate_segment_errors(const Problem& problem,
                                             const CollocationPolynomial& solution,
-                                            std::span<const double> parameters) {
+                                            std::span<const double> parameters,
+                                            const TranscriptionAdditions& additions) {
   std::vector<double> e(solution.segments());
   for (int k = 0; k < solution.segments(); ++k)
-    e[k] = segment_error(problem, solution, k, parameters);
+    e[k] = segment_error(problem, solution, k, parameters, additions);
   return e;
 }
 

@@ -45,8 +45,11 @@ Reflight fly(const Problem& problem, const CollocationSolution& sol, const Contr
   const auto xf = sol.trajectory.state(sol.trajectory.size() - 1);
   compare(r.final_state, std::vector<double>(xf.begin(), xf.end()));
   if (!std::isfinite(out.state_error)) out.state_error = kInf;
+  // The added endpoint costs are functions of the end state compared above;
+  // the re-flight recomputes the problem's own J.
+  const double nlp_objective = sol.objective - sol.added_cost;
   out.objective = r.objective;
-  out.objective_error = std::abs(r.objective - sol.objective) / (1.0 + std::abs(sol.objective));
+  out.objective_error = std::abs(r.objective - nlp_objective) / (1.0 + std::abs(nlp_objective));
   if (!std::isfinite(out.objective_error)) out.objective_error = kInf;
   return out;
 }

@@ -16,8 +16,10 @@
 #include "fieldguide/optimize/nlp.hpp"
 #include "fieldguide/transcribe/collocation_mesh.hpp"
 #include "fieldguide/transcribe/collocation_polynomial.hpp"
+#include "fieldguide/transcribe/collocation_solution.hpp"
 #include "fieldguide/transcribe/naive_start.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
+#include "fieldguide/transcribe/transcription_terms.hpp"
 
 namespace fieldguide {
 
@@ -70,65 +72,12 @@ struct CollocationOptions {
   /// to the dynamics (the default), the same line with the controls at the
   /// middle of their bounds, or x0 held.
   NaiveStart naive_start = NaiveStart::Fitted;
+  /// Constraints and costs beyond the problem's own (transcription_terms.hpp),
+  /// added to the transcription of every mesh the solve builds.
+  TranscriptionAdditions additions;
   /// True when the mesh is refined: refinement enabled and neither nodes nor mesh given.
   bool refines_mesh() const { return refinement.enabled && nodes.empty() && !mesh; }
   void validate(const Problem& problem) const;
-};
-
-/// The collocation result: NLP summary, objective, phase end times, the
-/// trajectory at the nodes with costates, the mesh and its error estimate,
-/// and the re-flight check.
-struct CollocationSolution {
-  NlpSummary nlp;
-  double objective = 0.0;
-  std::vector<double> phase_end;   ///< end time of each phase
-  std::vector<double> parameters;  ///< static parameters
-  /// Samples: τ = −1, the LG nodes, τ = +1 per segment, with costate estimates.
-  Trajectory trajectory;
-  /// The continuous solution: state and control polynomials per segment.
-  CollocationPolynomial polynomial;
-  std::vector<double> terminal_residual;  ///< Ψ then max(0, g) at the solution
-  /// Per junction (end of each phase but the last): c, then max(0, c) of the
-  /// junction inequalities, at the solution.
-  std::vector<double> junction_residual;
-  double path_max = 0.0;  ///< max C over the nodes (−∞ without path constraints)
-
-  /// The mesh solved on (free breaks where the NLP put them), each segment's
-  /// relative error estimate (estimate_segment_errors) and the largest.
-  CollocationMesh mesh;
-  std::vector<double> segment_errors;
-  double mesh_error = 0.0;
-  MeshStatus mesh_status = MeshStatus::Fixed;
-  double mesh_tolerance = 0.0;              ///< the target of refinement (0 on a fixed mesh)
-  std::vector<MeshIteration> mesh_history;  ///< one entry per NLP solve
-
-  /// Re-flight check (see CollocationOptions::verify): the largest relative
-  /// state difference over the horizon (−1 when not run), the re-flown
-  /// objective and its relative difference from the NLP's, the tolerance
-  /// both were held to, and whether both met it.
-  double verification_error = -1.0;
-  double verified_objective = 0.0;
-  double objective_error = -1.0;
-  double verification_tolerance = 0.0;
-  bool verified = false;
-  double wall_seconds = 0.0;
-  /// > 0: the fine mesh started from a converged solve with this many nodes
-  /// per segment (see CollocationOptions::presolve_nodes); wall_seconds includes it.
-  int presolved_nodes = 0;
-  /// The start's states when no guess was given (the constant one after the
-  /// interpolated one failed the NLP); empty when a guess started it.
-  std::optional<NaiveStart> naive_start;
-  /// The control law the re-flight check flew; empty when verify was off.
-  ControlLaw control_law;
-  /// The NLP converged (on the last mesh). Whether the answer is accurate is
-  /// `accurate()`.
-  bool ok() const { return nlp.ok(); }
-  /// Converged, the mesh met its tolerance (or was fixed by the caller), and
-  /// the re-flight agrees.
-  bool accurate() const {
-    return ok() && verified &&
-           (mesh_status == MeshStatus::Converged || mesh_status == MeshStatus::Fixed);
-  }
 };
 
 /// Solves by Gauss collocation from `guess` (any trajectory on the problem's

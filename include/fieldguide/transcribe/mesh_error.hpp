@@ -7,6 +7,7 @@
 
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/transcribe/collocation_polynomial.hpp"
+#include "fieldguide/transcribe/transcription_terms.hpp"
 
 namespace fieldguide {
 
@@ -19,11 +20,13 @@ namespace fieldguide {
 /// is divided by 1 + max |X_i| over the segment's points, and the segment's
 /// estimate is the largest over states and points, and over the path
 /// constraints' violations max(0, C) at the σ_l (collocation enforces C ≤ 0
-/// at the nodes only). Cost: M dynamics and path evaluations and O(M³)
+/// at the nodes only), and likewise the added node constraints' distances
+/// from their bounds. Cost: M dynamics and path evaluations and O(M³)
 /// arithmetic per segment.
 std::vector<double> estimate_segment_errors(const Problem& problem,
                                             const CollocationPolynomial& solution,
-                                            std::span<const double> parameters);
+                                            std::span<const double> parameters,
+                                            const TranscriptionAdditions& additions = {});
 
 /// A jump of a control found in a solution: its estimated time, and the
 /// LG nodes on either side of it (it lies between them) with the segments
