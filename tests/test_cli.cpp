@@ -317,6 +317,10 @@ TEST(Cli, SemiDirectGameAndMethodsAProblemCannotTake) {
   r = run({"solve", "solar-sail", "--method", "indirect"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("optimal_control"), std::string::npos) << r.err;
+  // The library's hint names its call; the command line adds the flag.
+  EXPECT_NE(r.err.find("solve_gauss_collocation) (on the command line: --method gpm)"),
+            std::string::npos)
+      << r.err;
   r = run({"solve", "orbit-transfer", "--method", "semi-direct"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("semi-direct"), std::string::npos) << r.err;

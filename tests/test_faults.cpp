@@ -273,7 +273,8 @@ TEST(Faults, ACollocationWorkerProcessThatDiesIsReportedAndTheFileKeepsTheRest) 
     EXPECT_NE(std::string(e.what()).find("worker process was killed by signal 6"),
               std::string::npos)
         << e.what();
-    EXPECT_NE(std::string(e.hint()).find("--threads 1"), std::string::npos) << e.hint();
+    EXPECT_NE(std::string(e.hint()).find("FieldOptions::threads = 1"), std::string::npos)
+        << e.hint();
   }
   // Whatever was finished is on disk, whole lines only, each a valid extremal.
   // (The worker that drew no launch above 1.15 finished all of its share.)

@@ -383,10 +383,10 @@ std::string refusal_hint(const Problem& p) {
 TEST(Indirect, PathConstraintsAndStateBoundsAreRefusedNamingCollocation) {
   const std::string path = refusal_hint(Problem{MinimumEnergyWithPathConstraint{}});
   EXPECT_NE(path.find("1 path constraint(s)"), std::string::npos) << path;
-  EXPECT_NE(path.find("--method gpm"), std::string::npos) << path;
+  EXPECT_NE(path.find("solve_gauss_collocation"), std::string::npos) << path;
   const std::string bound = refusal_hint(Problem{MinimumEnergyWithStateBound{}});
   EXPECT_NE(bound.find("bounds its states"), std::string::npos) << bound;
-  EXPECT_NE(bound.find("--method gpm"), std::string::npos) << bound;
+  EXPECT_NE(bound.find("solve_gauss_collocation"), std::string::npos) << bound;
 }
 
 namespace {

@@ -110,7 +110,7 @@ TEST(Csv, FirstRowOfNumbersIsRefusedNotTakenAsTheHeader) {
     EXPECT_EQ(std::string(e.what()),
               "u.csv:2: the first row is all numbers: a data row, not a header naming the columns");
     EXPECT_NE(e.hint().find("header row naming the columns"), std::string::npos) << e.hint();
-    EXPECT_NE(e.hint().find("--no-header"), std::string::npos) << e.hint();
+    EXPECT_NE(e.hint().find("CsvHeader::None"), std::string::npos) << e.hint();
   }
   // Exponents, minus signs, spaces and quotes still make numbers; one name makes a header.
   EXPECT_NE(error_of([] { parse_csv("\"1e-3\", -2 ,.5\n", "q.csv"); }).find("all numbers"),

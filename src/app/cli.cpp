@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string_view>
 
+#include "command_line_hint.hpp"
 #include "commands.hpp"
 #include "config.hpp"
 #include "fieldguide/core/error.hpp"
@@ -88,7 +89,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return action ? action(out, err) : 0;
   } catch (const Error& e) {
     err << "fieldguide: error: " << e.what() << "\n";
-    if (!e.hint().empty()) err << "  hint: " << e.hint() << "\n";
+    if (!e.hint().empty()) err << "  hint: " << command_line_hint(e.hint()) << "\n";
     return 2;
   } catch (const std::exception& e) {
     err << "fieldguide: internal error: " << e.what() << "\n";

@@ -128,8 +128,8 @@ std::vector<std::string> header_names(std::vector<std::string> cells, const std:
   }
   if (numbers)
     throw Error(where + "the first row is all numbers: a data row, not a header naming the columns",
-                "add a header row naming the columns (e.g. t,u1); data without one can be read by "
-                "'fieldguide fit' and 'predict' with --no-header (columns x1, x2, ...)");
+                "add a header row naming the columns (e.g. t,u1); data without one can be read "
+                "with CsvHeader::None (columns x1, x2, ...)");
   return cells;
 }
 

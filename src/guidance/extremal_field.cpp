@@ -320,7 +320,7 @@ class FieldFile {
     }
     if (h != header_)
       throw Error(path_ + " was made for other settings (problem, count or seed)",
-                  "use another --out, or delete the file to start over");
+                  "give another FieldOptions::path, or delete the file to start over");
   }
   std::string path_;
   nlohmann::json header_;
@@ -367,8 +367,7 @@ std::vector<Extremal> solve_from_nominal(const Problem& problem, const FieldOpti
   } catch (const Error& e) {
     if (options.workers || executor != Executor::Processes) throw;
     throw Error(std::string("field: ") + e.what() + " while solving its extremals",
-                "run the field on one thread (FieldOptions::threads = 1; --threads 1) to see "
-                "the failure");
+                "run the field on one thread (FieldOptions::threads = 1) to see the failure");
   }
   for (int i : pending)  // a worker that ended without reporting all of its share has thrown
     if (!reported[i]) throw Error("field worker: extremal " + std::to_string(i) + " missing");
@@ -381,7 +380,7 @@ ExtremalField generate_field(const Problem& problem, const FieldOptions& options
   if (options.shards < 1 || options.shard < 0 || options.shard >= options.shards)
     throw Error("field: slice " + std::to_string(options.shard) + " of " +
                     std::to_string(options.shards) + " does not exist",
-                "give --shard I/N with 0 <= I < N");
+                "give FieldOptions::shard I and FieldOptions::shards N with 0 <= I < N");
   const std::vector<std::vector<double>> samples = field_samples(problem, options);
   const int n = static_cast<int>(samples.size());
   ExtremalField field;

@@ -111,8 +111,8 @@ class CollocationExtremals final : public ExtremalSolver {
     }
     if (!nominal_.ok())
       throw Error("field: the nominal problem did not converge (" + nominal_.nlp.message + ")",
-                  "start it from a guide trajectory: --guess from 'fieldguide solve " +
-                      problem_.id() + " --method pso+gpm --csv FILE', or give more nodes");
+                  "start it from a guide trajectory (FieldOptions::nominal_guess, e.g. the "
+                  "trajectory of solve_guess_free), or give more nodes");
   }
   // One start; true when it converged and re-flew (then e holds the extremal).
   bool try_start(Extremal& e, const char* name, const std::optional<Trajectory>& guess) const {

@@ -31,7 +31,7 @@ Slice read_slice(const std::string& path) {
   const auto slice = s.header.find("shard");
   if (slice == s.header.end() || !slice->is_array() || slice->size() != 2)
     throw Error(path + ": not a slice of a field (its header has no \"shard\")",
-                "make slices with --shard I/N (FieldOptions::shard, shards)");
+                "make slices with FieldOptions::shard and FieldOptions::shards");
   s.shard = (*slice)[0].get<int>();
   s.shards = (*slice)[1].get<int>();
   s.header.erase("shard");
@@ -62,7 +62,8 @@ void check_slices(const std::vector<Slice>& slices) {
   for (int k = 0; k < n; ++k)
     if (!by_shard[k])
       throw Error("merge: slice " + std::to_string(k) + " of " + std::to_string(n) + " is missing",
-                  "run it with --shard " + std::to_string(k) + "/" + std::to_string(n));
+                  "generate it with FieldOptions::shard = " + std::to_string(k) +
+                      " of FieldOptions::shards = " + std::to_string(n));
 }
 
 }  // namespace

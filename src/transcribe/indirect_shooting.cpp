@@ -14,29 +14,33 @@ void IndirectOptions::validate(const Problem& problem) const {
   const auto& sz = problem.sizes();
   const auto& info = problem.info();
   if (!problem.has_optimal_control())
-    throw Error("indirect: problem '" + info.id + "' does not define optimal_control(t, x, λ)",
-                "add the minimum principle's control law to the problem, or use --method gpm");
+    throw Error(
+        "indirect: problem '" + info.id + "' does not define optimal_control(t, x, λ)",
+        "add the minimum principle's control law to the problem, or solve it by collocation "
+        "(solve_gauss_collocation)");
   if (info.phases.size() != 1)
     throw Error("indirect: problem '" + info.id + "' has " + std::to_string(info.phases.size()) +
                     " phases; indirect shooting here handles one phase",
-                "use --method gpm for multi-phase problems");
+                "solve multi-phase problems by collocation (solve_gauss_collocation)");
   if (sz.parameters > 0 || sz.terminal_inequality > 0)
     throw Error("indirect: problem '" + info.id +
                     "' has static parameters or terminal inequalities, which indirect shooting "
                     "does not treat",
-                "use --method gpm");
+                "solve it by collocation (solve_gauss_collocation)");
   // Constrained arcs need their multipliers in the costate equations and
   // junction conditions, which this shooting does not add: the extremal would
   // be the unconstrained one, breaking the constraint.
   if (sz.path > 0)
-    throw Error("indirect: problem '" + info.id + "' has " + std::to_string(sz.path) +
-                    " path constraint(s), which indirect shooting does not enforce",
-                "use --method gpm (collocation enforces them at every node)");
+    throw Error(
+        "indirect: problem '" + info.id + "' has " + std::to_string(sz.path) +
+            " path constraint(s), which indirect shooting does not enforce",
+        "solve it by collocation (solve_gauss_collocation), which enforces them at every node");
   for (const Interval& b : info.phases[0].state_bounds)
     if (b.lower > -kInf || b.upper < kInf)
       throw Error("indirect: problem '" + info.id +
                       "' bounds its states, which indirect shooting does not enforce",
-                  "use --method gpm (collocation enforces the bounds at every node)");
+                  "solve it by collocation (solve_gauss_collocation), which enforces the bounds at "
+                  "every node");
   if (!initial_state.empty() && static_cast<int>(initial_state.size()) != sz.states)
     throw Error("indirect: initial_state has " + std::to_string(initial_state.size()) +
                 " entries, '" + info.id + "' has " + std::to_string(sz.states) + " states");

@@ -67,7 +67,7 @@ struct RegisteredProblem {
   /// start from (CollocationOptions::start) unless --nodes fixes one; empty:
   /// collocation's defaults. The field's own is field.collocation_start.
   std::optional<MeshStart> collocation_start;
-  /// `solve` without --method runs this swarm (the dissertation's swarm
+  /// `solve` without --method runs this swarm (Ghosh's (2013) swarm
   /// problems) when it can parameterize the problem as built, rather than
   /// collocation. Needs `swarm`.
   bool swarm_by_default = false;
@@ -103,8 +103,8 @@ class ProblemRegistry {
   std::vector<RegisteredProblem> entries_;
 };
 
-/// The problems the `fieldguide` command knows: the dissertation's
-/// problems (group "seed") then the classic benchmarks (group "classic").
+/// The problems the `fieldguide` command knows: the problems of Ghosh
+/// (2013) (group "seed") then the classic benchmarks (group "classic").
 ProblemRegistry builtin_problems();
 
 /// "KEY=VALUE[,KEY=VALUE]" (as field and law files record a variant; empty:

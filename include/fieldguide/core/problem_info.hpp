@@ -42,8 +42,8 @@ struct UncertaintyBox {
 struct TerminalEvent {
   int constraint = -1;
   int direction = +1;
-  /// Closed-loop flights end at this crossing unless told otherwise (the
-  /// dissertation's rule, the predicted time-to-go reaching zero, otherwise).
+  /// Closed-loop flights end at this crossing unless told otherwise (Ghosh's
+  /// (2013) rule, the predicted time-to-go reaching zero, otherwise).
   bool ends_flight = false;
   bool defined() const { return constraint >= 0; }
 };
@@ -55,7 +55,7 @@ struct TerminalEvent {
 struct ProblemInfo {
   std::string id;      ///< CLI id, e.g. "max-energy-orbit"
   std::string title;   ///< one line for `fieldguide list`
-  std::string source;  ///< where it is published, e.g. "dissertation §3.2"
+  std::string source;  ///< where it is published, e.g. "Ghosh 2013, §3.2"
   /// The options this instance was built with, "KEY=VALUE[,KEY=VALUE]";
   /// empty for the problem as stated. Field and law files record it, so a
   /// later step rebuilds the same problem and refuses another.

@@ -14,7 +14,7 @@
 namespace fieldguide {
 
 /// A state jump at a fraction of the nominal flight time: x_i += relative_i · x_i
-/// (the dissertation's 5.2 test: +5 % position, +10 % velocity at 0.6 t_f).
+/// (Ghosh's (2013) 5.2 test: +5 % position, +10 % velocity at 0.6 t_f).
 struct Disturbance {
   double fraction = 0.5;
   std::vector<double> relative;
@@ -22,7 +22,7 @@ struct Disturbance {
 
 /// What ends a free-final-time flight.
 enum class FlightEnd {
-  TimeToGo,  ///< the predicted time-to-go reaches zero (the dissertation's rule)
+  TimeToGo,  ///< the predicted time-to-go reaches zero (Ghosh's (2013) rule)
   /// The problem's terminal event is crossed (e.g. the AOTV climbing back
   /// through h0; ProblemInfo::terminal_event). That constraint is then met
   /// by construction, so judge such flights by the others and the cost.
@@ -83,7 +83,7 @@ ClosedLoopResult fly_closed_loop(const Problem& problem, const FeedbackLaw& law,
                                  std::span<const double> x0, const ClosedLoopOptions& options = {});
 
 /// Flies a fixed open-loop control history from x0 (for contrast with the
-/// feedback law: the dissertation's "nominal program continued" rows), with the same disturbances.
+/// feedback law: Ghosh's (2013) "nominal program continued" rows), with the same disturbances.
 SimulationResult fly_open_loop(const Problem& problem, const Trajectory& program,
                                std::span<const double> x0, const ClosedLoopOptions& options = {});
 

@@ -1,4 +1,4 @@
-// A field of extremals (docs/methods.md §5; dissertation chapters 4–6): maximin Latin
+// A field of extremals (docs/methods.md §5; Ghosh 2013, chapters 4–6): maximin Latin
 // hypercube samples of the problem's uncertain initial box, one optimal
 // trajectory per sample, by Gauss collocation warm-started from the nominal
 // or by indirect shooting continued from the nominal's unknowns.

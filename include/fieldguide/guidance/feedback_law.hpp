@@ -1,5 +1,5 @@
 // A near-optimal feedback law synthesized from a field of extremals by
-// kriging (dissertation chapters 4–6): the observation sites are the samples of every
+// kriging (Ghosh 2013, chapters 4–6): the observation sites are the samples of every
 // successful extremal (p = n_extremals × samples per extremal), the inputs the
 // states the law reads (and t for non-autonomous problems), the responses the
 // controls and, for free-final-time problems, the time-to-go t_f − t. A
@@ -25,7 +25,7 @@
 namespace fieldguide {
 
 /// Kriging settings for a feedback law: the recipe's trend degree and
-/// correlation, θ0 = 0.02 in every dimension (the dissertation's DACE start) in
+/// correlation, θ0 = 0.02 in every dimension (Ghosh's (2013) DACE start) in
 /// [1e-4, 1], coincident sites merged (every extremal ends on the same
 /// terminal manifold), and a nugget of `nugget` on R's diagonal (−1: DACE's
 /// (10 + p) ε): the clustered nodes make R nearly singular, and without it the

@@ -1,7 +1,7 @@
 // How a problem's field of extremals is best made: how many extremals, how
 // many sites each, solved how, the sites placed how, sampled how far past
 // the box. Typed data kept beside a problem, as a LawRecipe is
-// (guidance/law_recipe.hpp): the problems library gives the dissertation's
+// (guidance/law_recipe.hpp): the problems library gives Ghosh's (2013) recipes
 // (`seed::field_recipe`), a registry entry carries one for every command
 // (`app::RegisteredProblem::field`), and `field_options(recipe)`
 // (guidance/extremal_field.hpp) makes the options generate_field takes.
@@ -17,7 +17,7 @@
 
 namespace fieldguide {
 
-/// Where an extremal's observation sites go [A] (the dissertation gives only their
+/// Where an extremal's observation sites go [A] (Ghosh (2013) gives only their
 /// number): evenly in time (collocation: the LG nodes), or evenly in arc
 /// length of the curve (t/t_f, u_k/range_k), which moves sites to where the
 /// control turns fast (collocation: taken from its control polynomial flown

@@ -4,7 +4,7 @@
 //
 // A recipe is typed data kept beside a problem, not inside it: ProblemInfo
 // holds the problem only, and the law's settings belong to the layer that
-// uses them. The problems library gives the dissertation's recipes
+// uses them. The problems library gives Ghosh's (2013) recipes
 // (`seed::law_recipe`), a registry entry carries one for every command
 // (`app::RegisteredProblem::law`), and a user passes one to
 // `law_options` / `selection_options`. A default-constructed recipe is a
@@ -22,14 +22,14 @@ namespace fieldguide {
 /// What a feedback law predicts and how it sets the controls.
 enum class LawForm {
   /// Kriging of the responses themselves (controls, switching functions,
-  /// t_go), one model over the whole field: the dissertation's law.
+  /// t_go), one model over the whole field: Ghosh's (2013) law.
   Kriging,
   /// For bang-bang controls: the field's extremals are read as arcs of
   /// saturated controls (transcribe/bang_bang_arcs.hpp), their switch times
   /// solved exactly, and a kriging model per arc predicts the time left to
   /// that arc's end; the flight holds the arc's controls until it reaches
   /// zero, then moves to the next arc. Every extremal must switch the same
-  /// controls in the same order. Beyond the dissertation.
+  /// controls in the same order. Beyond Ghosh 2013.
   SwitchTimes,
 };
 /// "kriging", "switch-times"; law_form_from_string throws Error naming both.

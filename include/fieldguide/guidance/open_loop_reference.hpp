@@ -1,5 +1,5 @@
 // The open-loop optimum from a given start, re-solved by the method the
-// problem's field uses: what a feedback flight is compared with (the dissertation's
+// problem's field uses: what a feedback flight is compared with (Ghosh's (2013)
 // J*, and for games the open-loop saddle point).
 #pragma once
 

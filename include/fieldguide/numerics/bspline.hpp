@@ -1,7 +1,7 @@
 // B-spline bases on clamped knot vectors (docs/methods.md §2, Eqs. 2.39–2.43).
 //
 // Splines are evaluated in normalized time s ∈ [knots.front(), knots.back()]
-// (the dissertation uses s = (t − t_start)/(t_end − t_start) ∈ [0, 1]). Basis
+// (Ghosh (2013) uses s = (t − t_start)/(t_end − t_start) ∈ [0, 1]). Basis
 // functions follow the Cox–de Boor recursion with half-open intervals, 0/0 = 0
 // for repeated knots, and the right end point included in the last
 // non-degenerate interval, so that a clamped spline ends exactly at its last
@@ -26,7 +26,7 @@ class BSplineBasis {
   /// non-empty domain); throws fieldguide::Error otherwise.
   BSplineBasis(int degree, std::vector<double> knots);
   /// Degree p with P coefficients over equally spaced breakpoints on [0, 1]
-  /// (L = P − p intervals): the dissertation's default when only P is fixed.
+  /// (L = P − p intervals): Ghosh's (2013) default when only P is fixed.
   static BSplineBasis clamped_uniform(int degree, int coefficients);
 
   int degree() const { return p_; }

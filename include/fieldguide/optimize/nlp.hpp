@@ -83,8 +83,8 @@ struct NlpOptions {
   /// derivative of the objective and of the rows the NLP does not scale
   /// itself, with respect to the variables scaled by their widths, is at
   /// most order_one_derivative at the start. Why not rescale every problem:
-  /// on problems already in units of order one (the dissertation's, the
-  /// classic suite's) rescaling changed which local optimum some solves
+  /// on problems already in units of order one (Ghosh's (2013) problems, the
+  /// classic suite) rescaling changed which local optimum some solves
   /// reach (docs/benchmarks.md); a problem in SI units has positions of 1e5
   /// and more. The derivative limit is wider than the width's because a row
   /// such as a dynamic pressure grows with the square of its variables.

@@ -1,7 +1,7 @@
-// Particle swarm optimization with the dissertation's velocity and bound handling
+// Particle swarm optimization with Ghosh's (2013) velocity and bound handling
 // (docs/methods.md §2): Eq. (2.3)–(2.4) updates, random (2.5) or linearly
 // decreasing (2.6) inertia, velocity clamped to ±(b − a), particles clamped
-// onto the box with their velocity zeroed. The dissertation's swarm is global-best
+// onto the box with their velocity zeroed. Ghosh's (2013) swarm is global-best
 // with inertia; local-best topologies (ring, von Neumann) and Clerc–Kennedy
 // constriction are options, as in pagmo2's pso:
 //
@@ -34,7 +34,7 @@ enum class PsoDraw { PerComponent, PerParticle };
 
 /// Whose best a particle is drawn to (its social term).
 enum class PsoTopology {
-  Global,  ///< the best of the whole swarm (the dissertation's)
+  Global,  ///< the best of the whole swarm (as in Ghosh 2013)
   /// The best among itself and ring_neighbours particles on each side by
   /// index: information spreads slowly, so the swarm keeps several basins
   /// longer.
@@ -48,7 +48,7 @@ const char* to_string(PsoTopology topology);
 
 /// The velocity update.
 enum class PsoUpdate {
-  Inertia,  ///< v = w v + c1 ε1 (p − x) + c2 ε2 (g − x), w per `inertia` (the dissertation's)
+  Inertia,  ///< v = w v + c1 ε1 (p − x) + c2 ε2 (g − x), w per `inertia` (as in Ghosh 2013)
   /// v = χ (v + c1 ε1 (p − x) + c2 ε2 (g − x)), χ = 2 / |2 − φ − √(φ² − 4φ)|,
   /// φ = c1 + c2 > 4 (2.05 each gives χ ≈ 0.7298); `inertia` is unused.
   Constriction,
@@ -78,7 +78,7 @@ struct EpsilonLevel {
   double at(int j, int iterations, double initial) const;
 };
 
-/// Swarm settings (Eqs. 2.3–2.6); defaults are the dissertation's. validate() throws
+/// Swarm settings (Eqs. 2.3–2.6); defaults as in Ghosh (2013). validate() throws
 /// Error naming a bad field.
 struct PsoOptions {
   int swarm_size = 50;                        ///< N
@@ -91,18 +91,18 @@ struct PsoOptions {
   PsoTopology topology = PsoTopology::Global;
   int ring_neighbours = 1;  ///< Ring: neighbours on each side (pagmo's lbest uses 2)
   PsoUpdate update = PsoUpdate::Inertia;
-  /// Velocity clamp as a fraction of each box width: the dissertation clamps to the
+  /// Velocity clamp as a fraction of each box width: Ghosh (2013) clamps to the
   /// full width (1); smaller values (pagmo uses 0.5) damp the early swarm.
   double velocity_limit = 1.0;
   PsoDraw draw = PsoDraw::PerComponent;
   /// Stop early when the best cost changed by less than stall_tolerance for
-  /// stall_iterations consecutive iterations; 0 disables (the dissertation ran n_iter).
+  /// stall_iterations consecutive iterations; 0 disables (Ghosh (2013) ran n_iter).
   double stall_tolerance = 0.0;
   int stall_iterations = 0;
   std::uint64_t seed = 1;
   int threads = 1;  ///< evaluation threads (results do not depend on it)
   /// Re-evaluate personal bests each iteration (for iteration-dependent
-  /// penalties); the dissertation's reading is not to [A].
+  /// penalties); Ghosh's (2013) reading is not to [A].
   bool reevaluate_bests = false;
   /// Cost given to an evaluation whose fitness is NaN or ±∞ (a failed
   /// integration). Large but finite so failed particles still order among

@@ -1,11 +1,13 @@
-// The dissertation's test problems, each written in its own file against
-// the public API only — exactly as a user writes a problem of their own.
+// The test problems of P. Ghosh's dissertation (Ghosh 2013, "the
+// dissertation" below; docs/methods.md [G13]), each written in its own file
+// against the public API only — exactly as a user writes a problem of their
+// own.
 //
 // Every factory returns a fieldguide::Problem: its statement (bounds, phases,
-// uncertainty box) and the dissertation's reference figures in its info().
-// How the dissertation solved each one is typed data beside it, not in the
-// problem: the swarm's settings and parameterization (the *_swarm()
-// functions, swarm_options(id)), its printed best swarm decision
+// uncertainty box). What the dissertation printed about it and how it solved
+// it are typed data beside it, not in the problem: its figures
+// (published_figures(id)), the swarm's settings and parameterization (the
+// *_swarm() functions, swarm_options(id)), its printed best swarm decision
 // (published_decision(id)), the field and the feedback law (the *_field()
 // and *_law() functions, field_recipe(id), law_recipe(id)).
 #pragma once

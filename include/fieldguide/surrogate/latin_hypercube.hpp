@@ -1,7 +1,7 @@
 // Latin hypercube designs (docs/methods.md §5, Eqs. 4.49–4.53): n points in d
 // dimensions, one point in each of the n equal strata of every dimension.
 // Maximin selection keeps the design whose smallest pairwise distance is
-// largest, either as the dissertation does (best of P random designs) or by an
+// largest, either as Ghosh (2013) does (best of P random designs) or by an
 // exchange search that swaps coordinates between points (better for large n).
 #pragma once
 

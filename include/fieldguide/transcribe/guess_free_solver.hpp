@@ -1,4 +1,4 @@
-// The guess-free pipeline (the dissertation's chapter 3, then collocation): independent swarms find
+// The guess-free pipeline (Ghosh 2013, chapter 3, then collocation): independent swarms find
 // near-optimal controls and structures from bounds alone; the best particle
 // of each distinct structure each swarm holds is flown and starts a Gauss
 // collocation solve; collocation's naive start is one more candidate. The

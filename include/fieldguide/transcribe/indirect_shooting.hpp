@@ -11,7 +11,7 @@
 //
 // Games use the same conditions: each player's optimal_control minimizes or
 // maximizes the common Hamiltonian, and the value is the Mayer cost
-// (Isaacs; the saddle-point conditions of dissertation §5.6).
+// (Isaacs; the saddle-point conditions of Ghosh 2013, §5.6).
 #pragma once
 
 #include <optional>

@@ -2,7 +2,7 @@
 // decision vector into a control structure, integrate the dynamics
 // explicitly, and add the multi-stage penalty for the violation of the
 // terminal constraints and, unless told otherwise, of the path constraints
-// and the phases' state bounds (the dissertation's swarm handles neither).
+// and the phases' state bounds (Ghosh's (2013) swarm handles neither).
 #pragma once
 
 #include <span>
@@ -40,7 +40,7 @@ enum class PathConstraintHandling {
   /// Each path constraint's peak max(0, max_t C_i) and each state's largest
   /// excess past its bounds enter the multi-stage penalty as violations q_i.
   Penalized,
-  /// The dissertation's swarm (docs/methods.md §2): only the terminal constraints
+  /// Ghosh's (2013) swarm (docs/methods.md §2): only the terminal constraints
   /// are penalized. The answer's status still counts the path and bound
   /// violations, so a flight that breaks them is never `converged`.
   Ignored
@@ -48,14 +48,14 @@ enum class PathConstraintHandling {
 
 /// How the swarm weighs a flight's constraint violations against its cost.
 enum class SwarmConstraints {
-  /// The dissertation's multi-stage exterior penalty (Eqs. 2.50–2.51): one
+  /// Ghosh's (2013) multi-stage exterior penalty (Eqs. 2.50–2.51): one
   /// fitness F = J + h(j) Σ θ q^γ (shooting_fitness).
   Penalty,
   /// Objective and largest violation kept apart (shooting_score) and
   /// compared by the ε-level rule (optimize/pso.hpp, EpsilonLevel), its
   /// final level the swarm's feasibility tolerance: among flights within it
-  /// the cheaper wins, whatever the penalty would have said. Beyond the
-  /// dissertation.
+  /// the cheaper wins, whatever the penalty would have said. Beyond
+  /// Ghosh 2013.
   EpsilonLevel,
 };
 /// "penalty", "epsilon"; swarm_constraints_from_string throws Error naming both.
@@ -66,13 +66,13 @@ SwarmConstraints swarm_constraints_from_string(const std::string& text);
 /// tolerances, the constraint handling and its penalty.
 struct ShootingOptions {
   /// How a decision vector becomes controls and times (none by default: a
-  /// dynamic problem must be given one; the problems library has the
-  /// dissertation's, seed::swarm_options).
+  /// dynamic problem must be given one; the problems library has
+  /// Ghosh's (2013), seed::swarm_options).
   ShootingParameterization parameterization;
   SwarmConstraints constraints = SwarmConstraints::Penalty;
   PenaltyOptions penalty;
   OdeOptions ode = {1e-8, 1e-10};
-  /// Saturate the decoded controls at the phase's control bounds. The dissertation
+  /// Saturate the decoded controls at the phase's control bounds. Ghosh (2013)
   /// does not say it does [A]; without it a spline may leave the admissible
   /// set between its coefficients.
   bool clamp_controls = false;

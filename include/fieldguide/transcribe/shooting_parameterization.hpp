@@ -3,7 +3,7 @@
 // coefficients and times, the spline knots, and where the dynamics mean
 // something. It is the shooting's setting, not the problem's: a problem can
 // be shot in several parameterizations, and the problems library keeps the
-// dissertation's for each of its problems beside it (seed::swarm_options).
+// one of Ghosh (2013) for each of its problems beside it (seed::swarm_options).
 #pragma once
 
 #include <map>

@@ -26,7 +26,7 @@ int bang_start_from_gene(double s);
 int switch_count_from_gene(double ns);
 
 /// The B-spline basis of a given degree with P coefficients for a problem:
-/// the dissertation's printed knot vector for that degree if it has one, otherwise
+/// Ghosh's (2013) printed knot vector for that degree if it has one, otherwise
 /// equally spaced breakpoints (L = P − p) on [0, 1].
 BSplineBasis spline_basis_for(const ShootingParameterization& shooting, int degree);
 

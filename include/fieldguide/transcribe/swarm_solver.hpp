@@ -24,7 +24,7 @@ const char* to_string(SwarmStatus status);
 
 /// What is done with the swarm's best decision before it is reported.
 enum class SwarmPolish {
-  None,  ///< reported as the swarm left it (the dissertation's)
+  None,  ///< reported as the swarm left it (as in Ghosh 2013)
   /// Bang-bang problems (one phase, no static parameters): the best decision
   /// read as arcs and its switch times optimized in that parameterization
   /// (optimize_switch_times: min J subject to the terminal constraints, by
@@ -33,7 +33,7 @@ enum class SwarmPolish {
   /// (solve_switch_times). Kept when it meets the constraints (to 1e-10),
   /// even at a higher J than the swarm's, whose flight met them only to the
   /// feasibility tolerance; otherwise the swarm's own answer stands and
-  /// SwarmSolution::polish says why. Beyond the dissertation.
+  /// SwarmSolution::polish says why. Beyond Ghosh 2013.
   SwitchTimes,
   /// B-spline and burn/coast problems: the best decision's continuous genes
   /// (coefficients, burn times, durations, parameters) optimized with its
@@ -42,7 +42,7 @@ enum class SwarmPolish {
   /// terminal constraint to feasibility_tolerance; otherwise the swarm's
   /// answer stands and SwarmSolution::polish says why. Path constraints,
   /// state bounds and junction conditions are not handled yet (refused with
-  /// that reason: decision_polish_refusal). Beyond the dissertation.
+  /// that reason: decision_polish_refusal). Beyond Ghosh 2013.
   Decision,
 };
 /// "none", "switch-times", "decision"; swarm_polish_from_string throws Error naming them.
@@ -90,8 +90,8 @@ struct SwarmSolution {
 
 /// How solve_by_swarm searches: the swarm, the shooting (its
 /// parameterization first: a dynamic problem needs one), the re-flight and
-/// the polish. The problems library gives the dissertation's for each of its
-/// problems (seed::swarm_options, classic::swarm_options), a registry entry
+/// the polish. The problems library gives Ghosh's (2013) settings for each of
+/// its problems (seed::swarm_options, classic::swarm_options), a registry entry
 /// carries one for the command line (app::RegisteredProblem::swarm).
 struct SwarmSolveOptions {
   PsoOptions swarm;
@@ -100,7 +100,7 @@ struct SwarmSolveOptions {
   SwarmPolish polish = SwarmPolish::None;
   /// The largest violation accepted as meeting a constraint: |Ψ|, a path
   /// constraint's peak, a state's excess past its bounds (the swarm's answer
-  /// is near-optimal, not exact: the dissertation's residuals are 1e-3 .. 1e-2); scale
+  /// is near-optimal, not exact: Ghosh's (2013) residuals are 1e-3 .. 1e-2); scale
   /// it to the constraints' units. Under
   /// SwarmConstraints::EpsilonLevel it is also the ε-level's final level
   /// (swarm.epsilon.final_level is then not read).
@@ -115,7 +115,7 @@ std::vector<std::vector<double>> best_per_structure(const Problem& problem,
                                                     const ShootingParameterization& shooting,
                                                     const PsoSummary& swarm, int count);
 
-/// Ranks swarm answers as the dissertation ranks its best of 10: converged before
+/// Ranks swarm answers as Ghosh (2013) ranks its best of 10: converged before
 /// infeasible before failed, then the lower cost.
 bool swarm_preferred(const SwarmSolution& a, const SwarmSolution& b);
 
