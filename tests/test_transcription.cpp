@@ -11,6 +11,7 @@
 #include "fieldguide/problems/classic_problems.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/gauss_transcription.hpp"
+#include "fieldguide/transcribe/solution_reports.hpp"
 #include "tests/simple_problems.hpp"
 #include "tests/test_support.hpp"
 
@@ -127,6 +128,10 @@ TEST(GaussTranscription, AnEndpointCostJoinsJAndTheReflightChecksTheProblemsOwnP
   EXPECT_NEAR(s.added_cost, 0.125, 1e-9);
   EXPECT_NEAR(s.verified_objective, 0.125, 1e-9);  // the re-flown ½∫u²
   EXPECT_NEAR(s.trajectory.state(s.trajectory.size() - 1)[0], 0.5, 1e-9);
+  EXPECT_NE(
+      brief_report(s).find("added       1 term: constraints within 0 of their bounds, cost 0.125"),
+      std::string::npos)
+      << brief_report(s);
 }
 
 TEST(GaussTranscription, AnEndpointConstraintDecidesAFreeEnd) {

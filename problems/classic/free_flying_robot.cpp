@@ -40,9 +40,10 @@ struct FreeFlyingRobot {
                  {{-10.0, 10.0}, {-10.0, 10.0}, {-pi, pi}, {-3.0, 3.0}, {-3.0, 3.0}, {-2.0, 2.0}}}};
     i.initial_state = {-10.0, -10.0, pi / 2, 0.0, 0.0, 0.0};
     i.notes = {
-        "Gauss collocation at 40-160 nodes (1 to 8 segments) ends at J = 7.69-7.72, "
-        "below 7.910, with a failed re-flight check: the thrusts switch several times "
-        "inside one polynomial, and the discrete optimum is not a flyable one"};
+        "Two local optima: Betts' 7.910 (theta turning monotonically to 0) and a lower "
+        "7.6886 (theta past 0 to -0.69, y overshooting to 0.13), both re-flown within "
+        "the target; collocation from a straight line reaches the first, from x0 held "
+        "the second (docs/benchmarks.md)"};
     return i;
   }
 

@@ -152,6 +152,9 @@ void read_solution(GaussNlp& nlp, const Problem& problem, const CollocationMesh&
   const std::vector<double>& x = sol.nlp.x;
   nlp.objective(x.data(), sol.objective);
   sol.added_cost = nlp.added_cost(x.data());
+  const TranscriptionAdditions& add = nlp.additions();
+  sol.added_terms = static_cast<int>(add.node_constraints.size() + add.endpoint_constraints.size() +
+                                     add.endpoint_costs.size());
   for (int k = 0; k < nlp.phases(); ++k)
     if (nlp.last_of_phase(k)) sol.phase_end.push_back(x[nlp.time_index(k + 1)]);
   for (int l = 0; l < problem.sizes().parameters; ++l)

@@ -59,6 +59,10 @@ std::string brief_report(const CollocationSolution& s) {
   if (!s.phase_end.empty()) o << "  final time  " << s.phase_end.back() << "\n";
   o << "  " << mesh_words(s) << ", " << s.mesh_history.size() << " NLP solves\n";
   o.precision(3);
+  if (s.added_terms > 0)
+    o << "  added       " << s.added_terms << (s.added_terms == 1 ? " term" : " terms")
+      << ": constraints within " << s.added_constraint_violation << " of their bounds, cost "
+      << s.added_cost << "\n";
   if (s.verification_error >= 0.0)
     o << "  re-flight   " << (s.verified ? "agrees" : "DISAGREES") << ": states within "
       << s.verification_error << ", objective within " << s.objective_error << " (tolerance "

@@ -38,6 +38,8 @@ struct CollocationSolution {
   double added_constraint_violation = 0.0;
   /// The added endpoint costs' part of `objective` (0 when none were added).
   double added_cost = 0.0;
+  /// How many terms were added (node and endpoint constraints, costs).
+  int added_terms = 0;
 
   /// The mesh solved on (free breaks where the NLP put them), each segment's
   /// relative error estimate (estimate_segment_errors) and the largest.
