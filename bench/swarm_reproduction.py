@@ -36,6 +36,8 @@ CONFIGS = {
     "v0.1": ["--velocity-limit", "0.1"],
     "epsilon": ["--constraints", "epsilon"],
     "tuned+epsilon": ["--velocity-limit", "0.2", "--constraints", "epsilon"],
+    "niches": ["--topology", "niches"],
+    "niches+epsilon": ["--topology", "niches", "--constraints", "epsilon"],
 }
 # The guess-free pipeline: best of R swarms, each refined by collocation (plus
 # collocation's naive start), at the seed's swarm settings.

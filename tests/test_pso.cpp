@@ -7,6 +7,7 @@
 #include "fieldguide/optimize/penalty.hpp"
 #include "fieldguide/optimize/pso.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
+#include "tests/test_support.hpp"
 
 using namespace fieldguide;
 
@@ -206,6 +207,38 @@ TEST(Pso, EveryTopologyAndUpdateFindsAckleysMinimum) {
   for (std::size_t a = 0; a < histories.size(); ++a)
     for (std::size_t b = a + 1; b < histories.size(); ++b)
       EXPECT_NE(histories[a], histories[b]) << a << " and " << b;
+}
+
+TEST(Pso, NichesKeepALeaderInEveryBasin) {
+  // Two basins, x < 0 a little worse: f = (x − 1)² for x ≥ 0, (x + 1)² + 0.1
+  // for x < 0 (with a second, idle coordinate). Following the global best,
+  // every particle drains into x = 1; with the basin as niche, the particles
+  // whose personal bests lie left of 0 keep their own leader and refine
+  // x = −1 to the same accuracy.
+  auto f = [](std::span<const double> x, int) {
+    return x[0] >= 0 ? (x[0] - 1) * (x[0] - 1) + x[1] * x[1]
+                     : (x[0] + 1) * (x[0] + 1) + 0.1 + x[1] * x[1];
+  };
+  const std::vector<Interval> box{{-2.0, 2.0}, {-1.0, 1.0}};
+  PsoOptions o;
+  o.swarm_size = 30;
+  o.iterations = 150;
+  o.velocity_limit = 0.5;
+  auto left_best = [&](const PsoSummary& s) {
+    double best = kInf;
+    for (std::size_t i = 0; i < s.personal_best_decisions.size(); ++i)
+      if (s.personal_best_decisions[i][0] < 0) best = std::min(best, s.personal_best_costs[i]);
+    return best;
+  };
+  const PsoSummary global = minimize_pso(f, box, o);
+  o.topology = PsoTopology::Niches;
+  EXPECT_THROW_MSG(minimize_pso(f, box, o), "needs a niche function");
+  o.niche = [](std::span<const double> x) { return std::string(x[0] < 0 ? "left" : "right"); };
+  const PsoSummary niches = minimize_pso(f, box, o);
+  EXPECT_NEAR(global.best_cost, 0.0, 1e-8);
+  EXPECT_NEAR(niches.best_cost, 0.0, 1e-8);
+  EXPECT_NEAR(left_best(niches), 0.1, 1e-8);  // the left basin's own minimum
+  EXPECT_GT(left_best(global), left_best(niches) + 1e-4);
 }
 
 TEST(Pso, StallStopAndFailedEvaluationsAreReported) {

@@ -43,7 +43,8 @@ void bind_enums(py::module_& m) {
   py::enum_<PsoTopology>(m, "PsoTopology")
       .value("GLOBAL", PsoTopology::Global)
       .value("RING", PsoTopology::Ring)
-      .value("VON_NEUMANN", PsoTopology::VonNeumann);
+      .value("VON_NEUMANN", PsoTopology::VonNeumann)
+      .value("NICHES", PsoTopology::Niches);
   py::enum_<PsoUpdate>(m, "PsoUpdate")
       .value("INERTIA", PsoUpdate::Inertia)
       .value("CONSTRICTION", PsoUpdate::Constriction);

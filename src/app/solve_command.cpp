@@ -98,6 +98,7 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, SwarmSolveOptions opt,
   }
   opt.swarm.topology = a.topology == "ring"          ? PsoTopology::Ring
                        : a.topology == "von-neumann" ? PsoTopology::VonNeumann
+                       : a.topology == "niches"      ? PsoTopology::Niches
                                                      : PsoTopology::Global;
   if (a.update == "constriction") {
     // Clerc–Kennedy's usual constants; the problem's c1, c2 suit the inertia update.
@@ -762,10 +763,12 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
                   "Inertia law: random (Eq. 2.5) or linear (Eq. 2.6) (default: the problem's).");
   cmd->add_option("--topology", a->topology,
                   "Whose best each particle follows: global (the seed's), ring (itself and one\n"
-                  "neighbour on each side) or von-neumann (four neighbours on a torus). Local\n"
-                  "topologies keep several basins longer and converge more slowly.")
+                  "neighbour on each side), von-neumann (four neighbours on a torus) or niches\n"
+                  "(the best of the particles whose personal bests select the same control\n"
+                  "structure: each structure keeps its own leader). Local topologies keep\n"
+                  "several basins longer and converge more slowly.")
       ->capture_default_str()
-      ->check(CLI::IsMember({"global", "ring", "von-neumann"}));
+      ->check(CLI::IsMember({"global", "ring", "von-neumann", "niches"}));
   cmd->add_option("--velocity-update", a->update,
                   "inertia (the seed's, Eqs. 2.3-2.6) or constriction (Clerc-Kennedy,\n"
                   "c1 = c2 = 2.05, chi = 0.7298; --inertia is then unused).")

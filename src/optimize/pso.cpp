@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <thread>
 
@@ -14,6 +15,7 @@ const char* to_string(PsoTopology topology) {
     case PsoTopology::Global: return "global";
     case PsoTopology::Ring: return "ring";
     case PsoTopology::VonNeumann: return "von-neumann";
+    case PsoTopology::Niches: return "niches";
   }
   return "global";
 }
@@ -33,6 +35,8 @@ void PsoOptions::validate() const {
         std::to_string(c1 + c2));
   if (topology == PsoTopology::Ring && (ring_neighbours < 1 || 2 * ring_neighbours >= swarm_size))
     bad("ring_neighbours must be at least 1 and leave the ring smaller than the swarm");
+  if (topology == PsoTopology::Niches && !niche)
+    bad("the niches topology needs a niche function (PsoOptions::niche)");
   if (!(velocity_limit > 0) || velocity_limit > 1) bad("velocity_limit must be in (0, 1]");
   if (stall_iterations < 0 || stall_tolerance < 0) bad("stall settings must be non-negative");
   if (threads < 1) bad("threads must be at least 1");
@@ -62,7 +66,8 @@ std::vector<std::vector<int>> pso_neighbourhoods(int swarm_size, PsoTopology top
                                                  int ring_neighbours) {
   const int n = swarm_size;
   std::vector<std::vector<int>> hood(n);
-  if (topology == PsoTopology::Global) return hood;  // empty: the whole swarm
+  // Empty: the whole swarm (niches are chosen again every iteration).
+  if (topology == PsoTopology::Global || topology == PsoTopology::Niches) return hood;
   // Von Neumann: the swarm on a torus of rows × cols, rows the largest
   // divisor of n not above √n (a prime n is one ring: each row of one).
   int rows = 1;
@@ -125,6 +130,7 @@ struct Swarm {
   double epsilon = 0.0, initial_epsilon = 0.0;  // the ε-level rule's, this iteration and at j = 1
   std::vector<std::vector<int>> hood;           // per particle; empty: the global best
   std::vector<int> guide;                       // per particle: whose personal best it follows
+  std::vector<std::string> niche;               // per personal best (the niches topology)
 };
 
 Swarm initial_swarm(const std::vector<Interval>& bounds, const PsoOptions& opt,
@@ -167,9 +173,24 @@ double initial_level(const std::vector<PsoScore>& scores, double quantile) {
   return v[std::min(v.size() - 1, k > 0 ? k - 1 : 0)];
 }
 
+// Each particle follows the best personal best of its niche (ties to the
+// lowest index).
+void choose_niche_guides(Swarm& s) {
+  std::map<std::string, int> leader;
+  for (int i = 0; i < static_cast<int>(s.x.size()); ++i) {
+    auto [it, fresh] = leader.try_emplace(s.niche[i], i);
+    if (!fresh && better(s.pcost[i], s.pcost[it->second], s.epsilon)) it->second = i;
+  }
+  for (std::size_t i = 0; i < s.x.size(); ++i) s.guide[i] = leader[s.niche[i]];
+}
+
 // Each particle follows the best personal best in its neighbourhood (ties
 // to the lowest index, so the choice does not depend on the list's order).
 void choose_guides(int gbest, Swarm& s) {
+  if (!s.niche.empty()) {
+    choose_niche_guides(s);
+    return;
+  }
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     if (s.hood[i].empty()) {
       s.guide[i] = gbest;
@@ -209,10 +230,13 @@ int evaluate_and_keep_bests(const PsoConstrainedFitness& fitness, int j, const P
     score(re);
     s.pcost = re;
   }
+  const bool niches = opt.topology == PsoTopology::Niches;
+  if (niches && s.niche.empty()) s.niche.assign(N, std::string());
   for (int i = 0; i < N; ++i)
     if (better(s.cost[i], s.pcost[i], s.epsilon)) {
       s.pcost[i] = s.cost[i];
       s.pbest[i] = s.x[i];
+      if (niches) s.niche[i] = opt.niche(s.pbest[i]);
     }
   int gbest = 0;
   for (int i = 1; i < N; ++i)

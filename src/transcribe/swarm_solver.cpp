@@ -221,8 +221,16 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
                 "the problem has one");
   const std::vector<Interval> bounds = shooting_bounds(problem, options.shooting.parameterization);
   SwarmSolution sol;
+  PsoOptions po = options.swarm;
+  // A niche per control structure: the structure genes' reading in words.
+  if (po.topology == PsoTopology::Niches && !po.niche)
+    po.niche = [&](std::span<const double> d) {
+      return problem.is_static() ? std::string()
+                                 : decode_decision(problem, options.shooting.parameterization,
+                                                   std::vector<double>(d.begin(), d.end()))
+                                       .structure;
+    };
   if (options.shooting.constraints == SwarmConstraints::EpsilonLevel) {
-    PsoOptions po = options.swarm;
     po.epsilon.final_level = options.feasibility_tolerance;  // what `converged` holds it to
     sol.swarm = minimize_pso([&](std::span<const double> d,
                                  int) { return shooting_score(problem, d, options.shooting); },
@@ -231,7 +239,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     sol.swarm =
         minimize_pso([&](std::span<const double> d,
                          int j) { return shooting_fitness(problem, d, j, options.shooting); },
-                     bounds, options.swarm);
+                     bounds, po);
   }
   const std::vector<double>& d = sol.swarm.best_decision;
   const ProblemSizes& sz = problem.sizes();

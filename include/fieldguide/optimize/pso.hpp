@@ -42,8 +42,15 @@ enum class PsoTopology {
   /// The best among itself and its four neighbours on a torus of rows ×
   /// columns (rows the largest divisor of N not above √N).
   VonNeumann,
+  /// The best among the particles whose personal bests fall in the same
+  /// niche (PsoOptions::niche, e.g. the control structure a decision
+  /// selects): each niche keeps its own leader, so the swarm does not
+  /// collapse onto the first structure that leads. A particle whose genes
+  /// carry it into another niche follows that niche's leader once its
+  /// personal best is there.
+  Niches,
 };
-/// "global", "ring", "von-neumann".
+/// "global", "ring", "von-neumann", "niches".
 const char* to_string(PsoTopology topology);
 
 /// The velocity update.
@@ -110,6 +117,10 @@ struct PsoOptions {
   double failed_cost = 1e20;
   /// Called on the calling thread after each iteration (progress reports).
   std::function<void(int iteration, double best_cost)> on_iteration;
+  /// The niche of a decision (PsoTopology::Niches; required there):
+  /// decisions with equal labels share a leader. Called on the calling
+  /// thread, once for every new personal best.
+  std::function<std::string(std::span<const double> decision)> niche;
   /// The constrained swarm's comparison (unused by a scalar fitness).
   EpsilonLevel epsilon;
   /// Throws fieldguide::Error naming the bad option.
