@@ -27,6 +27,26 @@ TEST(SolutionReports, AnAccurateCollocationAnswerHasNoWarning) {
   EXPECT_TRUE(contains(one_line(s), "accurate: J = 1.33080")) << one_line(s);
 }
 
+TEST(SolutionReports, TheFullReportAddsResidualsAndOneLinePerMeshSolve) {
+  const Problem p = classic::make_bryson_denham();
+  const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, {});
+  ASSERT_TRUE(s.accurate());
+  const std::string brief = brief_report(s), full = full_report(s);
+  // Every line of the brief report, in its order, then the additions.
+  std::size_t at = 0;
+  for (std::size_t b = 0, e; (e = brief.find('\n', b)) != std::string::npos; b = e + 1) {
+    at = full.find(brief.substr(b, e - b + 1), at);
+    ASSERT_NE(at, std::string::npos) << "missing " << brief.substr(b, e - b) << "\n" << full;
+  }
+  EXPECT_TRUE(contains(full, "max |Psi|")) << full;
+  EXPECT_TRUE(contains(full, "max path C")) << full;
+  EXPECT_TRUE(contains(full, "residuals   constraint violation")) << full;
+  int solves = 0;
+  for (std::size_t b = 0; (b = full.find(" IPOPT iterations ", b)) != std::string::npos; ++b)
+    ++solves;
+  EXPECT_EQ(solves, static_cast<int>(s.mesh_history.size())) << full;
+}
+
 TEST(SolutionReports, ACoarseFixedMeshIsCalledInaccurateWithTheReason) {
   // The boundary layer on 20 nodes: the NLP converges, the re-flight does not agree.
   const Problem p = classic::make_hypersensitive();

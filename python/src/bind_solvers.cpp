@@ -65,7 +65,13 @@ void bind_collocation_solution(py::module_& m) {
       .def_property_readonly("final_time", [](const S& s) { return s.phase_end.back(); })
       .def_property_readonly("ok", &S::ok)
       .def_property_readonly("accurate", &S::accurate)
+      .def_readonly("added_constraint_violation", &S::added_constraint_violation,
+                    "largest distance of the added terms' constraints from their bounds")
+      .def_readonly("added_cost", &S::added_cost, "the added endpoint costs' part of objective")
       .def("brief_report", [](const S& s) { return brief_report(s); })
+      .def(
+          "full_report", [](const S& s) { return full_report(s); },
+          "the brief report with residuals and one line per mesh solve")
       .def("__repr__",
            [](const S& s) { return "<fieldguide.CollocationSolution " + one_line(s) + ">"; });
 }

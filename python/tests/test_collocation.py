@@ -30,6 +30,9 @@ def test_refined_collocation_finds_the_cycloid(brachistochrone):
     assert s.objective == pytest.approx(cycloid_time(), rel=1e-7)
     assert s.final_time == pytest.approx(cycloid_time(), rel=1e-7)
     assert "accurate" in s.brief_report() and "warning" not in s.brief_report()
+    full = s.full_report()
+    assert "max |Psi|" in full and full.count(" IPOPT iterations ") == len(s.mesh_history)
+    assert s.added_constraint_violation == 0.0 and s.added_cost == 0.0
 
 
 def test_a_problem_in_si_units_is_rescaled_and_one_of_order_one_is_not(brachistochrone):

@@ -8,6 +8,7 @@
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/solution_reports.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "output.hpp"
 #include "progress.hpp"
@@ -334,32 +335,6 @@ nlohmann::json mesh_json(const CollocationSolution& sol) {
           {"final_mesh", segments}};
 }
 
-// "automatic (rescaled)", "automatic (already of order one: IPOPT's
-// gradient-based)", or the scaling asked for.
-std::string scaling_words(NlpScaling asked, NlpScaling applied) {
-  if (asked != NlpScaling::Automatic) return to_string(asked);
-  return applied == NlpScaling::Automatic
-             ? "automatic (rescaled)"
-             : "automatic (already of order one: IPOPT's gradient-based)";
-}
-
-void print_mesh(const CollocationSolution& sol, std::ostream& out) {
-  out << "  mesh          " << to_string(sol.mesh_status) << ": " << sol.mesh.segments()
-      << " segments, " << sol.mesh.total_nodes() << " nodes, largest error estimate "
-      << std::setprecision(3) << sol.mesh_error;
-  if (sol.mesh_status != MeshStatus::Fixed)
-    out << " (tolerance " << sol.mesh_tolerance << ", " << sol.mesh_history.size()
-        << " mesh iterations)";
-  out << "\n";
-  if (sol.mesh_history.size() > 1)
-    for (std::size_t i = 0; i < sol.mesh_history.size(); ++i) {
-      const MeshIteration& m = sol.mesh_history[i];
-      out << "    " << std::setw(2) << i + 1 << ": " << std::setw(3) << m.segments << " segments "
-          << std::setw(4) << m.nodes << " nodes  error " << std::setw(9) << m.max_error << "  "
-          << std::setw(3) << m.nlp_iterations << " IPOPT iterations  " << m.wall_seconds << " s\n";
-    }
-}
-
 void warn_if_inaccurate(const CollocationSolution& sol, std::ostream& err) {
   if (!sol.ok()) return;  // the caller reports the NLP failure
   if (sol.mesh_status == MeshStatus::IterationLimit || sol.mesh_status == MeshStatus::SegmentLimit)
@@ -503,26 +478,12 @@ int run_collocation(const SolveArgs& a, const ProblemRegistry& problems, std::os
   }
   j["start"] = winner;
   j["nlp"]["presolve_nodes"] = sol.presolved_nodes;  // 0: the mesh was solved directly
-  const std::string via = sol.presolved_nodes > 0
-                              ? " (via a " + std::to_string(sol.presolved_nodes) + "-node presolve)"
-                              : std::string();
   out << "fieldguide solve " << problem.id() << " (Gauss pseudospectral collocation, IPOPT)\n"
-      << "  status        " << to_string(sol.nlp.status) << " (" << sol.nlp.message << ") after "
-      << sol.nlp.iterations << " iterations, " << std::setprecision(3) << sol.wall_seconds << " s\n"
-      << std::setprecision(10) << "  objective     " << reported << "\n"
-      << "  final time    " << sol.phase_end.back() << "\n"
-      << "  started from  " << winner << via << tried << "\n"
-      << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n"
-      << "  constraint violation " << sol.nlp.constraint_violation << ", dual infeasibility "
-      << sol.nlp.dual_infeasibility << ", scaling "
-      << scaling_words(nlp_scaling_from_string(a.scaling), sol.nlp.scaling) << "\n";
-  if (!info.path_names.empty()) out << "  max path C    " << sol.path_max << "\n";
-  print_mesh(sol, out);
-  out << "  re-flight     " << (sol.verified ? "agrees" : "DISAGREES") << ": states within "
-      << std::setprecision(3) << sol.verification_error << ", objective within "
-      << sol.objective_error << " (relative; tolerance " << sol.verification_tolerance
-      << "), re-flown objective " << std::setprecision(10)
-      << info.reported_objective_scale * sol.verified_objective << "\n";
+      << "  started from  " << winner << tried << "\n";
+  if (info.reported_objective_scale != 1.0)
+    out << std::setprecision(10) << "  objective as the source reports it  " << reported
+        << " (re-flown " << info.reported_objective_scale * sol.verified_objective << ")\n";
+  out << full_report(sol);
   warn_if_inaccurate(sol, err);
   if (!a.csv.empty()) write_file_atomic(a.csv, trajectory_to_csv(sol.trajectory));
   if (!a.json.empty()) write_json(a.json, j);

@@ -1,5 +1,8 @@
 #include "fieldguide/transcribe/solution_reports.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace fieldguide {
@@ -70,6 +73,60 @@ std::string brief_report(const CollocationSolution& s) {
   else
     o << "  re-flight   not run\n";
   o << "  wall time   " << s.wall_seconds << " s\n" << collocation_warning(s);
+  return o.str();
+}
+
+namespace {
+
+double largest_magnitude(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::isnan(x) ? x : std::max(m, std::abs(x));
+  return m;
+}
+
+// The NLP's own residuals and the problem's constraints at the answer.
+std::string residual_lines(const CollocationSolution& s) {
+  std::ostringstream o;
+  o.precision(3);
+  o << "  residuals   constraint violation " << s.nlp.constraint_violation
+    << ", dual infeasibility " << s.nlp.dual_infeasibility << ", scaling "
+    << to_string(s.nlp.scaling) << "\n";
+  if (!s.terminal_residual.empty())
+    o << "  max |Psi|   " << largest_magnitude(s.terminal_residual) << "\n";
+  if (!s.junction_residual.empty())
+    o << "  junctions   " << largest_magnitude(s.junction_residual) << "\n";
+  if (std::isfinite(s.path_max)) o << "  max path C  " << s.path_max << "\n";
+  if (s.naive_start) o << "  start       naive (" << to_string(*s.naive_start) << ")\n";
+  if (s.presolved_nodes > 0)
+    o << "  presolve    " << s.presolved_nodes << " nodes per segment first\n";
+  return o.str();
+}
+
+std::string mesh_history_lines(const CollocationSolution& s) {
+  std::ostringstream o;
+  o.precision(3);
+  for (std::size_t i = 0; i < s.mesh_history.size(); ++i) {
+    const MeshIteration& m = s.mesh_history[i];
+    o << "    " << std::setw(2) << i + 1 << ": " << std::setw(3) << m.segments << " segments "
+      << std::setw(4) << m.nodes << " nodes  error " << std::setw(9) << m.max_error << "  "
+      << std::setw(3) << m.nlp_iterations << " IPOPT iterations  " << to_string(m.nlp_status)
+      << "  " << m.wall_seconds << " s\n";
+  }
+  return o.str();
+}
+
+}  // namespace
+
+std::string full_report(const CollocationSolution& s) {
+  // The brief report's lines, with the residuals after its objective block
+  // and the mesh history after its mesh line.
+  std::istringstream brief(brief_report(s));
+  std::ostringstream o;
+  for (std::string line; std::getline(brief, line);) {
+    if (line.rfind("  mesh ", 0) == 0) o << residual_lines(s);
+    o << line << "\n";
+    if (line.rfind("  mesh ", 0) == 0) o << mesh_history_lines(s);
+  }
   return o.str();
 }
 

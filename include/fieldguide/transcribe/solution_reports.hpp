@@ -17,6 +17,11 @@ namespace fieldguide {
 /// Status, objective, final time, mesh (status, size, error estimate against
 /// its tolerance), re-flight, and "warning: ..." when not accurate().
 std::string brief_report(const CollocationSolution& solution);
+/// The brief report with the NLP's residuals and scaling, the problem's
+/// constraint residuals (largest |Ψ|, junction residual and path value),
+/// the start without a guess, and one line per mesh solve (segments, nodes,
+/// error estimate, IPOPT iterations, seconds).
+std::string full_report(const CollocationSolution& solution);
 /// Status, structure, objective, largest violation and which constraint it is.
 std::string brief_report(const SwarmSolution& solution);
 /// Which start won, then the winner's collocation report and the candidates' count.
