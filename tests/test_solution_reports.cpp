@@ -78,5 +78,12 @@ TEST(SolutionReports, AnInfeasibleSwarmAnswerSaysWhichConstraintItBreaks) {
   EXPECT_TRUE(contains(r, s.violation)) << r;
   EXPECT_TRUE(contains(r, "terminal constraint")) << r;
   EXPECT_TRUE(contains(r, "warning: a constraint is violated")) << r;
+  EXPECT_TRUE(contains(r, ", tolerance 0.01")) << r;  // what it was held to
   EXPECT_TRUE(contains(one_line(s), "infeasible")) << one_line(s);
+  // The full report adds the residuals: |Psi|, then the path constraint and bounds.
+  const std::string full = full_report(s);
+  EXPECT_TRUE(contains(full, r.substr(0, r.find("  violation")))) << full;
+  EXPECT_TRUE(contains(full, "max |Psi|")) << full;
+  EXPECT_TRUE(contains(full, "path/bounds largest violation")) << full;
+  EXPECT_TRUE(contains(full, "final time  1\n")) << full;
 }

@@ -220,35 +220,12 @@ nlohmann::json swarm_json(const SolveArgs& a, const Problem& problem, const Swar
 void print_swarm(const Problem& problem, const SwarmSolveOptions& opt, const SwarmSolution& sol,
                  int threads, std::ostream& out) {
   const ProblemInfo& info = problem.info();
-  const double reported = info.reported_objective_scale * sol.objective;
   out << "fieldguide solve " << problem.id() << " (particle swarm, direct shooting)\n"
-      << "  swarm " << opt.swarm.swarm_size << " x " << sol.swarm.iterations << " iterations, "
-      << sol.swarm.evaluations << " evaluations (" << sol.swarm.failed_evaluations << " failed), "
-      << std::setprecision(3) << sol.wall_seconds << " s on " << threads << " thread(s)\n"
-      << std::setprecision(10) << "  objective     " << reported
-      << (info.reported_objective_scale != 1.0
-              ? "  (as the seed reports it; minimized J = " + std::to_string(sol.objective) + ")"
-              : "")
-      << "\n";
-  if (!problem.is_static()) {
-    out << "  final time    " << sol.flight.final_time << "\n"
-        << "  structure     " << sol.program.structure << "\n";
-  }
-  if (sol.polish.applied)
-    out << "  polish        "
-        << (opt.polish == SwarmPolish::Decision ? "decision's continuous genes" : "switch times")
-        << " optimized: J " << sol.polish.objective_before << " -> " << sol.objective
-        << ", structure was " << sol.polish.structure_before << "\n";
-  else if (opt.polish != SwarmPolish::None)
-    out << "  polish        not applied: " << sol.polish.message << "\n";
-  out << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n";
-  if (!sol.path_violation.empty())
-    out << "  path/bounds   largest violation " << max_abs(sol.path_violation) << "\n";
-  out << "  status        " << to_string(sol.status);
-  if (!sol.flight.message.empty()) out << " (" << sol.flight.message << ")";
-  if (sol.status == SwarmStatus::Infeasible)
-    out << " (" << sol.violation << "; tolerance " << opt.feasibility_tolerance << ")";
-  out << "\n";
+      << "  swarm " << opt.swarm.swarm_size << " particles on " << threads << " thread(s)\n";
+  if (info.reported_objective_scale != 1.0)
+    out << std::setprecision(10) << "  objective as the source reports it  "
+        << info.reported_objective_scale * sol.objective << "\n";
+  out << full_report(sol);
 }
 
 nlohmann::json restart_row(const Problem& problem, std::uint64_t seed, const SwarmSolution& s) {

@@ -146,7 +146,8 @@ std::string brief_report(const SwarmSolution& s) {
     << "  objective   " << s.objective << "\n";
   o.precision(3);
   o << "  violation   " << s.worst_violation
-    << (s.violation.empty() ? std::string() : " (" + s.violation + ")") << "\n"
+    << (s.violation.empty() ? std::string() : " (" + s.violation + ")") << ", tolerance "
+    << s.feasibility_tolerance << "\n"
     << "  swarm       " << s.swarm.iterations << " iterations, " << s.swarm.evaluations
     << " evaluations (" << s.swarm.failed_evaluations << " failed), " << s.swarm.termination
     << "\n  wall time   " << s.wall_seconds << " s\n";
@@ -155,6 +156,40 @@ std::string brief_report(const SwarmSolution& s) {
          "to collocation (solve_guess_free) or give the swarm more iterations\n";
   if (s.status == SwarmStatus::Failed)
     o << "warning: the best decision could not be flown: " << s.flight.message << "\n";
+  return o.str();
+}
+
+namespace {
+
+std::string swarm_detail_lines(const SwarmSolution& s) {
+  std::ostringstream o;
+  o.precision(10);
+  if (!s.flight.trajectory.empty()) o << "  final time  " << s.flight.final_time << "\n";
+  o.precision(3);
+  o << "  max |Psi|   " << largest_magnitude(s.terminal_residual) << "\n";
+  if (!s.path_violation.empty())
+    o << "  path/bounds largest violation " << largest_magnitude(s.path_violation) << "\n";
+  if (!s.junction_violation.empty())
+    o << "  junctions   " << largest_magnitude(s.junction_violation) << "\n";
+  o.precision(10);
+  if (s.polish.applied)
+    o << "  polish      applied: J " << s.polish.objective_before << " -> " << s.objective << " in "
+      << s.polish.flights << " flights, structure was " << s.polish.structure_before << "\n";
+  else if (s.polish.tried || !s.polish.message.empty())
+    o << "  polish      not applied: " << s.polish.message << "\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::string full_report(const SwarmSolution& s) {
+  // The details after the brief report's objective line.
+  std::istringstream brief(brief_report(s));
+  std::ostringstream o;
+  for (std::string line; std::getline(brief, line);) {
+    o << line << "\n";
+    if (line.rfind("  objective ", 0) == 0) o << swarm_detail_lines(s);
+  }
   return o.str();
 }
 

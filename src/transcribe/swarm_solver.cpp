@@ -272,6 +272,7 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
   // NaN passes through (std::max would make it 0, i.e. met); it then counts as violated.
   for (double v : g) sol.terminal_residual.push_back(std::isnan(v) ? v : std::max(0.0, v));
   name_worst_violation(problem, sol);
+  sol.feasibility_tolerance = options.feasibility_tolerance;
   sol.status = !flown                                                 ? SwarmStatus::Failed
                : sol.worst_violation <= options.feasibility_tolerance ? SwarmStatus::Converged
                                                                       : SwarmStatus::Infeasible;

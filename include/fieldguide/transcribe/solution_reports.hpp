@@ -24,6 +24,9 @@ std::string brief_report(const CollocationSolution& solution);
 std::string full_report(const CollocationSolution& solution);
 /// Status, structure, objective, largest violation and which constraint it is.
 std::string brief_report(const SwarmSolution& solution);
+/// The brief report with the final time, the terminal, path/bound and
+/// junction residuals, and what the polish did.
+std::string full_report(const SwarmSolution& solution);
 /// Which start won, then the winner's collocation report and the candidates' count.
 std::string brief_report(const GuessFreeSolution& solution);
 /// Root status, residual, objective, t_f and the Hamiltonian's drift.

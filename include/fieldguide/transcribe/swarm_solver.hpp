@@ -82,6 +82,8 @@ struct SwarmSolution {
   /// Which constraint that is, e.g. "path constraint 'x - 1/9' exceeded by 0.139"
   /// (empty when every constraint is met).
   std::string violation;
+  /// What worst_violation was held to for `status` (the options' feasibility_tolerance).
+  double feasibility_tolerance = 0.0;
   double wall_seconds = 0.0;
   SwarmPolishResult polish;
   SwarmStatus status = SwarmStatus::Failed;
