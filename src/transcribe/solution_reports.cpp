@@ -78,6 +78,23 @@ std::string brief_report(const CollocationSolution& s) {
 
 namespace {
 
+// `report` with `before` inserted ahead of its first line starting with
+// `prefix` and `after` behind that line.
+std::string with_lines_at(const std::string& report, const std::string& prefix,
+                          const std::string& before, const std::string& after) {
+  std::istringstream in(report);
+  std::ostringstream o;
+  bool done = false;
+  for (std::string line; std::getline(in, line);) {
+    const bool here = !done && line.rfind(prefix, 0) == 0;
+    if (here) o << before;
+    o << line << "\n";
+    if (here) o << after;
+    done = done || here;
+  }
+  return o.str();
+}
+
 double largest_magnitude(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::isnan(x) ? x : std::max(m, std::abs(x));
@@ -118,16 +135,8 @@ std::string mesh_history_lines(const CollocationSolution& s) {
 }  // namespace
 
 std::string full_report(const CollocationSolution& s) {
-  // The brief report's lines, with the residuals after its objective block
-  // and the mesh history after its mesh line.
-  std::istringstream brief(brief_report(s));
-  std::ostringstream o;
-  for (std::string line; std::getline(brief, line);) {
-    if (line.rfind("  mesh ", 0) == 0) o << residual_lines(s);
-    o << line << "\n";
-    if (line.rfind("  mesh ", 0) == 0) o << mesh_history_lines(s);
-  }
-  return o.str();
+  // The residuals before the brief report's mesh line, the history after it.
+  return with_lines_at(brief_report(s), "  mesh ", residual_lines(s), mesh_history_lines(s));
 }
 
 std::string one_line(const SwarmSolution& s) {
@@ -183,14 +192,7 @@ std::string swarm_detail_lines(const SwarmSolution& s) {
 }  // namespace
 
 std::string full_report(const SwarmSolution& s) {
-  // The details after the brief report's objective line.
-  std::istringstream brief(brief_report(s));
-  std::ostringstream o;
-  for (std::string line; std::getline(brief, line);) {
-    o << line << "\n";
-    if (line.rfind("  objective ", 0) == 0) o << swarm_detail_lines(s);
-  }
-  return o.str();
+  return with_lines_at(brief_report(s), "  objective ", "", swarm_detail_lines(s));
 }
 
 std::string brief_report(const GuessFreeSolution& s) {
