@@ -44,7 +44,9 @@ inline constexpr bool is_generic_vector_function_v = std::is_copy_constructible_
             std::is_invocable_v<const F&, std::span<const Dual2>, std::span<Dual2>>;
 
 /// A vector function out = f(z) kept for every scalar type the transcription
-/// evaluates it with. Copying shares nothing mutable: the callable is copied.
+/// evaluates it with. Copying copies the callable. Solves on several threads
+/// (a field's extremals) call their own copies at once, so a callable must
+/// not reach shared mutable state through a capture.
 class GenericFunction {
  public:
   GenericFunction() = default;
