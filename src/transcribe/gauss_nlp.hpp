@@ -392,10 +392,11 @@ class GaussNlp final : public SparseNlp {
   }
   bool hessian(const double* x, double sigma, const double* lambda, double* v) override {
     std::fill(v, v + hrows_.size(), 0.0);
-    std::vector<double> w(nl_);
+    std::vector<double> w(nl_), all_weights(max_node_outputs());
     for (int k = 0; k < K_; ++k)
       for (int i = 1; i <= phases_[k].N; ++i) {
-        std::vector<double> weights(node_outputs(k));
+        // This segment's outputs only (its phase's added rows).
+        const std::span<double> weights(all_weights.data(), node_outputs(k));
         const double wq = phases_[k].q.weights[i - 1];
         for (int r = 0; r < nx_; ++r)
           weights[r] = -lambda[defect_row(k, i, r)] - wq * lambda[quad_row(k, r)];
@@ -407,7 +408,7 @@ class GaussNlp final : public SparseNlp {
             [&]<typename S>(std::span<const S> ww, std::span<S> out) {
               node_function<S>(k, tau, ww, out);
             },
-            std::span<const double>(w), weights);
+            std::span<const double>(w), std::span<const double>(weights));
         const std::vector<int>& P = node_hpos_[k][i - 1];
         for (int a = 0; a < nl_; ++a)
           for (int b = 0; b <= a; ++b) v[P[a * nl_ + b]] += H(a, b);

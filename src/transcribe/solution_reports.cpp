@@ -52,7 +52,10 @@ std::string one_line(const CollocationSolution& s) {
   return o.str();
 }
 
-std::string brief_report(const CollocationSolution& s) {
+namespace {
+
+// The brief report in three parts, so the full report can add between them.
+std::string collocation_head(const CollocationSolution& s) {
   std::ostringstream o;
   o.precision(10);
   o << "Gauss collocation: " << verdict(s) << "\n"
@@ -60,7 +63,15 @@ std::string brief_report(const CollocationSolution& s) {
     << s.nlp.iterations << " iterations\n"
     << "  objective   " << s.objective << "\n";
   if (!s.phase_end.empty()) o << "  final time  " << s.phase_end.back() << "\n";
-  o << "  " << mesh_words(s) << ", " << s.mesh_history.size() << " NLP solves\n";
+  return o.str();
+}
+
+std::string collocation_mesh_line(const CollocationSolution& s) {
+  return "  " + mesh_words(s) + ", " + std::to_string(s.mesh_history.size()) + " NLP solves\n";
+}
+
+std::string collocation_tail(const CollocationSolution& s) {
+  std::ostringstream o;
   o.precision(3);
   if (s.added_terms > 0)
     o << "  added       " << s.added_terms << (s.added_terms == 1 ? " term" : " terms")
@@ -76,24 +87,13 @@ std::string brief_report(const CollocationSolution& s) {
   return o.str();
 }
 
-namespace {
+}  // namespace
 
-// `report` with `before` inserted ahead of its first line starting with
-// `prefix` and `after` behind that line.
-std::string with_lines_at(const std::string& report, const std::string& prefix,
-                          const std::string& before, const std::string& after) {
-  std::istringstream in(report);
-  std::ostringstream o;
-  bool done = false;
-  for (std::string line; std::getline(in, line);) {
-    const bool here = !done && line.rfind(prefix, 0) == 0;
-    if (here) o << before;
-    o << line << "\n";
-    if (here) o << after;
-    done = done || here;
-  }
-  return o.str();
+std::string brief_report(const CollocationSolution& s) {
+  return collocation_head(s) + collocation_mesh_line(s) + collocation_tail(s);
 }
+
+namespace {
 
 double largest_magnitude(const std::vector<double>& v) {
   double m = 0.0;
@@ -135,8 +135,8 @@ std::string mesh_history_lines(const CollocationSolution& s) {
 }  // namespace
 
 std::string full_report(const CollocationSolution& s) {
-  // The residuals before the brief report's mesh line, the history after it.
-  return with_lines_at(brief_report(s), "  mesh ", residual_lines(s), mesh_history_lines(s));
+  return collocation_head(s) + residual_lines(s) + collocation_mesh_line(s) +
+         mesh_history_lines(s) + collocation_tail(s);
 }
 
 std::string one_line(const SwarmSolution& s) {
@@ -147,12 +147,19 @@ std::string one_line(const SwarmSolution& s) {
   return o.str();
 }
 
-std::string brief_report(const SwarmSolution& s) {
+namespace {
+
+std::string swarm_head(const SwarmSolution& s) {
   std::ostringstream o;
   o.precision(10);
   o << "Particle swarm: " << to_string(s.status) << "\n"
     << "  structure   " << (s.program.structure.empty() ? "-" : s.program.structure) << "\n"
     << "  objective   " << s.objective << "\n";
+  return o.str();
+}
+
+std::string swarm_tail(const SwarmSolution& s) {
+  std::ostringstream o;
   o.precision(3);
   o << "  violation   " << s.worst_violation
     << (s.violation.empty() ? std::string() : " (" + s.violation + ")") << ", tolerance "
@@ -166,6 +173,12 @@ std::string brief_report(const SwarmSolution& s) {
   if (s.status == SwarmStatus::Failed)
     o << "warning: the best decision could not be flown: " << s.flight.message << "\n";
   return o.str();
+}
+
+}  // namespace
+
+std::string brief_report(const SwarmSolution& s) {
+  return swarm_head(s) + swarm_tail(s);
 }
 
 namespace {
@@ -192,7 +205,7 @@ std::string swarm_detail_lines(const SwarmSolution& s) {
 }  // namespace
 
 std::string full_report(const SwarmSolution& s) {
-  return with_lines_at(brief_report(s), "  objective ", "", swarm_detail_lines(s));
+  return swarm_head(s) + swarm_detail_lines(s) + swarm_tail(s);
 }
 
 std::string brief_report(const GuessFreeSolution& s) {
