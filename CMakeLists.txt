@@ -86,8 +86,11 @@ target_compile_options(fieldguide_problems PRIVATE -Wall -Wextra -Wpedantic)
 fieldguide_tune(fieldguide_problems)
 
 # ---------------------------------------------------------------- CLI
-file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+# src/app/reproduce: the seed's experiments, the report and its plots, a
+# module of their own over the commands' internals.
+file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp src/app/reproduce/*.cpp)
 add_library(fieldguide_app STATIC ${FIELDGUIDE_APP_SOURCES})
+target_include_directories(fieldguide_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/app)
 # Installed as fieldguide::cli: run_cli over a ProblemRegistry gives a user's
 # own program every fieldguide command for its problems.
 add_library(fieldguide::cli ALIAS fieldguide_app)

@@ -31,7 +31,7 @@ inline void config(const std::string& text) {
   app::add_field_command(app, action, problems);
   app::add_fit_law_command(app, action, problems);
   app::add_guide_command(app, action, problems);
-  app::add_reproduce_command(app, action);
+  app::add_reproduce_command(app, action, problems);
   try {
     app::apply_config_text(*app.get_subcommand("solve"), text, "fuzz.toml");
   } catch (const Error&) {

@@ -2,21 +2,17 @@
 // a LEO-to-LEO plane change, steered by lift coefficient and bank angle,
 // maximizing the exit speed under a stagnation-point heat-rate limit.
 // Non-dimensional form of problems.md §6: l̄ = h0 = 111.3 km, t̄ = 14.1832 s.
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "fieldguide/core/io.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::seed {
 namespace {
 
-std::string shortest_text(double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+using fieldguide::shortest_text;
 
 constexpr double kPi = std::numbers::pi;
 // Table 6.1 (SI units).
@@ -240,7 +236,38 @@ std::vector<fieldguide::PublishedFigure> aotv_figures() {
           {"psi2_pso", 0.0004767, "Table 6.4"},
           {"Qdot_max", kHeatRateLimit, "Table 6.2"},
           {"p", 1456, "Table 6.5"},
-          {"M_kB", 35.09, "Table 6.5"}};
+          {"M_kB", 35.09, "Table 6.5"},
+          {"t_pred_ms", 4.35, "Table 6.5"}};
+}
+
+std::vector<fieldguide::PublishedFlight> aotv_flights() {
+  // Table 6.6 (feedback) and 6.7 (the nominal program flown): the entry
+  // altitude off nominal by a percentage, and the heading psi0 in degrees.
+  // The table prints Psi_1 in metres (here in units of l = 111.3 km) and the
+  // cost gap in % of the nominal cost (here in v_s: J_nom = 0.9494).
+  constexpr double l = 111.3e3, j_percent = 0.9494e-2;
+  const fieldguide::Problem p = make_aotv();
+  auto start = [&](const char *label, double pct, double psi0_deg, double psi1_m, double psi2,
+                   double gap_percent, double peak, double program_psi1_m, double program_psi2,
+                   double program_peak) {
+    fieldguide::PublishedFlight f =
+        fieldguide::published_flight("Table 6.6", label,
+                                     p.initial_state_from(std::vector<double>{
+                                         38.4256 * (1 + pct / 100), psi0_deg * kPi / 180.0}),
+                                     {psi1_m / l, psi2}, gap_percent * j_percent);
+    f.path_peak = peak;
+    f.program_miss = {program_psi1_m / l, program_psi2};
+    f.program_peak = program_peak;
+    return f;
+  };
+  return {start("{+6.9 %, 0.3258 deg}", 6.9, 0.3258, 34.09, 1.49e-4, 0.130, 291.95, 7381.3, 0.0203,
+                509.56),
+          start("{-3.7 %, 0.7548 deg}", -3.7, 0.7548, 75.52, 1.21e-4, 0.095, 289.60, 6325.1, 0.0017,
+                213.08),
+          start("{+2.32 %, 0.5830 deg}", 2.32, 0.5830, 69.10, 1.30e-4, 0.099, 290.50, 1706.6,
+                0.0034, 347.63),
+          start("{-2.56 %, 0.6260 deg}", -2.56, 0.6260, 36.94, 1.13e-4, 0.073, 290.80, 4521.5,
+                0.0014, 231.57)};
 }
 
 }  // namespace fieldguide::seed

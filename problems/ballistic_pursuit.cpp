@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fieldguide/core/io.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::seed {
@@ -174,7 +175,39 @@ fieldguide::Problem make_ballistic_pursuit_semidirect() {
 }
 
 std::vector<fieldguide::PublishedFigure> ballistic_pursuit_figures() {
-  return {{"p", 702, "Table 5.10"}, {"M_kB", 16.78, "Table 5.10"}};
+  return {
+      {"p", 702, "Table 5.10"}, {"M_kB", 16.78, "Table 5.10"}, {"t_pred_ms", 3.695, "Table 5.10"}};
+}
+
+std::vector<fieldguide::PublishedFlight> ballistic_pursuit_flights() {
+  // Table 5.9: the evader's start (the pursuer at the origin).
+  auto start = [](double xe, double ye, std::vector<double> psi, double gap) {
+    return fieldguide::published_flight("Table 5.9",
+                                        std::string("E at {") + fieldguide::shortest_text(xe) +
+                                            ", " + fieldguide::shortest_text(ye) + "}",
+                                        {0, 0, xe, ye}, std::move(psi), gap);
+  };
+  std::vector<fieldguide::PublishedFlight> f = {
+      start(1.3541, -0.0377, {3.07e-5, 2.52e-4}, 6.9e-5),
+      start(1.1758, -0.3466, {3.30e-5, 1.84e-4}, 2.96e-6),
+      start(1.1082, -0.2393, {3.07e-5, 2.17e-4}, 8.51e-6),
+      start(1.4445, -0.2501, {8.35e-5, 1.53e-4}, 1.44e-4)};
+  // Table 5.9's disturbance tests: +2 % in every position component at 0.3,
+  // 0.5 and 0.7 t_f. Their start and sign are not printed [A]: the nominal
+  // start and a positive jump.
+  const std::vector<double> x0 = make_ballistic_pursuit().info().initial_state;
+  const double at[3] = {0.3, 0.5, 0.7};
+  const std::vector<double> psi[3] = {{3.0e-4, 1.9e-3}, {1.10e-4, 4.32e-4}, {2.0e-4, 1.8e-3}};
+  for (int i = 0; i < 3; ++i) {
+    fieldguide::PublishedFlight d = fieldguide::published_flight(
+        "Table 5.9",
+        std::string("+2 % in every position component at ") + fieldguide::shortest_text(at[i]) +
+            " t_f, nominal start [A]",
+        x0, psi[i], NAN);
+    d.disturbances = {{at[i], {0.02, 0.02, 0.02, 0.02}}};
+    f.push_back(d);
+  }
+  return f;
 }
 
 }  // namespace fieldguide::seed

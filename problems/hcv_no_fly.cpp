@@ -125,7 +125,32 @@ fieldguide::Problem make_hcv_no_fly() {
 }
 
 std::vector<fieldguide::PublishedFigure> hcv_no_fly_figures() {
-  return {{"J_nominal", 7.6314, "§5.4"}, {"p", 1386, "Table 5.8"}, {"M_kB", 22.19, "Table 5.8"}};
+  return {{"J_nominal", 7.6314, "§5.4"},
+          {"p", 1386, "Table 5.8"},
+          {"M_kB", 22.19, "Table 5.8"},
+          {"t_pred_ms", 2.912, "Table 5.8"}};
+}
+
+std::vector<fieldguide::PublishedFlight> hcv_no_fly_flights() {
+  // Table 5.7: longitude (deg, min W), latitude (deg, min N), v, heading (deg).
+  auto start = [](const char* label, double xd, double xm, double yd, double ym, double v,
+                  double psi_deg, std::vector<double> psi, double gap) {
+    // Degrees as x * pi / 180, in that order: a start one ulp away flies a
+    // measurably different flight through this law (|Psi| of 3.9e-5 moves
+    // by 4e-7), and the printed start is the one the report was measured from.
+    auto rad = [](double deg) { return deg * std::numbers::pi / 180.0; };
+    return fieldguide::published_flight("Table 5.7", label,
+                                        {-rad(xd + xm / 60), rad(yd + ym / 60), v, rad(psi_deg)},
+                                        std::move(psi), gap);
+  };
+  return {start("{76 22' W, 27 43' N, 0.2866, 0.2464 deg}", 76, 22, 27, 43, 0.2866, 0.2464,
+                {4.98e-5, 9.60e-6}, 1.0e-4),
+          start("{81 5' W, 27 33' N, 0.2996, 1.7361 deg}", 81, 5, 27, 33, 0.2996, 1.7361,
+                {1.50e-4, 3.15e-5}, 7.0e-4),
+          start("{78 15' W, 28 55' N, 0.2968, -1.6845 deg}", 78, 15, 28, 55, 0.2968, -1.6845,
+                {1.57e-4, 2.86e-5}, 2.20e-3),
+          start("{83 58' W, 28 40' N, 0.2912, 0.8938 deg}", 83, 58, 28, 40, 0.2912, 0.8938,
+                {1.68e-5, 3.29e-6}, 2.0e-3)};
 }
 
 }  // namespace fieldguide::seed

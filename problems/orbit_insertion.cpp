@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fieldguide/core/io.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::seed {
@@ -84,7 +85,43 @@ fieldguide::Problem make_orbit_insertion() {
 }
 
 std::vector<fieldguide::PublishedFigure> orbit_insertion_figures() {
-  return {{"p", 630, "Table 5.3"}, {"M_kB", 9.92, "Table 5.3"}};
+  return {{"p", 630, "Table 5.3"}, {"M_kB", 9.92, "Table 5.3"}, {"t_pred_ms", 3.36, "Table 5.3"}};
+}
+
+std::vector<fieldguide::PublishedFlight> orbit_insertion_flights() {
+  // Table 5.1: |Psi_i| of the feedback flights and |t_f,fb - t_f,ol|.
+  auto start = [](double x, double y) {
+    fieldguide::PublishedFlight f;
+    f.where = "Table 5.1";
+    // append, not +: GCC 12 warns falsely (-Wrestrict) on "..." + std::string.
+    f.label = std::string("{")
+                  .append(fieldguide::shortest_text(x))
+                  .append(", ")
+                  .append(fieldguide::shortest_text(y))
+                  .append(", 0, 0}");
+    f.initial_state = {x, y, 0, 0};
+    return f;
+  };
+  std::vector<fieldguide::PublishedFlight> f = {start(0.1265, 0.0906), start(0.1094, 0.0278),
+                                                start(0.1941, 0.0485), start(0.0763, 0.0766)};
+  const double psi[4][3] = {{4.14e-6, 3.7e-4, 1.54e-4},
+                            {2.44e-5, 4.27e-4, 1.97e-4},
+                            {1.96e-5, 3.72e-4, 2.50e-4},
+                            {9.97e-6, 3.99e-4, 3.98e-4}};
+  const double gap[4] = {1.75e-7, 2.23e-8, 3.15e-9, 8.06e-8};
+  for (int i = 0; i < 4; ++i) {
+    f[i].terminal_miss.assign(psi[i], psi[i] + 3);
+    f[i].cost_gap = gap[i];
+  }
+  // Table 5.2: +5 % in position and +10 % in velocity at 0.6 t_f.
+  fieldguide::PublishedFlight d = start(0.1265, 0.0906);
+  d.where = "Table 5.2";
+  d.label = "+5 % position, +10 % velocity at 0.6 t_f (Table 5.2)";
+  d.disturbances = {{0.6, {0.05, 0.05, 0.1, 0.1}}};
+  d.terminal_miss = {1.54e-5, 1.29e-4, 1.58e-4};
+  d.program_miss = {3.21e-2, 9.81e-2, 3.72e-2};
+  f.push_back(d);
+  return f;
 }
 
 }  // namespace fieldguide::seed

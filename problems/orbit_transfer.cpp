@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fieldguide/core/io.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::seed {
@@ -121,7 +122,21 @@ fieldguide::Problem make_orbit_transfer() {
 }
 
 std::vector<fieldguide::PublishedFigure> orbit_transfer_figures() {
-  return {{"p", 1092, "Table 5.5"}, {"M_kB", 17.71, "Table 5.5"}};
+  return {
+      {"p", 1092, "Table 5.5"}, {"M_kB", 17.71, "Table 5.5"}, {"t_pred_ms", 2.836, "Table 5.5"}};
+}
+
+std::vector<fieldguide::PublishedFlight> orbit_transfer_flights() {
+  // Table 5.4: starts on circular orbits of radius r0.
+  auto start = [](double r0, std::vector<double> psi, double gap) {
+    return fieldguide::published_flight("Table 5.4",
+                                        std::string("r0 = ") + fieldguide::shortest_text(r0),
+                                        {r0, 0.0, std::sqrt(1.0 / r0)}, std::move(psi), gap);
+  };
+  return {start(1.0815, {2.05e-4, 4.94e-4, 4.92e-4}, 6.16e-7),
+          start(1.0599, {6.10e-4, 1.05e-4, 4.81e-4}, 4.02e-7),
+          start(1.0423, {3.98e-4, 3.21e-5, 4.52e-4}, 6.48e-7),
+          start(1.0278, {3.33e-4, 5.09e-5, 4.04e-4}, 2.32e-7)};
 }
 
 }  // namespace fieldguide::seed

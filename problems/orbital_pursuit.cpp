@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fieldguide/core/io.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 
 namespace fieldguide::seed {
@@ -110,7 +111,29 @@ fieldguide::Problem make_orbital_pursuit() {
 }
 
 std::vector<fieldguide::PublishedFigure> orbital_pursuit_figures() {
-  return {{"p", 1281, "Table 5.12"}, {"M_kB", 30.86, "Table 5.12"}};
+  return {
+      {"p", 1281, "Table 5.12"}, {"M_kB", 30.86, "Table 5.12"}, {"t_pred_ms", 7.86, "Table 5.12"}};
+}
+
+std::vector<fieldguide::PublishedFlight> orbital_pursuit_flights() {
+  // Table 5.11: the pursuer's radius and the evader's angle (deg) vary.
+  const fieldguide::Problem p = make_orbital_pursuit();
+  auto start = [&p](double rp, double theta_e, std::vector<double> psi, double gap) {
+    return fieldguide::published_flight(
+        "Table 5.11",
+        // append, not +: GCC 12 warns falsely (-Wrestrict) on "..." + std::string.
+        std::string("{")
+            .append(fieldguide::shortest_text(rp))
+            .append(", 0, 1.08, ")
+            .append(fieldguide::shortest_text(theta_e))
+            .append(" deg}"),
+        p.initial_state_from(std::vector<double>{rp, theta_e * std::numbers::pi / 180.0}),
+        std::move(psi), gap);
+  };
+  return {start(1.0125, 21.79, {5.70e-5, 5.09e-5}, 4.91e-4),
+          start(1.0024, 24.39, {7.02e-4, 4.28e-4}, 4.9e-3),
+          start(1.011, 17.3, {4.86e-5, 3.05e-5}, 3.77e-4),
+          start(1.0069, 21.6, {3.70e-4, 3.40e-5}, 1.80e-3)};
 }
 
 }  // namespace fieldguide::seed

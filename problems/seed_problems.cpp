@@ -16,7 +16,8 @@ std::vector<Entry> seed_problems() {
     std::optional<fieldguide::SwarmSolveOptions> swarm;
     std::optional<fieldguide::ShootingDecision> published;
     std::vector<fieldguide::PublishedFigure> figures;
-    std::optional<fieldguide::MeshStart> collocation_start;
+    std::optional<fieldguide::MeshStart> collocation_start = {};
+    std::vector<fieldguide::PublishedFlight> flights = {};
   };
   const std::vector<Recipes> makers = {
       {[] { return make_ackley(); }, {}, {}, ackley_swarm(), {}, ackley_figures()},
@@ -62,37 +63,44 @@ std::vector<Entry> seed_problems() {
        orbit_insertion_law(),
        {},
        {},
-       orbit_insertion_figures()},
+       orbit_insertion_figures(),
+       {},
+       orbit_insertion_flights()},
       {make_orbit_transfer,
        orbit_transfer_field(),
        orbit_transfer_law(),
        {},
        {},
        orbit_transfer_figures(),
-       orbit_transfer_collocation_start()},
+       orbit_transfer_collocation_start(),
+       orbit_transfer_flights()},
       {make_hcv_no_fly,
        hcv_no_fly_field(),
        hcv_no_fly_law(),
        {},
        {},
        hcv_no_fly_figures(),
-       hcv_no_fly_collocation_start()},
+       hcv_no_fly_collocation_start(),
+       hcv_no_fly_flights()},
       {make_ballistic_pursuit,
        ballistic_pursuit_field(),
        ballistic_pursuit_law(),
        {},
        {},
        ballistic_pursuit_figures(),
-       ballistic_pursuit_collocation_start()},
+       ballistic_pursuit_collocation_start(),
+       ballistic_pursuit_flights()},
       {make_ballistic_pursuit_semidirect, {}, {}, {}, {}, {}},
       {make_orbital_pursuit,
        orbital_pursuit_field(),
        orbital_pursuit_law(),
        {},
        {},
-       orbital_pursuit_figures()},
+       orbital_pursuit_figures(),
+       {},
+       orbital_pursuit_flights()},
       {[] { return make_aotv(); }, aotv_field(), aotv_law(), aotv_swarm(), aotv_published(),
-       aotv_figures(), aotv_collocation_start()}};
+       aotv_figures(), aotv_collocation_start(), aotv_flights()}};
   std::vector<Entry> entries;
   for (const Recipes& m : makers) {
     const fieldguide::Problem p = m.make();
@@ -101,7 +109,7 @@ std::vector<Entry> seed_problems() {
     fieldguide::FieldRecipe field = m.field;
     field.collocation_start = m.collocation_start;
     entries.push_back({p.id(), p.info().title, m.make, field, m.law, m.swarm, m.published,
-                       m.figures, m.collocation_start});
+                       m.figures, m.collocation_start, m.flights});
   }
   return entries;
 }
@@ -145,6 +153,10 @@ std::optional<fieldguide::ShootingDecision> published_decision(const std::string
 
 std::vector<fieldguide::PublishedFigure> published_figures(const std::string& id) {
   return seed_entry(id, seed_problems()).figures;
+}
+
+std::vector<fieldguide::PublishedFlight> published_flights(const std::string& id) {
+  return seed_entry(id, seed_problems()).flights;
 }
 
 std::optional<fieldguide::PublishedFigure> published_figure(const std::string& id,

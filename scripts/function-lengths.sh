@@ -15,7 +15,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cd "$root"
 shopt -s nullglob
-files=(src/*/*.cpp include/fieldguide/*/*.hpp problems/*.cpp problems/classic/*.cpp python/src/*.cpp)
+files=(src/*/*.cpp src/*/*/*.cpp include/fieldguide/*/*.hpp problems/*.cpp problems/classic/*.cpp python/src/*.cpp)
 # pmccabe predates C++14's digit separators (200'000 reads as a character
 # literal): measure copies without them, so line numbers stay the same.
 for f in "${files[@]}"; do

@@ -53,6 +53,44 @@ TEST(SeedProblems, RegistryHasEveryProblemOnce) {
   EXPECT_THROW(seed::make_seed_problem("no-such-problem"), Error);
 }
 
+// The flights chapters 5 and 6 print, kept beside each problem: each start
+// is a full state of its problem, each miss one per terminal constraint,
+// each jump one per state; the unit conversions are checked by hand.
+TEST(SeedProblems, PublishedFlightsFitTheirProblems) {
+  int problems_with_flights = 0;
+  for (const seed::Entry& e : seed::seed_problems()) {
+    const Problem p = e.make();
+    if (e.flights.empty()) continue;
+    ++problems_with_flights;
+    for (const PublishedFlight& f : e.flights) {
+      EXPECT_EQ(f.initial_state.size(), std::size_t(p.sizes().states)) << e.id << " " << f.label;
+      EXPECT_EQ(f.terminal_miss.size(), std::size_t(p.sizes().terminal)) << e.id << " " << f.label;
+      EXPECT_FALSE(f.where.empty());
+      for (const Disturbance& d : f.disturbances) {
+        EXPECT_EQ(d.relative.size(), std::size_t(p.sizes().states)) << e.id;
+        EXPECT_GT(d.fraction, 0.0);
+        EXPECT_LT(d.fraction, 1.0);
+      }
+    }
+  }
+  // 5.2, 5.3, 5.4, 5.5, 5.6 and 6c.
+  EXPECT_EQ(problems_with_flights, 6);
+  // Table 5.7's first start, 76 deg 22' W and 27 deg 43' N, in radians.
+  const PublishedFlight hcv = seed::published_flights("hcv-no-fly").front();
+  EXPECT_NEAR(hcv.initial_state[0], -1.33284977, 1e-8);
+  EXPECT_NEAR(hcv.initial_state[1], 0.48374709, 1e-8);
+  // Table 6.6 prints Psi_1 = 34.09 m and a cost gap of 0.130 % of J_nom.
+  const PublishedFlight aotv = seed::published_flights("aotv").front();
+  EXPECT_NEAR(aotv.terminal_miss[0] * 111.3e3, 34.09, 1e-9);
+  EXPECT_NEAR(aotv.cost_gap / 0.9494, 0.130e-2, 1e-12);
+  // Table 5.2: one jump of +5 % in position and +10 % in velocity at 0.6 t_f.
+  const std::vector<PublishedFlight> insertion = seed::published_flights("orbit-insertion");
+  ASSERT_EQ(insertion.size(), 5u);
+  ASSERT_EQ(insertion.back().disturbances.size(), 1u);
+  EXPECT_EQ(insertion.back().disturbances[0].fraction, 0.6);
+  EXPECT_EQ(insertion.back().disturbances[0].relative, (std::vector<double>{0.05, 0.05, 0.1, 0.1}));
+}
+
 TEST(SeedProblems, Ackley) {
   const Problem p = seed::make_ackley();
   std::vector<double> r0{0.0, 0.0}, r1{1.0, 0.0};

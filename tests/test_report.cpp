@@ -3,14 +3,16 @@
 // printed figures and our own independent numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "fieldguide/app/cli.hpp"
 #include "src/app/progress.hpp"
-#include "src/app/report.hpp"
+#include "src/app/reproduce/report.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -322,6 +324,139 @@ TEST(Reproduce, ReportHasTheSeedsTablesOurNumbersAndFigures) {
   for (const auto& e : j["experiments"])
     for (const auto& t : e["tables"])
       EXPECT_NE(html.find(t["caption"].get<std::string>()), std::string::npos);
+}
+
+// A command line's words as a shell splits them (spaces; '...' quotes),
+// without the leading "fieldguide".
+std::vector<std::string> words_of(const std::string& line) {
+  std::vector<std::string> w;
+  std::string cur;
+  bool quoted = false, any = false;
+  for (char c : line) {
+    if (c == '\'') {
+      quoted = !quoted;
+      any = true;
+    } else if (c == ' ' && !quoted) {
+      if (any) w.push_back(cur);
+      cur.clear();
+      any = false;
+    } else {
+      cur += c;
+      any = true;
+    }
+  }
+  if (any) w.push_back(cur);
+  if (!w.empty() && w.front() == "fieldguide") w.erase(w.begin());
+  return w;
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+// The promise: the command a report prints for a row is the run
+// that produced its number. The field and fit-law chain, rerun into another
+// folder, writes the same field and law files; each guide row's command,
+// rerun with --json, gives the row's value to the last bit.
+TEST(Reproduce, EachRowsCommandGivesItsNumber) {
+  const TempDir d("reproduce-commands"), again("reproduce-again");
+  const CliRun r = run({"reproduce", "5.5", "--out", d.string(), "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const nlohmann::json e = read_json(d / "report.json")["experiments"][0];
+  const std::string folder = (d / "5.5").string();
+  const std::string chain = replaced(e["command"], folder, again.string());
+  int steps = 0;
+  for (std::size_t from = 0; from != std::string::npos; ++steps) {
+    const std::size_t to = chain.find(" && ", from);
+    std::vector<std::string> w =
+        words_of(chain.substr(from, to == std::string::npos ? to : to - from));
+    w.push_back("--quiet");
+    if (w.front() == "fit-law") w.pop_back();  // fit-law prints no progress
+    const CliRun step = run(w);
+    ASSERT_EQ(step.code, 0) << chain << "\n" << step.err;
+    from = to == std::string::npos ? to : to + 4;
+  }
+  EXPECT_EQ(steps, 2) << chain;
+  EXPECT_EQ(slurp(again / "field.jsonl"), slurp(fs::path(folder) / "field.jsonl"));
+  EXPECT_EQ(slurp(again / "law.json"), slurp(fs::path(folder) / "law.json"));
+
+  std::map<std::string, nlohmann::json> flown;  // guide command -> its first trial
+  int checked = 0;
+  for (const auto& t : e["tables"])
+    for (const auto& row : t["rows"]) {
+      const std::string command = row["command"];
+      if (command.rfind("fieldguide guide ", 0) != 0) continue;
+      if (!flown.count(command)) {
+        const fs::path json = again / ("guide" + std::to_string(flown.size()) + ".json");
+        std::vector<std::string> w = words_of(command);
+        for (const char* extra : {"--json", json.c_str(), "--quiet"}) w.push_back(extra);
+        const CliRun g = run(w);
+        ASSERT_LE(g.code, 1) << command << "\n" << g.err;  // 1: the flight missed
+        flown[command] = read_json(json)["trials"][0];
+      }
+      const nlohmann::json& trial = flown[command];
+      const std::string q = row["quantity"];
+      const std::vector<double> psi = trial["terminal_residual"];
+      double value = NAN;
+      if (q.find("max |Psi|") != std::string::npos) {
+        value = 0;
+        for (double p : psi) value = std::max(value, std::abs(p));
+      } else if (q.find("|J_fb - J*|") != std::string::npos) {
+        value = trial["cost_gap"];
+      } else if (const std::size_t k = q.find("|Psi_"); k != std::string::npos) {
+        value = std::abs(psi.at(std::stoul(q.substr(k + 5)) - 1));
+      }
+      ASSERT_TRUE(std::isfinite(value)) << q;
+      EXPECT_EQ(row["ours"].get<double>(), value) << q << "\n" << command;
+      ++checked;
+    }
+  // Table 5.9: 4 starts x (|Psi|, gap); 3 disturbances x 2 ends x 2 residuals.
+  // Every other row is the model table's, whose command is the chain.
+  for (const auto& t : e["tables"])
+    for (const auto& row : t["rows"]) EXPECT_FALSE(row["command"].is_null()) << row["quantity"];
+  EXPECT_EQ(checked, 8 + 12);
+  EXPECT_EQ(flown.size(), 4u + 6u);
+}
+
+// The same for an open-loop experiment: its table's solve command, rerun
+// with --json, gives the swarm's and collocation's J to the last bit; the
+// indirect check, which no command runs, has no command and says so.
+TEST(Reproduce, OpenLoopRowsCommandGivesItsNumber) {
+  const TempDir d("reproduce-solve");
+  const CliRun r = run({"reproduce", "3.2", "--out", d.string(), "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const nlohmann::json e = read_json(d / "report.json")["experiments"][0];
+  const nlohmann::json& rows = e["tables"][0]["rows"];
+  const std::string command = e["tables"][0]["command"];
+  EXPECT_EQ(command, e["command"]);
+  const std::string json = (d / "solve.json").string();
+  std::vector<std::string> w = words_of(command);
+  for (const std::string& extra : {std::string("--json"), json, std::string("--quiet")})
+    w.push_back(extra);
+  const CliRun solve = run(w);
+  ASSERT_EQ(solve.code, 0) << command << "\n" << solve.err;
+  const nlohmann::json j = read_json(json);
+  int checked = 0, library = 0;
+  for (const auto& row : rows) {
+    const std::string q = row["quantity"];
+    if (row["command"].is_null()) {
+      ++library;
+      EXPECT_NE(row["note"].get<std::string>().find("no command gives it"), std::string::npos);
+      continue;
+    }
+    EXPECT_EQ(row["command"], command) << q;
+    if (q == "J, swarm") {
+      EXPECT_EQ(row["ours"].get<double>(), j["swarm"]["objective"].get<double>());
+      ++checked;
+    } else if (q.rfind("J1, truth", 0) == 0) {
+      EXPECT_EQ(row["ours"].get<double>(), j["objective"].get<double>());
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 2);
+  EXPECT_EQ(library, 1);  // J, indirect shooting
 }
 
 TEST(Reproduce, UnknownExperimentIsAClearError) {

@@ -41,7 +41,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_fit_law_command(app, action, problems);
   add_guide_command(app, action, problems);
   add_export_command(app, action, problems);
-  add_reproduce_command(app, action);
+  add_reproduce_command(app, action, problems);
   add_suite_command(app, action);
   // With --config, required options may come from the file: CLI11 must not
   // insist on them while parsing; they are checked once the file is applied.

@@ -24,7 +24,7 @@ void add_merge_command(CLI::App& app, Action& action);
 void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
 void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
 void add_export_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
-void add_reproduce_command(CLI::App& app, Action& action);
+void add_reproduce_command(CLI::App& app, Action& action, const ProblemRegistry& problems);
 void add_suite_command(CLI::App& app, Action& action);
 
 /// `--naive-start interpolated|constant`, shared by solve and suite.

@@ -171,13 +171,11 @@ CsvTable read_csv(const std::filesystem::path& path, CsvHeader header) {
   return parse_csv(ss.str(), path.string(), header);
 }
 
-namespace {
-std::string fmt(double v) {
+std::string shortest_text(double v) {
   char buf[32];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, p);
 }
-}  // namespace
 
 std::string trajectory_to_csv(const Trajectory& traj) {
   std::string out = "phase,t";
@@ -195,10 +193,10 @@ std::string trajectory_to_csv(const Trajectory& traj) {
   out += '\n';
   for (std::size_t i = 0; i < traj.size(); ++i) {
     out += std::to_string(traj.phase(i));
-    cell(fmt(traj.time(i)));
-    for (double v : traj.state(i)) cell(fmt(v));
-    for (double v : traj.control(i)) cell(fmt(v));
-    for (double v : traj.costate(i)) cell(fmt(v));
+    cell(shortest_text(traj.time(i)));
+    for (double v : traj.state(i)) cell(shortest_text(v));
+    for (double v : traj.control(i)) cell(shortest_text(v));
+    for (double v : traj.costate(i)) cell(shortest_text(v));
     out += '\n';
   }
   return out;

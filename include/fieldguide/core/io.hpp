@@ -11,6 +11,11 @@
 
 namespace fieldguide {
 
+/// The shortest decimal text that reads back to the same double ("0.1",
+/// "1e-07"): what files and printed command lines write, so that a value read
+/// back is the value written.
+std::string shortest_text(double v);
+
 /// Writes the whole content or nothing: a temporary file next to `path` is
 /// written, flushed and renamed over it. Throws Error (naming the path and the
 /// OS reason) when the directory is missing or unwritable or the disk is full.

@@ -6,7 +6,8 @@
 // Every factory returns a fieldguide::Problem: its statement (bounds, phases,
 // uncertainty box). What the dissertation printed about it and how it solved
 // it are typed data beside it, not in the problem: its figures
-// (published_figures(id)), the swarm's settings and parameterization (the
+// (published_figures(id)) and closed-loop flights (published_flights(id)),
+// the swarm's settings and parameterization (the
 // *_swarm() functions, swarm_options(id)), its printed best swarm decision
 // (published_decision(id)), the field and the feedback law (the *_field()
 // and *_law() functions, field_recipe(id), law_recipe(id)).
@@ -23,6 +24,7 @@
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
 #include "fieldguide/problems/published_figure.hpp"
+#include "fieldguide/problems/published_flight.hpp"
 #include "fieldguide/transcribe/collocation_mesh.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
@@ -169,6 +171,14 @@ std::vector<fieldguide::PublishedFigure> hcv_no_fly_figures();
 std::vector<fieldguide::PublishedFigure> ballistic_pursuit_figures();
 std::vector<fieldguide::PublishedFigure> orbital_pursuit_figures();
 std::vector<fieldguide::PublishedFigure> aotv_figures();
+/// The closed-loop flights chapters 5 and 6 print about each law (Tables
+/// 5.1-5.2, 5.4, 5.7, 5.9, 5.11, 6.6-6.7).
+std::vector<fieldguide::PublishedFlight> orbit_insertion_flights();
+std::vector<fieldguide::PublishedFlight> orbit_transfer_flights();
+std::vector<fieldguide::PublishedFlight> hcv_no_fly_flights();
+std::vector<fieldguide::PublishedFlight> ballistic_pursuit_flights();
+std::vector<fieldguide::PublishedFlight> orbital_pursuit_flights();
+std::vector<fieldguide::PublishedFlight> aotv_flights();
 
 struct Entry {
   std::string id;
@@ -187,6 +197,8 @@ struct Entry {
   /// The mesh collocation starts from (the *_collocation_start() function;
   /// also field.collocation_start); empty: collocation's defaults.
   std::optional<fieldguide::MeshStart> collocation_start;
+  /// The closed-loop flights it printed (the *_flights() function); empty: none.
+  std::vector<fieldguide::PublishedFlight> flights;
 };
 /// All seed problems in the order of the dissertation.
 std::vector<Entry> seed_problems();
@@ -209,6 +221,8 @@ std::optional<fieldguide::ShootingDecision> published_decision(const std::string
 std::vector<fieldguide::PublishedFigure> published_figures(const std::string& id);
 std::optional<fieldguide::PublishedFigure> published_figure(const std::string& id,
                                                             const std::string& key);
+/// Entry::flights of seed problem `id`; throws fieldguide::Error listing the known ids.
+std::vector<fieldguide::PublishedFlight> published_flights(const std::string& id);
 
 /// The spec's [A] alternatives by name, e.g. {"lift", "quadratic"} for
 /// b727-climb. Keys: ackley dimension=D; b727-climb lift=linear|quadratic,

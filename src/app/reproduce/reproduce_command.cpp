@@ -41,7 +41,7 @@ std::string utc_now() {
 
 }  // namespace
 
-void add_reproduce_command(CLI::App& app, Action& action) {
+void add_reproduce_command(CLI::App& app, Action& action, const ProblemRegistry& problems) {
   auto a = std::make_shared<ReproduceArgs>();
   auto* cmd = app.add_subcommand(
       "reproduce",
@@ -62,8 +62,8 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   cmd->add_flag("--list", a->list, "List the experiments and exit.");
   cmd->add_flag("--quiet", a->quiet, "No progress.");
   add_config_option(*cmd, a->config);
-  cmd->callback([&action, a] {
-    action = [a](std::ostream& out, std::ostream& err) {
+  cmd->callback([&action, &problems, a] {
+    action = [&problems, a](std::ostream& out, std::ostream& err) {
       const std::vector<ExperimentEntry> all = all_experiments();
       if (a->list) {
         for (const auto& e : all) out << std::left << std::setw(8) << e.id << e.title << "\n";
@@ -102,7 +102,7 @@ void add_reproduce_command(CLI::App& app, Action& action) {
       report.mode = a->full ? "full" : "quick";
       report.machine = std::to_string(std::thread::hardware_concurrency()) + " hardware threads, " +
                        std::to_string(a->threads) + " swarm threads, g++ " + __VERSION__;
-      ReproduceContext ctx{dir, a->full, a->threads, err, progress_mode(err, a->quiet)};
+      ReproduceContext ctx{dir, problems, a->full, a->threads, err, progress_mode(err, a->quiet)};
       int failed = 0;
       for (std::size_t i = 0; i < chosen.size(); ++i) {
         const ExperimentEntry& entry = *chosen[i];

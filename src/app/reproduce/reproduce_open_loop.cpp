@@ -57,6 +57,29 @@ std::string command_for(const OpenLoopSpec& s, int restarts) {
   return c;
 }
 
+// The swarm alone, as run_open_loop runs it without collocation.
+std::string swarm_command(const OpenLoopSpec& s, int restarts) {
+  std::string c = "fieldguide solve " + s.problem + " --method pso";
+  if (restarts > 1) c += " --restarts " + std::to_string(restarts);
+  for (const auto& [k, v] : s.variants) c += " --variant " + k + "=" + v;
+  return c;
+}
+
+// Collocation of the equivalent form, from the naive start.
+std::string truth_form_command(const OpenLoopSpec& s) {
+  std::string c = "fieldguide solve " + s.problem + " --method gpm";
+  for (const auto& [k, v] : s.variants) c += " --variant " + k + "=" + v;
+  for (const auto& [k, v] : s.truth_variants) c += " --variant " + k + "=" + v;
+  return c;
+}
+
+// A row no command gives (the note says which library call does).
+ReportRow library_only(ReportRow row, const std::string& call) {
+  row.library_only = true;
+  row.note += (row.note.empty() ? "" : "; ") + std::string("no command gives it: ") + call;
+  return row;
+}
+
 void trajectory_figure(Experiment& e, const ReproduceContext& c, const OpenLoopSpec& s,
                        const Trajectory* swarm, const Trajectory* truth) {
   Figure f;
@@ -198,11 +221,8 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   const double scale = info.reported_objective_scale;
   const int runs = c.full ? 10 : 1;
   const bool collocate = s.collocate;
-  e.command = collocate ? command_for(s, runs) : "fieldguide solve " + s.problem + " --method pso";
-  if (!collocate && !s.truth_variants.empty()) {
-    e.command += "; fieldguide solve " + s.problem + " --method gpm";
-    for (const auto& [k, v] : s.truth_variants) e.command += " --variant " + k + "=" + v;
-  }
+  e.command = collocate ? command_for(s, runs) : swarm_command(s, runs);
+  if (!collocate && !s.truth_variants.empty()) e.command += "; " + truth_form_command(s);
 
   GuessFreeOptions g;
   g.swarm = swarm_of(s);
@@ -242,6 +262,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   }
 
   ReportTable t;
+  t.command = collocate ? command_for(s, runs) : swarm_command(s, runs);
   t.caption = seed_source(problem, s.j_swarm) + ": " + s.title +
               " (swarm: seed settings, N = " + std::to_string(g.swarm.swarm.swarm_size) +
               ", n_iter = " + std::to_string(g.swarm.swarm.iterations) + ")";
@@ -289,10 +310,11 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
       IndirectGuess guess = indirect_guess_from(problem, b.trajectory);
       guess.trajectory = b.trajectory;
       const IndirectSolution ind = solve_indirect(problem, guess, {});
-      t.rows.push_back(
+      t.rows.push_back(library_only(
           number_row("J, indirect shooting", seed_value(problem, s.j_truth), scale * ind.objective,
                      std::string(to_string(ind.root.status)) + ", max |F| " +
-                         fmt("%.2g", ind.root.residual_norm) + "; independent of collocation"));
+                         fmt("%.2g", ind.root.residual_norm) + "; independent of collocation"),
+          "solve_indirect from the collocation answer's costates"));
     }
   } else if (!s.truth_variants.empty()) {
     seed::Variants tv = s.variants;
@@ -302,8 +324,10 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
         solve_gauss_collocation(form, std::nullopt, seed::collocation_options(s.problem));
     std::string how = "IPOPT " + std::string(to_string(b.nlp.status)) + " from the naive start";
     for (const auto& [k, v] : s.truth_variants) how += ", " + k + "=" + v;
-    t.rows.push_back(
-        number_row(s.j_truth_label, seed_value(problem, s.j_truth), scale * b.objective, how));
+    ReportRow row =
+        number_row(s.j_truth_label, seed_value(problem, s.j_truth), scale * b.objective, how);
+    row.command = truth_form_command(s);
+    t.rows.push_back(row);
     if (b.ok()) {
       // Independent check: its controls flown through the problem as printed.
       const int nu = problem.sizes().controls;
@@ -313,11 +337,12 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
                     b.trajectory.control(i).first(nu));
       const SimulationResult r = simulate(problem, control_from_trajectory(ctrl), b.phase_end,
                                           info.initial_state, b.parameters, {});
-      t.rows.push_back(number_row("J, those controls flown through the printed law", NAN,
-                                  scale * r.objective,
-                                  r.ok() ? "max |Psi| " + fmt("%.2g", max_abs_of(r.terminal)) +
-                                               " (controls linear between the nodes)"
-                                         : r.message));
+      t.rows.push_back(library_only(
+          number_row("J, those controls flown through the printed law", NAN, scale * r.objective,
+                     r.ok() ? "max |Psi| " + fmt("%.2g", max_abs_of(r.terminal)) +
+                                  " (controls linear between the nodes)"
+                            : r.message),
+          "simulate with the collocation answer's controls"));
     }
   } else {
     e.notes.push_back("no collocation here: it does not converge on this reading (see below)");
@@ -334,12 +359,17 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
         solve_gauss_collocation(heat, *truth_traj, seed::collocation_options("aotv"));
     ReportTable h;
     h.caption = "Table 6.4 / §6b: heat-rate-limited aeroglide by collocation";
-    h.rows.push_back(number_row("v_s(tau_f), heat-limited", NAN,
-                                heat.info().reported_objective_scale * lim.objective,
-                                std::string("IPOPT ") + to_string(lim.nlp.status)));
-    h.rows.push_back(no_worse_than(number_row("max(Qdot - Qdot_max)", 0.0, lim.path_max,
+    const std::string call =
+        "solve_gauss_collocation of heat-rate-limit=true started from the unlimited optimum";
+    h.rows.push_back(library_only(number_row("v_s(tau_f), heat-limited", NAN,
+                                             heat.info().reported_objective_scale * lim.objective,
+                                             std::string("IPOPT ") + to_string(lim.nlp.status)),
+                                  call));
+    h.rows.push_back(
+        library_only(no_worse_than(number_row("max(Qdot - Qdot_max)", 0.0, lim.path_max,
                                               "≤ 0: the limit holds; ≈ 0: it is active"),
-                                   1e-6));
+                                   1e-6),
+                     call));
     e.tables.push_back(h);
     heat_rate_figure(e, c, *truth_traj, lim.ok() ? &lim.trajectory : nullptr);
   }
@@ -354,6 +384,7 @@ Experiment run_replay(const ReproduceContext& c) {
   e.command = "fieldguide replay";
   ReportTable t;
   t.caption = "Printed optimal decisions re-simulated (the spec's [V] checks)";
+  t.command = e.command;
   for (const ReplayCheck& chk : replay_checks()) {
     const Problem problem = seed::make_seed_problem(chk.id);
     const ReplayOutcome r = replay_published(problem);
@@ -388,6 +419,7 @@ Experiment run_hcv(const ReproduceContext& c) {
       solve_gauss_collocation(problem, std::nullopt, seed::collocation_options("hcv-no-fly"));
   ReportTable t;
   t.caption = "§5.4: nominal open-loop optimum";
+  t.command = e.command;
   t.rows.push_back(number_row("J = tau_f + eps int w^2", seed_value(problem, "J_nominal"),
                               problem.info().reported_objective_scale * sol.objective,
                               std::string("IPOPT ") + to_string(sol.nlp.status) +

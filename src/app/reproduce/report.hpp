@@ -29,6 +29,11 @@ struct ReportRow {
   double seed = NAN, ours = NAN;
   std::string seed_text, ours_text;  ///< used when the value is not a number
   std::string note;
+  /// The command that gives `ours`, when it is not the table's; empty when
+  /// the table's does.
+  std::string command;
+  /// No command gives `ours`: a library call made only here (the note names it).
+  bool library_only = false;
   /// Relative difference allowed (absolute where the seed's value is 0);
   /// NaN: shown, not judged (e.g. a bound rather than a value).
   double tolerance = kRowTolerance;
@@ -48,6 +53,15 @@ struct ReportRow {
 struct ReportTable {
   std::string caption;  ///< e.g. "Table 3.2 — maximum-energy transfer"
   std::vector<ReportRow> rows;
+  /// The command (or `&&`-chain) whose output the rows are, where a row
+  /// gives none of its own. Empty, with no row command: the row comes from
+  /// a library call no command makes, and the row's note says which.
+  std::string command;
+  /// The row's command, else the table's; empty for a library-only row.
+  std::string command_of(const ReportRow& row) const {
+    if (row.library_only) return {};
+    return row.command.empty() ? command : row.command;
+  }
 };
 
 struct ReportFigure {

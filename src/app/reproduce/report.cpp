@@ -128,9 +128,12 @@ nlohmann::json report_json(const Report& r) {
                             {"at_most", number_or_null(row.at_most)},
                             {"verdict", to_string(row.verdict())}};
         if (!row.note.empty()) j["note"] = row.note;
+        const std::string command = t.command_of(row);
+        // null: no command gives this number (the note says which call does).
+        j["command"] = command.empty() ? nlohmann::json(nullptr) : nlohmann::json(command);
         rows.push_back(j);
       }
-      tables.push_back({{"caption", t.caption}, {"rows", rows}});
+      tables.push_back({{"caption", t.caption}, {"command", t.command}, {"rows", rows}});
     }
     for (const ReportFigure& f : e.figures)
       figures.push_back({{"caption", f.caption},
@@ -193,6 +196,8 @@ std::string report_html(const Report& r) {
     if (e.status != ExperimentStatus::Reproduced)
       h << "<p class=\"failed\">" << escape(e.status_text()) << "</p>\n";
     for (const ReportTable& t : e.tables) {
+      if (!t.command.empty() && t.command != e.command)
+        h << "<p>Command for the table below: <code>" << escape(t.command) << "</code></p>\n";
       h << "<table class=\"result\">\n<caption>" << escape(t.caption) << "</caption>\n"
         << "<tr><th class=\"q\">quantity</th><th>seed</th><th>ours</th><th>rel. diff.</th>"
            "<th>tolerance</th><th class=\"q\">verdict</th><th class=\"q\">note</th></tr>\n";
@@ -203,6 +208,9 @@ std::string report_html(const Report& r) {
           << cell(row.verdict() == RowVerdict::NotCompared ? NAN : row.tolerance, {})
           << "</td><td class=\"q" << (row.verdict() == RowVerdict::Differs ? " failed" : "")
           << "\">" << to_string(row.verdict()) << "</td><td class=\"n\">" << escape(row.note)
+          << (row.library_only      ? "<br>(no command gives this row)"
+              : row.command.empty() ? ""
+                                    : "<br><code>" + escape(row.command) + "</code>")
           << "</td></tr>\n";
       h << "</table>\n";
     }

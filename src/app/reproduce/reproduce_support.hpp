@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fieldguide/app/problem_registry.hpp"
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/core/trajectory.hpp"
 #include "progress.hpp"
@@ -16,10 +17,11 @@
 namespace fieldguide::app {
 
 struct ReproduceContext {
-  std::filesystem::path dir;  ///< report folder (figures go in it too)
-  bool full = false;          ///< the seed's full settings and statistics
-  int threads = 2;            ///< swarm threads (results do not depend on it)
-  std::ostream& err;          ///< progress
+  std::filesystem::path dir;        ///< report folder (figures, fields and laws go in it too)
+  const ProblemRegistry& problems;  ///< the commands' problems, which the experiments run on
+  bool full = false;                ///< the seed's full settings and statistics
+  int threads = 2;                  ///< swarm threads (results do not depend on it)
+  std::ostream& err;                ///< progress
   ProgressMode mode;
 };
 
