@@ -335,6 +335,8 @@ TEST(LawSelection, SeedFieldMeetsTheTargetAndReportsEveryCandidate) {
   EXPECT_EQ(one.status, LawSelectionStatus::NotValidated);
   EXPECT_TRUE(one.candidates.empty());
   EXPECT_EQ(one.best_score, kInf);
+  EXPECT_NE(brief_report(one).find("not validated in closed loop"), std::string::npos);
+  EXPECT_EQ(brief_report(s).rfind("Feedback law: target met (score ", 0), 0u) << brief_report(s);
 }
 
 namespace {
@@ -398,6 +400,17 @@ TEST(LawSelection, BangBangMinimumTimeMissesTheTargetAndSaysSo) {
   EXPECT_EQ(s.best_score, best);
   std::printf("  bang-bang law: best score %.3g of %zu candidates\n", s.best_score,
               s.candidates.size());
+  // Its report says so first, with the score against the target, and lists
+  // every candidate with its score.
+  const std::string report = full_report(s);
+  EXPECT_EQ(report.rfind("Feedback law: TARGET NOT MET (score ", 0), 0u) << report;
+  EXPECT_NE(report.find("against 0.001 over 5 validation starts"), std::string::npos) << report;
+  std::size_t listed = 0;
+  for (std::size_t at = report.find("  candidate   "); at != std::string::npos;
+       at = report.find("  candidate   ", at + 1))
+    ++listed;
+  EXPECT_EQ(listed, s.candidates.size()) << report;
+  EXPECT_EQ(full_report(s).rfind(brief_report(s), 0), 0u);
   // The law is still the best there was, for whoever wants it anyway.
   EXPECT_GT(s.law.model().sites(), 0);
   // Flown from random starts, its evaluation says the flights missed.

@@ -4,6 +4,7 @@
 
 #include "fieldguide/problems/classic_problems.hpp"
 #include "fieldguide/transcribe/solution_reports.hpp"
+#include "simple_problems.hpp"
 
 using namespace fieldguide;
 
@@ -86,4 +87,26 @@ TEST(SolutionReports, AnInfeasibleSwarmAnswerSaysWhichConstraintItBreaks) {
   EXPECT_TRUE(contains(full, "max |Psi|")) << full;
   EXPECT_TRUE(contains(full, "path/bounds largest violation")) << full;
   EXPECT_TRUE(contains(full, "final time  1\n")) << full;
+}
+
+// Shooting's report says how close the root is against the tolerance it
+// was judged by; one that stopped short says so in a warning.
+TEST(SolutionReports, IndirectShootingSaysItsResidualAgainstItsTolerance) {
+  const Problem p{fieldguide::testing::MinimumEnergy{}};
+  const IndirectSolution s = solve_indirect(p, {{0.5}, {}, 0.0, std::nullopt});
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(s.objective, 0.5, 1e-9);  // u = 1 over one unit of time
+  const std::string brief = brief_report(s), full = full_report(s);
+  EXPECT_TRUE(contains(brief, "Indirect shooting: converged")) << brief;
+  EXPECT_TRUE(contains(brief, "against 1e-10")) << brief;
+  EXPECT_FALSE(contains(full, "warning")) << full;
+  EXPECT_TRUE(contains(full, "max |Psi|")) << full;
+  EXPECT_TRUE(contains(full, "(residual evaluations, 1 segment)")) << full;
+  IndirectOptions short_of_it;
+  short_of_it.root.max_iterations = 1;
+  short_of_it.root.tolerance = 1e-14;
+  const IndirectSolution stopped = solve_indirect(p, {{5.0}, {}, 0.0, std::nullopt}, short_of_it);
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_TRUE(contains(full_report(stopped), "against 1e-14")) << full_report(stopped);
+  EXPECT_TRUE(contains(full_report(stopped), "warning: ")) << full_report(stopped);
 }

@@ -307,7 +307,17 @@ void bind_law_selection(py::module_& m) {
       .def_readonly("target", &LawSelection::target)
       .def_readonly("best_score", &LawSelection::best_score)
       .def_readonly("validation_starts", &LawSelection::validation_starts)
-      .def_property_readonly("met", &LawSelection::met);
+      .def_property_readonly("met", &LawSelection::met)
+      .def(
+          "brief_report", [](const LawSelection& s) { return brief_report(s); },
+          "The verdict (the score against the target, or that no validation ran) and the model.")
+      .def(
+          "full_report", [](const LawSelection& s) { return full_report(s); },
+          "The brief report with theta, the model's size, every candidate's score, warnings.")
+      .def("__repr__", [](const LawSelection& s) {
+        const std::string b = brief_report(s);
+        return "<fieldguide.LawSelection " + b.substr(0, b.find('\n')) + ">";
+      });
   m.def(
       "select_law",
       [](const Problem& p, const ExtremalField& f, const std::optional<LawSelectionOptions>& o) {

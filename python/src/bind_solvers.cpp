@@ -179,7 +179,12 @@ void bind_indirect_solution(py::module_& m) {
       .def_readonly("wall_seconds", &S::wall_seconds)
       .def_property_readonly("ok", &S::ok)
       .def("as_guess", &S::as_guess)
+      .def_readonly("tolerance", &S::tolerance, "what the status was judged against: max |F|")
+      .def_readonly("segments", &S::segments)
       .def("brief_report", [](const S& s) { return brief_report(s); })
+      .def(
+          "full_report", [](const S& s) { return full_report(s); },
+          "The brief report with max |Psi|, the flights, the segments and the wall time.")
       .def("__repr__",
            [](const S& s) { return "<fieldguide.IndirectSolution " + one_line(s) + ">"; });
 }

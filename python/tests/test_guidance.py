@@ -48,6 +48,13 @@ def test_the_chosen_law_meets_table_5_1(insertion, selection, x0):
     assert len(flight.trajectory) > 2
 
 
+def test_the_selection_reports_its_verdict_and_every_candidate(selection):
+    report = selection.full_report()
+    assert report.startswith("Feedback law: target met (score ")
+    assert report.count("  candidate   ") == len(selection.candidates)
+    assert "target met" in repr(selection)
+
+
 def test_a_law_recipe_is_the_sources_table_and_bad_values_are_refused():
     recipe = fg.law_recipe("orbit-insertion")  # Table 5.3
     assert recipe.inputs == ["Y", "U", "V"] and recipe.responses == ["beta", "t_go"]

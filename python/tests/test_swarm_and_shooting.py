@@ -69,6 +69,8 @@ def test_indirect_shooting_agrees_with_collocation():
     assert s.objective == pytest.approx(c.objective, rel=1e-6)
     assert s.trajectory.costate is not None
     assert "Indirect shooting: converged" in s.brief_report()
+    assert s.tolerance == 1e-10 and "against 1e-10" in s.brief_report()
+    assert s.full_report().startswith(s.brief_report()) and "max |Psi|" in s.full_report()
 
 
 def test_indirect_shooting_of_a_problem_without_u_star_is_a_value_error():

@@ -414,24 +414,12 @@ void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& p
       const bool missed = sel.status == LawSelectionStatus::NotMet;
       if (!missed || a->force) write_file_atomic(a->out, sel.law.to_json());
       const KrigingModel& m = sel.law.model();
-      const KrigingFitSummary& sum = sel.summary;
+      // Prediction time is this machine's, so the command measures it, not the library.
       const double t_pred = predict_seconds(m, std::vector<double>(m.dims(), 0.0));
-      out << "fieldguide fit-law " << f.problem << ": p = " << m.sites() << " sites ("
-          << sum.merged_sites << " merged), d = " << m.regression() << ", k = " << m.trend_terms()
-          << ", nu = " << m.responses() << ", " << to_string(m.correlation()) << "\n  theta ";
-      for (double t : m.theta()) out << std::setprecision(4) << t << " ";
-      out << "\n  M = " << m.prediction_memory_bytes() / 1024.0 << " kB, t_pred = " << t_pred * 1e6
-          << " us, fit " << sum.seconds << " s\n";
-      if (sel.law.form() == LawForm::SwitchTimes)
-        out << "  switch-time law: " << sel.law.arcs().size()
-            << " arcs, the model above predicts t_go, one more per arc the time to its switch\n";
-      for (const auto& v : sel.candidates)
-        out << "  closed-loop validation: " << to_string(v.correlation) << ", d = " << v.regression
-            << (v.published_theta ? ", the published theta" : "") << ": score " << v.score << "\n";
-      if (sel.status == LawSelectionStatus::NotValidated)
-        out << "  not validated in closed loop (one candidate, fewer than 5 extremals, or no\n"
-               "  validation start solved): nothing says how well this law flies\n";
-      for (const auto& w : sum.warnings) out << "  warning: " << w << "\n";
+      out << "fieldguide fit-law " << f.problem << " (" << f.extremals.size() << " extremals from "
+          << a->field << ")\n"
+          << full_report(sel) << "  t_pred      " << std::setprecision(3) << t_pred * 1e6
+          << " us per prediction on this machine\n";
       if (!a->json.empty()) write_json(a->json, law_info_json(f, sel, t_pred));
       if (!missed) return 0;
       report_missed_target(sel, a->force, err);

@@ -553,18 +553,13 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
     j["players"] = players;
     j["value"] = reported;
   }
-  out << "fieldguide solve " << problem.id() << " (indirect shooting"
-      << (o.segments > 1 ? ", " + std::to_string(o.segments) + " segments" : std::string()) << ")\n"
-      << "  status        " << to_string(sol.root.status) << " after " << sol.root.iterations
-      << " iterations (" << sol.root.evaluations << " flights), " << std::setprecision(3)
-      << sol.wall_seconds << " s\n"
-      << std::setprecision(10) << "  objective     " << reported
-      << (info.is_game() ? " (value of the game)" : "") << "\n"
-      << "  final time    " << sol.final_time << "\n"
+  // The command's own lines (where the answer started, J as the source
+  // reports it), then the library's report.
+  out << "fieldguide solve " << problem.id() << " (indirect shooting)\n"
       << "  started from  " << start << "\n"
-      << "  max |F|       " << sol.root.residual_norm << " (" << sol.unknowns << " unknowns)\n"
-      << "  max |Psi|     " << max_abs(sol.terminal_residual) << "\n";
-  if (sol.hamiltonian_drift >= 0) out << "  H drift       " << sol.hamiltonian_drift << "\n";
+      << std::setprecision(10) << "  objective as the source reports it  " << reported
+      << (info.is_game() ? " (value of the game)" : "") << "\n"
+      << full_report(sol);
   if (!a.csv.empty()) write_file_atomic(a.csv, trajectory_to_csv(sol.trajectory));
   if (!a.json.empty()) write_json(a.json, j);
   if (!sol.ok()) {

@@ -374,6 +374,8 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
   Shooting shooting(problem, options);
   IndirectSolution sol;
   sol.unknowns = shooting.layout().size();
+  sol.tolerance = options.root.tolerance;
+  sol.segments = options.segments;
   sol.root = solve_nonlinear([&shooting](std::span<const double> z,
                                          std::span<double> r) { return shooting.residual(z, r); },
                              shooting.starting_point(guess), sol.unknowns, options.root);

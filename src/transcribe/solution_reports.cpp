@@ -227,18 +227,42 @@ std::string one_line(const IndirectSolution& s) {
   return o.str();
 }
 
-std::string brief_report(const IndirectSolution& s) {
+namespace {
+
+// The brief report's lines before its warning, which the full report keeps last.
+std::string indirect_head(const IndirectSolution& s) {
   std::ostringstream o;
   o.precision(10);
   o << "Indirect shooting: " << to_string(s.root.status) << "\n"
     << "  objective   " << s.objective << "\n"
     << "  final time  " << s.final_time << "\n";
   o.precision(3);
-  o << "  residual    " << s.root.residual_norm << " after " << s.root.iterations << " iterations ("
-    << s.unknowns << " unknowns)\n";
+  o << "  residual    max |F| " << s.root.residual_norm << " against " << s.tolerance << " after "
+    << s.root.iterations << " iterations (" << s.unknowns << " unknowns)\n";
   if (s.hamiltonian_drift >= 0.0) o << "  H drift     " << s.hamiltonian_drift << "\n";
-  if (!s.ok()) o << "warning: " << s.root.message << "\n";
   return o.str();
+}
+
+std::string indirect_warning(const IndirectSolution& s) {
+  return s.ok() ? std::string() : "warning: " + s.root.message + "\n";
+}
+
+}  // namespace
+
+std::string brief_report(const IndirectSolution& s) {
+  return indirect_head(s) + indirect_warning(s);
+}
+
+std::string full_report(const IndirectSolution& s) {
+  double psi = 0.0;
+  for (double v : s.terminal_residual) psi = std::max(psi, std::abs(v));
+  std::ostringstream o;
+  o.precision(3);
+  o << "  max |Psi|   " << psi << "\n"
+    << "  flights     " << s.root.evaluations << " (residual evaluations, " << s.segments
+    << (s.segments == 1 ? " segment" : " segments") << ")\n"
+    << "  wall time   " << s.wall_seconds << " s\n";
+  return indirect_head(s) + o.str() + indirect_warning(s);
 }
 
 }  // namespace fieldguide

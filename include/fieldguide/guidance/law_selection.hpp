@@ -86,6 +86,13 @@ struct LawSelection {
   bool met() const { return status == LawSelectionStatus::Met; }
 };
 
+/// The verdict (target met or not, the score against the target over the
+/// validation starts, or that no validation ran) and the chosen model.
+std::string brief_report(const LawSelection& selection);
+/// The brief report with θ, the model's size and memory, the fit's time,
+/// the arcs of a switch-time law, every candidate's score and the fit's warnings.
+std::string full_report(const LawSelection& selection);
+
 /// Fits the law with the model chosen in closed loop. The validation starts
 /// are a second maximin design of the field's box (5 starts), their open-loop
 /// optima re-solved once (OpenLoopReference); each candidate is fitted on the

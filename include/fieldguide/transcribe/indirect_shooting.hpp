@@ -57,6 +57,10 @@ struct IndirectSolution {
   double hamiltonian_drift = -1.0;
   Trajectory trajectory;  ///< states, controls u*, costates
   double wall_seconds = 0.0;
+  /// What the status was judged against: max |F| ≤ tolerance (the root
+  /// finder's), over `segments` shooting segments.
+  double tolerance = 0.0;
+  int segments = 1;
   bool ok() const { return root.ok(); }
   /// The converged unknowns as a start for a neighbouring problem (continuation).
   IndirectGuess as_guess() const;

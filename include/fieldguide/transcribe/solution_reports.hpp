@@ -29,8 +29,12 @@ std::string brief_report(const SwarmSolution& solution);
 std::string full_report(const SwarmSolution& solution);
 /// Which start won, then the winner's collocation report and the candidates' count.
 std::string brief_report(const GuessFreeSolution& solution);
-/// Root status, residual, objective, t_f and the Hamiltonian's drift.
+/// Root status, residual against its tolerance, objective, t_f and the
+/// Hamiltonian's drift.
 std::string brief_report(const IndirectSolution& solution);
+/// The brief report with the largest |Ψ|, the flights the root finder made,
+/// the shooting segments and the wall time.
+std::string full_report(const IndirectSolution& solution);
 
 /// e.g. "accurate: J = 0.8, t_f = 1.2, mesh converged (4 segments, error 3e-07)".
 std::string one_line(const CollocationSolution& solution);
