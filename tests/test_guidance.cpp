@@ -112,6 +112,32 @@ TEST(Guidance, DisturbanceIsCorrectedByFeedbackNotByTheProgram) {
   EXPECT_NEAR(std::abs(cont.terminal[2]), 3.72e-2, 0.1 * 3.72e-2);
 }
 
+// A field's report counts its failures, lists each with its reason, and
+// warns; the spread of t_f and J is over the solved extremals only.
+TEST(Guidance, AFieldsReportListsEachFailureAndWarns) {
+  ExtremalField f;
+  f.method = ExtremalMethod::Indirect;
+  for (int i = 0; i < 8; ++i) {
+    Extremal e;
+    e.index = i;
+    e.status = i % 3 == 1 ? ExtremalStatus::ShootingFailed : ExtremalStatus::Solved;
+    e.detail = e.ok() ? "converged" : "iteration limit at max |F| 0.3";
+    e.start = "neighbour";
+    e.final_time = 1.0 + i;
+    e.objective = e.ok() ? 10.0 + i : -99.0;  // a failed one's J is not a result
+    f.extremals.push_back(e);
+  }
+  const std::string r = brief_report(f);
+  EXPECT_EQ(r.rfind("Field of extremals: 5 of 8 solved by indirect shooting, 3 failed\n", 0), 0u)
+      << r;
+  EXPECT_NE(r.find("final time  1 to 7\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("objective   10 to 16 (minimized J)"), std::string::npos) << r;
+  EXPECT_NE(r.find("#4 shooting-failed: iteration limit at max |F| 0.3 (from neighbour)"),
+            std::string::npos)
+      << r;
+  EXPECT_NE(r.find("warning: 3 extremal(s) failed"), std::string::npos) << r;
+}
+
 TEST(Guidance, InterruptedFieldResumesWithoutLossOrDuplication) {
   const Problem problem = seed::make_orbit_insertion();
   const fieldguide::testing::TempDir dir("field_resume");
@@ -131,6 +157,15 @@ TEST(Guidance, InterruptedFieldResumesWithoutLossOrDuplication) {
   r.path = cut;
   const ExtremalField resumed = generate_field(problem, r);
   EXPECT_EQ(resumed.resumed, 3);
+  // The report says what was read back and what was solved, and no failure.
+  const std::string report = brief_report(resumed);
+  EXPECT_EQ(
+      report.rfind("Field of extremals: 8 of 8 solved by Gauss collocation, 0 failed (3 read back "
+                   "from the file)\n",
+                   0),
+      0u)
+      << report;
+  EXPECT_EQ(report.find("warning"), std::string::npos) << report;
   ASSERT_EQ(resumed.extremals.size(), full.extremals.size());
   for (std::size_t i = 0; i < full.extremals.size(); ++i) {
     EXPECT_EQ(resumed.extremals[i].index, static_cast<int>(i));

@@ -109,6 +109,9 @@ void bind_field(py::module_& m) {
       .def_readonly("method", &ExtremalField::method, "how its extremals were solved")
       .def_property_readonly("failed", &ExtremalField::failed)
       .def("__len__", [](const ExtremalField& f) { return f.extremals.size(); })
+      .def(
+          "brief_report", [](const ExtremalField& f) { return brief_report(f); },
+          "Solved and failed counts, the spread of t_f and J, each failure's reason.")
       .def("__repr__", [](const ExtremalField& f) {
         return "<ExtremalField '" + f.problem + "': " + std::to_string(f.extremals.size()) +
                " extremals, " + std::to_string(f.failed()) + " failed>";

@@ -32,6 +32,7 @@ def test_a_field_reports_every_extremal(insertion, field):
     assert all(e.status == fg.ExtremalStatus.SOLVED for e in field.extremals)
     assert all(len(e.trajectory) == 30 for e in field.extremals)  # the dissertation's 30 sites
     assert all(e.trajectory.costate is not None for e in field.extremals)
+    assert field.brief_report().startswith("Field of extremals: 21 of 21 solved by Gauss collocation")
 
 
 # Table 5.1's initial states; the dissertation's flights end within 4.3e-4.

@@ -262,7 +262,7 @@ int run_field(const FieldArgs& a, const ProblemRegistry& problems, MpiSession* m
       << f.resumed << " resumed, " << f.failed() << " failed) in " << std::setprecision(3) << sec
       << " s";
   if (mpi) out << " on " << mpi->size() << " ranks";
-  out << " -> " << a.out << "\n";
+  out << " -> " << a.out << "\n" << brief_report(f);
   return f.failed() ? 1 : 0;
 }
 

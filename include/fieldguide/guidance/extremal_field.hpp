@@ -140,6 +140,11 @@ struct ExtremalField {
   int failed() const;
 };
 
+/// How many extremals were solved and by which method, the spread of their
+/// final times and costs, each failure's status and reason (the first 5),
+/// and a warning line when any failed.
+std::string brief_report(const ExtremalField& field);
+
 /// How the problem's extremals are solved when nothing says otherwise:
 /// Indirect for a game that states optimal_control (collocation cannot find
 /// a saddle point directly), else Collocation.
