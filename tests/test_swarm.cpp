@@ -221,6 +221,9 @@ TEST(SwarmSolve, PathConstraintIsPenalizedAndNeverPassesAsConverged) {
   EXPECT_EQ(ignored.worst_violation, ignored.path_violation[0]);
   EXPECT_NE(ignored.violation.find("path constraint 'x - 1/9' exceeded by"), std::string::npos)
       << ignored.violation;
+  // The amount reads back as the violation to its three digits.
+  const double printed = std::stod(ignored.violation.substr(ignored.violation.rfind(' ') + 1));
+  EXPECT_NEAR(printed, ignored.worst_violation, 5e-3 * ignored.worst_violation);
   EXPECT_FALSE(swarm_preferred(ignored, penalized));
 
   // From the penalized swarm's start collocation reaches J* = 4.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/transcribe/bang_bang_arcs.hpp"
@@ -61,6 +62,14 @@ std::string constraint_name(const std::vector<std::string>& names, std::size_t k
   return std::string(kind) + " '" + (k < names.size() ? names[k] : std::to_string(k)) + "'";
 }
 
+// A violation in three significant digits: std::to_string's fixed six
+// decimals print a 1e-7 miss as "0.000000", which reads as met.
+std::string amount(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
 // Fills worst_violation and violation from the residuals: terminal equalities
 // |Ψ|, violated inequalities, then path peaks and state-bound excess.
 void name_worst_violation(const Problem& problem, SwarmSolution& sol) {
@@ -79,7 +88,7 @@ void name_worst_violation(const Problem& problem, SwarmSolution& sol) {
                                  ? constraint_name(info.terminal_names, k, "terminal constraint")
                                  : constraint_name(info.terminal_inequality_names, k - n_terminal,
                                                    "terminal inequality");
-    consider(v, name + " off by " + std::to_string(v));
+    consider(v, name + " off by " + amount(v));
   }
   const int ne = problem.sizes().junction;
   const int nj = ne + problem.sizes().junction_inequality;
@@ -90,15 +99,14 @@ void name_worst_violation(const Problem& problem, SwarmSolution& sol) {
         r < ne ? constraint_name(info.junction_names, r, "junction constraint")
                : constraint_name(info.junction_inequality_names, r - ne, "junction inequality");
     consider(sol.junction_violation[k], name + " at the end of phase '" + info.phases[phase].name +
-                                            "' off by " +
-                                            std::to_string(sol.junction_violation[k]));
+                                            "' off by " + amount(sol.junction_violation[k]));
   }
   for (std::size_t k = 0; k < sol.path_violation.size(); ++k) {
     const double v = sol.path_violation[k];
     const std::string name = k < n_path
                                  ? constraint_name(info.path_names, k, "path constraint")
                                  : constraint_name(info.state_names, k - n_path, "bound of state");
-    consider(v, name + " exceeded by " + std::to_string(v));
+    consider(v, name + " exceeded by " + amount(v));
   }
 }
 
