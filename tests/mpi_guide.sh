@@ -52,7 +52,7 @@ kept=$(($(wc -l <"$work/journal.jsonl") - 1))
 test "$kept" -lt $n || { echo "the kill came too late: $kept of $n trials were done"; exit 1; }
 ranks "$cli" "${long[@]}" --journal "$work/journal.jsonl" --json "$work/resumed.json" \
   --csv "$work/resumed.csv" >"$work/resume.log" 2>&1 || { cat "$work/resume.log"; exit 1; }
-grep -q "($kept from the journal)" "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
+grep -q "; $kept taken from the journal" "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
 same_rows "$work/serial40.json" "$work/resumed.json" $n
 # The first flight's trajectory, which a journal does not keep, is flown again.
 cmp "$work/serial40.csv" "$work/resumed.csv"

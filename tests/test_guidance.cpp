@@ -456,6 +456,10 @@ TEST(LawSelection, BangBangMinimumTimeMissesTheTargetAndSaysSo) {
   EXPECT_LT(ev.reached, ev.trials);
   EXPECT_GT(ev.worst_miss, ev.tolerance);
   EXPECT_NE(ev.brief_report().find("missed"), std::string::npos) << ev.brief_report();
+  // No terminal inequalities here: the target is |Psi| alone, and says so.
+  EXPECT_FALSE(ev.judges_inequalities);
+  EXPECT_NE(ev.brief_report().find("flights within 1e-03 (max |Psi|); "), std::string::npos)
+      << ev.brief_report();
   std::printf("  bang-bang law: %s\n", ev.brief_report().c_str());
 }
 

@@ -163,18 +163,11 @@ int run_on_ranks(const char* command, std::ostream& err,
 
 // The guide command's lines on the terminal.
 void print_guide_report(const GuideSetup& s, const LawEvaluation& ev, const nlohmann::json& trials,
-                        const std::string& target, const MpiSession* mpi, std::ostream& out) {
-  out << "fieldguide guide " << s.problem.id() << ": " << ev.trials << " flight(s)";
-  if (ev.resumed > 0) out << " (" << ev.resumed << " from the journal)";
-  out << ", " << ev.reached << " with max " << target << "; worst |Psi| " << std::setprecision(3)
-      << ev.worst_miss << ", worst |J_fb - J_ol| " << ev.worst_cost_gap;
+                        const MpiSession* mpi, std::ostream& out) {
+  out << "fieldguide guide " << s.problem.id() << ": " << ev.brief_report();
   if (mpi) out << " on " << mpi->size() << " ranks";
   out << "\n";
-  if (ev.not_completed > 0)
-    out << "  " << ev.not_completed << " flight(s) did not complete (see --json rows)\n";
-  if (ev.without_optimum > 0)
-    out << "  " << ev.without_optimum
-        << " flight(s) without a converged open-loop optimum: their cost gap is not counted\n";
+  if (ev.not_completed > 0) out << "  the --json rows say why each flight did not complete\n";
   if (ev.trials == 1 && trials[0].contains("terminal_residual")) {
     out << "  Psi " << trials[0]["terminal_residual"].dump() << "\n  t_f feedback "
         << std::setprecision(8) << trials[0]["final_time_feedback"].get<double>() << ", open loop "
@@ -220,7 +213,7 @@ int run_guide(const GuideArgs& a, const ProblemRegistry& problems, MpiSession* m
   };
   const LawEvaluation ev = evaluate_law(s.problem, s.law, s.reference, s.evaluation);
   if (n > 1) bar.finish(std::to_string(ev.reached) + " within " + target);
-  print_guide_report(s, ev, trials, target, mpi, out);
+  print_guide_report(s, ev, trials, mpi, out);
   if (!a.json.empty()) {
     const KrigingModel& m = s.law.model();
     write_json(a.json,

@@ -40,9 +40,10 @@ void LawEvaluationOptions::validate(const Problem& problem) const {
 
 std::string LawEvaluation::brief_report() const {
   char b[256];
-  std::snprintf(b, sizeof b,
-                "%d of %d flights within %.0e; worst |Psi| %.2g, worst |J_fb - J*| %.2g", reached,
-                trials, tolerance, worst_miss, worst_cost_gap);
+  std::snprintf(
+      b, sizeof b, "%d of %d flights within %.0e (%s); worst |Psi| %.2g, worst |J_fb - J*| %.2g",
+      reached, trials, tolerance, judges_inequalities ? "max |Psi| and max g" : "max |Psi|",
+      worst_miss, worst_cost_gap);
   std::string s = b;
   if (trials - reached - not_completed > 0)
     s += "; " + std::to_string(trials - reached - not_completed) + " missed";
@@ -184,6 +185,7 @@ LawEvaluation evaluate_law(const Problem& problem, const FeedbackLaw& law,
   const std::vector<std::vector<double>> starts = trial_starts(problem, options);
   LawEvaluation out;
   out.tolerance = options.flight.target_tolerance;
+  out.judges_inequalities = problem.sizes().terminal_inequality > 0;
   out.trials = static_cast<int>(starts.size());
   const std::string print = fingerprint(law, reference, options, starts);
   const detail::TrialJournal journal(options.journal, problem.id(), print, out.trials);

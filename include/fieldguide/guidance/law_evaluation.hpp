@@ -94,6 +94,9 @@ const char* to_string(LawEvaluationStatus status);
 struct LawEvaluation {
   LawEvaluationStatus status = LawEvaluationStatus::SomeMissed;
   double tolerance = kGuidanceTarget;  ///< each flight's target (ClosedLoopOptions)
+  /// The target covers the terminal inequalities' violation as well as |Ψ|
+  /// (the problem has some).
+  bool judges_inequalities = false;
   int trials = 0;
   int reached = 0;          ///< flights within the tolerance
   int not_completed = 0;    ///< could not start or did not integrate to their end
@@ -104,8 +107,9 @@ struct LawEvaluation {
   double median_cost_gap = 0.0;
   double worst_peak_path = -kInf;  ///< over completed flights (−∞ without path constraints)
   bool all_reached() const { return status == LawEvaluationStatus::AllReached; }
-  /// One line, e.g. "998 of 1000 flights within 1e-03; worst |Psi| 0.0021,
-  /// worst |J_fb - J*| 0.0004; 2 missed".
+  /// One line, e.g. "998 of 1000 flights within 1e-03 (max |Psi|); worst
+  /// |Psi| 0.0021, worst |J_fb - J*| 0.0004; 2 missed" ("max |Psi| and max g"
+  /// where terminal inequalities are judged too).
   std::string brief_report() const;
 };
 
