@@ -91,6 +91,31 @@ fieldguide_tune(fieldguide_problems)
 file(GLOB FIELDGUIDE_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp src/app/reproduce/*.cpp)
 add_library(fieldguide_app STATIC ${FIELDGUIDE_APP_SOURCES})
 target_include_directories(fieldguide_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/app)
+# The experiments' run configs (experiments/*.toml) are compiled in, so that
+# `reproduce` runs from the same files a user passes to --config.
+file(GLOB FIELDGUIDE_EXPERIMENT_CONFIGS CONFIGURE_DEPENDS experiments/*.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FIELDGUIDE_EXPERIMENT_CONFIGS})
+set(FIELDGUIDE_EXPERIMENT_ENTRIES "")
+foreach(config IN LISTS FIELDGUIDE_EXPERIMENT_CONFIGS)
+  file(READ "${config}" text)
+  get_filename_component(name "${config}" NAME)
+  string(APPEND FIELDGUIDE_EXPERIMENT_ENTRIES "      {\"${name}\", R\"fgtoml(${text})fgtoml\"},\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/experiment_configs.cpp @ONLY
+     CONTENT "// Generated from experiments/*.toml by CMakeLists.txt: do not edit.
+#include \"reproduce/experiment_configs.hpp\"
+
+namespace fieldguide::app {
+
+const std::vector<ExperimentConfig>& experiment_configs() {
+  static const std::vector<ExperimentConfig> configs = {
+@FIELDGUIDE_EXPERIMENT_ENTRIES@  };
+  return configs;
+}
+
+}  // namespace fieldguide::app
+")
+target_sources(fieldguide_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/experiment_configs.cpp)
 # Installed as fieldguide::cli: run_cli over a ProblemRegistry gives a user's
 # own program every fieldguide command for its problems.
 add_library(fieldguide::cli ALIAS fieldguide_app)

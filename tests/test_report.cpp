@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "fieldguide/app/cli.hpp"
+#include "fieldguide/core/error.hpp"
 #include "src/app/progress.hpp"
+#include "src/app/reproduce/experiment_configs.hpp"
 #include "src/app/reproduce/report.hpp"
 #include "temp_dir.hpp"
 
@@ -457,6 +459,32 @@ TEST(Reproduce, OpenLoopRowsCommandGivesItsNumber) {
   }
   EXPECT_EQ(checked, 2);
   EXPECT_EQ(library, 1);  // J, indirect shooting
+}
+
+// The feedback experiments run from experiments/ID.toml: each file there is
+// what the build compiled in, and it reads as the field and fit-law
+// commands read it (5.5 and 6d: the models and the variant they set).
+TEST(Reproduce, FeedbackExperimentsRunFromTheirRunConfigs) {
+  const fieldguide::app::ProblemRegistry problems = fieldguide::app::builtin_problems();
+  const fs::path folder = fs::path(FIELDGUIDE_TEST_DATA) / ".." / ".." / "experiments";
+  const auto& configs = fieldguide::app::experiment_configs();
+  ASSERT_EQ(configs.size(), 7u);
+  for (const auto& c : configs) {
+    EXPECT_EQ(slurp(folder / c.file), c.text) << c.file << " differs from the compiled-in copy";
+    const std::string id = c.file.substr(0, c.file.size() - 5);
+    const auto flags = fieldguide::app::experiment_flags(id, problems);
+    EXPECT_EQ(flags.file, "experiments/" + c.file);
+    EXPECT_TRUE(problems.contains(flags.field.id)) << c.file;
+  }
+  const auto game = fieldguide::app::experiment_flags("5.5", problems);
+  EXPECT_EQ(game.field.id, "ballistic-pursuit");
+  EXPECT_EQ(game.law.correlation, "spline");
+  EXPECT_EQ(game.law.regression, 0);
+  const auto margins = fieldguide::app::experiment_flags("6d", problems);
+  EXPECT_EQ(margins.field.variants,
+            (std::vector<std::string>{"exit-gamma-min=0.01", "heat-rate-max=270"}));
+  EXPECT_EQ(margins.law.correlation, "exponential");
+  EXPECT_THROW(fieldguide::app::experiment_flags("3.2", problems), fieldguide::Error);
 }
 
 TEST(Reproduce, UnknownExperimentIsAClearError) {

@@ -4,6 +4,7 @@
 // command a report prints for a row is the run that produced it.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -50,6 +51,13 @@ struct GuideArgs {
   double hold = 0.0;
   bool quiet = false;
 };
+
+/// The commands' flags, bound to their Args (the help text is the manual):
+/// `field`, `fit-law` and `guide` register them, and `reproduce` reads run
+/// configs through them.
+void add_field_flags(CLI::App& command, FieldArgs& args, const ProblemRegistry& problems);
+void add_fit_law_flags(CLI::App& command, LawArgs& args);
+void add_guide_flags(CLI::App& command, GuideArgs& args);
 
 /// The field's options from the flags (progress and workers aside),
 /// starting from the problem's recipe.

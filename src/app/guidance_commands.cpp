@@ -271,55 +271,7 @@ void add_field_command(CLI::App& app, Action& action, const ProblemRegistry& pro
       "Each extremal is appended to --out as soon as it is solved; rerun the same command\n"
       "to resume an interrupted field. Under mpirun -np K, rank 0 writes the file and the\n"
       "other K - 1 ranks solve the extremals (docs/distributed.md).");
-  cmd->add_option("id", a->id, "Problem id.")->required();
-  cmd->add_option("--extremals", a->extremals,
-                  "Number of samples (default: the problem's recipe, else 20).");
-  cmd->add_option("--seed", a->seed, "LHS seed.")->capture_default_str();
-  cmd->add_option("--nodes", a->nodes,
-                  "LG nodes per extremal (default: the recipe's sites per extremal − 2).");
-  cmd->add_option("--exchange-sweeps", a->sweeps,
-                  "Improve the best-of-100 maximin design by coordinate exchanges.")
-      ->capture_default_str();
-  cmd->add_option(
-         "--margin", a->margin,
-         "Sample extremals this fraction of each side's width past the box (default:\n"
-         "the recipe's, 0 except hcv-no-fly's and orbit-transfer's 0.2): a law is weakest\n"
-         "at its field's edge.")
-      ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option(
-         "--sites", a->sites,
-         "Where an extremal's sites go: time (shooting: evenly in time; collocation:\n"
-         "its LG nodes), arc-length (evenly along the curve of t and the controls, more\n"
-         "where the control turns fast; collocation: along its flown control\n"
-         "polynomial), or problem (the problem's choice: arc-length for orbit-transfer) [A].")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"problem", "arc-length", "time"}));
-  cmd->add_option("--guess", a->guess,
-                  "Trajectory CSV to start the nominal solve from (e.g. a 'solve --method\n"
-                  "pso+gpm' --csv); default: collocation's naive start.");
-  cmd->add_option("--method", a->method,
-                  "gpm (collocation) or indirect (shooting continued from the nominal's\n"
-                  "costates); default: the problem's recipe, else indirect for a game and gpm\n"
-                  "otherwise.")
-      ->check(CLI::IsMember({"gpm", "indirect"}));
-  cmd->add_option("--variant", a->variants,
-                  "KEY=VALUE: build the problem with one of its alternative readings (the field\n"
-                  "file records it, and fit-law, guide and export rebuild the same problem). " +
-                      problems.variants_help())
-      ->expected(1)
-      ->take_all();
-  cmd->add_option("--out", a->out, "Field file (JSON lines).")->required();
-  cmd->add_option("--threads", a->threads,
-                  "Extremals solved at once (the field is the same for any count): threads for\n"
-                  "shooting, worker processes for collocation (IPOPT with MUMPS is not\n"
-                  "thread-safe).")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 256));
-  cmd->add_option("--shard", a->shard,
-                  "I/N: solve only slice I of N (the extremals whose index is I mod N), for a\n"
-                  "scheduler's job array; 'fieldguide merge' joins the N slice files.");
-  cmd->add_flag("--quiet", a->quiet, "No progress lines.");
-  add_config_option(*cmd, a->config);
+  add_field_flags(*cmd, *a, problems);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
       return run_on_ranks("field", err,
@@ -362,42 +314,7 @@ void add_fit_law_command(CLI::App& app, Action& action, const ProblemRegistry& p
       "exponential, spline and linear correlations by maximum likelihood, and keeps the one\n"
       "that flies fresh starts best in closed loop. Exit code 1 when none meets the\n"
       "closed-loop target (score <= 1e-3); the law is then not written unless --force.");
-  cmd->add_option("field", a->field, "Field file from 'fieldguide field'.")->required();
-  cmd->add_option("--out", a->out, "Law file to write (JSON).")->required();
-  cmd->add_option("--correlation", a->correlation,
-                  "auto, seed (the recipe's model: its correlation and, where published, its\n"
-                  "theta with no search), or a model name (gaussian, exponential, ...).")
-      ->capture_default_str();
-  cmd->add_option("--regression", a->regression, "Trend degree (default: the recipe's).");
-  cmd->add_option("--form", a->form,
-                  "kriging (one model of the responses) or switch-times (bang-bang controls:\n"
-                  "each extremal read as arcs at the control bounds, its switch times solved\n"
-                  "exactly, one model per arc of the time left to its switch; every extremal\n"
-                  "must switch the same controls in the same order). Default: the recipe's.")
-      ->check(CLI::IsMember({"kriging", "switch-times"}));
-  cmd->add_option("--responses", a->responses,
-                  "What the law predicts (default: the recipe's, else every control and\n"
-                  "t_go): control names, t_go, and switching_<control> for a bang-bang control,\n"
-                  "whose switching function dH/du (from the extremals' costates) is predicted\n"
-                  "and the control set from its sign.")
-      ->delimiter(',');
-  cmd->add_option("--switching-layer", a->switching_layer,
-                  "Width of a switching_<control> response's switch, relative to its largest\n"
-                  "|dH/du| on the field: inside it the control moves linearly between its\n"
-                  "bounds (0: a pure sign, which the integrator crosses slowly).")
-      ->capture_default_str();
-  cmd->add_option("--theta0", a->theta0,
-                  "Start of the maximum-likelihood search for theta (default 0.02).");
-  cmd->add_option("--lower", a->lower, "Lower bound of every theta (default 1e-4).");
-  cmd->add_option("--upper", a->upper, "Upper bound of every theta (default 1).");
-  cmd->add_option("--nugget", a->nugget,
-                  "Added to the correlation matrix's diagonal (default: DACE's (10 + p) eps);\n"
-                  "a larger one regularizes fields with nearly coincident sites.");
-  cmd->add_option("--json", a->json, "Write the model information (p, d, k, nu, theta, ...).");
-  cmd->add_flag("--force", a->force,
-                "Write the law even when no candidate meets the closed-loop target (the exit\n"
-                "code is 1 either way).");
-  add_config_option(*cmd, a->config);
+  add_fit_law_flags(*cmd, *a);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
       const ExtremalField f = read_field(a->field);
@@ -430,43 +347,7 @@ void add_guide_command(CLI::App& app, Action& action, const ProblemRegistry& pro
       "open-loop optimum re-solved from the same start. Under mpirun -np K, rank 0 writes\n"
       "the output and the other K - 1 ranks fly the trials; --journal makes a long run\n"
       "resumable (docs/distributed.md).");
-  cmd->add_option("id", a->id, "Problem id.")->required();
-  cmd->add_option("--model", a->model, "Law file from 'fieldguide fit-law'.")->required();
-  cmd->add_option("--initial-state", a->initial_state,
-                  "One initial state (all states); default: the nominal x0.")
-      ->expected(-1);
-  cmd->add_option("--trials", a->trials,
-                  "Random initial states drawn uniformly in the box (replaces --initial-state).");
-  cmd->add_option("--seed", a->seed, "Seed of the random trials.")->capture_default_str();
-  cmd->add_option("--disturb", a->disturb,
-                  "FRACTION:r1,...,rn: at FRACTION of the predicted flight, x_i += r_i x_i.\n"
-                  "Repeatable, in time order.")
-      ->take_all();
-  cmd->add_option("--hold-period", a->hold, "Zero-order hold of the control (0 = continuous).")
-      ->capture_default_str();
-  cmd->add_option("--end", a->end,
-                  "What ends a free-final-time flight: t_go (the predicted time-to-go reaches\n"
-                  "zero, the seed's rule), manifold (the problem's terminal event is crossed,\n"
-                  "e.g. the AOTV climbing back through h0: that residual is then zero by\n"
-                  "construction, so judge by the others and the cost), or problem (manifold\n"
-                  "where the problem says its event ends flights, as the AOTV with\n"
-                  "exit-gamma-min does; else t_go).")
-      ->check(CLI::IsMember({"problem", "t_go", "manifold"}))
-      ->capture_default_str();
-  cmd->add_option("--nodes", a->nodes, "LG nodes of the open-loop re-solves.");
-  cmd->add_option("--field", a->field,
-                  "The law's field file: its extremal nearest each start also warm-starts the\n"
-                  "open-loop re-solve (besides the feedback flight), so a poor flight cannot\n"
-                  "send collocation to a worse local optimum.");
-  cmd->add_option("--json", a->json, "Write model info, one row per trial and a summary.");
-  cmd->add_option("--csv", a->csv, "Write the first trial's closed-loop trajectory.");
-  cmd->add_option("--journal", a->journal,
-                  "Record each finished trial in this file as it finishes; rerunning the same\n"
-                  "command with it (after a kill, say) flies only the trials not yet recorded,\n"
-                  "with the same rows and statistics. A journal of other trials (another law,\n"
-                  "seed, start, disturbance or re-solve setting) is refused.");
-  cmd->add_flag("--quiet", a->quiet, "No progress lines.");
-  add_config_option(*cmd, a->config);
+  add_guide_flags(*cmd, *a);
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
       return run_on_ranks("guide", err,

@@ -17,6 +17,7 @@
 #include "fieldguide/problems/seed_problems.hpp"
 #include "guidance_args.hpp"
 #include "output.hpp"
+#include "reproduce/experiment_configs.hpp"
 #include "reproduce_support.hpp"
 
 namespace fieldguide::app {
@@ -32,13 +33,9 @@ struct Plane {
 // One experiment: which problem, how its law is fitted, how it is drawn and
 // judged. The seed's printed flights come from seed::published_flights.
 struct GuidanceSpec {
-  std::string id, problem, title, table, seed_model;
-  seed::Variants variants;    ///< the problem's variant (empty: as stated)
+  std::string id, title, table, seed_model;
   std::vector<Plane> planes;  ///< one per player (games) or one
-  /// fit-law's --correlation and --regression ("auto", -1: chosen in closed loop).
-  std::string correlation = "auto";
-  int regression = -1;
-  int monte_carlo = 100;  ///< --full trials
+  int monte_carlo = 100;      ///< --full trials
   std::vector<std::string> notes;
   /// Path peak as printed = max C + peak_offset (AOTV: Q̇ = C + 280); empty
   /// label: no path rows.
@@ -65,16 +62,16 @@ std::string vec_text(const std::vector<double>& v) {
 
 // The seed's flights of the experiment's problem: undisturbed test starts,
 // and the disturbance tests.
-std::vector<PublishedFlight> undisturbed(const GuidanceSpec& s) {
+std::vector<PublishedFlight> undisturbed(const std::string& problem) {
   std::vector<PublishedFlight> out;
-  for (PublishedFlight& f : seed::published_flights(s.problem))
+  for (PublishedFlight& f : seed::published_flights(problem))
     if (f.disturbances.empty()) out.push_back(std::move(f));
   return out;
 }
 
-std::vector<PublishedFlight> disturbance_tests(const GuidanceSpec& s) {
+std::vector<PublishedFlight> disturbance_tests(const std::string& problem) {
   std::vector<PublishedFlight> out;
-  for (PublishedFlight& f : seed::published_flights(s.problem))
+  for (PublishedFlight& f : seed::published_flights(problem))
     if (!f.disturbances.empty()) out.push_back(std::move(f));
   return out;
 }
@@ -115,15 +112,19 @@ struct GuidanceLaw {
   ExtremalField field;
   LawSelection selection;
   double field_seconds = 0.0;
+  std::string config;  ///< the run config the flags came from
 };
 
 GuidanceLaw field_and_law(const GuidanceSpec& s, const ReproduceContext& c, Experiment& e) {
   const std::filesystem::path dir = c.dir / s.id;
   std::filesystem::create_directories(dir);
   GuidanceLaw g;
+  // What to run is the experiment's run config; where it writes, this run's.
+  const ExperimentFlags flags = experiment_flags(s.id, c.problems);
+  g.config = flags.file;
+  g.field_args = flags.field;
+  g.law_args = flags.law;
   FieldArgs& fa = g.field_args;
-  fa.id = s.problem;
-  for (const auto& [k, v] : s.variants) fa.variants.push_back(k + "=" + v);
   fa.out = (dir / "field.jsonl").string();
   fa.threads = c.threads;
   // A field file resumes; this run solves every extremal afresh.
@@ -144,8 +145,6 @@ GuidanceLaw field_and_law(const GuidanceSpec& s, const ReproduceContext& c, Expe
   LawArgs& la = g.law_args;
   la.field = fa.out;
   la.out = (dir / "law.json").string();
-  la.correlation = s.correlation;
-  la.regression = s.regression;
   g.selection = select_validated_law(problem, g.field, selection_from_flags(la, entry));
   if (g.selection.status == LawSelectionStatus::NotMet) {
     // fit-law writes a law that missed only when asked; the rows fly it anyway.
@@ -162,7 +161,7 @@ GuidanceLaw field_and_law(const GuidanceSpec& s, const ReproduceContext& c, Expe
 // The guide command on the experiment's law and field, from `x0`.
 GuideArgs guide_args(const GuidanceSpec& s, const GuidanceLaw& g, std::vector<double> x0) {
   GuideArgs a;
-  a.id = s.problem;
+  a.id = g.field_args.id;
   a.model = g.law_args.out;
   a.field = g.field_args.out;
   a.initial_state = std::move(x0);
@@ -193,7 +192,7 @@ GuideRun run_guide_args(const GuideArgs& a, const ReproduceContext& c,
 }
 
 ReportTable model_table(const GuidanceSpec& s, const Problem& problem, const GuidanceLaw& g) {
-  const LawRecipe recipe = seed::law_recipe(s.problem);
+  const LawRecipe recipe = seed::law_recipe(g.field_args.id);
   const KrigingModel& m = g.selection.law.model();
   const KrigingFitSummary& sum = g.selection.summary;
   const double t_pred = predict_seconds(m, std::vector<double>(m.dims(), 0.0));
@@ -210,9 +209,9 @@ ReportTable model_table(const GuidanceSpec& s, const Problem& problem, const Gui
       "correlation, trend degree d",
       std::string(to_string(recipe.correlation)) + ", d = " + std::to_string(recipe.regression),
       to_string(m.correlation()) + ", d = " + std::to_string(m.regression()),
-      s.correlation == "auto" ? "chosen by closed-loop flights from fresh "
-                                "starts (select_validated_law)"
-                              : "the seed's correlation"));
+      g.law_args.correlation == "auto"
+          ? "chosen by closed-loop flights from fresh starts (select_validated_law)"
+          : "as " + g.config + " sets it"));
   std::string theta;
   for (double v : m.theta()) theta += (theta.empty() ? "" : ", ") + fmt("%.4g", v);
   model.rows.push_back(text_row("theta", "", "[" + theta + "]"));
@@ -299,8 +298,8 @@ void program_rows(ReportTable& tests, const GuidanceSpec& s, const Problem& prob
 }
 
 // One test start's rows from its guide command's trial.
-void test_rows(ReportTable& tests, const GuidanceSpec& s, const PublishedFlight& tp,
-               const GuideArgs& a, const GuideRun& run) {
+void test_rows(ReportTable& tests, const GuidanceSpec& s, bool judge_peaks,
+               const PublishedFlight& tp, const GuideArgs& a, const GuideRun& run) {
   const LawTrial& t = run.trials.front();
   const std::string command = command_line(a);
   if (t.error) {
@@ -328,8 +327,7 @@ void test_rows(ReportTable& tests, const GuidanceSpec& s, const PublishedFlight&
     ReportRow peak = with_tolerance(
         number_row(tp.label + ": " + s.peak_label + " of the feedback flight", tp.path_peak,
                    std::isfinite(t.peak_path) ? t.peak_path + s.peak_offset : NAN),
-        // A variant is not the seed's problem: its peaks are shown, not judged.
-        s.variants.empty() ? kSwarmRowTolerance : NAN);
+        judge_peaks ? kSwarmRowTolerance : NAN);
     peak.command = command;
     tests.rows.push_back(peak);
   }
@@ -348,10 +346,12 @@ std::optional<LawTrial> test_flights(Experiment& e, const GuidanceSpec& s,
   ReportTable tests;
   tests.caption = s.table + ": closed-loop flights from the seed's test states";
   std::optional<LawTrial> first;
-  for (const PublishedFlight& tp : undisturbed(s)) {
+  // A variant is not the seed's problem: its peaks are shown, not judged.
+  const bool judge_peaks = g.field_args.variants.empty();
+  for (const PublishedFlight& tp : undisturbed(problem.id())) {
     const GuideArgs a = guide_args(s, g, tp.initial_state);
     const GuideRun run = run_guide_args(a, c);
-    test_rows(tests, s, tp, a, run);
+    test_rows(tests, s, judge_peaks, tp, a, run);
     if (nominal && nominal->ok()) program_rows(tests, s, problem, tp, *nominal);
     const LawTrial& t = run.trials.front();
     if (!first && t.completed() && t.open_loop.ok()) first = t;
@@ -390,7 +390,7 @@ void feedback_figures(Experiment& e, const GuidanceSpec& s, const ReproduceConte
   const Trajectory& ol = first.open_loop.trajectory;
   Figure f;
   f.name = "feedback";
-  f.title = s.title + ": feedback against open loop, " + undisturbed(s).front().label;
+  f.title = s.title + ": feedback against open loop, " + undisturbed(problem.id()).front().label;
   for (const Plane& p : s.planes) {
     add_plane(f, fb, p, p.label + " feedback");
     add_plane(f, ol, p, p.label + " open-loop optimum", kDashed);
@@ -426,7 +426,7 @@ void residual_rows(ReportTable& t, const std::string& prefix, const std::vector<
 // Disturbances: the law corrects, the continued nominal program does not.
 void disturbance_tables(Experiment& e, const GuidanceSpec& s, const ReproduceContext& c,
                         const Problem& problem, const GuidanceLaw& g) {
-  const std::vector<PublishedFlight> disturbed = disturbance_tests(s);
+  const std::vector<PublishedFlight> disturbed = disturbance_tests(problem.id());
   for (const PublishedFlight& d : disturbed) {
     ReportTable t;
     t.caption = s.table + " disturbance: " + d.label;
@@ -474,7 +474,8 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
   e.title = s.title;
   e.notes = s.notes;
   const GuidanceLaw g = field_and_law(s, c, e);
-  const Problem problem = c.problems.make(s.problem, variants_from_list(g.field_args.variants));
+  const Problem problem =
+      c.problems.make(g.field_args.id, variants_from_list(g.field_args.variants));
   e.tables.push_back(model_table(s, problem, g));
   const std::optional<LawTrial> first = test_flights(e, s, c, problem, g);
   field_figures(e, s, c, g.field);
@@ -488,26 +489,25 @@ Experiment run_guidance(const GuidanceSpec& s, const ReproduceContext& c) {
 
 std::vector<ExperimentEntry> guidance_experiments() {
   std::vector<GuidanceSpec> specs;
-  auto spec = [](std::string id, std::string problem, std::string title, std::string table,
-                 std::string model) {
+  // What each runs is its run config, experiments/ID.toml; what follows is
+  // how its tables are captioned and judged and its figures drawn.
+  auto spec = [](std::string id, std::string title, std::string table, std::string model) {
     GuidanceSpec s;
     s.id = std::move(id);
-    s.problem = std::move(problem);
     s.title = std::move(title);
     s.table = std::move(table);
     s.seed_model = std::move(model);
     return s;
   };
   {
-    GuidanceSpec s =
-        spec("5.2", "orbit-insertion", "Minimum-time orbit insertion", "Table 5.1", "Table 5.3");
+    GuidanceSpec s = spec("5.2", "Minimum-time orbit insertion", "Table 5.1", "Table 5.3");
     s.monte_carlo = 1000;
     s.planes = {{"X", "Y", "X-Y", false}};
     specs.push_back(s);
   }
   {
-    GuidanceSpec s = spec("5.3", "orbit-transfer", "Minimum-time low-thrust orbit transfer",
-                          "Table 5.4", "Table 5.5");
+    GuidanceSpec s =
+        spec("5.3", "Minimum-time low-thrust orbit transfer", "Table 5.4", "Table 5.5");
     s.planes = {{"t", "r", "r(t)", false}};
     s.notes = {
         "the seed's spline law with a quadratic trend misses by more than 2e-3 here; the "
@@ -515,10 +515,7 @@ std::vector<ExperimentEntry> guidance_experiments() {
     specs.push_back(s);
   }
   {
-    GuidanceSpec s = spec("5.5", "ballistic-pursuit", "Ballistic pursuit-evasion game", "Table 5.9",
-                          "Table 5.10");
-    s.correlation = "spline";
-    s.regression = 0;
+    GuidanceSpec s = spec("5.5", "Ballistic pursuit-evasion game", "Table 5.9", "Table 5.10");
     s.planes = {{"x_P", "y_P", "pursuer", false}, {"x_E", "y_E", "evader", false}};
     s.manifold_label = "at capture (x_P = x_E)";
     s.notes = {"the seed's model (spline, constant trend) is used as printed",
@@ -531,10 +528,7 @@ std::vector<ExperimentEntry> guidance_experiments() {
     specs.push_back(s);
   }
   {
-    GuidanceSpec s =
-        spec("5.6", "orbital-pursuit", "Orbital pursuit-evasion game", "Table 5.11", "Table 5.12");
-    s.correlation = "spline";
-    s.regression = 0;
+    GuidanceSpec s = spec("5.6", "Orbital pursuit-evasion game", "Table 5.11", "Table 5.12");
     s.planes = {{"r_P", "theta_P", "pursuer", true}, {"r_E", "theta_E", "evader", true}};
     s.notes = {
         "spline correlation with a constant trend (the seed: linear trend; both fly, "
@@ -542,8 +536,8 @@ std::vector<ExperimentEntry> guidance_experiments() {
     specs.push_back(s);
   }
   {
-    GuidanceSpec s = spec("5.4f", "hcv-no-fly", "Hypersonic cruise vehicle around two no-fly zones",
-                          "Table 5.7", "Table 5.8");
+    GuidanceSpec s =
+        spec("5.4f", "Hypersonic cruise vehicle around two no-fly zones", "Table 5.7", "Table 5.8");
     s.planes = {{"x", "y", "x-y", false}};
     s.peak_label = "max C (no-fly zones, r^2 - d^2)";
     s.notes = {"the extremal count is not printed: 21 x 66 sites gives the seed's p = 1386 [A]",
@@ -553,8 +547,7 @@ std::vector<ExperimentEntry> guidance_experiments() {
     specs.push_back(s);
   }
   {
-    GuidanceSpec s =
-        spec("6c", "aotv", "AOTV aeroglide under a heat-rate limit", "Table 6.6", "Table 6.5");
+    GuidanceSpec s = spec("6c", "AOTV aeroglide under a heat-rate limit", "Table 6.6", "Table 6.5");
     s.planes = {{"t", "h", "h-t", false}};
     s.peak_label = "peak heat rate (BTU/ft^2/s)";
     s.peak_offset = 280.0;
@@ -574,9 +567,6 @@ std::vector<ExperimentEntry> guidance_experiments() {
     GuidanceSpec m = s;
     m.id = "6d";
     m.title = "AOTV with guidance margins: exit climb and heat-rate margin";
-    m.variants = {{"exit-gamma-min", "0.01"}, {"heat-rate-max", "270"}};
-    m.correlation = "exponential";  // what fit-law's closed-loop choice takes
-    m.regression = 1;
     m.peak_offset = 270.0;  // C = Q̇ − 270
     m.program_contrast = false;
     m.notes = {

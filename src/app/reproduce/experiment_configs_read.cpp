@@ -1,0 +1,31 @@
+#include <algorithm>
+
+#include "config.hpp"
+#include "fieldguide/core/error.hpp"
+#include "reproduce/experiment_configs.hpp"
+
+namespace fieldguide::app {
+
+ExperimentFlags experiment_flags(const std::string& id, const ProblemRegistry& problems) {
+  const std::vector<ExperimentConfig>& all = experiment_configs();
+  const auto it = std::find_if(all.begin(), all.end(),
+                               [&](const ExperimentConfig& c) { return c.file == id + ".toml"; });
+  if (it == all.end())
+    throw Error("experiment '" + id + "' has no run config", "add experiments/" + id + ".toml");
+  ExperimentFlags flags;
+  flags.file = "experiments/" + it->file;
+  // The commands' own flags, so that a key reads as on their command lines;
+  // guide is there for a config's [guide] table, checked like the others.
+  CLI::App app("reproduce");
+  GuideArgs guide;
+  add_field_flags(*app.add_subcommand("field"), flags.field, problems);
+  add_fit_law_flags(*app.add_subcommand("fit-law"), flags.law);
+  add_guide_flags(*app.add_subcommand("guide"), guide);
+  apply_config_text(*app.get_subcommand("field"), it->text, flags.file);
+  apply_config_text(*app.get_subcommand("fit-law"), it->text, flags.file);
+  if (flags.field.id.empty())
+    throw Error(flags.file + ": no problem: [field] needs id = \"PROBLEM\"");
+  return flags;
+}
+
+}  // namespace fieldguide::app
