@@ -30,6 +30,6 @@ kill_a_rank "$work/kill.jsonl" 6 "^$cli field $id --extremals $n --out $work/kil
 kept=$(($(wc -l <"$work/kill.jsonl") - 1))
 ranks "$cli" field "$id" --extremals $n --out "$work/kill.jsonl" --quiet >"$work/resume.log" 2>&1 ||
   { cat "$work/resume.log"; exit 1; }
-grep -q "([1-9][0-9]* resumed" "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
+grep -q "([1-9][0-9]* read back from the file)" "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
 cmp "$work/kill-serial.jsonl" "$work/kill.jsonl"
 echo "killed after $kept extremals; resumed; identical to the serial field"

@@ -297,6 +297,8 @@ TEST(Reproduce, ReportHasTheSeedsTablesOurNumbersAndFigures) {
   for (const auto& t : game["tables"])
     for (const auto& row : t["rows"]) {
       const std::string q = row["quantity"];
+      // The seed's model is fitted as printed, never flown before: the report says so.
+      if (q == "closed-loop validation") EXPECT_EQ(row["ours"], "not-validated");
       if (q == "p (sites)") {
         saw_p = true;
         EXPECT_EQ(row["seed"], 702);
@@ -433,8 +435,12 @@ TEST(Reproduce, OpenLoopRowsCommandGivesItsNumber) {
   const nlohmann::json& rows = e["tables"][0]["rows"];
   const std::string command = e["tables"][0]["command"];
   EXPECT_EQ(command, e["command"]);
+  // The command names the experiment's run config as the repository has it.
+  EXPECT_EQ(command.rfind("fieldguide solve --config experiments/3.2.toml", 0), 0u) << command;
+  const fs::path experiments = fs::path(FIELDGUIDE_TEST_DATA) / ".." / ".." / "experiments";
   const std::string json = (d / "solve.json").string();
-  std::vector<std::string> w = words_of(command);
+  std::vector<std::string> w =
+      words_of(replaced(command, "experiments/", experiments.string() + "/"));
   for (const std::string& extra : {std::string("--json"), json, std::string("--quiet")})
     w.push_back(extra);
   const CliRun solve = run(w);
@@ -461,20 +467,21 @@ TEST(Reproduce, OpenLoopRowsCommandGivesItsNumber) {
   EXPECT_EQ(library, 1);  // J, indirect shooting
 }
 
-// The feedback experiments run from experiments/ID.toml: each file there is
-// what the build compiled in, and it reads as the field and fit-law
-// commands read it (5.5 and 6d: the models and the variant they set).
-TEST(Reproduce, FeedbackExperimentsRunFromTheirRunConfigs) {
+// The experiments run from experiments/ID.toml: each file there is what the
+// build compiled in, and it reads as solve, field and fit-law read it (5.5
+// and 6d: the models and the variant they set; 3.2 and 3.4 their solves).
+TEST(Reproduce, ExperimentsRunFromTheirRunConfigs) {
   const fieldguide::app::ProblemRegistry problems = fieldguide::app::builtin_problems();
   const fs::path folder = fs::path(FIELDGUIDE_TEST_DATA) / ".." / ".." / "experiments";
   const auto& configs = fieldguide::app::experiment_configs();
-  ASSERT_EQ(configs.size(), 7u);
+  ASSERT_EQ(configs.size(), 14u);  // 7 open-loop, 7 feedback experiments
   for (const auto& c : configs) {
     EXPECT_EQ(slurp(folder / c.file), c.text) << c.file << " differs from the compiled-in copy";
     const std::string id = c.file.substr(0, c.file.size() - 5);
     const auto flags = fieldguide::app::experiment_flags(id, problems);
     EXPECT_EQ(flags.file, "experiments/" + c.file);
-    EXPECT_TRUE(problems.contains(flags.field.id)) << c.file;
+    EXPECT_TRUE(problems.contains(flags.field.id.empty() ? flags.solve.id : flags.field.id))
+        << c.file;
   }
   const auto game = fieldguide::app::experiment_flags("5.5", problems);
   EXPECT_EQ(game.field.id, "ballistic-pursuit");
@@ -484,7 +491,14 @@ TEST(Reproduce, FeedbackExperimentsRunFromTheirRunConfigs) {
   EXPECT_EQ(margins.field.variants,
             (std::vector<std::string>{"exit-gamma-min=0.01", "heat-rate-max=270"}));
   EXPECT_EQ(margins.law.correlation, "exponential");
-  EXPECT_THROW(fieldguide::app::experiment_flags("3.2", problems), fieldguide::Error);
+  const auto swarm_only = fieldguide::app::experiment_flags("3.4", problems);
+  EXPECT_EQ(swarm_only.solve.id, "b727-climb");
+  EXPECT_EQ(swarm_only.solve.method, "pso");
+  const auto transfer = fieldguide::app::experiment_flags("3.2", problems);
+  EXPECT_EQ(transfer.solve.method, "pso+gpm");
+  EXPECT_EQ(transfer.solve.max_nlp_iterations, 300);
+  EXPECT_TRUE(transfer.field.id.empty());
+  EXPECT_THROW(fieldguide::app::experiment_flags("9.9", problems), fieldguide::Error);
 }
 
 TEST(Reproduce, UnknownExperimentIsAClearError) {

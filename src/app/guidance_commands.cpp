@@ -251,9 +251,7 @@ int run_field(const FieldArgs& a, const ProblemRegistry& problems, MpiSession* m
   const auto t0 = std::chrono::steady_clock::now();
   const ExtremalField f = generate_field(problem, o);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out << "fieldguide field " << problem.id() << ": " << f.extremals.size() << " extremals ("
-      << f.resumed << " resumed, " << f.failed() << " failed) in " << std::setprecision(3) << sec
-      << " s";
+  out << "fieldguide field " << problem.id() << ": " << std::setprecision(3) << sec << " s";
   if (mpi) out << " on " << mpi->size() << " ranks";
   out << " -> " << a.out << "\n" << brief_report(f);
   return f.failed() ? 1 : 0;

@@ -41,8 +41,8 @@ void LawEvaluationOptions::validate(const Problem& problem) const {
 std::string LawEvaluation::brief_report() const {
   char b[256];
   std::snprintf(
-      b, sizeof b, "%d of %d flights within %.0e (%s); worst |Psi| %.2g, worst |J_fb - J*| %.2g",
-      reached, trials, tolerance, judges_inequalities ? "max |Psi| and max g" : "max |Psi|",
+      b, sizeof b, "%d of %d %s within %.0e (%s); worst |Psi| %.2g, worst |J_fb - J*| %.2g",
+      reached, trials, trials == 1 ? "flight" : "flights", tolerance, judges_inequalities ? "max |Psi| and max g" : "max |Psi|",
       worst_miss, worst_cost_gap);
   std::string s = b;
   if (trials - reached - not_completed > 0)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../guidance_args.hpp"  // relative: tests include this header too
+#include "../solve_args.hpp"
 #include "fieldguide/app/problem_registry.hpp"
 
 namespace fieldguide::app {
@@ -20,11 +21,15 @@ struct ExperimentConfig {
 /// Every experiments/*.toml, by file name.
 const std::vector<ExperimentConfig>& experiment_configs();
 
-/// The field and fit-law flags of experiment `id`'s config
-/// (experiments/ID.toml). Throws Error when there is none, or as
-/// apply_config does for a bad key or value (naming the file, line and key).
+/// The solve, field and fit-law flags of experiment `id`'s config
+/// (experiments/ID.toml): an open-loop experiment's [solve] table, a
+/// feedback experiment's [field] and [fit-law]; a command the file has no
+/// table for keeps its defaults (an empty id). Throws Error when there is no
+/// such file, or as apply_config does for a bad key or value (naming the
+/// file, line and key).
 struct ExperimentFlags {
   std::string file;  ///< "experiments/ID.toml", as a command line names it
+  SolveArgs solve;
   FieldArgs field;
   LawArgs law;
 };

@@ -18,13 +18,14 @@ ExperimentFlags experiment_flags(const std::string& id, const ProblemRegistry& p
   // guide is there for a config's [guide] table, checked like the others.
   CLI::App app("reproduce");
   GuideArgs guide;
+  add_solve_flags(*app.add_subcommand("solve"), flags.solve, problems);
   add_field_flags(*app.add_subcommand("field"), flags.field, problems);
   add_fit_law_flags(*app.add_subcommand("fit-law"), flags.law);
   add_guide_flags(*app.add_subcommand("guide"), guide);
-  apply_config_text(*app.get_subcommand("field"), it->text, flags.file);
-  apply_config_text(*app.get_subcommand("fit-law"), it->text, flags.file);
-  if (flags.field.id.empty())
-    throw Error(flags.file + ": no problem: [field] needs id = \"PROBLEM\"");
+  for (const char* command : {"solve", "field", "fit-law"})
+    apply_config_text(*app.get_subcommand(command), it->text, flags.file);
+  if (flags.solve.id.empty() && flags.field.id.empty())
+    throw Error(flags.file + ": no problem: [solve] or [field] needs id = \"PROBLEM\"");
   return flags;
 }
 

@@ -121,6 +121,7 @@ GuidanceLaw field_and_law(const GuidanceSpec& s, const ReproduceContext& c, Expe
   GuidanceLaw g;
   // What to run is the experiment's run config; where it writes, this run's.
   const ExperimentFlags flags = experiment_flags(s.id, c.problems);
+  if (flags.field.id.empty()) throw Error(flags.file + ": no [field] table with the problem's id");
   g.config = flags.file;
   g.field_args = flags.field;
   g.law_args = flags.law;
@@ -215,6 +216,15 @@ ReportTable model_table(const GuidanceSpec& s, const Problem& problem, const Gui
   std::string theta;
   for (double v : m.theta()) theta += (theta.empty() ? "" : ", ") + fmt("%.4g", v);
   model.rows.push_back(text_row("theta", "", "[" + theta + "]"));
+  // Whether the model was flown before it was chosen: a law fitted with one
+  // fixed model is not, and the report says so rather than leave it unsaid.
+  const LawSelection& sel = g.selection;
+  model.rows.push_back(text_row(
+      "closed-loop validation", "", to_string(sel.status),
+      sel.status == LawSelectionStatus::NotValidated
+          ? "one model, not flown before the fit: only the flights below judge it"
+          : fmt("best score %.3g", sel.best_score) + " against " + exponent_text(sel.target) +
+                " over " + std::to_string(sel.validation_starts) + " validation starts"));
   // Memory and time depend on the implementation and the machine: shown, not judged.
   model.rows.push_back(with_tolerance(
       number_row("M (kB)", seed_value(problem, "M_kB"), m.prediction_memory_bytes() / 1024.0,

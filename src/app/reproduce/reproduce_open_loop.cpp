@@ -15,6 +15,7 @@
 #include "fieldguide/transcribe/shooting.hpp"
 #include "fieldguide/transcribe/structure.hpp"
 #include "replay_checks.hpp"
+#include "reproduce/experiment_configs.hpp"
 #include "reproduce_support.hpp"
 
 namespace fieldguide::app {
@@ -23,15 +24,16 @@ namespace {
 
 enum class Picture { Polar, ThreeD, Arm, Aotv };
 
+// How an open-loop experiment is captioned, judged and drawn; what it runs
+// (problem, variant, swarm and collocation settings) is its run config,
+// experiments/ID.toml.
 struct OpenLoopSpec {
-  std::string id, problem, title;
-  seed::Variants variants;
+  std::string id, title;
   std::string j_swarm, j_truth, j_truth_label;  ///< reference keys
   std::string tf_swarm, tf_truth;               ///< reference keys ("" = none)
   std::vector<std::string> psi_swarm;           ///< reference keys of the swarm's |Ψ_i|
   std::string seed_structure;                   ///< the seed's chosen structure in words
   Picture picture = Picture::Polar;
-  bool collocate = true;  ///< false: swarm only (collocation is known not to converge)
   std::vector<std::string> notes;
   /// With collocate = false: an equivalent form for collocation (naive start),
   /// re-flown through the swarm's problem with its own controls.
@@ -44,31 +46,21 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
-// Starts that converge need 6-140 IPOPT iterations on these problems; a
-// poor hand-off would spend the default 1000 before losing anyway.
-constexpr int kReproduceNlpIterations = 300;
-
-std::string command_for(const OpenLoopSpec& s, int restarts) {
-  // Every setting run_open_loop changes from the command's defaults.
-  std::string c = "fieldguide solve " + s.problem + " --method pso+gpm --restarts " +
-                  std::to_string(restarts) + " --max-restarts " + std::to_string(restarts) +
-                  " --max-nlp-iterations " + std::to_string(kReproduceNlpIterations);
-  for (const auto& [k, v] : s.variants) c += " --variant " + k + "=" + v;
-  return c;
-}
-
-// The swarm alone, as run_open_loop runs it without collocation.
-std::string swarm_command(const OpenLoopSpec& s, int restarts) {
-  std::string c = "fieldguide solve " + s.problem + " --method pso";
-  if (restarts > 1) c += " --restarts " + std::to_string(restarts);
-  for (const auto& [k, v] : s.variants) c += " --variant " + k + "=" + v;
+// The solve command of the experiment's run config with what this run adds
+// (the command line wins over the file).
+std::string config_command(const ExperimentFlags& f, const SolveArgs& a) {
+  const SolveArgs& d = f.solve;
+  std::string c = "fieldguide solve --config " + f.file;
+  if (a.restarts != d.restarts) c += " --restarts " + std::to_string(a.restarts);
+  if (a.max_restarts != d.max_restarts) c += " --max-restarts " + std::to_string(a.max_restarts);
+  if (a.threads != d.threads) c += " --threads " + std::to_string(a.threads);
   return c;
 }
 
 // Collocation of the equivalent form, from the naive start.
-std::string truth_form_command(const OpenLoopSpec& s) {
-  std::string c = "fieldguide solve " + s.problem + " --method gpm";
-  for (const auto& [k, v] : s.variants) c += " --variant " + k + "=" + v;
+std::string truth_form_command(const SolveArgs& a, const OpenLoopSpec& s) {
+  std::string c = "fieldguide solve " + a.id + " --method gpm";
+  for (const auto& v : a.variants) c += " --variant " + v;
   for (const auto& [k, v] : s.truth_variants) c += " --variant " + k + "=" + v;
   return c;
 }
@@ -145,13 +137,9 @@ void control_figure(Experiment& e, const ReproduceContext& c, const OpenLoopSpec
   add_figure(e, c, f, "Controls: swarm against collocation");
 }
 
-// The swarm the dissertation ran on the experiment's problem.
-SwarmSolveOptions swarm_of(const OpenLoopSpec& s) {
-  return seed::swarm_options(s.problem).value_or(SwarmSolveOptions{});
-}
-
 void history_figures(Experiment& e, const ReproduceContext& c, const OpenLoopSpec& s,
-                     const Problem& problem, const SwarmSolution& sol) {
+                     const Problem& problem, const SwarmSolveOptions& swarm,
+                     const SwarmSolution& sol) {
   Figure f;
   f.name = "best-cost";
   f.title = s.title + ": best penalized cost of the swarm";
@@ -161,7 +149,7 @@ void history_figures(Experiment& e, const ReproduceContext& c, const OpenLoopSpe
   for (std::size_t i = 0; i < b.y.size(); ++i) b.x.push_back(double(i + 1));
   f.series.push_back(b);
   add_figure(e, c, f, "Best cost against iteration");
-  const auto genes = categorical_genes(problem, swarm_of(s).shooting.parameterization);
+  const auto genes = categorical_genes(problem, swarm.shooting.parameterization);
   if (genes.empty()) return;
   Figure g;
   g.name = "genes";
@@ -216,22 +204,21 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   e.id = s.id;
   e.title = s.title;
   e.notes = s.notes;
-  const Problem problem = seed::make_seed_problem(s.problem, s.variants);
+  // What runs is the run config's solve; --full asks for the seed's 10 swarms.
+  const ExperimentFlags flags = experiment_flags(s.id, c.problems);
+  SolveArgs a = flags.solve;
+  if (a.id.empty()) throw Error(flags.file + ": no [solve] table with the problem's id");
+  const bool collocate = a.method == "pso+gpm";
+  if (c.full) a.restarts = a.max_restarts = 10;
+  a.threads = c.threads;  // the swarm's answer does not depend on it
+  const int runs = a.restarts;
+  const Problem problem = c.problems.make(a.id, variants_from_list(a.variants));
   const ProblemInfo& info = problem.info();
   const double scale = info.reported_objective_scale;
-  const int runs = c.full ? 10 : 1;
-  const bool collocate = s.collocate;
-  e.command = collocate ? command_for(s, runs) : swarm_command(s, runs);
-  if (!collocate && !s.truth_variants.empty()) e.command += "; " + truth_form_command(s);
+  e.command = config_command(flags, a);
+  if (!collocate && !s.truth_variants.empty()) e.command += "; " + truth_form_command(a, s);
 
-  GuessFreeOptions g;
-  g.swarm = swarm_of(s);
-  g.swarm.swarm.threads = c.threads;
-  g.swarm.swarm.seed = 1;
-  g.restarts = runs;
-  g.max_restarts = runs;  // the seed's procedure: exactly this many swarms
-  g.collocation.start = seed::collocation_options(s.problem).start;
-  g.collocation.nlp.max_iterations = kReproduceNlpIterations;
+  GuessFreeOptions g = guess_free_options(a, c.problems, nullptr);
   auto bar = std::make_shared<ProgressSlot>(c.err, c.mode, s.id + " swarm");
   g.swarm.swarm.on_iteration = [bar, n = g.swarm.swarm.iterations](int j, double best) {
     bar->update(j, n, fmt("best F %.6g", best));
@@ -245,9 +232,9 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   if (collocate) {
     truth = solve_guess_free(problem, g);
   } else {
-    for (int r = 0; r < runs; ++r) {
+    for (int r = 0; r < runs; ++r) {  // as solve --method pso --restarts runs them
       SwarmSolveOptions o = g.swarm;
-      o.swarm.seed = 1 + r;
+      o.swarm.seed = a.seed + r;
       swarms.push_back(solve_by_swarm(problem, o));
       bar->close();
     }
@@ -262,7 +249,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   }
 
   ReportTable t;
-  t.command = collocate ? command_for(s, runs) : swarm_command(s, runs);
+  t.command = config_command(flags, a);
   t.caption = seed_source(problem, s.j_swarm) + ": " + s.title +
               " (swarm: seed settings, N = " + std::to_string(g.swarm.swarm.swarm_size) +
               ", n_iter = " + std::to_string(g.swarm.swarm.iterations) + ")";
@@ -317,16 +304,16 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
           "solve_indirect from the collocation answer's costates"));
     }
   } else if (!s.truth_variants.empty()) {
-    seed::Variants tv = s.variants;
+    ProblemVariants tv = variants_from_list(a.variants);
     tv.insert(s.truth_variants.begin(), s.truth_variants.end());
-    const Problem form = seed::make_seed_problem(s.problem, tv);
+    const Problem form = c.problems.make(a.id, tv);
     const CollocationSolution b =
-        solve_gauss_collocation(form, std::nullopt, seed::collocation_options(s.problem));
+        solve_gauss_collocation(form, std::nullopt, seed::collocation_options(a.id));
     std::string how = "IPOPT " + std::string(to_string(b.nlp.status)) + " from the naive start";
     for (const auto& [k, v] : s.truth_variants) how += ", " + k + "=" + v;
     ReportRow row =
         number_row(s.j_truth_label, seed_value(problem, s.j_truth), scale * b.objective, how);
-    row.command = truth_form_command(s);
+    row.command = truth_form_command(a, s);
     t.rows.push_back(row);
     if (b.ok()) {
       // Independent check: its controls flown through the problem as printed.
@@ -351,7 +338,7 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
   const Trajectory* sw = best.flight.trajectory.empty() ? nullptr : &best.flight.trajectory;
   trajectory_figure(e, c, s, sw, truth_traj);
   control_figure(e, c, s, sw, truth_traj);
-  history_figures(e, c, s, problem, best);
+  history_figures(e, c, s, problem, g.swarm, best);
   if (s.picture == Picture::Aotv && truth_traj) {
     // 6b: the heat-rate-limited optimum, started from the unlimited one.
     const Problem heat = seed::make_seed_problem("aotv", {{"heat-rate-limit", "true"}});
@@ -469,9 +456,7 @@ Experiment run_hcv(const ReproduceContext& c) {
 std::vector<ExperimentEntry> open_loop_experiments() {
   std::vector<OpenLoopSpec> specs;
   specs.push_back({"3.2",
-                   "max-energy-orbit",
                    "Maximum-energy low-thrust transfer",
-                   {},
                    "J1_pso",
                    "J1_cov",
                    "J1, truth (collocation; the seed: calculus of variations)",
@@ -480,12 +465,9 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {},
                    "",
                    Picture::Polar,
-                   true,
                    {}});
   specs.push_back({"3.3",
-                   "solar-sail",
                    "Maximum-radius solar-sail transfer",
-                   {},
                    "J_pso",
                    "J_snopt",
                    "J, collocation (the seed: GPM + SNOPT)",
@@ -494,12 +476,9 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {"psi1_pso", "psi2_pso"},
                    "",
                    Picture::Polar,
-                   true,
                    {}});
   specs.push_back({"3.4",
-                   "b727-climb",
                    "B-727 climbing turn, printed (linear) lift law",
-                   {},
                    "J_pso",
                    "J_snopt",
                    "J, collocation (the seed: GPM + SNOPT)",
@@ -508,16 +487,13 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {"psi1_pso", "psi2_pso"},
                    "",
                    Picture::ThreeD,
-                   false,
                    {"the printed lift law has a kink at 12 deg where the optimum sits; "
                     "collocation does not converge on it as written, but does on its epigraph "
                     "(c_l a third control bounded by both lines: exact where a bound is "
                     "active, docs/benchmarks.md); the quadratic reading is the next experiment"},
                    {{"lift-form", "epigraph"}}});
   specs.push_back({"3.4q",
-                   "b727-climb",
                    "B-727 climbing turn, quadratic lift (Bryson's code)",
-                   {{"lift", "quadratic"}},
                    "J_pso",
                    "J_snopt",
                    "J, collocation (the seed: GPM + SNOPT)",
@@ -526,12 +502,9 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {"psi1_pso", "psi2_pso"},
                    "",
                    Picture::ThreeD,
-                   true,
                    {}});
   specs.push_back({"3.5",
-                   "multiburn-transfer",
                    "Multi-burn minimum-propellant transfer",
-                   {},
                    "J_pso",
                    "J_snopt",
                    "J, collocation (the seed: GPM + SNOPT)",
@@ -540,12 +513,9 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {},
                    "3 burns; burn 1 linear, burn 2 cubic, burn 3 linear",
                    Picture::Polar,
-                   true,
                    {}});
   specs.push_back({"3.6",
-                   "two-link-arm",
                    "Minimum-time two-link arm (bang-bang)",
-                   {},
                    "tf_pso",
                    "tf_snopt",
                    "t_f, collocation (the seed: GPM + SNOPT, 50 nodes)",
@@ -554,12 +524,9 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {"psi1_pso", "psi2_pso", "psi3_pso", "psi4_pso"},
                    "u1 starts +1, 1 switch; u2 starts +1, 2 switches",
                    Picture::Arm,
-                   true,
                    {}});
   specs.push_back({"6a",
-                   "aotv",
                    "AOTV aeroglide plane change, no heat-rate limit",
-                   {{"heat-rate-limit", "false"}},
                    "vf_pso",
                    "vf_gpm",
                    "v_s(tau_f), collocation (the seed: GPM)",
@@ -568,7 +535,6 @@ std::vector<ExperimentEntry> open_loop_experiments() {
                    {"psi1_pso", "psi2_pso"},
                    "",
                    Picture::Aotv,
-                   true,
                    {}});
   std::vector<ExperimentEntry> out;
   out.push_back({"replay", "The seed's printed decisions re-simulated",
