@@ -130,8 +130,9 @@ GuidanceLaw field_and_law(const GuidanceSpec& s, const ReproduceContext& c, Expe
   fa.threads = c.threads;
   // A field file resumes; this run solves every extremal afresh.
   std::filesystem::remove(fa.out);
-  const RegisteredProblem& entry = *c.problems.find(fa.id);
+  // make first: it names the known problems when the config's id is none of them.
   const Problem problem = c.problems.make(fa.id, variants_from_list(fa.variants));
+  const RegisteredProblem& entry = *c.problems.find(fa.id);
   FieldOptions fo = field_from_flags(fa, problem, entry.field);
   ProgressSlot bar(c.err, c.mode, s.id + " extremal");
   fo.progress = [&bar](int done, int total, const Extremal&) { bar.update(done, total); };
