@@ -376,8 +376,7 @@ TEST(Reproduce, EachRowsCommandGivesItsNumber) {
     const std::size_t to = chain.find(" && ", from);
     std::vector<std::string> w =
         words_of(chain.substr(from, to == std::string::npos ? to : to - from));
-    w.push_back("--quiet");
-    if (w.front() == "fit-law") w.pop_back();  // fit-law prints no progress
+    if (w.front() != "fit-law") w.push_back("--quiet");  // fit-law prints no progress
     const CliRun step = run(w);
     ASSERT_EQ(step.code, 0) << chain << "\n" << step.err;
     from = to == std::string::npos ? to : to + 4;

@@ -171,11 +171,13 @@ GuideArgs guide_args(const GuidanceSpec& s, const GuidanceLaw& g, std::vector<do
 }
 
 // What one guide command flew: its trials (trajectories kept) and the
-// statistics, with the method its optima were re-solved by.
+// statistics, with the method its optima were re-solved by and how its
+// flights were flown.
 struct GuideRun {
   std::vector<LawTrial> trials;
   LawEvaluation evaluation;
   ExtremalMethod method = ExtremalMethod::Collocation;
+  ClosedLoopOptions flight;
 };
 
 GuideRun run_guide_args(const GuideArgs& a, const ReproduceContext& c,
@@ -183,6 +185,7 @@ GuideRun run_guide_args(const GuideArgs& a, const ReproduceContext& c,
   GuideSetup setup = guide_setup(a, c.problems);
   GuideRun run;
   run.method = setup.reference.method();
+  run.flight = setup.evaluation.flight;
   setup.evaluation.on_trial = [&](int i, const LawTrial& t) {
     if (on_trial)
       on_trial(i, t);
@@ -463,9 +466,8 @@ void disturbance_tables(Experiment& e, const GuidanceSpec& s, const ReproduceCon
     if (&d == &disturbed.front() && trial.completed() && trial.open_loop.ok()) {
       // The figure needs the continued program's path, which a trial keeps
       // only as its end residual.
-      const ClosedLoopOptions flight = guide_setup(a, c.problems).evaluation.flight;
       const SimulationResult cont =
-          fly_open_loop(problem, trial.open_loop.trajectory, d.initial_state, flight);
+          fly_open_loop(problem, trial.open_loop.trajectory, d.initial_state, run.flight);
       Figure f;
       f.name = "disturbance";
       f.title = s.title + ": " + d.label;
