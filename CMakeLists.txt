@@ -169,6 +169,9 @@ install(TARGETS fieldguide fieldguide_problems fieldguide_app EXPORT fieldguideT
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fieldguide_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/fieldguide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The experiments' run configs, for reading and editing; the commands that
+# name them also work without, from the copies compiled into the program.
+install(DIRECTORY experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/fieldguide)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/fieldguide/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fieldguide)
 include(CMakePackageConfigHelpers)

@@ -29,7 +29,8 @@ if [ "$mode" = deb ]; then
   dpkg-deb --contents "$deb" >"$work/contents.txt"
   for f in ./usr/bin/fieldguide ./usr/include/fieldguide/version.hpp \
     ./usr/include/fieldguide/problems/seed_problems.hpp \
-    ./usr/lib/python3/dist-packages/fieldguide/__init__.py; do
+    ./usr/lib/python3/dist-packages/fieldguide/__init__.py \
+    ./usr/share/fieldguide/experiments/3.2.toml; do
     grep -q " $f\$" "$work/contents.txt" || { echo "the package lacks $f"; exit 1; }
   done
   grep -q "/cmake/fieldguide/fieldguideConfig.cmake$" "$work/contents.txt"
@@ -46,6 +47,8 @@ else
 fi
 test -f "$prefix/lib/cmake/fieldguide/fieldguideConfig.cmake" ||
   test -f "$prefix/lib/x86_64-linux-gnu/cmake/fieldguide/fieldguideConfig.cmake"
+# The experiments' run configs, installed as the repository has them.
+cmp "$src/experiments/5.4.toml" "$prefix/share/fieldguide/experiments/5.4.toml"
 cp -r "$src/examples/brachistochrone" "$work/app"
 cmake -S "$work/app" -B "$work/app/build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" >"$work/configure.log"

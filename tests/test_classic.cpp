@@ -3,10 +3,11 @@
 // published optimum and say it is accurate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
-#include "fieldguide/problems/classic_problems.hpp"
-#include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/core/error.hpp"
+#include "fieldguide/problems/classic_suite_run.hpp"
 
 using namespace fieldguide;
 
@@ -35,20 +36,44 @@ TEST(ClassicSuite, EveryProblemStatesItsReferenceAndBuilds) {
   }
 }
 
+// Through solve_classic(), as `fieldguide suite --fast --no-guess-free` runs
+// them: the row's numbers are the solution's, and its line says them.
 TEST(ClassicSuite, QuickSubsetReachesThePublishedOptimaByRefinementAlone) {
+  classic::SuiteOptions options;
+  options.guess_free = false;
   int checked = 0;
   for (const auto& e : classic::classic_suite()) {
     if (!e.fast) continue;
-    const Problem p = e.make();
-    CollocationOptions o;
-    o.start = e.collocation_start;  // the mesh its entry recommends
-    const CollocationSolution s = solve_gauss_collocation(p, std::nullopt, o);
-    ASSERT_TRUE(s.ok()) << e.id << ": " << s.nlp.message;
-    EXPECT_EQ(s.mesh_status, MeshStatus::Converged) << e.id << " error " << s.mesh_error;
-    EXPECT_TRUE(s.accurate()) << e.id << " re-flight " << s.verification_error;
-    const double ours = p.info().reported_objective_scale * s.objective;
-    EXPECT_NEAR(ours, e.reference, tolerance(e) * std::abs(e.reference)) << e.id;
+    const classic::SuiteRow row = classic::solve_classic(e, options);
+    const classic::SuiteAttempt& a = row.naive;
+    ASSERT_TRUE(a.ran) << e.id;
+    EXPECT_EQ(a.status, to_string(MeshStatus::Converged)) << e.id << " error " << a.mesh_error;
+    EXPECT_TRUE(a.accurate) << e.id;
+    EXPECT_LE(a.mesh_error, options.mesh_tolerance) << e.id;
+    EXPECT_NEAR(a.objective, e.reference, tolerance(e) * std::abs(e.reference)) << e.id;
+    EXPECT_NEAR(a.relative_difference, std::abs(a.objective - e.reference) / std::abs(e.reference),
+                1e-15)
+        << e.id;
+    EXPECT_FALSE(row.guess_free.ran) << e.id;
+    const std::string line = classic::brief_report(row);
+    EXPECT_EQ(line.rfind(e.id, 0), 0u) << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << line;
+    EXPECT_NE(line.find(a.status), std::string::npos) << line;
     ++checked;
   }
   EXPECT_GE(checked, 6);
+}
+
+TEST(ClassicSuite, OptionsOutOfRangeAreRejectedByName) {
+  classic::SuiteOptions o;
+  o.max_restarts = 0;
+  EXPECT_THROW(o.validate(), Error);
+  o = {};
+  o.mesh_tolerance = 0.0;
+  try {
+    o.validate();
+    FAIL() << "a zero mesh tolerance passed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh_tolerance"), std::string::npos) << e.what();
+  }
 }

@@ -416,3 +416,28 @@ TEST(Cli, FitLawOnTheSeedsFieldMeetsTheTarget) {
   EXPECT_LE(j["best_score"].get<double>(), 1e-3);
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
+
+// The commands reproduce prints name experiments/ID.toml: where no such file
+// is (outside the repository, or installed), the copy compiled in is read and
+// the command says so; any other missing config is still an error.
+TEST(Cli, AnExperimentsConfigReadsWhereTheFileIsNot) {
+  const TempDir d("builtin-config");
+  const fs::path before = fs::current_path();
+  fs::current_path(d.path());  // a folder with no experiments/ in it
+  const CliRun r = run({"solve", "--config", "experiments/3.4.toml", "--swarm", "6", "--iterations",
+                        "3", "--quiet", "--json", "out.json"});
+  const CliRun missing = run({"solve", "--config", "experiments/9.9.toml", "--quiet"});
+  const bool written = fs::exists("out.json");
+  const nlohmann::json j = written ? read_json("out.json") : nlohmann::json();
+  fs::current_path(before);
+  EXPECT_EQ(r.code, 1) << r.err;  // so small a swarm misses psi_f, and says so
+  EXPECT_NE(r.err.find("no experiments/3.4.toml here: reading the copy built into this program"),
+            std::string::npos)
+      << r.err;
+  ASSERT_TRUE(written);
+  EXPECT_EQ(j["problem"], "b727-climb");  // the file's id and method
+  EXPECT_EQ(j["method"], "pso");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("cannot read the config 'experiments/9.9.toml'"), std::string::npos)
+      << missing.err;
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "fieldguide/problems/published_replay.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
@@ -438,6 +439,35 @@ TEST(PublishedSolutions, TheSeedsFiguresAreKeptBesideEachProblem) {
       EXPECT_TRUE(std::isfinite(f.value)) << e.id << " " << f.key;
     }
   EXPECT_THROW(seed::published_figures("no-such-problem"), Error);
+}
+
+// The replays `fieldguide replay` prints: each row's "ours" is the quantity of
+// its own flight, and the three whose printed data are complete give the
+// printed figure to its 5 digits (the arm's and the AOTV's notes say why not).
+TEST(PublishedSolutions, ReplaysCompareTheirOwnFlightWithThePrintedFigure) {
+  const std::vector<std::string> ids = seed::replayable_problems();
+  ASSERT_EQ(ids.size(), 5u);
+  for (const std::string& id : ids) {
+    const seed::Replay r = seed::replay_published(id);
+    ASSERT_TRUE(r.flight.ok()) << id << ": " << r.flight.message;
+    EXPECT_EQ(r.published, seed::published_figure(id, r.key)->value) << id;
+    EXPECT_NEAR(r.relative_difference, std::abs(r.ours - r.published) / std::abs(r.published),
+                1e-15)
+        << id;
+    EXPECT_EQ(seed::brief_report(r).rfind(id, 0), 0u) << id;
+  }
+  for (const char* id : {"max-energy-orbit", "solar-sail", "multiburn-transfer"})
+    EXPECT_LT(seed::replay_published(id).relative_difference, 5e-6) << id;
+  EXPECT_EQ(seed::replay_published("multiburn-transfer").ours,
+            seed::replay_published("multiburn-transfer").flight.objective);
+  EXPECT_EQ(seed::replay_published("solar-sail").ours,
+            seed::replay_published("solar-sail").flight.final_state[0]);
+  try {
+    seed::replay_published("ackley");
+    FAIL() << "ackley has no printed decision";
+  } catch (const Error& e) {
+    EXPECT_NE(e.hint().find("multiburn-transfer"), std::string::npos) << e.hint();
+  }
 }
 
 TEST(PublishedSolutions, MaxEnergyOrbitGivesTheSeedsEnergy) {

@@ -466,6 +466,27 @@ TEST(Reproduce, OpenLoopRowsCommandGivesItsNumber) {
   EXPECT_EQ(library, 1);  // J, indirect shooting
 }
 
+// §5.4's nominal also runs from its config: the command its rows print gives
+// J and tau_f to the last bit.
+TEST(Reproduce, NominalCruiseRowsCommandGivesItsNumber) {
+  const TempDir d("reproduce-hcv");
+  const CliRun r = run({"reproduce", "5.4", "--out", d.string(), "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const nlohmann::json e = read_json(d / "report.json")["experiments"][0];
+  EXPECT_EQ(e["command"], "fieldguide solve --config experiments/5.4.toml");
+  const fs::path experiments = fs::path(FIELDGUIDE_TEST_DATA) / ".." / ".." / "experiments";
+  const std::string json = (d / "solve.json").string();
+  const CliRun solve =
+      run({"solve", "--config", (experiments / "5.4.toml").string(), "--json", json, "--quiet"});
+  ASSERT_EQ(solve.code, 0) << solve.err;
+  const nlohmann::json j = read_json(json);
+  const nlohmann::json& rows = e["tables"][0]["rows"];
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["command"], e["command"]);
+  EXPECT_EQ(rows[0]["ours"].get<double>(), j["objective"].get<double>());
+  EXPECT_EQ(rows[1]["ours"].get<double>(), j["final_time"].get<double>());
+}
+
 // The experiments run from experiments/ID.toml: each file there is what the
 // build compiled in, and it reads as solve, field and fit-law read it (5.5
 // and 6d: the models and the variant they set; 3.2 and 3.4 their solves).
@@ -473,7 +494,7 @@ TEST(Reproduce, ExperimentsRunFromTheirRunConfigs) {
   const fieldguide::app::ProblemRegistry problems = fieldguide::app::builtin_problems();
   const fs::path folder = fs::path(FIELDGUIDE_TEST_DATA) / ".." / ".." / "experiments";
   const auto& configs = fieldguide::app::experiment_configs();
-  ASSERT_EQ(configs.size(), 14u);  // 7 open-loop, 7 feedback experiments
+  ASSERT_EQ(configs.size(), 15u);  // 8 open-loop, 7 feedback experiments
   for (const auto& c : configs) {
     EXPECT_EQ(slurp(folder / c.file), c.text) << c.file << " differs from the compiled-in copy";
     const std::string id = c.file.substr(0, c.file.size() - 5);

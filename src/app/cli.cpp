@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <string_view>
 
@@ -10,8 +11,22 @@
 #include "config.hpp"
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/version.hpp"
+#include "reproduce/experiment_configs.hpp"
 
 namespace fieldguide::app {
+namespace {
+
+// A file on disk wins; an experiment's config that is not there (outside the
+// repository, or installed) is read from the copy compiled in, and says so.
+void apply_run_config(CLI::App& command, const std::string& path, std::ostream& err) {
+  const ExperimentConfig* builtin = builtin_experiment_config(path);
+  std::error_code ec;
+  if (!builtin || std::filesystem::exists(path, ec)) return apply_config(command, path);
+  err << "fieldguide: no " << path << " here: reading the copy built into this program\n";
+  apply_config_text(command, builtin->text, path);
+}
+
+}  // namespace
 
 int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   return run_cli(argc, argv, out, err, builtin_problems());
@@ -79,7 +94,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       const CLI::Option* config = sub->get_option_no_throw("--config");
       if (!config || config->count() == 0) continue;
       const std::string path = config->as<std::string>();
-      apply_config(*sub, path);
+      apply_run_config(*sub, path, err);
       const std::vector<CLI::Option*> own = sub->get_options();
       for (const CLI::Option* o : deferred)
         if (o->count() == 0 && std::find(own.begin(), own.end(), o) != own.end())

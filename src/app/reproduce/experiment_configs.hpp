@@ -21,6 +21,11 @@ struct ExperimentConfig {
 /// Every experiments/*.toml, by file name.
 const std::vector<ExperimentConfig>& experiment_configs();
 
+/// The compiled-in text of `path` when it names one of them as the commands
+/// reproduce prints do ("experiments/ID.toml"), else nothing: so that those
+/// commands work from any directory, also from the installed package.
+const ExperimentConfig* builtin_experiment_config(const std::string& path);
+
 /// The solve, field and fit-law flags of experiment `id`'s config
 /// (experiments/ID.toml): an open-loop experiment's [solve] table, a
 /// feedback experiment's [field] and [fit-law]; a command the file has no

@@ -6,6 +6,12 @@
 
 namespace fieldguide::app {
 
+const ExperimentConfig* builtin_experiment_config(const std::string& path) {
+  for (const ExperimentConfig& c : experiment_configs())
+    if (path == "experiments/" + c.file) return &c;
+  return nullptr;
+}
+
 ExperimentFlags experiment_flags(const std::string& id, const ProblemRegistry& problems) {
   const std::vector<ExperimentConfig>& all = experiment_configs();
   const auto it = std::find_if(all.begin(), all.end(),

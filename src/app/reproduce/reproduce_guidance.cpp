@@ -161,7 +161,7 @@ GuidanceLaw field_and_law(const GuidanceSpec& s, const ReproduceContext& c, Expe
 }
 
 // The guide command on the experiment's law and field, from `x0`.
-GuideArgs guide_args(const GuidanceSpec& s, const GuidanceLaw& g, std::vector<double> x0) {
+GuideArgs guide_args(const GuidanceLaw& g, std::vector<double> x0) {
   GuideArgs a;
   a.id = g.field_args.id;
   a.model = g.law_args.out;
@@ -249,7 +249,7 @@ ReportTable monte_carlo(const GuidanceSpec& s, const ReproduceContext& c, const 
                         const GuidanceLaw& g) {
   const std::string target = exponent_text(ClosedLoopOptions{}.target_tolerance);
   const bool inequalities = problem.sizes().terminal_inequality > 0;
-  GuideArgs a = guide_args(s, g, {});
+  GuideArgs a = guide_args(g, {});
   a.trials = s.monte_carlo;
   a.seed = 1;
   Progress mc(c.err, c.mode, s.id + " Monte Carlo", s.monte_carlo);
@@ -354,7 +354,7 @@ std::optional<LawTrial> test_flights(Experiment& e, const GuidanceSpec& s,
                                      const GuidanceLaw& g) {
   std::optional<OpenLoopOptimum> nominal;
   if (s.program_contrast) {
-    const GuideSetup setup = guide_setup(guide_args(s, g, {}), c.problems);
+    const GuideSetup setup = guide_setup(guide_args(g, {}), c.problems);
     nominal = setup.reference.solve(problem.info().initial_state, std::nullopt);
   }
   ReportTable tests;
@@ -363,7 +363,7 @@ std::optional<LawTrial> test_flights(Experiment& e, const GuidanceSpec& s,
   // A variant is not the seed's problem: its peaks are shown, not judged.
   const bool judge_peaks = g.field_args.variants.empty();
   for (const PublishedFlight& tp : undisturbed(problem.id())) {
-    const GuideArgs a = guide_args(s, g, tp.initial_state);
+    const GuideArgs a = guide_args(g, tp.initial_state);
     const GuideRun run = run_guide_args(a, c);
     test_rows(tests, s, judge_peaks, tp, a, run);
     if (nominal && nominal->ok()) program_rows(tests, s, problem, tp, *nominal);
@@ -444,7 +444,7 @@ void disturbance_tables(Experiment& e, const GuidanceSpec& s, const ReproduceCon
   for (const PublishedFlight& d : disturbed) {
     ReportTable t;
     t.caption = s.table + " disturbance: " + d.label;
-    GuideArgs a = guide_args(s, g, d.initial_state);
+    GuideArgs a = guide_args(g, d.initial_state);
     for (const Disturbance& jump : d.disturbances) a.disturb.push_back(disturbance_text(jump));
     t.command = command_line(a);
     const GuideRun run = run_guide_args(a, c);

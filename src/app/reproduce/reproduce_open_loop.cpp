@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <optional>
 
+#include "fieldguide/problems/published_replay.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/shooting.hpp"
 #include "fieldguide/transcribe/structure.hpp"
-#include "replay_checks.hpp"
 #include "reproduce/experiment_configs.hpp"
 #include "reproduce_support.hpp"
 
@@ -372,14 +372,12 @@ Experiment run_replay(const ReproduceContext& c) {
   ReportTable t;
   t.caption = "Printed optimal decisions re-simulated (the spec's [V] checks)";
   t.command = e.command;
-  for (const ReplayCheck& chk : replay_checks()) {
-    const Problem problem = seed::make_seed_problem(chk.id);
-    const ReplayOutcome r = replay_published(problem);
-    const double seed = seed_value(problem, chk.reference);
+  for (const std::string& id : seed::replayable_problems()) {
+    const seed::Replay r = seed::replay_published(id);
     t.rows.push_back(number_row(
-        std::string(chk.id) + ": " + chk.what, seed, r.flight.ok() ? chk.ours(r.flight) : NAN,
+        id + ": " + r.quantity, r.published, r.ours,
         "max |Psi| " + fmt("%.2g", max_abs_of(r.flight.terminal)) + "; " + r.program.structure));
-    if (std::string(chk.id) == "multiburn-transfer" && r.flight.ok()) {
+    if (id == "multiburn-transfer" && r.flight.ok()) {
       Figure f;
       f.name = "multiburn";
       f.title = "Multiburn transfer flown from the printed decision (Table 3.7)";
@@ -391,7 +389,7 @@ Experiment run_replay(const ReproduceContext& c) {
     }
   }
   e.tables.push_back(t);
-  for (const auto& n : replay_notes()) e.notes.push_back(n);
+  for (const auto& n : seed::replay_notes()) e.notes.push_back(n);
   return e;
 }
 
@@ -400,10 +398,13 @@ Experiment run_hcv(const ReproduceContext& c) {
   Experiment e;
   e.id = "5.4";
   e.title = "Hypersonic cruise vehicle around two no-fly zones (nominal)";
-  e.command = "fieldguide solve hcv-no-fly --method gpm";
-  const Problem problem = seed::make_seed_problem("hcv-no-fly");
+  const ExperimentFlags flags = experiment_flags(e.id, c.problems);
+  const SolveArgs& a = flags.solve;
+  if (a.method != "gpm") throw Error(flags.file + ": experiment 5.4 is solved by method = \"gpm\"");
+  e.command = "fieldguide solve --config " + flags.file;
+  const Problem problem = c.problems.make(a.id, variants_from_list(a.variants));
   const CollocationSolution sol =
-      solve_gauss_collocation(problem, std::nullopt, seed::collocation_options("hcv-no-fly"));
+      solve_gauss_collocation(problem, std::nullopt, collocation_options(a, c.problems));
   ReportTable t;
   t.caption = "§5.4: nominal open-loop optimum";
   t.command = e.command;
