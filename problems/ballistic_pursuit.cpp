@@ -166,6 +166,11 @@ fieldguide::LawRecipe ballistic_pursuit_law() {
   return r;
 }
 
+fieldguide::Problem make_ballistic_pursuit_semi_direct(
+    const fieldguide::SemiDirectOptions& options) {
+  return fieldguide::semi_direct_form(BallisticPursuit{}, options);
+}
+
 fieldguide::Problem make_ballistic_pursuit() {
   return fieldguide::Problem{BallisticPursuit{}};
 }

@@ -106,6 +106,10 @@ fieldguide::LawRecipe orbital_pursuit_law() {
   return r;
 }
 
+fieldguide::Problem make_orbital_pursuit_semi_direct(const fieldguide::SemiDirectOptions& options) {
+  return fieldguide::semi_direct_form(OrbitalPursuit{}, options);
+}
+
 fieldguide::Problem make_orbital_pursuit() {
   return fieldguide::Problem{OrbitalPursuit{}};
 }

@@ -147,6 +147,13 @@ std::optional<fieldguide::SwarmSolveOptions> swarm_options(const std::string& id
   return seed_entry(id, seed_problems()).swarm;
 }
 
+std::optional<fieldguide::Problem> derived_semi_direct_form(
+    const std::string& id, const fieldguide::SemiDirectOptions& options) {
+  if (id == "ballistic-pursuit") return make_ballistic_pursuit_semi_direct(options);
+  if (id == "orbital-pursuit") return make_orbital_pursuit_semi_direct(options);
+  return std::nullopt;
+}
+
 std::optional<fieldguide::ShootingDecision> published_decision(const std::string& id) {
   return seed_entry(id, seed_problems()).published;
 }

@@ -441,3 +441,25 @@ TEST(Cli, AnExperimentsConfigReadsWhereTheFileIsNot) {
   EXPECT_NE(missing.err.find("cannot read the config 'experiments/9.9.toml'"), std::string::npos)
       << missing.err;
 }
+
+// A game by its derived semi-direct form: the saddle point and its check in
+// the JSON, exit 0; a problem with no semi-direct form is refused by name.
+TEST(Cli, SemiDirectSolvesAGameAndChecksItsSaddlePoint) {
+  const TempDir d("semi-direct");
+  const CliRun r = run({"solve", "ballistic-pursuit", "--method", "semi-direct", "--quiet",
+                        "--json", (d / "s.json").string(), "--csv", (d / "s.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const auto j = read_json(d / "s.json");
+  EXPECT_EQ(j["status"], "saddle point");
+  EXPECT_TRUE(j["saddle_point_check"]["passed"].get<bool>());
+  EXPECT_LE(j["saddle_point_check"]["gap"].get<double>(), 1e-5);
+  EXPECT_NEAR(j["value"].get<double>(), j["final_time"].get<double>(), 1e-12);  // J = t_f
+  EXPECT_NE(r.out.find("Saddle-point check: passed"), std::string::npos) << r.out;
+  std::ifstream csv(d / "s.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("phase,t,x_P,y_P,x_E,y_E,w_P,w_E,lambda_x_P", 0), 0u) << header;
+  const CliRun none = run({"solve", "max-energy-orbit", "--method", "semi-direct", "--quiet"});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("has no semi-direct form"), std::string::npos) << none.err;
+}

@@ -15,6 +15,7 @@
 #include "fieldguide/transcribe/games.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/semi_direct_solver.hpp"
 
 namespace fg = fieldguide;
 
@@ -116,6 +117,14 @@ int run() {
     check(player == 0 ? "pursuer's best response t_f" : "evader's best response t_f",
           c.phase_end.back(), exact, 1e-6);
   }
+
+  // 3b. The same saddle point without a guess: the semi-direct form derived
+  //     from the struct (E's heading by the NLP, P's from its minimum
+  //     principle, the costates as states), checked by both best responses.
+  const fg::SemiDirectSolution semi = fg::solve_semi_direct(SimplePursuit{});
+  std::printf("semi-direct: %s\n", fg::to_string(semi.status));
+  failures += !semi.ok();
+  check("game value t_f by the semi-direct form", semi.value, exact, 1e-6);
 
   // 4. A field of extremals over E's start box (shooting continued from the
   //    saddle point) and one kriging law for both players and the time to go.

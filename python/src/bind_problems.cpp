@@ -121,6 +121,22 @@ void bind_registry(py::module_& m) {
                     "the SwarmSolveOptions its source ran (None where none is stated)")
       .def_readonly("collocation_start", &app::RegisteredProblem::collocation_start,
                     "the MeshStart collocation starts from (None: collocation's defaults)")
+      .def_property_readonly(
+          "has_semi_direct",
+          [](const app::RegisteredProblem& e) { return static_cast<bool>(e.semi_direct); },
+          "True for a game whose semi-direct form is derived from its struct")
+      .def(
+          "semi_direct_form",
+          [](const app::RegisteredProblem& e, int direct_player) {
+            if (!e.semi_direct)
+              throw Error("'" + e.id + "' has no semi-direct form derived from its struct");
+            SemiDirectOptions o;
+            o.direct_player = direct_player;
+            return e.semi_direct(o);
+          },
+          py::arg("direct_player") = 1,
+          "The game's semi-direct form as a Problem (direct_player's controls are the NLP's, "
+          "the other's come from its necessary conditions); for solve_semi_direct.")
       .def("__repr__", [](const app::RegisteredProblem& e) {
         return "RegisteredProblem(id='" + e.id + "', group='" + e.group + "')";
       });

@@ -7,6 +7,7 @@
 #include "fieldguide/transcribe/games.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/semi_direct_solver.hpp"
 #include "fieldguide/transcribe/solution_reports.hpp"
 #include "interruption.hpp"
 
@@ -255,6 +256,65 @@ void bind_solve_functions(py::module_& m) {
         "Shooting unknowns from a trajectory with costates (a collocation solution's).");
 }
 
+void bind_semi_direct(py::module_& m) {
+  py::enum_<SemiDirectStatus>(m, "SemiDirectStatus")
+      .value("SADDLE", SemiDirectStatus::Saddle)
+      .value("NOT_A_SADDLE", SemiDirectStatus::NotASaddle)
+      .value("COLLOCATION_FAILED", SemiDirectStatus::CollocationFailed)
+      .value("START_FAILED", SemiDirectStatus::StartFailed);
+  using C = SaddlePointCheck;
+  py::class_<C>(m, "SaddlePointCheck", "Both players' best responses against a program.")
+      .def_readonly("value", &C::value)
+      .def_readonly("minimizer_best", &C::minimizer_best)
+      .def_readonly("maximizer_best", &C::maximizer_best)
+      .def_readonly("gap", &C::gap, "what either player gains by leaving, relative")
+      .def_readonly("tolerance", &C::tolerance)
+      .def_readonly("passed", &C::passed)
+      .def_readonly("detail", &C::detail)
+      .def("brief_report", &C::brief_report)
+      .def("__repr__",
+           [](const C& c) { return "<fieldguide.SaddlePointCheck " + c.brief_report() + ">"; });
+  using S = SemiDirectSolution;
+  py::class_<S>(m, "SemiDirectSolution", "A game's saddle point by its semi-direct form.")
+      .def_readonly("status", &S::status)
+      .def_readonly("detail", &S::detail)
+      .def_readonly("value", &S::value, "the game's J (player 0 minimizes it)")
+      .def_readonly("start_value", &S::start_value)
+      .def_readonly("collocation", &S::collocation, "the form's collocation solution")
+      .def_readonly("trajectory", &S::trajectory, "the game's: states, every control, costates")
+      .def_readonly("check", &S::check)
+      .def_readonly("wall_seconds", &S::wall_seconds)
+      .def_property_readonly("ok", &S::ok)
+      .def("brief_report", &S::brief_report)
+      .def("__repr__", [](const S& s) {
+        return std::string("<fieldguide.SemiDirectSolution ") + to_string(s.status) + ">";
+      });
+  m.def(
+      "solve_semi_direct",
+      [](const Problem& game, const Problem& form, int direct_player,
+         std::optional<CollocationOptions> c) {
+        SemiDirectSolveOptions o;
+        o.form.direct_player = direct_player;
+        if (c) o.collocation = o.check.collocation = *c;
+        py::gil_scoped_release release;
+        return solve_semi_direct(game, form, o);
+      },
+      py::arg("game"), py::arg("form"), py::arg("direct_player") = 1,
+      py::arg("collocation") = py::none(),
+      "The game's saddle point by collocation of `form` (a registry entry's "
+      "semi_direct_form(direct_player)), guess-free, checked by both best responses.");
+  m.def(
+      "check_saddle_point",
+      [](const Problem& game, const Trajectory& program, double value, double tolerance) {
+        SaddlePointCheckOptions o;
+        o.tolerance = tolerance;
+        py::gil_scoped_release release;
+        return check_saddle_point(game, program, value, o);
+      },
+      py::arg("game"), py::arg("program"), py::arg("value"), py::arg("tolerance") = 1e-5,
+      "Both players' best responses (collocation) against `program`, compared with `value`.");
+}
+
 void bind_game_functions(py::module_& m) {
   m.def("best_response_problem", &best_response_problem, py::arg("game"), py::arg("player"),
         py::arg("program"),
@@ -274,6 +334,7 @@ void bind_solvers(py::module_& m) {
   bind_indirect_solution(m);
   bind_solve_functions(m);
   bind_game_functions(m);
+  bind_semi_direct(m);
 }
 
 }  // namespace fieldguide::python

@@ -98,6 +98,22 @@ def test_a_games_saddle_point_is_each_players_best_response():
         assert c.final_time == pytest.approx(s.final_time, abs=1e-6)
 
 
+def test_a_game_by_its_derived_semi_direct_form_is_checked_by_both_best_responses():
+    # §5.5: guess-free, the same saddle point as shooting from the stated guess.
+    entry = next(e for e in fg.builtin_problems().entries() if e.id == "ballistic-pursuit")
+    assert entry.has_semi_direct
+    game = fg.problem("ballistic-pursuit")
+    s = fg.solve_semi_direct(game, entry.semi_direct_form())
+    assert s.ok and s.status == fg.SemiDirectStatus.SADDLE
+    assert s.check.passed and s.check.gap <= s.check.tolerance
+    shot = fg.solve_indirect(game, fg.field_recipe("ballistic-pursuit").shooting_guess)
+    assert s.value == pytest.approx(shot.final_time, abs=1e-6)
+    check = fg.check_saddle_point(game, s.trajectory, s.value)
+    assert check.passed and check.minimizer_best == pytest.approx(s.value, abs=1e-6)
+    with pytest.raises(ValueError, match="no semi-direct form"):
+        next(e for e in fg.builtin_problems().entries() if e.id == "solar-sail").semi_direct_form()
+
+
 def _interrupt_after(seconds):
     import os
     import signal

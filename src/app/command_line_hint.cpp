@@ -10,8 +10,10 @@ namespace fieldguide::app {
 std::string command_line_hint(const std::string& hint) {
   // Library name → what sets it on the command line. Longer names first, so
   // "FieldOptions::shards" is not also read as "FieldOptions::shard".
-  static constexpr std::array<std::pair<const char*, const char*>, 7> kFlags{{
+  static constexpr std::array<std::pair<const char*, const char*>, 9> kFlags{{
       {"solve_gauss_collocation", "--method gpm"},
+      {"solve_indirect", "--method indirect"},
+      {"semi-direct form", "--method semi-direct"},
       {"FieldOptions::nominal_guess", "field --guess FILE (a 'solve ID --csv FILE' trajectory)"},
       {"FieldOptions::threads", "--threads"},
       {"FieldOptions::shards", "--shard I/N"},

@@ -81,6 +81,10 @@ ProblemRegistry builtin_problems() {
     entry.swarm_by_default = e.swarm.has_value();
     entry.collocation_start = e.collocation_start;
     entry.make = [id = e.id](const ProblemVariants& v) { return seed::make_seed_problem(id, v); };
+    if (seed::derived_semi_direct_form(e.id))
+      entry.semi_direct = [id = e.id](const SemiDirectOptions& o) {
+        return *seed::derived_semi_direct_form(id, o);
+      };
     registry.add(std::move(entry));
   }
   for (const classic::ClassicEntry& e : classic::classic_suite()) {

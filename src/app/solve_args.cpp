@@ -94,7 +94,9 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
                  "naive start). pso+gpm: the swarm, then collocation started from its answer.\n"
                  "indirect: shooting on the minimum principle's boundary-value problem (costates\n"
                  "from collocation, or the problem's guess for games). semi-direct: a game's\n"
-                 "semi-direct form (one player's necessary conditions) on collocation.\n"
+                 "semi-direct form (one player's necessary conditions) on collocation, derived\n"
+                 "from the game where its registry entry can, guess-free and checked by both\n"
+                 "players' best responses.\n"
                  "Default: pso when the problem's registry entry asks for its swarm first (the\n"
                  "dissertation's swarm problems) and it fits the problem as built, else gpm.")
       ->check(CLI::IsMember({"pso", "gpm", "pso+gpm", "indirect", "semi-direct"}));
@@ -258,6 +260,12 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
   cmd.add_option("--max-shooting-iterations", a.max_shooting_iterations,
                  "indirect: Levenberg-Marquardt iteration limit.")
       ->capture_default_str();
+  cmd.add_option("--direct-player", a.direct_player,
+                 "semi-direct: whose controls the NLP chooses (1, the maximizer, as Ghosh\n"
+                 "2013 5.5; 0 may land on an answer of the other player that is stationary\n"
+                 "but not its best, which the saddle-point check then reports).")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1));
   cmd.add_option("--shooting-tolerance", a.shooting_tolerance,
                  "indirect: stop when every boundary condition holds to this.")
       ->capture_default_str();

@@ -39,6 +39,7 @@ struct SolveArgs {
   std::vector<double> costate_guess, multiplier_guess;
   double final_time_guess = 0.0, shooting_tolerance = 1e-10;
   int shooting_segments = 0, max_shooting_iterations = 200;
+  int direct_player = 1;  ///< semi-direct: SemiDirectOptions::direct_player
 };
 
 /// Registers solve's flags on `command`, bound to `args` (the help text is
@@ -56,6 +57,13 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, SwarmSolveOptions opt,
 
 /// The collocation flags over the registered problem's recommended mesh start.
 CollocationOptions collocation_options(const SolveArgs& a, const ProblemRegistry& problems);
+
+/// `solve GAME --method semi-direct` for a game whose registry entry derives
+/// its semi-direct form (RegisteredProblem::semi_direct): solved guess-free,
+/// checked by both best responses, printed and written as asked. Exit code 1
+/// when the answer is not a checked saddle point.
+int run_derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+                            std::ostream& err);
 
 /// --method pso+gpm's options: the registered swarm under the swarm flags,
 /// collocation under its flags, the restarts (callbacks aside).

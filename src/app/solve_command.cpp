@@ -474,6 +474,8 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
 
 int run_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
                     std::ostream& err) {
+  const RegisteredProblem* entry = problems.find(a.id);
+  if (entry && entry->semi_direct) return run_derived_semi_direct(a, problems, out, err);
   const std::string companion = a.id + "-semidirect";
   if (!problems.contains(companion))
     throw Error("problem '" + a.id + "' has no semi-direct form ('" + companion + "')",

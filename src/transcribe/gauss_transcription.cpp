@@ -195,8 +195,9 @@ void require_collocatable(const Problem& problem) {
     throw Error("collocation: '" + problem.id() +
                     "' is a game, and collocation would make "
                     "both players minimize its cost instead of finding its saddle point",
-                "solve it by indirect shooting (solve_indirect), or its semi-direct form where "
-                "the problem has one; a best_response_problem is an ordinary problem");
+                "solve it by indirect shooting (solve_indirect), or by collocation of its "
+                "semi-direct form (solve_semi_direct, semi_direct.hpp); a best_response_problem "
+                "is an ordinary problem");
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include "fieldguide/core/problem.hpp"
 #include "fieldguide/guidance/field_recipe.hpp"
 #include "fieldguide/guidance/law_recipe.hpp"
+#include "fieldguide/transcribe/semi_direct.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::app {
@@ -71,6 +72,10 @@ struct RegisteredProblem {
   /// problems) when it can parameterize the problem as built, rather than
   /// collocation. Needs `swarm`.
   bool swarm_by_default = false;
+  /// A game's semi-direct form derived from its struct (semi_direct_form in
+  /// transcribe/semi_direct.hpp), which `solve --method semi-direct` solves
+  /// guess-free and checks by both best responses. Empty: none.
+  std::function<Problem(const SemiDirectOptions&)> semi_direct;
 };
 
 /// An ordered set of problems with unique ids. Cheap to copy; not modified

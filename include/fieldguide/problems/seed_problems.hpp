@@ -27,6 +27,7 @@
 #include "fieldguide/problems/published_flight.hpp"
 #include "fieldguide/transcribe/collocation_mesh.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
+#include "fieldguide/transcribe/semi_direct.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 
 namespace fieldguide::seed {
@@ -96,6 +97,17 @@ fieldguide::Problem make_ballistic_pursuit();
 /// w_E; parameter μ0; the pursuer flies w_P = atan μ).
 fieldguide::Problem make_ballistic_pursuit_semidirect();
 fieldguide::Problem make_orbital_pursuit();
+/// §5.5's and §5.6's games in the semi-direct form derived from their own
+/// structs (fieldguide::semi_direct_form; layout in semi_direct.hpp).
+fieldguide::Problem make_ballistic_pursuit_semi_direct(
+    const fieldguide::SemiDirectOptions& options = {});
+fieldguide::Problem make_orbital_pursuit_semi_direct(
+    const fieldguide::SemiDirectOptions& options = {});
+/// The semi-direct form derived from the game's own struct
+/// (fieldguide::semi_direct_form) for the games that can take it,
+/// "ballistic-pursuit" and "orbital-pursuit"; nullopt for any other id.
+std::optional<fieldguide::Problem> derived_semi_direct_form(
+    const std::string& id, const fieldguide::SemiDirectOptions& options = {});
 fieldguide::Problem make_aotv(AotvOptions options = {});
 
 /// AOTV entry state [h, φ, v (m/s), γ (rad)] for a de-orbit impulse ΔV1 (m/s)

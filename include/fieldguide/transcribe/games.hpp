@@ -3,8 +3,9 @@
 // at least one; player 0 minimizes the Mayer cost, player 1 maximizes it).
 // state_player is descriptive only: the dynamics already say which controls
 // move which states. Open-loop saddle points come from solve_indirect (each
-// player's optimal_control extremizes the common Hamiltonian) or from a
-// semi-direct problem on collocation (§5.5). Collocation and the swarm refuse
+// player's optimal_control extremizes the common Hamiltonian) or from
+// solve_semi_direct (semi_direct_solver.hpp: collocation of the semi-direct
+// form derived from the game's struct). Collocation and the swarm refuse
 // a game: minimizing over all controls would answer a different question
 // (both players minimizing).
 //

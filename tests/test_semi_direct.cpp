@@ -1,0 +1,160 @@
+// Games by collocation of their semi-direct form, derived from the game's
+// struct: the saddle point against its analytic value and against indirect
+// shooting, both players' best responses as the check, and the refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "fieldguide/problems/seed_problems.hpp"
+#include "fieldguide/transcribe/indirect_shooting.hpp"
+#include "fieldguide/transcribe/semi_direct_solver.hpp"
+
+using namespace fieldguide;
+
+namespace {
+
+// Simple motion in the plane: P (speed 2) from the origin, E (speed 1) from
+// (1, 1). E runs straight away along the line of sight, so the saddle-point
+// capture time is d / (v_P − v_E) = √2.
+struct SimpleMotionPursuit {
+  static constexpr int kStates = 4;
+  static constexpr int kControls = 2;
+  static constexpr int kTerminal = 2;
+  ProblemInfo info() const {
+    using std::numbers::pi;
+    ProblemInfo i;
+    i.id = "simple-motion-pursuit";
+    i.state_names = {"x_P", "y_P", "x_E", "y_E"};
+    i.control_names = {"theta_P", "theta_E"};
+    i.terminal_names = {"x_P - x_E", "y_P - y_E"};
+    i.phases = {{"chase", {0.05, 10.0}, {{-pi, pi}, {-pi, pi}}, {}}};
+    i.initial_state = {0.0, 0.0, 1.0, 1.0};
+    i.control_player = {0, 1};
+    i.state_player = {0, 0, 1, 1};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    dx[0] = 2.0 * cos(u[0]);
+    dx[1] = 2.0 * sin(u[0]);
+    dx[2] = cos(u[1]);
+    dx[3] = sin(u[1]);
+  }
+  // P minimizes H = λᵀf, E maximizes it.
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[1], -lam[0]);
+    u[1] = atan2(lam[3], lam[2]);
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - xf[2];
+    psi[1] = xf[1] - xf[3];
+  }
+};
+
+}  // namespace
+
+TEST(SemiDirect, SimpleMotionPursuitReachesTheAnalyticSaddlePoint) {
+  const SemiDirectSolution s = solve_semi_direct(SimpleMotionPursuit{});
+  ASSERT_TRUE(s.ok()) << s.brief_report();
+  EXPECT_NEAR(s.value, std::sqrt(2.0), 1e-6) << s.brief_report();
+  EXPECT_NEAR(s.check.minimizer_best, std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(s.check.maximizer_best, std::sqrt(2.0), 1e-6);
+  EXPECT_LE(s.check.gap, s.check.tolerance);
+  // E flees along the line of sight (45°), P heads straight at the capture
+  // point: both controls constant at π/4.
+  for (std::size_t i = 0; i < s.trajectory.size(); ++i) {
+    EXPECT_NEAR(s.trajectory.control(i)[0], std::numbers::pi / 4, 1e-5) << i;
+    EXPECT_NEAR(s.trajectory.control(i)[1], std::numbers::pi / 4, 1e-5) << i;
+  }
+  std::printf("%s", s.brief_report().c_str());
+}
+
+// With the minimizer's controls direct, the NLP minimizes over every
+// stationary answer of the evader, not only its best: here it lands on one
+// that is not a saddle point, and the best-response check says so.
+TEST(SemiDirect, AStationaryButNotBestResponseIsCaughtByTheCheck) {
+  SemiDirectSolveOptions o;
+  o.form.direct_player = 0;
+  const SemiDirectSolution s = solve_semi_direct(SimpleMotionPursuit{}, o);
+  EXPECT_FALSE(s.ok()) << s.brief_report();
+  EXPECT_EQ(s.status, SemiDirectStatus::NotASaddle) << s.brief_report();
+  EXPECT_LT(s.value, std::sqrt(2.0) - 0.1);  // the evader "helps": capture too early
+  EXPECT_FALSE(s.check.passed);
+  EXPECT_NE(s.brief_report().find("NOT passed"), std::string::npos);
+}
+
+// §5.5 and §5.6 by the form derived from the games' own structs, guess-free,
+// against indirect shooting from the problems' stated guesses: the same
+// saddle point, and both best responses agree with it.
+TEST(SemiDirect, TheDissertationsGamesGiveTheirIndirectSaddlePoints) {
+  for (const char* id : {"ballistic-pursuit", "orbital-pursuit"}) {
+    const Problem game = seed::make_seed_problem(id);
+    const auto form = seed::derived_semi_direct_form(id);
+    ASSERT_TRUE(form.has_value()) << id;
+    const SemiDirectSolution s = solve_semi_direct(game, *form, {});
+    ASSERT_TRUE(s.ok()) << id << "\n" << s.brief_report();
+    const IndirectSolution ind = solve_indirect(game, *seed::field_recipe(id).shooting_guess, {});
+    ASSERT_TRUE(ind.ok()) << id;
+    EXPECT_NEAR(s.value, ind.final_time, 1e-6) << id;
+    std::printf("%s: semi-direct %.10f, indirect %.10f\n%s", id, s.value, ind.final_time,
+                s.brief_report().c_str());
+  }
+  EXPECT_FALSE(seed::derived_semi_direct_form("max-energy-orbit").has_value());
+}
+
+namespace {
+// The simple-motion game with a running cost: the capture-time scaling no
+// longer holds, so with a free final time the form refuses it.
+struct CostlyPursuit : SimpleMotionPursuit {
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return 0.1 * u[0] * u[0];
+  }
+};
+// An ordinary problem, no players.
+struct NoPlayers : SimpleMotionPursuit {
+  ProblemInfo info() const {
+    ProblemInfo i = SimpleMotionPursuit::info();
+    i.control_player.clear();
+    i.state_player.clear();
+    return i;
+  }
+};
+}  // namespace
+
+TEST(SemiDirect, GamesTheFormCannotStateAreRefusedWithTheReason) {
+  auto refusal = [](auto game) {
+    try {
+      semi_direct_form(game);
+    } catch (const Error& e) {
+      return std::string(e.what()) + " | " + e.hint();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal(CostlyPursuit{}).find("not the final time alone"), std::string::npos);
+  EXPECT_NE(refusal(NoPlayers{}).find("is not a game"), std::string::npos);
+  SemiDirectOptions bad;
+  bad.direct_player = 2;
+  EXPECT_THROW(semi_direct_form(SimpleMotionPursuit{}, bad), Error);
+  // The form's layout: states [x, s], parameters [λ(t0), ν], H ≤ 0.
+  const Problem form = semi_direct_form(SimpleMotionPursuit{});
+  EXPECT_EQ(form.sizes().states, 8);
+  EXPECT_EQ(form.sizes().controls, 1);  // the evader's
+  EXPECT_EQ(form.sizes().parameters, 4 + 2);
+  EXPECT_EQ(form.sizes().terminal, 2 + 4 + 1);
+  EXPECT_EQ(form.sizes().path, 1);
+  EXPECT_FALSE(form.info().is_game());
+  EXPECT_EQ(form.info().reported_objective_scale, -1.0);  // it maximizes t_f
+}
