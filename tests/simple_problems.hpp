@@ -1,6 +1,7 @@
 // Small problems with known answers, shared by the solver tests.
 #pragma once
 
+#include <numbers>
 #include <span>
 
 #include "fieldguide/core/problem.hpp"
@@ -247,6 +248,54 @@ struct ThereAndBack : DoubleIntegratorMinTime {
   template <typename T>
   void junction(int, const T&, std::span<const T> x, std::span<const T>, std::span<T> c) const {
     c[0] = x[0] - 1.0;
+  }
+};
+
+// Simple motion in the plane: P (speed 2) from the origin, E (speed 1) from
+// (1, 1). E runs straight away along the line of sight, so the saddle-point
+// capture time is d / (v_P − v_E) = √2.
+struct SimpleMotionPursuit {
+  static constexpr int kStates = 4;
+  static constexpr int kControls = 2;
+  static constexpr int kTerminal = 2;
+  fieldguide::ProblemInfo info() const {
+    using std::numbers::pi;
+    fieldguide::ProblemInfo i;
+    i.id = "simple-motion-pursuit";
+    i.state_names = {"x_P", "y_P", "x_E", "y_E"};
+    i.control_names = {"theta_P", "theta_E"};
+    i.terminal_names = {"x_P - x_E", "y_P - y_E"};
+    i.phases = {{"chase", {0.05, 10.0}, {{-pi, pi}, {-pi, pi}}, {}}};
+    i.initial_state = {0.0, 0.0, 1.0, 1.0};
+    i.control_player = {0, 1};
+    i.state_player = {0, 0, 1, 1};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    using namespace fieldguide::math;
+    dx[0] = 2.0 * cos(u[0]);
+    dx[1] = 2.0 * sin(u[0]);
+    dx[2] = cos(u[1]);
+    dx[3] = sin(u[1]);
+  }
+  // P minimizes H = λᵀf, E maximizes it.
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = atan2(-lam[1], -lam[0]);
+    u[1] = atan2(lam[3], lam[2]);
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return tf;
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0] - xf[2];
+    psi[1] = xf[1] - xf[3];
   }
 };
 

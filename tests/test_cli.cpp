@@ -1,6 +1,7 @@
 // The command-line tool driven in-process: exit codes, messages and outputs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,9 @@
 #include <sstream>
 
 #include "fieldguide/app/cli.hpp"
+#include "fieldguide/app/problem_registry.hpp"
+#include "fieldguide/transcribe/semi_direct.hpp"
+#include "simple_problems.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -462,4 +466,36 @@ TEST(Cli, SemiDirectSolvesAGameAndChecksItsSaddlePoint) {
   const CliRun none = run({"solve", "max-energy-orbit", "--method", "semi-direct", "--quiet"});
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("has no semi-direct form"), std::string::npos) << none.err;
+}
+
+// A user's game with a semi-direct form and no shooting guess: `solve
+// --method indirect` starts from the semi-direct form's checked saddle point
+// and shoots to the exact value √2.
+TEST(Cli, AGameWithoutAGuessIsShotFromItsSemiDirectSaddlePoint) {
+  using fieldguide::testing::SimpleMotionPursuit;
+  fieldguide::app::ProblemRegistry registry;
+  fieldguide::app::RegisteredProblem entry;
+  entry.id = "simple-motion-pursuit";
+  entry.make = [](const fieldguide::app::ProblemVariants&) {
+    return fieldguide::Problem{SimpleMotionPursuit{}};
+  };
+  entry.semi_direct = [](const fieldguide::SemiDirectOptions& o) {
+    return fieldguide::semi_direct_form(SimpleMotionPursuit{}, o);
+  };
+  registry.add(entry);
+  const TempDir d("indirect-from-semi-direct");
+  std::vector<std::string> args = {
+      "fieldguide", "solve",  "simple-motion-pursuit", "--method", "indirect",
+      "--quiet",    "--json", (d / "s.json").string()};
+  std::vector<const char*> argv;
+  for (auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code =
+      fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err, registry);
+  ASSERT_EQ(code, 0) << err.str() << out.str();
+  EXPECT_NE(out.str().find("the semi-direct form's checked saddle point"), std::string::npos)
+      << out.str();
+  const auto j = read_json(d / "s.json");
+  EXPECT_NEAR(j["objective"].get<double>(), std::sqrt(2.0), 1e-9);
+  EXPECT_EQ(j["collocation_start"]["status"], "saddle point");
 }

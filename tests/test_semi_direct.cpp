@@ -3,6 +3,7 @@
 // shooting, both players' best responses as the check, and the refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -10,60 +11,10 @@
 #include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
 #include "fieldguide/transcribe/semi_direct_solver.hpp"
+#include "simple_problems.hpp"
 
 using namespace fieldguide;
-
-namespace {
-
-// Simple motion in the plane: P (speed 2) from the origin, E (speed 1) from
-// (1, 1). E runs straight away along the line of sight, so the saddle-point
-// capture time is d / (v_P − v_E) = √2.
-struct SimpleMotionPursuit {
-  static constexpr int kStates = 4;
-  static constexpr int kControls = 2;
-  static constexpr int kTerminal = 2;
-  ProblemInfo info() const {
-    using std::numbers::pi;
-    ProblemInfo i;
-    i.id = "simple-motion-pursuit";
-    i.state_names = {"x_P", "y_P", "x_E", "y_E"};
-    i.control_names = {"theta_P", "theta_E"};
-    i.terminal_names = {"x_P - x_E", "y_P - y_E"};
-    i.phases = {{"chase", {0.05, 10.0}, {{-pi, pi}, {-pi, pi}}, {}}};
-    i.initial_state = {0.0, 0.0, 1.0, 1.0};
-    i.control_player = {0, 1};
-    i.state_player = {0, 0, 1, 1};
-    return i;
-  }
-  template <typename T>
-  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
-                std::span<T> dx) const {
-    using namespace fieldguide::math;
-    dx[0] = 2.0 * cos(u[0]);
-    dx[1] = 2.0 * sin(u[0]);
-    dx[2] = cos(u[1]);
-    dx[3] = sin(u[1]);
-  }
-  // P minimizes H = λᵀf, E maximizes it.
-  template <typename T>
-  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
-                       std::span<const T>, std::span<T> u) const {
-    using namespace fieldguide::math;
-    u[0] = atan2(-lam[1], -lam[0]);
-    u[1] = atan2(lam[3], lam[2]);
-  }
-  template <typename T>
-  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
-    return tf;
-  }
-  template <typename T>
-  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
-    psi[0] = xf[0] - xf[2];
-    psi[1] = xf[1] - xf[3];
-  }
-};
-
-}  // namespace
+using fieldguide::testing::SimpleMotionPursuit;
 
 TEST(SemiDirect, SimpleMotionPursuitReachesTheAnalyticSaddlePoint) {
   const SemiDirectSolution s = solve_semi_direct(SimpleMotionPursuit{});
@@ -78,6 +29,15 @@ TEST(SemiDirect, SimpleMotionPursuitReachesTheAnalyticSaddlePoint) {
     EXPECT_NEAR(s.trajectory.control(i)[0], std::numbers::pi / 4, 1e-5) << i;
     EXPECT_NEAR(s.trajectory.control(i)[1], std::numbers::pi / 4, 1e-5) << i;
   }
+  // The game's costates, rescaled from the form's |λ(t0)| = 1: H(t_f) = −1
+  // (φ = t_f), and λ_P = −λ_E along the line of sight, as shooting finds them.
+  const std::size_t last = s.trajectory.size() - 1;
+  const auto lf = s.trajectory.costate(last);
+  const double c = std::cos(std::numbers::pi / 4);
+  const double h = lf[0] * 2 * c + lf[1] * 2 * c + lf[2] * c + lf[3] * c;
+  EXPECT_NEAR(h, -1.0, 1e-6);
+  EXPECT_NEAR(lf[0], -lf[2], 1e-6);
+  EXPECT_NEAR(lf[0], -c, 1e-5);  // λ_P = −(cos 45°, sin 45°) / (v_P − v_E)
   std::printf("%s", s.brief_report().c_str());
 }
 
@@ -108,6 +68,11 @@ TEST(SemiDirect, TheDissertationsGamesGiveTheirIndirectSaddlePoints) {
     const IndirectSolution ind = solve_indirect(game, *seed::field_recipe(id).shooting_guess, {});
     ASSERT_TRUE(ind.ok()) << id;
     EXPECT_NEAR(s.value, ind.final_time, 1e-6) << id;
+    // The costates too, once rescaled from the form's |λ(t0)| = 1 to H(t_f) = −1.
+    for (std::size_t k = 0; k < ind.costate.size(); ++k)
+      EXPECT_NEAR(s.trajectory.costate(0)[k], ind.costate[k],
+                  1e-4 * std::max(1.0, std::abs(ind.costate[k])))
+          << id << " lambda " << k;
     std::printf("%s: semi-direct %.10f, indirect %.10f\n%s", id, s.value, ind.final_time,
                 s.brief_report().c_str());
   }

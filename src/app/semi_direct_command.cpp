@@ -38,21 +38,25 @@ nlohmann::json semi_direct_json(const Problem& game, const SemiDirectSolution& s
 
 }  // namespace
 
-int run_derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
-                            std::ostream& err) {
+SemiDirectSolution derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems,
+                                       std::ostream& err) {
   const RegisteredProblem& entry = *problems.find(a.id);
   if (!a.variants.empty())
     throw Error("the semi-direct form of '" + a.id + "' is derived from the game as stated",
                 "drop --variant");
-  const Problem game = problems.make(a.id);
   SemiDirectSolveOptions o;
   o.form.direct_player = a.direct_player;
   o.collocation = collocation_options(a, problems);
   o.collocation.start.reset();  // the game's mesh start is for its best responses' size
   o.check.collocation = o.collocation;
-  const Problem form = entry.semi_direct(o.form);
   if (!a.quiet) err << "  the other player's best response, then the semi-direct form...\n";
-  const SemiDirectSolution s = solve_semi_direct(game, form, o);
+  return solve_semi_direct(problems.make(a.id), entry.semi_direct(o.form), o);
+}
+
+int run_derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+                            std::ostream& err) {
+  const Problem game = problems.make(a.id);
+  const SemiDirectSolution s = derived_semi_direct(a, problems, err);
   out << "fieldguide solve " << a.id << " (semi-direct collocation, derived from the game)\n"
       << "  started from  player " << 1 - a.direct_player
       << "'s (or else the other's) best response to controls held mid-bounds\n"

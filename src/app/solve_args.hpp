@@ -11,6 +11,7 @@
 #include "fieldguide/app/problem_registry.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
+#include "fieldguide/transcribe/semi_direct_solver.hpp"
 #include "fieldguide/transcribe/swarm_solver.hpp"
 #include "progress.hpp"
 
@@ -57,6 +58,12 @@ SwarmSolveOptions swarm_options(const SolveArgs& a, SwarmSolveOptions opt,
 
 /// The collocation flags over the registered problem's recommended mesh start.
 CollocationOptions collocation_options(const SolveArgs& a, const ProblemRegistry& problems);
+
+/// The guess-free semi-direct solve of game `a.id` as `solve --method
+/// semi-direct` runs it (needs RegisteredProblem::semi_direct); progress on
+/// `err` unless --quiet.
+SemiDirectSolution derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems,
+                                       std::ostream& err);
 
 /// `solve GAME --method semi-direct` for a game whose registry entry derives
 /// its semi-direct form (RegisteredProblem::semi_direct): solved guess-free,

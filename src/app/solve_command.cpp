@@ -394,6 +394,20 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
   } else if (const auto& stated = problems.find(a.id)->field.shooting_guess) {
     guess = *stated;
     start = "problem's guess";
+  } else if (info.is_game() && problems.find(a.id)->semi_direct) {
+    // A game's collocation has no saddle-point costates; its semi-direct
+    // form's checked saddle point has them.
+    const SemiDirectSolution sd = derived_semi_direct(a, problems, err);
+    if (!sd.ok())
+      throw Error(
+          "no start for shooting '" + a.id + "': its semi-direct form gave " + to_string(sd.status),
+          "give a guess: --costate, --multipliers, --final-time-guess");
+    guess = indirect_guess_from(problem, sd.trajectory);
+    guess.trajectory = sd.trajectory;
+    start = "the semi-direct form's checked saddle point";
+    collocation = {{"status", to_string(sd.status)},
+                   {"objective", info.reported_objective_scale * sd.value},
+                   {"final_time", sd.trajectory.final_time()}};
   } else {
     if (!a.quiet) err << "  collocation for the starting costates...\n";
     const CollocationSolution c =

@@ -124,6 +124,30 @@ Trajectory game_trajectory(const Problem& game, const Problem& form, const Collo
   return out;
 }
 
+// With a free final time the form normalized |λ(t0)| = 1; the game's own
+// costates meet H(t_f) = −∂φ/∂t_f, which fixes the scale (positive where the
+// sign is right; otherwise the check reports the answer, unscaled).
+Trajectory with_game_scale(const Problem& game, const Trajectory& tr) {
+  const int n = game.sizes().states;
+  const std::size_t last = tr.size() - 1;
+  std::vector<double> f(n);
+  game.dynamics<double>(0, tr.time(last), tr.state(last), tr.control(last), {}, f);
+  double h = 0.0;
+  for (int k = 0; k < n; ++k) h += tr.costate(last)[k] * f[k];
+  std::vector<Dual1> xf(n);
+  for (int k = 0; k < n; ++k) xf[k] = Dual1(tr.state(last)[k]);
+  const double phi_t =
+      game.mayer<Dual1>(Dual1::variable(tr.time(last), 0), xf, std::span<const Dual1>{}).d[0];
+  const double scale = h < 0.0 && phi_t > 0.0 ? -phi_t / h : 1.0;
+  Trajectory out(tr.state_names(), tr.control_names(), true);
+  std::vector<double> lam(n);
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    for (int k = 0; k < n; ++k) lam[k] = scale * tr.costate(i)[k];
+    out.append(tr.phase(i), tr.time(i), tr.state(i), tr.control(i), lam);
+  }
+  return out;
+}
+
 }  // namespace
 
 SemiDirectSolution solve_semi_direct(const Problem& game, const Problem& form,
@@ -157,6 +181,8 @@ SemiDirectSolution solve_semi_direct(const Problem& game, const Problem& form,
     return finish();
   }
   out.trajectory = game_trajectory(game, form, out.collocation, direct);
+  const bool normalized = form.sizes().path > 0;  // free final time: |λ(t0)| = 1, H ≤ 0
+  if (normalized) out.trajectory = with_game_scale(game, out.trajectory);
   out.value = form.info().reported_objective_scale / game.info().reported_objective_scale *
               out.collocation.objective;
   if (!out.collocation.accurate()) {
