@@ -123,3 +123,55 @@ TEST(SemiDirect, GamesTheFormCannotStateAreRefusedWithTheReason) {
   EXPECT_FALSE(form.info().is_game());
   EXPECT_EQ(form.info().reported_objective_scale, -1.0);  // it maximizes t_f
 }
+
+namespace {
+// A fixed-time linear-quadratic game: x' = u_P + u_E, J = ∫ x² + u_P² − u_E²
+// over [0, 1], x(0) = 1, free end. u_P = −λ/2, u_E = λ/2 cancel, so x ≡ 1,
+// λ = 2(1 − t) (λ(1) = 0), u_P = −(1 − t), u_E = 1 − t and the value is 1.
+struct FixedTimeTug {
+  static constexpr int kStates = 1, kControls = 2;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "fixed-time-tug";
+    i.state_names = {"x"};
+    i.control_names = {"u_P", "u_E"};
+    i.phases = {{"only", Interval::fixed(1.0), {{-5.0, 5.0}, {-5.0, 5.0}}, {}}};
+    i.initial_state = {1.0};
+    i.control_player = {0, 1};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = u[0] + u[1];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>) const {
+    return x[0] * x[0] + u[0] * u[0] - u[1] * u[1];
+  }
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    u[0] = -0.5 * lam[0];
+    u[1] = 0.5 * lam[0];
+  }
+};
+}  // namespace
+
+// A fixed final time needs no normalization: the form carries the running
+// cost and the free end's λ(1) = 0, and reaches the analytic saddle point.
+TEST(SemiDirect, AFixedTimeGameWithARunningCostReachesItsAnalyticSaddlePoint) {
+  const Problem form = semi_direct_form(FixedTimeTug{});
+  EXPECT_EQ(form.sizes().terminal, 1);  // λ(1) − ∂Φ/∂x = 0 only
+  EXPECT_EQ(form.sizes().path, 0);
+  const SemiDirectSolution s = solve_semi_direct(FixedTimeTug{});
+  ASSERT_TRUE(s.ok()) << s.brief_report();
+  EXPECT_NEAR(s.value, 1.0, 1e-6) << s.brief_report();
+  for (std::size_t i = 0; i < s.trajectory.size(); ++i) {
+    const double t = s.trajectory.time(i);
+    EXPECT_NEAR(s.trajectory.state(i)[0], 1.0, 1e-6) << t;
+    EXPECT_NEAR(s.trajectory.control(i)[0], -(1.0 - t), 1e-5) << t;
+    EXPECT_NEAR(s.trajectory.control(i)[1], 1.0 - t, 1e-5) << t;
+    EXPECT_NEAR(s.trajectory.costate(i)[0], 2.0 * (1.0 - t), 1e-5) << t;
+  }
+}
