@@ -88,6 +88,14 @@ struct CostlyPursuit : SimpleMotionPursuit {
     return 0.1 * u[0] * u[0];
   }
 };
+// A free-time payoff that falls with t_f: H(t_f) = −∂φ/∂t_f > 0, against the
+// form's sign row H ≤ 0.
+struct FallingPayoff : SimpleMotionPursuit {
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return -tf;
+  }
+};
 // An ordinary problem, no players.
 struct NoPlayers : SimpleMotionPursuit {
   ProblemInfo info() const {
@@ -110,6 +118,7 @@ TEST(SemiDirect, GamesTheFormCannotStateAreRefusedWithTheReason) {
   };
   EXPECT_NE(refusal(CostlyPursuit{}).find("not the final time alone"), std::string::npos);
   EXPECT_NE(refusal(NoPlayers{}).find("is not a game"), std::string::npos);
+  EXPECT_NE(refusal(FallingPayoff{}).find("growing with it"), std::string::npos);
   SemiDirectOptions bad;
   bad.direct_player = 2;
   EXPECT_THROW(semi_direct_form(SimpleMotionPursuit{}, bad), Error);

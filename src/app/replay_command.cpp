@@ -1,6 +1,5 @@
 // `fieldguide replay`: the dissertation's printed decision vectors flown
 // through our dynamics, as the problems library replays them.
-#include <algorithm>
 #include <filesystem>
 
 #include "commands.hpp"
@@ -30,21 +29,15 @@ nlohmann::json replay_json(const seed::Replay& r) {
 
 int run_replay(const ReplayArgs& a, std::ostream& out) {
   const std::vector<std::string> ids = a.ids.empty() ? seed::replayable_problems() : a.ids;
-  const std::vector<std::string> known = seed::replayable_problems();
-  for (const std::string& id : ids)  // before any output: a bad id is the whole answer
-    if (std::find(known.begin(), known.end(), id) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list.append(list.empty() ? "" : ", ").append(k);
-      throw Error("'" + id + "' has no printed decision vector to replay", "replayable: " + list);
-    }
+  std::vector<seed::Replay> replays;  // all first: a bad id is the whole answer
+  for (const std::string& id : ids) replays.push_back(seed::replay_published(id));
   nlohmann::json runs = nlohmann::json::array();
   out << seed::replay_report_header();
-  for (const std::string& id : ids) {
-    const seed::Replay r = seed::replay_published(id);
+  for (const seed::Replay& r : replays) {
     out << seed::brief_report(r);
     if (!a.csv_dir.empty()) {
       std::filesystem::create_directories(a.csv_dir);
-      write_file_atomic(std::filesystem::path(a.csv_dir) / (id + ".csv"),
+      write_file_atomic(std::filesystem::path(a.csv_dir) / (r.id + ".csv"),
                         trajectory_to_csv(r.flight.trajectory));
     }
     runs.push_back(replay_json(r));

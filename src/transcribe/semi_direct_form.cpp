@@ -17,7 +17,7 @@ namespace detail {
 namespace {
 
 void refuse_what_the_form_cannot_state(const Problem& game, bool free_time,
-                                       bool payoff_depends_on_state) {
+                                       bool capture_time_payoff) {
   const ProblemInfo& gi = game.info();
   const ProblemSizes& s = game.sizes();
   const std::string who = "semi-direct: '" + gi.id + "' ";
@@ -33,10 +33,10 @@ void refuse_what_the_form_cannot_state(const Problem& game, bool free_time,
                 "optimal_control(t, x, lambda, p, u)");
   if (s.controls > kMaxSemiDirectControls || s.terminal > kMaxSemiDirectTerminal)
     throw Error(who + "has more than 16 controls or terminal constraints");
-  if (free_time && (game.has_lagrange() || payoff_depends_on_state || !gi.autonomous))
+  if (free_time && (game.has_lagrange() || !capture_time_payoff || !gi.autonomous))
     throw Error(who +
-                    "has a free final time and a payoff that is not the final time alone, or "
-                    "depends on t",
+                    "has a free final time and a payoff that is not the final time alone (growing "
+                    "with it), or depends on t",
                 "the form fixes the costates' scale in place of H(t_f) = -dPhi/dt_f, which "
                 "holds only for a capture-time payoff; solve the game by solve_indirect");
 }
@@ -44,12 +44,12 @@ void refuse_what_the_form_cannot_state(const Problem& game, bool free_time,
 }  // namespace
 
 SemiDirectLayout semi_direct_layout(const Problem& game, const SemiDirectOptions& options,
-                                    bool payoff_depends_on_state) {
+                                    bool capture_time_payoff) {
   const ProblemInfo& gi = game.info();
   const PhaseInfo& phase = gi.phases.empty() ? PhaseInfo{} : gi.phases.front();
   SemiDirectLayout l;
   l.free_time = phase.duration.lower < phase.duration.upper;
-  refuse_what_the_form_cannot_state(game, l.free_time, payoff_depends_on_state);
+  refuse_what_the_form_cannot_state(game, l.free_time, capture_time_payoff);
   const int n = game.sizes().states, q = game.sizes().terminal, d = options.direct_player;
   l.states = 2 * n;
   l.sign = d == 0 ? 1.0 : -1.0;

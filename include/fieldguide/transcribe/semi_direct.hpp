@@ -73,9 +73,10 @@ struct SemiDirectLayout {
 /// Checks that `game` can take the form (one phase, no parameters, path
 /// constraints or terminal inequalities, optimal_control stated, a free final
 /// time only for a capture-time payoff) and lays it out; throws Error naming
-/// what is missing. `payoff_depends_on_state`: ∂φ/∂x_f is nonzero somewhere.
+/// what is missing. `capture_time_payoff`: φ depends on t_f alone and grows
+/// with it (checked at two points).
 SemiDirectLayout semi_direct_layout(const Problem& game, const SemiDirectOptions& options,
-                                    bool payoff_depends_on_state);
+                                    bool capture_time_payoff);
 
 // The form keeps the game's control vector on the stack: its members run at
 // every collocation node with nested dual numbers.
@@ -96,7 +97,7 @@ class SemiDirectForm {
   SemiDirectForm(Game game, const SemiDirectOptions& options)
       : game_(std::move(game)),
         layout_(std::make_shared<const SemiDirectLayout>(
-            semi_direct_layout(Problem{game_}, options, payoff_depends_on_state()))) {}
+            semi_direct_layout(Problem{game_}, options, capture_time_payoff()))) {}
 
   ProblemInfo info() const { return layout_->info; }
   int num_controls() const { return layout_->controls; }
@@ -208,26 +209,30 @@ class SemiDirectForm {
     for (int c = 0; c < m(); ++c) all[c] = layout_->own[c] >= 0 ? u[layout_->own[c]] : star[c];
   }
 
-  // ∂φ/∂x_f at the initial state and at a shifted one: a payoff that reads
-  // the final state cannot have its costate scale fixed by normalization.
-  bool payoff_depends_on_state() const {
-    if constexpr (!mayer_callable<Game, Dual<double, N>>) {
+  // φ's gradient in (x_f, t_f) at the initial state and at a shifted one: the
+  // normalization and the sign row H ≤ 0 hold for a payoff of the final time
+  // alone that grows with it (H(t_f) = −∂φ/∂t_f < 0), not for one that reads
+  // the final state.
+  bool capture_time_payoff() const {
+    using D = Dual<double, N + 1>;  // x_f, then t_f
+    if constexpr (!mayer_callable<Game, D>) {
       return false;
     } else {
       const ProblemInfo gi = game_.info();
       for (double shift : {0.0, 0.37}) {
-        std::array<Dual<double, N>, N> xd;
+        std::array<D, N> xd;
         for (int i = 0; i < N; ++i) {
           const double x0 =
               static_cast<std::size_t>(i) < gi.initial_state.size() ? gi.initial_state[i] : 0.0;
-          xd[i] = Dual<double, N>::variable(x0 + shift, i);
+          xd[i] = D::variable(x0 + shift, i);
         }
-        const Dual<double, N> phi = game_.template mayer<Dual<double, N>>(
-            Dual<double, N>(1.0), In<Dual<double, N>>(xd.data(), N), In<Dual<double, N>>{});
+        const D phi =
+            game_.template mayer<D>(D::variable(1.0 + shift, N), In<D>(xd.data(), N), In<D>{});
         for (int i = 0; i < N; ++i)
-          if (phi.d[i] != 0.0) return true;
+          if (phi.d[i] != 0.0) return false;
+        if (!(phi.d[N] > 0.0)) return false;
       }
-      return false;
+      return true;
     }
   }
 
