@@ -299,4 +299,23 @@ struct SimpleMotionPursuit {
   }
 };
 
+/// The same dynamics and cost with no player roles: an ordinary problem.
+struct SimpleMotionWithoutPlayers : SimpleMotionPursuit {
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i = SimpleMotionPursuit::info();
+    i.control_player.clear();
+    i.state_player.clear();
+    return i;
+  }
+};
+
+/// The simple pursuit with the evader's heading unbounded: no swarm box.
+struct SimpleMotionUnboundedEvader : SimpleMotionPursuit {
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i = SimpleMotionPursuit::info();
+    i.phases[0].control_bounds[1] = fieldguide::Interval{};
+    return i;
+  }
+};
+
 }  // namespace fieldguide::testing

@@ -234,7 +234,7 @@ TEST(Cli, SolveRejectsBadVariantsAndGuesses) {
 }
 
 TEST(Cli, AGameIsRefusedByTheMinimizingMethods) {
-  for (const char* method : {"gpm", "pso", "pso+gpm"}) {
+  for (const char* method : {"gpm", "pso+gpm"}) {
     const CliRun r = run({"solve", "orbital-pursuit", "--method", method, "--quiet"});
     EXPECT_NE(r.code, 0) << method;
     EXPECT_NE(r.err.find("is a game"), std::string::npos) << method << ": " << r.err;
@@ -466,6 +466,34 @@ TEST(Cli, SemiDirectSolvesAGameAndChecksItsSaddlePoint) {
   const CliRun none = run({"solve", "max-energy-orbit", "--method", "semi-direct", "--quiet"});
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("has no semi-direct form"), std::string::npos) << none.err;
+}
+
+// `solve GAME --method pso`: the max-min swarm from the bounds, shot and
+// checked; the same value as shooting from the problem's stated guess.
+TEST(Cli, AGameByTheSwarmIsShotFromItsBoundsAndChecked) {
+  const TempDir d("game-swarm");
+  const CliRun r =
+      run({"solve", "ballistic-pursuit", "--method", "pso", "--swarm", "8", "--iterations", "10",
+           "--quiet", "--json", (d / "s.json").string(), "--csv", (d / "s.csv").string()});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const CliRun ind = run({"solve", "ballistic-pursuit", "--method", "indirect", "--quiet", "--json",
+                          (d / "i.json").string()});
+  ASSERT_EQ(ind.code, 0) << ind.err;
+  const auto j = read_json(d / "s.json");
+  const double value = read_json(d / "i.json")["value"].get<double>();
+  EXPECT_EQ(j["status"], "saddle point");
+  EXPECT_NEAR(j["value"].get<double>(), value, 1e-8);
+  EXPECT_TRUE(j["saddle_point_check"]["passed"].get<bool>());
+  EXPECT_LE(j["swarm"]["value_against_refined_response"].get<double>(), value + 1e-6);
+  EXPECT_EQ(j["swarm"]["searched_player"], 1);
+  EXPECT_NE(r.out.find("Max-min swarm: saddle point"), std::string::npos) << r.out;
+  std::ifstream csv(d / "s.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("phase,t,x_P,y_P,x_E,y_E,w_P,w_E,lambda_x_P", 0), 0u) << header;
+  // The minimizing swarm's refusal now names this method.
+  const CliRun guess_free = run({"solve", "ballistic-pursuit", "--method", "pso+gpm", "--quiet"});
+  EXPECT_NE(guess_free.err.find("--method pso"), std::string::npos) << guess_free.err;
 }
 
 // A user's game with a semi-direct form and no shooting guess: `solve

@@ -13,6 +13,7 @@
 #include "fieldguide/guidance/law_selection.hpp"
 #include "fieldguide/guidance/open_loop_reference.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
+#include "simple_problems.hpp"
 #include "test_support.hpp"
 
 using namespace fieldguide;
@@ -182,4 +183,31 @@ TEST(IndirectGuidance, OrbitalGameMeetsTable511) {
     EXPECT_LT(f.psi, 1e-3) << s[0];  // measured ≤ 2e-4
     EXPECT_LT(f.gap, 2e-3) << s[0];  // measured ≤ 6.4e-4
   }
+}
+
+namespace {
+// The simple pursuit's field: the evader starts anywhere in [1, 1.5]² and
+// the capture time is its distance from the pursuer at the origin (speeds
+// 2 and 1), whatever the start.
+struct SimpleMotionField : fieldguide::testing::SimpleMotionPursuit {
+  ProblemInfo info() const {
+    ProblemInfo i = SimpleMotionPursuit::info();
+    i.field.box = {{0.0, 0.0}, {0.0, 0.0}, {1.0, 1.5}, {1.0, 1.5}};
+    i.field.box_names = i.state_names;
+    return i;
+  }
+};
+}  // namespace
+
+// A game that states no shooting guess: the field's nominal starts from the
+// max-min swarm's checked saddle point, and every extremal then reaches the
+// analytic capture time of its own start.
+TEST(IndirectGuidance, AGameWithoutAGuessGetsItsFieldFromTheSwarmsSaddlePoint) {
+  const Problem p{SimpleMotionField{}};
+  FieldOptions o;
+  o.extremals = 6;
+  const ExtremalField field = generate_field(p, o);
+  ASSERT_EQ(field.failed(), 0) << brief_report(field);
+  for (const Extremal& e : field.extremals)
+    EXPECT_NEAR(e.final_time, std::hypot(e.initial_state[2], e.initial_state[3]), 1e-8) << e.index;
 }

@@ -294,16 +294,27 @@ TEST(Games, OrbitalPursuitSaddlePointIsThePursuersBestResponse) {
   EXPECT_NEAR(ge.phase_end[0], s.final_time, 1e-6);
 }
 
-TEST(Games, ShootingAGameStartsFromAGuessOfItsOwn) {
+TEST(Games, ShootingAGameStartsFromAGuessOfItsOwnOrTheSwarms) {
   // Collocation minimizes over every control, so it has no saddle-point
   // costates to start a game's shooting from: without a stated guess the
-  // start is refused, naming what to give; a stated one is used as it is.
+  // start is the max-min swarm's checked saddle point, which shoots to the
+  // analytic √2 of the simple pursuit; a stated one is used as it is.
+  const Problem simple{fieldguide::testing::SimpleMotionPursuit{}};
+  const IndirectSolution s = solve_indirect(simple, starting_guess(simple, std::nullopt));
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(s.final_time, std::sqrt(2.0), 1e-9);
   const Problem game = seed::make_ballistic_pursuit();
-  EXPECT_THROW_MSG(starting_guess(game, std::nullopt), "is a game and no shooting guess");
   const std::optional<IndirectGuess> stated = seed::ballistic_pursuit_field().shooting_guess;
   ASSERT_TRUE(stated.has_value());
   EXPECT_EQ(starting_guess(game, stated).costate, stated->costate);
   EXPECT_EQ(starting_guess(game, stated).final_time, stated->final_time);
+}
+
+// A game the max-min swarm cannot search (the evader's heading unbounded).
+TEST(Games, AGameNoSwarmCanStartIsRefusedWithTheReason) {
+  EXPECT_THROW_MSG(
+      starting_guess(Problem{fieldguide::testing::SimpleMotionUnboundedEvader{}}, std::nullopt),
+      "no shooting guess was given, and the max-min swarm cannot take it");
 }
 
 TEST(Games, BallisticSemiDirectAgreesWithIndirectSaddlePoint) {

@@ -96,15 +96,6 @@ struct FallingPayoff : SimpleMotionPursuit {
     return -tf;
   }
 };
-// An ordinary problem, no players.
-struct NoPlayers : SimpleMotionPursuit {
-  ProblemInfo info() const {
-    ProblemInfo i = SimpleMotionPursuit::info();
-    i.control_player.clear();
-    i.state_player.clear();
-    return i;
-  }
-};
 }  // namespace
 
 TEST(SemiDirect, GamesTheFormCannotStateAreRefusedWithTheReason) {
@@ -117,7 +108,8 @@ TEST(SemiDirect, GamesTheFormCannotStateAreRefusedWithTheReason) {
     return std::string("accepted");
   };
   EXPECT_NE(refusal(CostlyPursuit{}).find("not the final time alone"), std::string::npos);
-  EXPECT_NE(refusal(NoPlayers{}).find("is not a game"), std::string::npos);
+  EXPECT_NE(refusal(fieldguide::testing::SimpleMotionWithoutPlayers{}).find("is not a game"),
+            std::string::npos);
   EXPECT_NE(refusal(FallingPayoff{}).find("growing with it"), std::string::npos);
   SemiDirectOptions bad;
   bad.direct_player = 2;

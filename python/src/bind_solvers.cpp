@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "fieldguide/transcribe/game_swarm.hpp"
 #include "fieldguide/transcribe/games.hpp"
 #include "fieldguide/transcribe/guess_free_solver.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
@@ -315,6 +316,62 @@ void bind_semi_direct(py::module_& m) {
       "Both players' best responses (collocation) against `program`, compared with `value`.");
 }
 
+void bind_game_swarm(py::module_& m) {
+  py::enum_<GameSwarmStatus>(m, "GameSwarmStatus")
+      .value("SADDLE", GameSwarmStatus::Saddle)
+      .value("NOT_A_SADDLE", GameSwarmStatus::NotASaddle)
+      .value("SHOOTING_FAILED", GameSwarmStatus::ShootingFailed)
+      .value("SWARM_FAILED", GameSwarmStatus::SwarmFailed);
+  using S = GameSwarmSolution;
+  py::class_<S>(m, "GameSwarmSolution", "A game's saddle point from the max-min swarm.")
+      .def_readonly("status", &S::status)
+      .def_readonly("detail", &S::detail)
+      .def_readonly("swarm", &S::swarm)
+      .def_readonly("responses", &S::responses)
+      .def_readonly("failed_responses", &S::failed_responses)
+      .def_readonly("horizon", &S::horizon, "the searched player's spline horizon")
+      .def_readonly("swarm_value", &S::swarm_value,
+                    "the best program's J against its refined best response")
+      .def_readonly("swarm_value_accurate", &S::swarm_value_accurate)
+      .def_readonly("swarm_trajectory", &S::swarm_trajectory,
+                    "the best program and its response, with the response's costates")
+      .def_readonly("shooting", &S::shooting, "indirect shooting from swarm_trajectory")
+      .def_readonly("value", &S::value, "the shot extremal's J (player 0 minimizes it)")
+      .def_readonly("check", &S::check)
+      .def_readonly("wall_seconds", &S::wall_seconds)
+      .def_property_readonly("ok", &S::ok)
+      .def("brief_report", &S::brief_report)
+      .def("__repr__", [](const S& s) {
+        return std::string("<fieldguide.GameSwarmSolution ") + to_string(s.status) + ">";
+      });
+  m.def(
+      "solve_game_by_swarm",
+      [](const Problem& game, int searched_player, int swarm_size, int iterations,
+         std::uint64_t seed, int coefficients, int degree) {
+        GameSwarmOptions o;
+        o.searched_player = searched_player;
+        o.swarm.swarm_size = swarm_size;
+        o.swarm.iterations = iterations;
+        o.swarm.seed = seed;
+        o.coefficients = coefficients;
+        o.degree = degree;
+        const Interruption stop("solve_game_by_swarm");
+        o.swarm.on_iteration = stop.iteration_hook();
+        o.collocation.nlp.stop_requested = stop.nlp_hook();
+        o.check.collocation.nlp.stop_requested = stop.nlp_hook();
+        return run_interruptibly(stop, [&] { return solve_game_by_swarm(game, o); });
+      },
+      py::arg("game"), py::arg("searched_player") = 1,
+      py::arg("swarm_size") = GameSwarmOptions::default_swarm().swarm_size,
+      py::arg("iterations") = GameSwarmOptions::default_swarm().iterations, py::arg("seed") = 1,
+      py::arg("coefficients") = GameSwarmOptions{}.coefficients,
+      py::arg("degree") = GameSwarmOptions{}.degree,
+      "A game's saddle point from its bounds alone: a swarm over one player's B-spline program, "
+      "each particle scored by the other's best response (collocation), then indirect shooting "
+      "from the best one's costates, checked by both best responses. Each particle costs one "
+      "small NLP. Ctrl-C stops it.");
+}
+
 void bind_game_functions(py::module_& m) {
   m.def("best_response_problem", &best_response_problem, py::arg("game"), py::arg("player"),
         py::arg("program"),
@@ -335,6 +392,7 @@ void bind_solvers(py::module_& m) {
   bind_solve_functions(m);
   bind_game_functions(m);
   bind_semi_direct(m);
+  bind_game_swarm(m);
 }
 
 }  // namespace fieldguide::python

@@ -114,6 +114,21 @@ def test_a_game_by_its_derived_semi_direct_form_is_checked_by_both_best_response
         next(e for e in fg.builtin_problems().entries() if e.id == "solar-sail").semi_direct_form()
 
 
+def test_a_game_from_its_bounds_by_the_max_min_swarm_reaches_the_indirect_saddle_point():
+    # §5.5 guess-free: a swarm over the evader's program, each particle scored
+    # by the pursuer's best response, then shooting from the best one's costates.
+    game = fg.problem("ballistic-pursuit")
+    s = fg.solve_game_by_swarm(game, swarm_size=8, iterations=10, seed=3)
+    assert s.ok and s.status == fg.GameSwarmStatus.SADDLE, s.brief_report()
+    shot = fg.solve_indirect(game, fg.field_recipe("ballistic-pursuit").shooting_guess)
+    assert s.value == pytest.approx(shot.final_time, abs=1e-8)
+    assert s.check.passed and s.check.gap <= s.check.tolerance
+    assert s.swarm_value_accurate and s.swarm_value <= shot.final_time + 1e-6
+    assert "Max-min swarm: saddle point" in s.brief_report()
+    with pytest.raises(ValueError, match="is not a game"):
+        fg.solve_game_by_swarm(fg.problem("max-energy-orbit"))
+
+
 def _interrupt_after(seconds):
     import os
     import signal

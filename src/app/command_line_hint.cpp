@@ -10,10 +10,11 @@ namespace fieldguide::app {
 std::string command_line_hint(const std::string& hint) {
   // Library name → what sets it on the command line. Longer names first, so
   // "FieldOptions::shards" is not also read as "FieldOptions::shard".
-  static constexpr std::array<std::pair<const char*, const char*>, 9> kFlags{{
+  static constexpr std::array<std::pair<const char*, const char*>, 10> kFlags{{
       {"solve_gauss_collocation", "--method gpm"},
       {"solve_indirect", "--method indirect"},
       {"semi-direct form", "--method semi-direct"},
+      {"solve_game_by_swarm", "--method pso"},
       {"FieldOptions::nominal_guess", "field --guess FILE (a 'solve ID --csv FILE' trajectory)"},
       {"FieldOptions::threads", "--threads"},
       {"FieldOptions::shards", "--shard I/N"},

@@ -62,6 +62,15 @@ std::string read_text_file(const std::string& path) {
   return ss.str();
 }
 
+nlohmann::json saddle_point_check_json(const SaddlePointCheck& c) {
+  return {{"passed", c.passed},
+          {"minimizer_best", c.minimizer_best},
+          {"maximizer_best", c.maximizer_best},
+          {"gap", c.gap},
+          {"tolerance", c.tolerance},
+          {"detail", c.detail}};
+}
+
 void write_json(const std::string& path, const nlohmann::json& j) {
   write_file_atomic(path, j.dump(2) + "\n");
 }

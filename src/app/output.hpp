@@ -7,12 +7,15 @@
 
 #include "fieldguide/core/io.hpp"
 #include "fieldguide/surrogate/kriging.hpp"
+#include "fieldguide/transcribe/saddle_point_check.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 namespace fieldguide::app {
 
 /// JSON object with the outcome of a simulation (keys documented in docs/cli.md).
 nlohmann::json simulation_json(const Problem& problem, const SimulationResult& r);
+/// A saddle-point check as `solve`'s game methods write it (docs/cli.md).
+nlohmann::json saddle_point_check_json(const SaddlePointCheck& check);
 /// Writes pretty JSON atomically.
 void write_json(const std::string& path, const nlohmann::json& j);
 /// A whole file as text; throws Error naming the path when it cannot be read.

@@ -9,7 +9,6 @@ namespace fieldguide::app {
 namespace {
 
 nlohmann::json semi_direct_json(const Problem& game, const SemiDirectSolution& s) {
-  const SaddlePointCheck& c = s.check;
   const CollocationSolution& col = s.collocation;
   return {{"problem", game.id()},
           {"method", "semi-direct"},
@@ -26,13 +25,7 @@ nlohmann::json semi_direct_json(const Problem& game, const SemiDirectSolution& s
             {"nodes", col.mesh.total_nodes()},
             {"verified", col.verified},
             {"accurate", col.accurate()}}},
-          {"saddle_point_check",
-           {{"passed", c.passed},
-            {"minimizer_best", c.minimizer_best},
-            {"maximizer_best", c.maximizer_best},
-            {"gap", c.gap},
-            {"tolerance", c.tolerance},
-            {"detail", c.detail}}},
+          {"saddle_point_check", saddle_point_check_json(s.check)},
           {"wall_seconds", s.wall_seconds}};
 }
 

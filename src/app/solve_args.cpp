@@ -96,7 +96,9 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
                  "from collocation, or the problem's guess for games). semi-direct: a game's\n"
                  "semi-direct form (one player's necessary conditions) on collocation, derived\n"
                  "from the game where its registry entry can, guess-free and checked by both\n"
-                 "players' best responses.\n"
+                 "players' best responses. pso on a game: a max-min swarm over one player's\n"
+                 "program (--searched-player), each particle scored by the other's best\n"
+                 "response, then indirect shooting from its costates, checked likewise.\n"
                  "Default: pso when the problem's registry entry asks for its swarm first (the\n"
                  "dissertation's swarm problems) and it fits the problem as built, else gpm.")
       ->check(CLI::IsMember({"pso", "gpm", "pso+gpm", "indirect", "semi-direct"}));
@@ -264,6 +266,13 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
                  "semi-direct: whose controls the NLP chooses (1, the maximizer, as Ghosh\n"
                  "2013 5.5; 0 may land on an answer of the other player that is stationary\n"
                  "but not its best, which the saddle-point check then reports).")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1));
+  cmd.add_option("--searched-player", a.searched_player,
+                 "pso on a game: whose open-loop program the swarm searches (1, the\n"
+                 "maximizer, whom a faster pursuer can always answer; the swarm's value is\n"
+                 "then a lower bound on the game's). The other player answers each particle\n"
+                 "by collocation.")
       ->capture_default_str()
       ->check(CLI::Range(0, 1));
   cmd.add_option("--shooting-tolerance", a.shooting_tolerance,

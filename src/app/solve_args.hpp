@@ -40,7 +40,8 @@ struct SolveArgs {
   std::vector<double> costate_guess, multiplier_guess;
   double final_time_guess = 0.0, shooting_tolerance = 1e-10;
   int shooting_segments = 0, max_shooting_iterations = 200;
-  int direct_player = 1;  ///< semi-direct: SemiDirectOptions::direct_player
+  int direct_player = 1;    ///< semi-direct: SemiDirectOptions::direct_player
+  int searched_player = 1;  ///< pso on a game: GameSwarmOptions::searched_player
 };
 
 /// Registers solve's flags on `command`, bound to `args` (the help text is
@@ -71,6 +72,12 @@ SemiDirectSolution derived_semi_direct(const SolveArgs& a, const ProblemRegistry
 /// when the answer is not a checked saddle point.
 int run_derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
                             std::ostream& err);
+
+/// `solve GAME --method pso`: the max–min swarm (game_swarm.hpp) handed to
+/// indirect shooting and checked by both best responses; printed and written
+/// as asked. Exit code 1 when the answer is not a checked saddle point.
+int run_game_swarm(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
+                   std::ostream& err);
 
 /// --method pso+gpm's options: the registered swarm under the swarm flags,
 /// collocation under its flags, the restarts (callbacks aside).

@@ -408,6 +408,10 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
     collocation = {{"status", to_string(sd.status)},
                    {"objective", info.reported_objective_scale * sd.value},
                    {"final_time", sd.trajectory.final_time()}};
+  } else if (info.is_game()) {
+    if (!a.quiet) err << "  the max-min swarm for the starting costates...\n";
+    guess = starting_guess(problem, std::nullopt);
+    start = "the max-min swarm's checked saddle point";
   } else {
     if (!a.quiet) err << "  collocation for the starting costates...\n";
     const CollocationSolution c =
@@ -533,7 +537,10 @@ void add_solve_command(CLI::App& app, Action& action, const ProblemRegistry& pro
   cmd->callback([&action, &problems, a] {
     action = [&problems, a](std::ostream& out, std::ostream& err) {
       if (a->method.empty()) a->method = default_method(problems, a->id, a->variants);
-      if (a->method == "pso") return run_swarm(*a, problems, out, err);
+      if (a->method == "pso")
+        return problems.make(a->id, variants_from_list(a->variants)).info().is_game()
+                   ? run_game_swarm(*a, problems, out, err)
+                   : run_swarm(*a, problems, out, err);
       if (a->method == "indirect") return run_indirect(*a, problems, out, err);
       if (a->method == "semi-direct") return run_semi_direct(*a, problems, out, err);
       return run_collocation(*a, problems, out, err);

@@ -195,8 +195,9 @@ void require_collocatable(const Problem& problem) {
     throw Error("collocation: '" + problem.id() +
                     "' is a game, and collocation would make "
                     "both players minimize its cost instead of finding its saddle point",
-                "solve it by indirect shooting (solve_indirect), or by collocation of its "
-                "semi-direct form (solve_semi_direct, semi_direct.hpp); a best_response_problem "
+                "solve it by indirect shooting (solve_indirect), by collocation of its "
+                "semi-direct form (solve_semi_direct, semi_direct.hpp), or from its bounds by the "
+                "max-min swarm (solve_game_by_swarm, game_swarm.hpp); a best_response_problem "
                 "is an ordinary problem");
 }
 

@@ -7,6 +7,7 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/numerics/derivatives.hpp"
+#include "fieldguide/transcribe/game_swarm.hpp"
 
 namespace fieldguide {
 
@@ -393,15 +394,38 @@ IndirectGuess IndirectSolution::as_guess() const {
   return {costate, multipliers, final_time, std::nullopt};
 }
 
+namespace {
+
+// A game's start without a stated guess: the max–min swarm's checked saddle
+// point (its defaults), or a refusal saying why there is none.
+IndirectGuess swarm_guess(const Problem& game) {
+  const auto refuse = [&game](const std::string& why) {
+    return Error("indirect: '" + game.id() + "' is a game, no shooting guess was given, and " + why,
+                 "give an IndirectGuess (λ(t0), ν, t_f) near the saddle point");
+  };
+  GameSwarmSolution s;
+  try {
+    s = solve_game_by_swarm(game);
+  } catch (const Error& e) {
+    throw refuse(std::string("the max-min swarm cannot take it: ") + e.what());
+  }
+  if (!s.ok())
+    throw refuse(std::string("the max-min swarm found no checked saddle point: ") +
+                 to_string(s.status) + (s.detail.empty() ? "" : " (" + s.detail + ")"));
+  IndirectGuess g = s.shooting.as_guess();
+  g.trajectory = s.shooting.trajectory;
+  return g;
+}
+
+}  // namespace
+
 IndirectGuess starting_guess(const Problem& problem, const std::optional<IndirectGuess>& stated,
                              const CollocationOptions& collocation,
                              const std::optional<Trajectory>& collocation_guess) {
   if (stated) return *stated;
   // Collocation minimizes one cost over every control, so it has no costates
-  // of a saddle point to offer.
-  if (problem.info().is_game())
-    throw Error("indirect: '" + problem.id() + "' is a game and no shooting guess was given",
-                "give an IndirectGuess (λ(t0), ν, t_f) near the saddle point");
+  // of a saddle point to offer; the max–min swarm finds a checked one.
+  if (problem.info().is_game()) return swarm_guess(problem);
   const CollocationSolution c = solve_gauss_collocation(problem, collocation_guess, collocation);
   IndirectGuess g = indirect_guess_from(problem, c.trajectory);
   g.trajectory = c.trajectory;

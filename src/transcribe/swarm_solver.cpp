@@ -225,8 +225,9 @@ SwarmSolution solve_by_swarm(const Problem& problem, const SwarmSolveOptions& op
     throw Error("swarm: '" + problem.id() +
                     "' is a game, whose saddle point a minimizing swarm "
                     "cannot find",
-                "solve it by indirect shooting (solve_indirect), or by collocation of its "
-                "semi-direct form (solve_semi_direct, semi_direct.hpp)");
+                "search it by the max-min swarm (solve_game_by_swarm, game_swarm.hpp), solve it by "
+                "indirect shooting (solve_indirect), or by collocation of its semi-direct form "
+                "(solve_semi_direct, semi_direct.hpp)");
   const std::vector<Interval> bounds = shooting_bounds(problem, options.shooting.parameterization);
   SwarmSolution sol;
   PsoOptions po = options.swarm;

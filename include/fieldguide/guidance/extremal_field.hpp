@@ -101,7 +101,9 @@ struct FieldOptions {
   /// this swarm decision flown from the nominal initial state (FieldRecipe::nominal_fallback).
   std::optional<ShootingDecision> nominal_fallback;
   /// Where shooting starts the nominal (FieldRecipe::shooting_guess); empty:
-  /// the costates of a collocation solve, which a game cannot have.
+  /// the costates of a collocation solve, or for a game, which collocation
+  /// cannot give them, the max–min swarm's checked saddle point
+  /// (starting_guess: seconds of work).
   std::optional<IndirectGuess> shooting_guess;
   /// Extremals solved at once; the field is the same for any count. Shooting
   /// uses threads; collocation uses forked worker processes (IPOPT 3.11 with

@@ -61,10 +61,11 @@ struct FieldRecipe {
   /// start: this swarm decision (e.g. the source's printed best) flown from
   /// the nominal initial state. Empty: none.
   std::optional<ShootingDecision> nominal_fallback;
-  /// Where shooting starts the nominal extremal (ExtremalMethod::Indirect):
-  /// a game needs one, since collocation has no saddle-point costates to
-  /// offer; empty: collocation's costates. The open-loop optima a law is
-  /// judged against need it as well: pass it to
+  /// Where shooting starts the nominal extremal (ExtremalMethod::Indirect);
+  /// empty: collocation's costates, or for a game (collocation has no
+  /// saddle-point costates) the max–min swarm's checked saddle point, found
+  /// again by every consumer: state one to save that. The open-loop optima a
+  /// law is judged against use it as well: pass it to
   /// LawSelectionOptions::shooting_guess and OpenLoopReference (field_options
   /// copies it into FieldOptions::shooting_guess).
   std::optional<IndirectGuess> shooting_guess;

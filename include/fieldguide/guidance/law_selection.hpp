@@ -39,7 +39,8 @@ struct LawSelectionOptions {
   /// (LawRecipe::validation_jump); 0: undisturbed flights only.
   double validation_jump = 0.03;
   /// Where shooting starts the validation starts' nominal when the field was
-  /// solved by shooting (FieldRecipe::shooting_guess; a game needs one).
+  /// solved by shooting (FieldRecipe::shooting_guess; starting_guess says
+  /// where it starts without one).
   std::optional<IndirectGuess> shooting_guess;
   /// The collocation mesh the validation starts' optima are re-solved from
   /// (FieldRecipe::collocation_start); empty: collocation's own defaults.

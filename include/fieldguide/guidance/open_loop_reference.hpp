@@ -41,8 +41,9 @@ class OpenLoopReference {
   /// problem states optimal_control; collocation otherwise) solves the
   /// nominal once here, and its unknowns start every later solve; when that
   /// nominal fails, a problem that is not a game falls back to collocation.
-  /// shooting_guess starts that nominal (a game needs one:
-  /// FieldRecipe::shooting_guess); empty: collocation's costates.
+  /// shooting_guess starts that nominal (FieldRecipe::shooting_guess);
+  /// empty: as starting_guess (collocation's costates, or a game's max–min
+  /// swarm).
   OpenLoopReference(const Problem& problem, CollocationOptions collocation,
                     std::optional<ExtremalMethod> method = std::nullopt,
                     const std::optional<IndirectGuess>& shooting_guess = std::nullopt);

@@ -5,9 +5,10 @@
 // move which states. Open-loop saddle points come from solve_indirect (each
 // player's optimal_control extremizes the common Hamiltonian) or from
 // solve_semi_direct (semi_direct_solver.hpp: collocation of the semi-direct
-// form derived from the game's struct). Collocation and the swarm refuse
-// a game: minimizing over all controls would answer a different question
-// (both players minimizing).
+// form derived from the game's struct) or, from the bounds alone, from
+// solve_game_by_swarm (game_swarm.hpp: a max–min swarm handed to shooting).
+// Collocation and the optimal-control swarm refuse a game: minimizing over
+// all controls would answer a different question (both players minimizing).
 //
 // A saddle point is checked here by a second, independent method: with the
 // other player's open-loop program frozen, one player's best response is an

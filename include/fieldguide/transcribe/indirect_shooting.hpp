@@ -77,10 +77,12 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
 /// transversality condition to λ(t_f).
 IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution);
 
-/// The usual start: `stated` when the caller has one (a game's, whose
-/// costates collocation cannot supply), otherwise the costates of a
-/// collocation solve (from collocation_guess), whose trajectory also seeds
-/// multiple shooting. Throws Error for a game without `stated`.
+/// The usual start: `stated` when the caller has one, otherwise the
+/// costates of a collocation solve (from collocation_guess), whose
+/// trajectory also seeds multiple shooting. A game's costates collocation
+/// cannot supply: without `stated` they come from the max–min swarm's
+/// checked saddle point (solve_game_by_swarm with its defaults, seconds of
+/// work), and Error is thrown, saying why, when it has none.
 IndirectGuess starting_guess(const Problem& problem, const std::optional<IndirectGuess>& stated,
                              const CollocationOptions& collocation = {},
                              const std::optional<Trajectory>& collocation_guess = std::nullopt);
