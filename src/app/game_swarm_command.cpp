@@ -11,36 +11,37 @@ namespace {
 nlohmann::json game_swarm_json(const Problem& game, const SolveArgs& a, const GameSwarmOptions& o,
                                const GameSwarmSolution& s) {
   const IndirectSolution& sh = s.shooting;
-  return {{"problem", game.id()},
-          {"method", "pso"},
-          {"status", to_string(s.status)},
-          {"detail", s.detail},
-          {"value", s.value},
-          {"objective", game.info().reported_objective_scale * s.value},
-          {"final_time", sh.final_time},
-          {"swarm",
-           {{"searched_player", o.searched_player},
-            {"seed", a.seed},
-            {"swarm_size", o.swarm.swarm_size},
-            {"iterations", s.swarm.iterations},
-            {"coefficients", o.coefficients},
-            {"degree", o.degree},
-            {"horizon", s.horizon},
-            {"responses", s.responses},
-            {"rescored_responses", s.rescored_responses},
-            {"failed_responses", s.failed_responses},
-            {"best_score", s.swarm.best_cost},
-            {"value_against_refined_response", s.swarm_value},
-            {"decision", s.swarm.best_decision}}},
-          {"shooting",
-           {{"status", to_string(sh.root.status)},
-            {"residual", sh.root.residual_norm},
-            {"tolerance", sh.tolerance},
-            {"iterations", sh.root.iterations},
-            {"costate_initial", sh.costate},
-            {"multipliers", sh.multipliers}}},
-          {"saddle_point_check", saddle_point_check_json(s.check)},
-          {"wall_seconds", s.wall_seconds}};
+  return {
+      {"problem", game.id()},
+      {"method", "pso"},
+      {"status", to_string(s.status)},
+      {"detail", s.detail},
+      {"value", s.value},
+      {"objective", game.info().reported_objective_scale * s.value},
+      {"final_time", sh.final_time},
+      {"swarm",
+       {{"searched_player", o.searched_player},
+        {"seed", a.seed},
+        {"swarm_size", o.swarm.swarm_size},
+        {"iterations", s.swarm.iterations},
+        {"coefficients", o.coefficients},
+        {"degree", o.degree},
+        {"horizon", s.horizon},
+        {"responses", s.responses},
+        {"rescored_responses", s.rescored_responses},
+        {"failed_responses", s.failed_responses},
+        {"best_particle_value", o.searched_player == 1 ? -s.swarm.best_cost : s.swarm.best_cost},
+        {"value_against_refined_response", s.swarm_value},
+        {"decision", s.swarm.best_decision}}},
+      {"shooting",
+       {{"status", to_string(sh.root.status)},
+        {"residual", sh.root.residual_norm},
+        {"tolerance", sh.tolerance},
+        {"iterations", sh.root.iterations},
+        {"costate_initial", sh.costate},
+        {"multipliers", sh.multipliers}}},
+      {"saddle_point_check", saddle_point_check_json(s.check)},
+      {"wall_seconds", s.wall_seconds}};
 }
 
 // solve's flags over the max–min swarm's defaults: only those that mean the
@@ -60,9 +61,10 @@ GameSwarmOptions game_swarm_options(const SolveArgs& a, const ProblemRegistry& p
   o.shooting.segments = a.shooting_segments > 0 ? a.shooting_segments : 1;
   o.shooting.root.tolerance = a.shooting_tolerance;
   o.shooting.root.max_iterations = a.max_shooting_iterations;
-  o.swarm.on_iteration = [bar, n = o.swarm.iterations](int j, double best) {
+  o.swarm.on_iteration = [bar, n = o.swarm.iterations, sign = o.searched_player == 1 ? -1.0 : 1.0](
+                             int j, double best) {
     char text[64];
-    std::snprintf(text, sizeof text, "best score %.8g", best);
+    std::snprintf(text, sizeof text, "best particle's J %.8g", sign * best);
     bar->update(j, n, text);
   };
   return o;

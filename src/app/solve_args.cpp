@@ -270,8 +270,8 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
       ->check(CLI::Range(0, 1));
   cmd.add_option("--searched-player", a.searched_player,
                  "pso on a game: whose open-loop program the swarm searches (1, the\n"
-                 "maximizer, whom a faster pursuer can always answer; the swarm's value is\n"
-                 "then a lower bound on the game's). The other player answers each particle\n"
+                 "maximizer, whom a faster pursuer can always answer; the swarm's value then\n"
+                 "estimates the game's from below). The other player answers each particle\n"
                  "by collocation.")
       ->capture_default_str()
       ->check(CLI::Range(0, 1));

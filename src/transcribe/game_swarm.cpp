@@ -155,10 +155,6 @@ ProgramShape program_shape(const Problem& game, const GameSwarmOptions& o) {
   return shape;
 }
 
-}  // namespace
-
-namespace {
-
 // The responder's better answer of two: accurate before merely converged
 // before failed, then the lower objective (every response minimizes).
 CollocationSolution better_response(CollocationSolution a, CollocationSolution b) {
@@ -237,6 +233,7 @@ GameSwarmSolution solve_game_by_swarm(const Problem& game, const GameSwarmOption
                       held.nlp.message + "): no horizon for the program");
   shape.horizon = std::min(o.horizon_factor * (held.phase_end.back() - shape.t0), cap);
   out.horizon = shape.horizon;
+  out.searched_player = o.searched_player;
 
   ParticleScore score{game, shape, held.trajectory, o.collocation, responder};
   PsoOptions swarm = o.swarm;
@@ -282,14 +279,16 @@ GameSwarmSolution solve_game_by_swarm(const Problem& game, const GameSwarmOption
 }
 
 std::string GameSwarmSolution::brief_report() const {
-  char b[320];
+  char b[512];
+  // The swarm minimized the maximizer's −J: its best score as the game's J.
+  const double best_j = searched_player == 1 ? -swarm.best_cost : swarm.best_cost;
   std::snprintf(b, sizeof b,
                 "Max-min swarm: %s; value %.10g, %.3g s\n"
-                "  swarm: %d iterations, %ld responses (%ld answered again, %ld failed), "
-                "program horizon %.4g, "
-                "best score %.8g; its program against the refined best response: %.8g%s\n",
-                to_string(status), value, wall_seconds, swarm.iterations, responses,
-                rescored_responses, failed_responses, horizon, swarm.best_cost, swarm_value,
+                "  swarm over player %d's program: %d iterations, %ld responses (%ld answered "
+                "again, %ld failed), horizon %.4g; best particle's J %.8g, against its best "
+                "response from two starts %.8g%s\n",
+                to_string(status), value, wall_seconds, searched_player, swarm.iterations,
+                responses, rescored_responses, failed_responses, horizon, best_j, swarm_value,
                 swarm_value_accurate ? "" : " (that response is not accurate)");
   std::string s = b;
   if (!detail.empty()) s.append("  ").append(detail).append("\n");

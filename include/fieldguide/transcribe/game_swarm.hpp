@@ -54,7 +54,7 @@ struct GameSwarmOptions {
   /// The program is a spline over [t0, t0 + horizon_factor · t̂], held at its
   /// last value after, where t̂ is the final time of the response to the
   /// searched player's controls held at the middle of their bounds (capped
-  /// by the phase's duration bound): long enough for any better program.
+  /// by the phase's duration bound, or 10 when it is unbounded).
   double horizon_factor = 2.0;
   /// The swarm (its seed, size and iterations; threads evaluate particles
   /// concurrently). Small by default: every particle is one NLP.
@@ -73,9 +73,10 @@ struct GameSwarmOptions {
 /// What the max–min swarm found and what became of it.
 struct GameSwarmSolution {
   GameSwarmStatus status = GameSwarmStatus::SwarmFailed;
-  std::string detail;  ///< why not a saddle point; empty when it is
-  PsoSummary swarm;
-  long responses = 0;  ///< particles answered during the swarm
+  std::string detail;       ///< why not a saddle point; empty when it is
+  int searched_player = 1;  ///< whose program the swarm searched
+  PsoSummary swarm;         ///< best_cost: the game's J, negated when player 1 was searched
+  long responses = 0;       ///< particles answered during the swarm
   /// Of which answered a second time, from collocation's naive start: those
   /// that would have led the swarm, and those whose first answer failed.
   long rescored_responses = 0;
