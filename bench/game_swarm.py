@@ -9,7 +9,7 @@ table: saddle points found, the swarm's own value (best / median / worst,
 below the saddle value), the shot value's largest difference from shooting's,
 the largest gap, and the wall time of each method (median for the swarm).
 
-Usage: python3 bench/game_swarm.py PATH/TO/fieldguide [--runs 10] [--threads 1]
+Usage: python3 bench/game_swarm.py PATH/TO/fieldguide [--runs 10]
 """
 import argparse
 import json
@@ -37,14 +37,13 @@ def solve(exe, game, flags, folder):
     return r.returncode, j, seconds
 
 
-def game_row(exe, game, runs, threads, folder):
+def game_row(exe, game, runs, folder):
     _, shot, shot_s = solve(exe, game, ["--method", "indirect"], folder)
     _, semi, semi_s = solve(exe, game, ["--method", "semi-direct"], folder)
     value = shot["value"]
     saddles, bounds, diffs, gaps, times = 0, [], [], [], []
     for seed in range(1, runs + 1):
-        code, j, seconds = solve(exe, game, ["--method", "pso", "--seed", str(seed), "--threads",
-                                             str(threads)], folder)
+        code, j, seconds = solve(exe, game, ["--method", "pso", "--seed", str(seed)], folder)
         saddles += code == 0 and j["status"] == "saddle point"
         bounds.append(j["swarm"]["value_against_refined_response"])
         diffs.append(abs(j["value"] - value))
@@ -61,7 +60,6 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("fieldguide", help="the fieldguide executable")
     ap.add_argument("--runs", type=int, default=10, help="seeds 1..RUNS per game")
-    ap.add_argument("--threads", type=int, default=1, help="the swarm's evaluation threads")
     a = ap.parse_args()
     print("| game | value (indirect, stated guess) | swarm: saddle points | swarm value vs it, "
           "best / median / worst | max shot diff | max gap | swarm s, median (range) | "
@@ -69,7 +67,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as folder:
         for game in GAMES:
-            print(game_row(a.fieldguide, game, a.runs, a.threads, folder), flush=True)
+            print(game_row(a.fieldguide, game, a.runs, folder), flush=True)
 
 
 if __name__ == "__main__":

@@ -448,6 +448,17 @@ TEST(Cli, AnExperimentsConfigReadsWhereTheFileIsNot) {
 
 // A game by its derived semi-direct form: the saddle point and its check in
 // the JSON, exit 0; a problem with no semi-direct form is refused by name.
+// A §5.5 trajectory file as the game methods write it: states, both
+// players' controls, then the costates.
+namespace {
+void expect_game_trajectory_csv(const fs::path& path) {
+  std::ifstream csv(path);
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("phase,t,x_P,y_P,x_E,y_E,w_P,w_E,lambda_x_P", 0), 0u) << header;
+}
+}  // namespace
+
 TEST(Cli, SemiDirectSolvesAGameAndChecksItsSaddlePoint) {
   const TempDir d("semi-direct");
   const CliRun r = run({"solve", "ballistic-pursuit", "--method", "semi-direct", "--quiet",
@@ -459,10 +470,7 @@ TEST(Cli, SemiDirectSolvesAGameAndChecksItsSaddlePoint) {
   EXPECT_LE(j["saddle_point_check"]["gap"].get<double>(), 1e-5);
   EXPECT_NEAR(j["value"].get<double>(), j["final_time"].get<double>(), 1e-12);  // J = t_f
   EXPECT_NE(r.out.find("Saddle-point check: passed"), std::string::npos) << r.out;
-  std::ifstream csv(d / "s.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header.rfind("phase,t,x_P,y_P,x_E,y_E,w_P,w_E,lambda_x_P", 0), 0u) << header;
+  expect_game_trajectory_csv(d / "s.csv");
   const CliRun none = run({"solve", "max-energy-orbit", "--method", "semi-direct", "--quiet"});
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("has no semi-direct form"), std::string::npos) << none.err;
@@ -487,10 +495,7 @@ TEST(Cli, AGameByTheSwarmIsShotFromItsBoundsAndChecked) {
   EXPECT_LE(j["swarm"]["value_against_refined_response"].get<double>(), value + 1e-6);
   EXPECT_EQ(j["swarm"]["searched_player"], 1);
   EXPECT_NE(r.out.find("Max-min swarm: saddle point"), std::string::npos) << r.out;
-  std::ifstream csv(d / "s.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header.rfind("phase,t,x_P,y_P,x_E,y_E,w_P,w_E,lambda_x_P", 0), 0u) << header;
+  expect_game_trajectory_csv(d / "s.csv");
   // The minimizing swarm's refusal now names this method.
   const CliRun guess_free = run({"solve", "ballistic-pursuit", "--method", "pso+gpm", "--quiet"});
   EXPECT_NE(guess_free.err.find("--method pso"), std::string::npos) << guess_free.err;
@@ -526,4 +531,39 @@ TEST(Cli, AGameWithoutAGuessIsShotFromItsSemiDirectSaddlePoint) {
   const auto j = read_json(d / "s.json");
   EXPECT_NEAR(j["objective"].get<double>(), std::sqrt(2.0), 1e-9);
   EXPECT_EQ(j["collocation_start"]["status"], "saddle point");
+}
+
+// A user's game with neither a guess nor a semi-direct form: `solve --method
+// indirect` starts from the max-min swarm under the swarm flags, and shoots
+// to the exact √2; the swarm refuses more than one thread, by flag.
+TEST(Cli, AGameWithoutAGuessOrFormIsShotFromTheSwarmsSaddlePoint) {
+  using fieldguide::testing::SimpleMotionPursuit;
+  fieldguide::app::ProblemRegistry registry;
+  fieldguide::app::RegisteredProblem entry;
+  entry.id = "simple-motion-pursuit";
+  entry.make = [](const fieldguide::app::ProblemVariants&) {
+    return fieldguide::Problem{SimpleMotionPursuit{}};
+  };
+  registry.add(entry);
+  const TempDir d("indirect-from-swarm");
+  auto solve = [&](std::vector<std::string> extra, std::string& out_text, std::string& err_text) {
+    std::vector<std::string> args = {
+        "fieldguide", "solve",  "simple-motion-pursuit", "--quiet", "--swarm", "8", "--iterations",
+        "10",         "--json", (d / "s.json").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<const char*> argv;
+    for (auto& a : args) argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    const int code =
+        fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err, registry);
+    out_text = out.str();
+    err_text = err.str();
+    return code;
+  };
+  std::string out, err;
+  ASSERT_EQ(solve({"--method", "indirect"}, out, err), 0) << err << out;
+  EXPECT_NE(out.find("the max-min swarm's checked saddle point"), std::string::npos) << out;
+  EXPECT_NEAR(read_json(d / "s.json")["objective"].get<double>(), std::sqrt(2.0), 1e-9);
+  EXPECT_EQ(solve({"--method", "pso", "--threads", "2"}, out, err), 2) << err;
+  EXPECT_NE(err.find("--threads"), std::string::npos) << err;
 }

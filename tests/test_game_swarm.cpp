@@ -117,6 +117,9 @@ TEST(GameSwarm, WhatTheSwarmCannotSearchIsRefusedByName) {
   o.searched_player = 2;
   EXPECT_NE(refusal(Problem{SimpleMotionPursuit{}}, o).find("searched_player"), std::string::npos);
   o = {};
+  o.swarm.threads = 2;  // every particle is an IPOPT solve: not thread-safe
+  EXPECT_NE(refusal(Problem{SimpleMotionPursuit{}}, o).find("threads"), std::string::npos);
+  o = {};
   o.horizon_factor = 0.5;
   EXPECT_NE(refusal(Problem{SimpleMotionPursuit{}}, o).find("horizon_factor"), std::string::npos);
 }

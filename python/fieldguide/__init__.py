@@ -258,7 +258,8 @@ def solve_guess_free(problem, options=None):
 def solve_indirect(problem, guess=None, options=None):
     """Indirect shooting on the necessary conditions (needs the problem's optimal_control).
     Without a guess: the shooting guess of the problem's field recipe (field_recipe(id);
-    games state one), else the costates of a collocation solve."""
+    the dissertation's games state one), else the costates of a collocation solve, or for a
+    game the max-min swarm's checked saddle point (solve_game_by_swarm)."""
     if guess is None:
         try:
             guess = _entry(problem.id).field.shooting_guess

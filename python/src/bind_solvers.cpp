@@ -251,8 +251,8 @@ void bind_solve_functions(py::module_& m) {
       py::arg("problem"), py::arg("guess") = py::none(), py::arg("options") = py::none(),
       py::arg("collocation") = py::none(),
       "Indirect shooting on the necessary conditions (needs the problem's optimal_control). "
-      "Without a guess: the costates of a collocation solve with `collocation` (a game needs "
-      "a guess).");
+      "Without a guess: the costates of a collocation solve with `collocation`; for a game, "
+      "the max-min swarm's checked saddle point (solve_game_by_swarm). Ctrl-C stops it.");
   m.def("indirect_guess_from", &indirect_guess_from, py::arg("problem"), py::arg("solution"),
         "Shooting unknowns from a trajectory with costates (a collocation solution's).");
 }
@@ -329,6 +329,8 @@ void bind_game_swarm(py::module_& m) {
       .def_readonly("searched_player", &S::searched_player)
       .def_readonly("swarm", &S::swarm, "best_cost: the game's J, negated when player 1 searched")
       .def_readonly("responses", &S::responses)
+      .def_readonly("rescored_responses", &S::rescored_responses,
+                    "particles answered a second time, from collocation's naive start")
       .def_readonly("failed_responses", &S::failed_responses)
       .def_readonly("horizon", &S::horizon, "the searched player's spline horizon")
       .def_readonly("swarm_value", &S::swarm_value,
@@ -369,8 +371,8 @@ void bind_game_swarm(py::module_& m) {
       py::arg("degree") = GameSwarmOptions{}.degree,
       "A game's saddle point from its bounds alone: a swarm over one player's B-spline program, "
       "each particle scored by the other's best response (collocation), then indirect shooting "
-      "from the best one's costates, checked by both best responses. Each particle costs one "
-      "small NLP. Ctrl-C stops it.");
+      "from the best one's costates, checked by both best responses. Each particle costs a "
+      "mesh-refined collocation solve or two. Ctrl-C stops it.");
 }
 
 void bind_game_functions(py::module_& m) {

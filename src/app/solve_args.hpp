@@ -79,6 +79,12 @@ int run_derived_semi_direct(const SolveArgs& a, const ProblemRegistry& problems,
 int run_game_swarm(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
                    std::ostream& err);
 
+/// A game's shooting start from the max–min swarm under the flags (as
+/// `solve GAME --method pso` runs it); throws Error, naming the guess flags,
+/// when the swarm finds no checked saddle point.
+IndirectGuess game_swarm_guess(const SolveArgs& a, const ProblemRegistry& problems,
+                               std::ostream& err);
+
 /// --method pso+gpm's options: the registered swarm under the swarm flags,
 /// collocation under its flags, the restarts (callbacks aside).
 GuessFreeOptions guess_free_options(const SolveArgs& a, const ProblemRegistry& problems,

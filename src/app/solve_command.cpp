@@ -398,19 +398,24 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
     // A game's collocation has no saddle-point costates; its semi-direct
     // form's checked saddle point has them.
     const SemiDirectSolution sd = derived_semi_direct(a, problems, err);
-    if (!sd.ok())
-      throw Error(
-          "no start for shooting '" + a.id + "': its semi-direct form gave " + to_string(sd.status),
-          "give a guess: --costate, --multipliers, --final-time-guess");
-    guess = indirect_guess_from(problem, sd.trajectory);
-    guess.trajectory = sd.trajectory;
-    start = "the semi-direct form's checked saddle point";
     collocation = {{"status", to_string(sd.status)},
                    {"objective", info.reported_objective_scale * sd.value},
-                   {"final_time", sd.trajectory.final_time()}};
+                   {"final_time", sd.trajectory.empty() ? NAN : sd.trajectory.final_time()}};
+    if (sd.ok()) {
+      guess = indirect_guess_from(problem, sd.trajectory);
+      guess.trajectory = sd.trajectory;
+      start = "the semi-direct form's checked saddle point";
+    } else {
+      if (!a.quiet)
+        err << "  the semi-direct form gave " << to_string(sd.status)
+            << "; the max-min swarm for the starting costates...\n";
+      guess = game_swarm_guess(a, problems, err);
+      start = std::string("the max-min swarm's checked saddle point (the semi-direct form gave ") +
+              to_string(sd.status) + ")";
+    }
   } else if (info.is_game()) {
     if (!a.quiet) err << "  the max-min swarm for the starting costates...\n";
-    guess = starting_guess(problem, std::nullopt);
+    guess = game_swarm_guess(a, problems, err);
     start = "the max-min swarm's checked saddle point";
   } else {
     if (!a.quiet) err << "  collocation for the starting costates...\n";

@@ -39,6 +39,10 @@ void GameSwarmOptions::validate() const {
     throw Error("game swarm: coefficients must be at least degree + 1 (" +
                 std::to_string(degree + 1) + ")");
   if (!(horizon_factor >= 1.0)) throw Error("game swarm: horizon_factor must be at least 1");
+  if (swarm.threads != 1)
+    throw Error("game swarm: swarm.threads must be 1",
+                "each particle's response is an IPOPT solve, whose linear solver is not "
+                "thread-safe");
   swarm.validate();
   check.validate();
 }
@@ -231,7 +235,12 @@ GameSwarmSolution solve_game_by_swarm(const Problem& game, const GameSwarmOption
                   "player " + std::to_string(responder) +
                       "'s response to the other's controls held mid-bounds did not converge (" +
                       held.nlp.message + "): no horizon for the program");
-  shape.horizon = std::min(o.horizon_factor * (held.phase_end.back() - shape.t0), cap);
+  const double held_duration = held.phase_end.back() - shape.t0;
+  if (!(held_duration > 0.0))
+    return finish(GameSwarmStatus::SwarmFailed,
+                  "the response to the other's controls held mid-bounds ends where it starts: "
+                  "no horizon for the program");
+  shape.horizon = std::min(o.horizon_factor * held_duration, cap);
   out.horizon = shape.horizon;
   out.searched_player = o.searched_player;
 
@@ -280,8 +289,11 @@ GameSwarmSolution solve_game_by_swarm(const Problem& game, const GameSwarmOption
 
 std::string GameSwarmSolution::brief_report() const {
   char b[512];
-  // The swarm minimized the maximizer's −J: its best score as the game's J.
-  const double best_j = searched_player == 1 ? -swarm.best_cost : swarm.best_cost;
+  // The swarm minimized the maximizer's −J: its best score as the game's J
+  // (NaN when no particle was scored).
+  const double best_j = swarm.failed_evaluations == swarm.evaluations ? NAN
+                        : searched_player == 1                        ? -swarm.best_cost
+                                                                      : swarm.best_cost;
   std::snprintf(b, sizeof b,
                 "Max-min swarm: %s; value %.10g, %.3g s\n"
                 "  swarm over player %d's program: %d iterations, %ld responses (%ld answered "

@@ -397,15 +397,20 @@ IndirectGuess IndirectSolution::as_guess() const {
 namespace {
 
 // A game's start without a stated guess: the max–min swarm's checked saddle
-// point (its defaults), or a refusal saying why there is none.
-IndirectGuess swarm_guess(const Problem& game) {
+// point, or a refusal saying why there is none. The swarm keeps its own
+// defaults (its responses need mesh refinement, which a caller's fixed mesh
+// would turn off) and takes only the caller's stop request.
+IndirectGuess swarm_guess(const Problem& game, const CollocationOptions& caller) {
   const auto refuse = [&game](const std::string& why) {
     return Error("indirect: '" + game.id() + "' is a game, no shooting guess was given, and " + why,
                  "give an IndirectGuess (λ(t0), ν, t_f) near the saddle point");
   };
+  GameSwarmOptions o;
+  o.collocation.nlp.stop_requested = caller.nlp.stop_requested;
+  o.check.collocation.nlp.stop_requested = caller.nlp.stop_requested;
   GameSwarmSolution s;
   try {
-    s = solve_game_by_swarm(game);
+    s = solve_game_by_swarm(game, o);
   } catch (const Error& e) {
     throw refuse(std::string("the max-min swarm cannot take it: ") + e.what());
   }
@@ -425,7 +430,7 @@ IndirectGuess starting_guess(const Problem& problem, const std::optional<Indirec
   if (stated) return *stated;
   // Collocation minimizes one cost over every control, so it has no costates
   // of a saddle point to offer; the max–min swarm finds a checked one.
-  if (problem.info().is_game()) return swarm_guess(problem);
+  if (problem.info().is_game()) return swarm_guess(problem, collocation);
   const CollocationSolution c = solve_gauss_collocation(problem, collocation_guess, collocation);
   IndirectGuess g = indirect_guess_from(problem, c.trajectory);
   g.trajectory = c.trajectory;

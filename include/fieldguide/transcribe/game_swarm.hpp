@@ -38,7 +38,9 @@ enum class GameSwarmStatus {
   Saddle,          ///< shooting converged and the best-response check passed
   NotASaddle,      ///< shooting converged, but a player gains by leaving it (check.detail)
   ShootingFailed,  ///< shooting from the swarm's answer did not converge
-  SwarmFailed      ///< no particle was scored: no response converged (detail)
+  /// No answer to hand on (detail): the response to the held controls, every
+  /// particle's response, or the best program's response did not converge.
+  SwarmFailed
 };
 const char* to_string(GameSwarmStatus status);
 
@@ -51,13 +53,15 @@ struct GameSwarmOptions {
   /// coefficients (each within that control's bounds) and degree.
   int coefficients = 4;
   int degree = 3;
-  /// The program is a spline over [t0, t0 + horizon_factor · t̂], held at its
-  /// last value after, where t̂ is the final time of the response to the
-  /// searched player's controls held at the middle of their bounds (capped
-  /// by the phase's duration bound, or 10 when it is unbounded).
+  /// The program is a spline over [t0, t0 + H], held at its last value after,
+  /// with H = min(horizon_factor · t̂, the phase's upper duration bound, or
+  /// 10 when it is unbounded), where t̂ is the duration of the response to
+  /// the searched player's controls held at the middle of their bounds.
   double horizon_factor = 2.0;
-  /// The swarm (its seed, size and iterations; threads evaluate particles
-  /// concurrently). Small by default: every particle is one NLP.
+  /// The swarm (its seed, size and iterations). Small by default: every
+  /// particle costs a mesh-refined collocation solve or two. threads must
+  /// be 1: each particle's response is an IPOPT solve, whose linear solver
+  /// (MUMPS) is not thread-safe.
   PsoOptions swarm = default_swarm();
   /// Every response (mesh-refined unless it fixes the mesh: the swarm is
   /// drawn to any error of the response, and a fixed coarse mesh has

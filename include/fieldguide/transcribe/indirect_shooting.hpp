@@ -81,8 +81,9 @@ IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solu
 /// costates of a collocation solve (from collocation_guess), whose
 /// trajectory also seeds multiple shooting. A game's costates collocation
 /// cannot supply: without `stated` they come from the max–min swarm's
-/// checked saddle point (solve_game_by_swarm with its defaults, seconds of
-/// work), and Error is thrown, saying why, when it has none.
+/// checked saddle point (solve_game_by_swarm with its defaults and
+/// collocation's stop request; seconds of work), and Error is thrown,
+/// saying why, when it has none.
 IndirectGuess starting_guess(const Problem& problem, const std::optional<IndirectGuess>& stated,
                              const CollocationOptions& collocation = {},
                              const std::optional<Trajectory>& collocation_guess = std::nullopt);
