@@ -63,6 +63,14 @@ struct MultiburnTransfer {
              std::span<const T>) const {
     return thrusting(phase) ? x[4] : T(0.0);
   }
+  /// The minimum principle's steering: thrust against the velocity
+  /// costates (the primer vector) while burning; a coast has no control to choose.
+  template <typename T>
+  void optimal_control(int phase, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    using namespace fieldguide::math;
+    u[0] = thrusting(phase) ? atan2(-lam[2], -lam[3]) : T(0.0);
+  }
   template <typename T>
   void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
     using namespace fieldguide::math;

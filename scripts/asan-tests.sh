@@ -2,7 +2,7 @@
 # The sanitizer CI step: installs the dependencies, builds the library and the
 # tests with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan:
 # -O2 -g1, half the build time of -O3 -g; every UBSan check fatal) and runs the default suite
-# under them (labels slow and package excluded, and the seven longest
+# under them (labels slow and package excluded, and the eight longest
 # reproductions, named in the asan test preset of CMakePresets.json: the
 # release stage runs them). Exits non-zero on any failure or sanitizer report. The last stage of scripts/run-tests.sh; run it
 # alone to check just this (docs/reliability.md gives the times).

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per area; every test is registered with CTest.
-set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli problem_registry pso collocation transcription mesh_refinement classic swarm kriging surrogate guidance switch_time_law guidance_constrained indirect guidance_indirect report resume determinism fuzz_regressions c_export faults solution_reports semi_direct game_swarm)
+set(FIELDGUIDE_TESTS dual ode bspline legendre problems derivatives io cli problem_registry pso collocation transcription mesh_refinement classic swarm kriging surrogate guidance switch_time_law guidance_constrained indirect indirect_phases guidance_indirect report resume determinism fuzz_regressions c_export faults solution_reports semi_direct game_swarm)
 foreach(name ${FIELDGUIDE_TESTS})
   add_executable(test_${name} test_${name}.cpp)
   target_link_libraries(test_${name} PRIVATE fieldguide_app GTest::gtest_main)

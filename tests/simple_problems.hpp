@@ -219,6 +219,57 @@ struct TwoPhaseMove {
   }
 };
 
+// Through a waypoint with least effort: x'' = u from rest at x = 0 to rest
+// at x = 0, passing x = 1 at the junction of two legs, J = ∫u² (+ t_f when
+// `time_cost`). With legs of length T each leg is x = 3s² − 2s³, s = t/T:
+// J = 24/T³ (+ 2T). Fixed legs of 1: J = 24, λ_x = −24 then +24, so the
+// junction's ν = −48, λ(0) = (−24, −12). Free legs: T⁴ = 36, T = √6,
+// J = 16/√6.
+struct Waypoint {
+  static constexpr int kStates = 2, kControls = 1, kTerminal = 2, kJunction = 1;
+  bool time_cost = false;
+  fieldguide::Interval leg = fieldguide::Interval::fixed(1.0);
+  fieldguide::ProblemInfo info() const {
+    fieldguide::ProblemInfo i;
+    i.id = "waypoint";
+    i.state_names = {"x", "v"};
+    i.control_names = {"u"};
+    i.terminal_names = {"x", "v"};
+    i.junction_names = {"x - 1"};
+    i.phases = {{"out", leg, {}, {}}, {"back", leg, {}, {}}};
+    i.initial_state = {0.0, 0.0};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = x[1];
+    dx[1] = u[0];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>) const {
+    return u[0] * u[0];
+  }
+  template <typename T>
+  T mayer(const T& tf, std::span<const T>, std::span<const T>) const {
+    return time_cost ? tf : T(0.0);
+  }
+  template <typename T>
+  void terminal(const T&, std::span<const T> xf, std::span<const T>, std::span<T> psi) const {
+    psi[0] = xf[0];
+    psi[1] = xf[1];
+  }
+  template <typename T>
+  void junction(int, const T&, std::span<const T> x, std::span<const T>, std::span<T> c) const {
+    c[0] = x[0] - 1.0;
+  }
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    u[0] = -0.5 * lam[1];
+  }
+};
+
 // There and back: from rest at x = 0 to rest at x = 0 in minimum time,
 // |u| ≤ 1, passing x = 1 at the junction of its two phases (a junction
 // condition). Each leg is a rest-to-rest move of length 1 (full thrust,

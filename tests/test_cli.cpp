@@ -22,12 +22,16 @@ struct CliRun {
   int code;
   std::string out, err;
 };
-CliRun run(std::vector<std::string> args) {
+// The tool on `args`, with the built-in problems or with `registry`'s.
+CliRun run(std::vector<std::string> args,
+           const fieldguide::app::ProblemRegistry* registry = nullptr) {
   args.insert(args.begin(), "fieldguide");
   std::vector<const char*> argv;
   for (auto& a : args) argv.push_back(a.c_str());
   std::ostringstream out, err;
-  const int code = fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  const int argc = static_cast<int>(argv.size());
+  const int code = registry ? fieldguide::app::run_cli(argc, argv.data(), out, err, *registry)
+                            : fieldguide::app::run_cli(argc, argv.data(), out, err);
   return {code, out.str(), err.str()};
 }
 nlohmann::json read_json(const fs::path& p) {
@@ -517,17 +521,11 @@ TEST(Cli, AGameWithoutAGuessIsShotFromItsSemiDirectSaddlePoint) {
   };
   registry.add(entry);
   const TempDir d("indirect-from-semi-direct");
-  std::vector<std::string> args = {
-      "fieldguide", "solve",  "simple-motion-pursuit", "--method", "indirect",
-      "--quiet",    "--json", (d / "s.json").string()};
-  std::vector<const char*> argv;
-  for (auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code =
-      fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err, registry);
-  ASSERT_EQ(code, 0) << err.str() << out.str();
-  EXPECT_NE(out.str().find("the semi-direct form's checked saddle point"), std::string::npos)
-      << out.str();
+  const CliRun r = run({"solve", "simple-motion-pursuit", "--method", "indirect", "--quiet",
+                        "--json", (d / "s.json").string()},
+                       &registry);
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("the semi-direct form's checked saddle point"), std::string::npos) << r.out;
   const auto j = read_json(d / "s.json");
   EXPECT_NEAR(j["objective"].get<double>(), std::sqrt(2.0), 1e-9);
   EXPECT_EQ(j["collocation_start"]["status"], "saddle point");
@@ -546,24 +544,63 @@ TEST(Cli, AGameWithoutAGuessOrFormIsShotFromTheSwarmsSaddlePoint) {
   };
   registry.add(entry);
   const TempDir d("indirect-from-swarm");
-  auto solve = [&](std::vector<std::string> extra, std::string& out_text, std::string& err_text) {
+  auto solve = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = {
-        "fieldguide", "solve",  "simple-motion-pursuit", "--quiet", "--swarm", "8", "--iterations",
-        "10",         "--json", (d / "s.json").string()};
+        "solve",  "simple-motion-pursuit", "--quiet", "--swarm", "8", "--iterations", "10",
+        "--json", (d / "s.json").string()};
     args.insert(args.end(), extra.begin(), extra.end());
-    std::vector<const char*> argv;
-    for (auto& a : args) argv.push_back(a.c_str());
-    std::ostringstream out, err;
-    const int code =
-        fieldguide::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err, registry);
-    out_text = out.str();
-    err_text = err.str();
-    return code;
+    return run(args, &registry);
   };
-  std::string out, err;
-  ASSERT_EQ(solve({"--method", "indirect"}, out, err), 0) << err << out;
-  EXPECT_NE(out.find("the max-min swarm's checked saddle point"), std::string::npos) << out;
+  const CliRun r = solve({"--method", "indirect"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("the max-min swarm's checked saddle point"), std::string::npos) << r.out;
   EXPECT_NEAR(read_json(d / "s.json")["objective"].get<double>(), std::sqrt(2.0), 1e-9);
-  EXPECT_EQ(solve({"--method", "pso", "--threads", "2"}, out, err), 2) << err;
-  EXPECT_NE(err.find("--threads"), std::string::npos) << err;
+  const CliRun threads = solve({"--method", "pso", "--threads", "2"});
+  EXPECT_EQ(threads.code, 2) << threads.err;
+  EXPECT_NE(threads.err.find("--threads"), std::string::npos) << threads.err;
+}
+
+TEST(Cli, APhasedProblemIsShotThroughItsJunctionFromCollocationsCostates) {
+  // Two free legs through a waypoint: t_1 = √6, t_f = 2√6, J = 16/√6.
+  fieldguide::app::ProblemRegistry registry;
+  fieldguide::app::RegisteredProblem entry;
+  entry.id = "waypoint";
+  entry.make = [](const fieldguide::app::ProblemVariants&) {
+    fieldguide::testing::Waypoint w;
+    w.time_cost = true;
+    w.leg = {0.5, 5.0};
+    return fieldguide::Problem{w};
+  };
+  registry.add(entry);
+  const TempDir d("indirect-phases");
+  auto solve = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"solve", "waypoint", "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args, &registry);
+  };
+  const double leg = std::sqrt(6.0);
+  const CliRun c = solve({"--method", "gpm", "--csv", (d / "c.csv").string()});
+  ASSERT_EQ(c.code, 0) << c.err;
+  const CliRun s = solve({"--method", "indirect", "--guess", (d / "c.csv").string(), "--json",
+                          (d / "s.json").string()});
+  ASSERT_EQ(s.code, 0) << s.err << s.out;
+  EXPECT_NE(s.out.find("collocation started from"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("phase ends"), std::string::npos) << s.out;
+  const nlohmann::json j = read_json(d / "s.json");
+  EXPECT_NEAR(j["objective"].get<double>(), 16.0 / leg, 1e-9);
+  EXPECT_NEAR(j["phase_end"][0].get<double>(), leg, 1e-9);
+  EXPECT_NEAR(j["final_time"].get<double>(), 2.0 * leg, 1e-9);
+  EXPECT_NEAR(j["junction_multipliers"][0].get<double>(), -48.0 / (leg * leg * leg), 1e-8);
+  EXPECT_EQ(j["duration_violation"].get<double>(), 0.0);
+  // A hand guess of the ends alone, simple shooting from zero costates.
+  const CliRun h = solve(
+      {"--method", "indirect", "--phase-end-guess", "2,4", "--json", (d / "h.json").string()});
+  ASSERT_EQ(h.code, 0) << h.err << h.out;
+  EXPECT_NEAR(read_json(d / "h.json")["phase_end"][0].get<double>(), leg, 1e-9);
+  EXPECT_TRUE(read_json(d / "h.json")["ok"].get<bool>());
+  // A hand guess replaces the collocation --guess would start: both is refused.
+  const CliRun both = solve(
+      {"--method", "indirect", "--phase-end-guess", "2,4", "--guess", (d / "c.csv").string()});
+  EXPECT_EQ(both.code, 2) << both.err;
+  EXPECT_NE(both.err.find("give one or the other"), std::string::npos) << both.err;
 }

@@ -18,6 +18,7 @@
 using namespace fieldguide;
 using fieldguide::testing::DoubleIntegratorMinTime;
 using fieldguide::testing::MinimumEnergy;
+using fieldguide::testing::published_flight;
 
 namespace {
 
@@ -25,14 +26,6 @@ CollocationOptions nodes(int n) {
   CollocationOptions o;
   o.nodes = {n};
   return o;
-}
-
-// The dissertation's printed swarm decision flown through the dynamics.
-Trajectory published_flight(const Problem& p, const ShootingDecision& published) {
-  const OpenLoopProgram prog = decode_decision(p, published.parameterization, published.decision);
-  SimulationOptions o;
-  o.ode = {1e-10, 1e-12};
-  return simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, o).trajectory;
 }
 
 // ẋ = u, ẏ = 0 with Ψ = x³ − 8 at t_f = 1: the terminal constraint fixes x

@@ -9,6 +9,7 @@
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/guidance/extremal_field.hpp"
 #include "fieldguide/guidance/feedback_law.hpp"
+#include "fieldguide/transcribe/shooting_parameterization.hpp"
 #include "fieldguide/transcribe/simulate.hpp"
 
 // Expects `statement` to throw fieldguide::Error whose message (what(), with
@@ -24,6 +25,14 @@
   } while (false)
 
 namespace fieldguide::testing {
+
+// The dissertation's printed swarm decision flown through the dynamics.
+inline Trajectory published_flight(const Problem& p, const ShootingDecision& published) {
+  const OpenLoopProgram prog = decode_decision(p, published.parameterization, published.decision);
+  SimulationOptions o;
+  o.ode = {1e-10, 1e-12};
+  return simulate(p, prog.law, prog.phase_end, p.info().initial_state, {}, o).trajectory;
+}
 
 inline double max_abs(const std::vector<double>& v) {
   double m = 0.0;

@@ -240,7 +240,11 @@ void bind_indirect_options(py::module_& m) {
       .def_readwrite("costate", &IndirectGuess::costate)
       .def_readwrite("multipliers", &IndirectGuess::multipliers)
       .def_readwrite("final_time", &IndirectGuess::final_time)
-      .def_readwrite("trajectory", &IndirectGuess::trajectory);
+      .def_readwrite("trajectory", &IndirectGuess::trajectory)
+      .def_readwrite("phase_end", &IndirectGuess::phase_end,
+                     "several phases: every phase's end time (the last is t_f)")
+      .def_readwrite("junction_multipliers", &IndirectGuess::junction_multipliers,
+                     "several phases: each junction's equality multipliers, in order");
   py::class_<IndirectOptions>(m, "IndirectOptions", "Indirect (multiple) shooting settings.")
       .def(py::init<>())
       .def_readwrite("initial_state", &IndirectOptions::initial_state)

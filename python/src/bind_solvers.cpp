@@ -174,6 +174,11 @@ void bind_indirect_solution(py::module_& m) {
       .def_readonly("costate", &S::costate, "λ(t0)")
       .def_readonly("multipliers", &S::multipliers)
       .def_readonly("final_time", &S::final_time)
+      .def_readonly("phase_end", &S::phase_end, "each phase's end time (the last is t_f)")
+      .def_readonly("junction_multipliers", &S::junction_multipliers,
+                    "each junction's equality multipliers, in order")
+      .def_readonly("duration_violation", &S::duration_violation,
+                    "how far the phase durations fall outside their bounds (ok needs 0)")
       .def_readonly("objective", &S::objective)
       .def_readonly("terminal_residual", &S::terminal_residual)
       .def_readonly("hamiltonian_drift", &S::hamiltonian_drift)

@@ -68,6 +68,10 @@ def test_indirect_shooting_agrees_with_collocation():
     assert s.ok and s.status == fg.RootStatus.CONVERGED
     assert s.objective == pytest.approx(c.objective, rel=1e-6)
     assert s.trajectory.costate is not None
+    # One phase: its end is t_f, no junction, the duration within its bounds.
+    assert s.phase_end == [s.final_time] and s.junction_multipliers == []
+    assert s.duration_violation == 0.0
+    assert s.as_guess().phase_end == [s.final_time]
     assert "Indirect shooting: converged" in s.brief_report()
     assert s.tolerance == 1e-10 and "against 1e-10" in s.brief_report()
     assert s.full_report().startswith(s.brief_report()) and "max |Psi|" in s.full_report()

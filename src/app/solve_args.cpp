@@ -150,7 +150,8 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
       ->capture_default_str();
   add_naive_start_option(cmd, a.naive_start);
   cmd.add_option("--guess", a.guess,
-                 "Trajectory CSV to start collocation from (e.g. the --csv of an earlier solve).");
+                 "Trajectory CSV to start collocation from (e.g. the --csv of an earlier solve);\n"
+                 "with --method indirect, the collocation whose costates start shooting.");
   cmd.add_option("--hessian", a.hessian,
                  "exact (second derivatives by dual numbers) or limited-memory (IPOPT's L-BFGS).")
       ->capture_default_str()
@@ -256,8 +257,15 @@ void add_solve_flags(CLI::App& cmd, SolveArgs& a, const ProblemRegistry& problem
                  "indirect: guess of the terminal multipliers nu, one per terminal constraint.")
       ->delimiter(',');
   cmd.add_option("--final-time-guess", a.final_time_guess, "indirect: guess of a free final time.");
+  cmd.add_option("--phase-end-guess", a.phase_end_guess,
+                 "indirect, several phases: guess of every phase's end time (the last is t_f).")
+      ->delimiter(',');
+  cmd.add_option("--junction-multipliers", a.junction_multiplier_guess,
+                 "indirect, several phases: guess of each junction's equality multipliers,\n"
+                 "junction after junction.")
+      ->delimiter(',');
   cmd.add_option("--shooting-segments", a.shooting_segments,
-                 "indirect: multiple-shooting segments (default 1: simple shooting).")
+                 "indirect: multiple-shooting segments per phase (default 1: simple shooting).")
       ->check(CLI::Range(1, 1000));
   cmd.add_option("--max-shooting-iterations", a.max_shooting_iterations,
                  "indirect: Levenberg-Marquardt iteration limit.")

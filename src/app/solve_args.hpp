@@ -38,6 +38,7 @@ struct SolveArgs {
   bool quiet = false, reevaluate = false, clamp = false;
   // indirect shooting
   std::vector<double> costate_guess, multiplier_guess;
+  std::vector<double> phase_end_guess, junction_multiplier_guess;
   double final_time_guess = 0.0, shooting_tolerance = 1e-10;
   int shooting_segments = 0, max_shooting_iterations = 200;
   int direct_player = 1;    ///< semi-direct: SemiDirectOptions::direct_player

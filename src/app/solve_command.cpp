@@ -374,6 +374,147 @@ int run_collocation(const SolveArgs& a, const ProblemRegistry& problems, std::os
   return 0;
 }
 
+// Where the command's shooting starts: the unknowns, in words, and the
+// summary of the solve that supplied them (null for a guess).
+struct ShootingStart {
+  IndirectGuess guess;
+  std::string start;
+  nlohmann::json supplier;
+};
+
+ShootingStart hand_shooting_start(const SolveArgs& a) {
+  if (!a.guess.empty())
+    throw Error(
+        "--guess starts the collocation that supplies the costates, and a hand guess "
+        "(--costate, --multipliers, --final-time-guess, --phase-end-guess, "
+        "--junction-multipliers) replaces that collocation",
+        "give one or the other");
+  ShootingStart s;
+  s.guess.costate = a.costate_guess;
+  s.guess.multipliers = a.multiplier_guess;
+  s.guess.final_time = a.final_time_guess;
+  s.guess.phase_end = a.phase_end_guess;
+  s.guess.junction_multipliers = a.junction_multiplier_guess;
+  s.start = "given";
+  return s;
+}
+
+// A game's start: its semi-direct form's checked saddle point where the
+// registry derives one (a game's collocation has no saddle-point costates),
+// else the max–min swarm's.
+ShootingStart game_shooting_start(const SolveArgs& a, const ProblemRegistry& problems,
+                                  const Problem& game, std::ostream& err) {
+  if (!a.guess.empty())
+    throw Error("--guess starts collocation, whose costates are not a game's saddle point's",
+                "give the game's unknowns (--costate, --multipliers, --final-time-guess), or "
+                "none: the semi-direct form or the max-min swarm finds them");
+  ShootingStart s;
+  std::string why;
+  if (problems.find(a.id)->semi_direct) {
+    const SemiDirectSolution sd = derived_semi_direct(a, problems, err);
+    s.supplier = {{"status", to_string(sd.status)},
+                  {"objective", game.info().reported_objective_scale * sd.value},
+                  {"final_time", sd.trajectory.empty() ? NAN : sd.trajectory.final_time()}};
+    if (sd.ok()) {
+      s.guess = indirect_guess_from(game, sd.trajectory);
+      s.guess.trajectory = sd.trajectory;
+      s.start = "the semi-direct form's checked saddle point";
+      return s;
+    }
+    why = std::string(" (the semi-direct form gave ") + to_string(sd.status) + ")";
+  }
+  if (!a.quiet) err << "  the max-min swarm for the starting costates" << why << "...\n";
+  s.guess = game_swarm_guess(a, problems, err);
+  s.start = "the max-min swarm's checked saddle point" + why;
+  return s;
+}
+
+ShootingStart shooting_start(const SolveArgs& a, const ProblemRegistry& problems,
+                             const Problem& problem, std::ostream& err) {
+  const ProblemInfo& info = problem.info();
+  if (!a.costate_guess.empty() || !a.multiplier_guess.empty() || a.final_time_guess > 0 ||
+      !a.phase_end_guess.empty() || !a.junction_multiplier_guess.empty())
+    return hand_shooting_start(a);
+  const auto& stated = problems.find(a.id)->field.shooting_guess;
+  if (stated && a.guess.empty()) return {*stated, "problem's guess", nullptr};
+  if (info.is_game()) return game_shooting_start(a, problems, problem, err);
+  if (!a.quiet) err << "  collocation for the starting costates...\n";
+  std::optional<Trajectory> from;
+  if (!a.guess.empty())
+    from = trajectory_from_csv(read_csv(a.guess), info.state_names, info.control_names);
+  const CollocationSolution c =
+      solve_gauss_collocation(problem, from, collocation_options(a, problems));
+  ShootingStart s;
+  s.guess = indirect_guess_from(problem, c.trajectory);
+  s.guess.trajectory = c.trajectory;
+  s.start = a.guess.empty() ? "collocation costates"
+                            : "collocation costates, collocation started from " + a.guess;
+  s.supplier = {{"status", to_string(c.nlp.status)},
+                {"objective", info.reported_objective_scale * c.objective},
+                {"final_time", c.phase_end.back()}};
+  return s;
+}
+
+// Each player's controls at both ends of the extremal (a game's JSON).
+nlohmann::json players_json(const Problem& game, const IndirectSolution& sol) {
+  const ProblemInfo& info = game.info();
+  nlohmann::json players = nlohmann::json::array();
+  for (int pl = 0; pl < 2; ++pl) {
+    nlohmann::json names = nlohmann::json::array(), u0 = nlohmann::json::array(),
+                   uf = nlohmann::json::array();
+    for (int c = 0; c < game.sizes().controls; ++c)
+      if (info.control_player[c] == pl) {
+        names.push_back(info.control_names[c]);
+        if (sol.trajectory.empty()) continue;
+        u0.push_back(sol.trajectory.control(0)[c]);
+        uf.push_back(sol.trajectory.control(sol.trajectory.size() - 1)[c]);
+      }
+    players.push_back({{"role", pl == 0 ? "pursuer (minimizes)" : "evader (maximizes)"},
+                       {"controls", names},
+                       {"initial_controls", u0},
+                       {"final_controls", uf}});
+  }
+  return players;
+}
+
+nlohmann::json indirect_json(const SolveArgs& a, const Problem& problem, const ShootingStart& from,
+                             const IndirectSolution& sol) {
+  const ProblemInfo& info = problem.info();
+  const double reported = info.reported_objective_scale * sol.objective;
+  nlohmann::json j = {{"problem", problem.id()},
+                      {"method", "indirect"},
+                      {"variants", a.variants},
+                      {"ok", sol.ok()},
+                      {"objective", reported},
+                      {"objective_minimized", sol.objective},
+                      {"final_time", sol.final_time},
+                      {"terminal_residual", sol.terminal_residual},
+                      {"terminal_names", info.terminal_names},
+                      {"costate_initial", sol.costate},
+                      {"multipliers", sol.multipliers},
+                      {"phase_end", sol.phase_end},
+                      {"junction_multipliers", sol.junction_multipliers},
+                      {"duration_violation", sol.duration_violation},
+                      {"hamiltonian_drift", sol.hamiltonian_drift},
+                      {"start", from.start},
+                      {"status", to_string(sol.root.status)},
+                      {"message", sol.ok() ? sol.root.message : sol.failure()},
+                      {"wall_seconds", sol.wall_seconds},
+                      {"shooting",
+                       {{"residual", sol.root.residual_norm},
+                        {"iterations", sol.root.iterations},
+                        {"evaluations", sol.root.evaluations},
+                        {"unknowns", sol.unknowns},
+                        {"segments", sol.segments},
+                        {"status", to_string(sol.root.status)}}}};
+  if (!from.supplier.is_null()) j["collocation_start"] = from.supplier;
+  if (info.is_game()) {
+    j["players"] = players_json(problem, sol);
+    j["value"] = reported;
+  }
+  return j;
+}
+
 int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,
                  std::ostream& err) {
   const Problem problem = problems.make(a.id, variants_from_list(a.variants));
@@ -383,116 +524,31 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
   o.root.tolerance = a.shooting_tolerance;
   o.root.max_iterations = a.max_shooting_iterations;
   o.validate(problem);  // before any collocation work
-  IndirectGuess guess;
-  std::string start;
-  nlohmann::json collocation;
-  if (!a.costate_guess.empty() || !a.multiplier_guess.empty() || a.final_time_guess > 0) {
-    guess.costate = a.costate_guess;
-    guess.multipliers = a.multiplier_guess;
-    guess.final_time = a.final_time_guess;
-    start = "given";
-  } else if (const auto& stated = problems.find(a.id)->field.shooting_guess) {
-    guess = *stated;
-    start = "problem's guess";
-  } else if (info.is_game() && problems.find(a.id)->semi_direct) {
-    // A game's collocation has no saddle-point costates; its semi-direct
-    // form's checked saddle point has them.
-    const SemiDirectSolution sd = derived_semi_direct(a, problems, err);
-    collocation = {{"status", to_string(sd.status)},
-                   {"objective", info.reported_objective_scale * sd.value},
-                   {"final_time", sd.trajectory.empty() ? NAN : sd.trajectory.final_time()}};
-    if (sd.ok()) {
-      guess = indirect_guess_from(problem, sd.trajectory);
-      guess.trajectory = sd.trajectory;
-      start = "the semi-direct form's checked saddle point";
-    } else {
-      if (!a.quiet)
-        err << "  the semi-direct form gave " << to_string(sd.status)
-            << "; the max-min swarm for the starting costates...\n";
-      guess = game_swarm_guess(a, problems, err);
-      start = std::string("the max-min swarm's checked saddle point (the semi-direct form gave ") +
-              to_string(sd.status) + ")";
-    }
-  } else if (info.is_game()) {
-    if (!a.quiet) err << "  the max-min swarm for the starting costates...\n";
-    guess = game_swarm_guess(a, problems, err);
-    start = "the max-min swarm's checked saddle point";
-  } else {
-    if (!a.quiet) err << "  collocation for the starting costates...\n";
-    const CollocationSolution c =
-        solve_gauss_collocation(problem, std::nullopt, collocation_options(a, problems));
-    guess = indirect_guess_from(problem, c.trajectory);
-    guess.trajectory = c.trajectory;
-    start = "collocation costates";
-    collocation = {{"status", to_string(c.nlp.status)},
-                   {"objective", info.reported_objective_scale * c.objective},
-                   {"final_time", c.phase_end.back()}};
-  }
+  const ShootingStart from = shooting_start(a, problems, problem, err);
   if (!a.quiet)
     o.root.on_iteration = [&err](int it, double r) {
       err << "  shooting iteration " << it << ": max |F| = " << r << "\n";
     };
-  const IndirectSolution sol = solve_indirect(problem, guess, o);
-  const double reported = info.reported_objective_scale * sol.objective;
-  const auto last = sol.trajectory.size() - 1;
-  nlohmann::json j = {{"problem", problem.id()},
-                      {"method", "indirect"},
-                      {"variants", a.variants},
-                      {"objective", reported},
-                      {"objective_minimized", sol.objective},
-                      {"final_time", sol.final_time},
-                      {"terminal_residual", sol.terminal_residual},
-                      {"terminal_names", info.terminal_names},
-                      {"costate_initial", sol.costate},
-                      {"multipliers", sol.multipliers},
-                      {"hamiltonian_drift", sol.hamiltonian_drift},
-                      {"start", start},
-                      {"status", to_string(sol.root.status)},
-                      {"message", sol.root.message},
-                      {"wall_seconds", sol.wall_seconds},
-                      {"shooting",
-                       {{"residual", sol.root.residual_norm},
-                        {"iterations", sol.root.iterations},
-                        {"evaluations", sol.root.evaluations},
-                        {"unknowns", sol.unknowns},
-                        {"segments", o.segments},
-                        {"status", to_string(sol.root.status)}}}};
-  if (!collocation.is_null()) j["collocation_start"] = collocation;
-  if (info.is_game()) {
-    nlohmann::json players = nlohmann::json::array();
-    for (int pl = 0; pl < 2; ++pl) {
-      nlohmann::json names = nlohmann::json::array(), u0 = nlohmann::json::array(),
-                     uf = nlohmann::json::array();
-      for (int c = 0; c < problem.sizes().controls; ++c)
-        if (info.control_player[c] == pl) {
-          names.push_back(info.control_names[c]);
-          u0.push_back(sol.trajectory.control(0)[c]);
-          uf.push_back(sol.trajectory.control(last)[c]);
-        }
-      players.push_back({{"role", pl == 0 ? "pursuer (minimizes)" : "evader (maximizes)"},
-                         {"controls", names},
-                         {"initial_controls", u0},
-                         {"final_controls", uf}});
-    }
-    j["players"] = players;
-    j["value"] = reported;
-  }
+  const IndirectSolution sol = solve_indirect(problem, from.guess, o);
   // The command's own lines (where the answer started, J as the source
   // reports it), then the library's report.
   out << "fieldguide solve " << problem.id() << " (indirect shooting)\n"
-      << "  started from  " << start << "\n"
-      << std::setprecision(10) << "  objective as the source reports it  " << reported
+      << "  started from  " << from.start << "\n"
+      << std::setprecision(10) << "  objective as the source reports it  "
+      << info.reported_objective_scale * sol.objective
       << (info.is_game() ? " (value of the game)" : "") << "\n"
       << full_report(sol);
   if (!a.csv.empty()) write_file_atomic(a.csv, trajectory_to_csv(sol.trajectory));
-  if (!a.json.empty()) write_json(a.json, j);
-  if (!sol.ok()) {
-    err << "fieldguide: shooting did not converge: " << sol.root.message << "\n"
-        << "  hint: try --shooting-segments 4, a guess (--costate, --multipliers,\n"
-        << "  --final-time-guess), or --method gpm\n";
-    return 1;
-  }
-  return 0;
+  if (!a.json.empty()) write_json(a.json, indirect_json(a, problem, from, sol));
+  if (sol.ok()) return 0;
+  err << "fieldguide: shooting gave no answer: " << sol.failure() << "\n";
+  if (sol.root.ok() && sol.duration_violation > 0.0)
+    err << "  hint: solve it by --method gpm, which holds the duration bounds\n";
+  else
+    err << "  hint: try --shooting-segments 4, a guess (--costate, --multipliers,\n"
+        << "  --final-time-guess; several phases: --phase-end-guess, --junction-multipliers),\n"
+        << "  --guess with a trajectory of the right structure, or --method gpm\n";
+  return 1;
 }
 
 int run_semi_direct(const SolveArgs& a, const ProblemRegistry& problems, std::ostream& out,

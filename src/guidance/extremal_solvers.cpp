@@ -166,10 +166,9 @@ class ShootingExtremals final : public ExtremalSolver {
         problem, starting_guess(problem, options.shooting_guess, copt, options.nominal_guess),
         options_);
     if (!s.ok())
-      throw Error(
-          "field: the nominal extremal did not converge by shooting (" + s.root.message + ")",
-          "give the field a shooting guess (FieldOptions::shooting_guess) or solve it by "
-          "collocation");
+      throw Error("field: the nominal extremal was not found by shooting (" + s.failure() + ")",
+                  "give the field a shooting guess (FieldOptions::shooting_guess) or solve it by "
+                  "collocation");
     nominal_ = last_ = s.as_guess();
   }
   bool from_nominal(Extremal& e) override {
@@ -179,15 +178,21 @@ class ShootingExtremals final : public ExtremalSolver {
   nlohmann::json carried(int index) const override {
     const std::optional<IndirectGuess>& g = found_.at(static_cast<std::size_t>(index));
     if (!g) return nullptr;
-    return {
-        {"costate", g->costate}, {"multipliers", g->multipliers}, {"final_time", g->final_time}};
+    return {{"costate", g->costate},
+            {"multipliers", g->multipliers},
+            {"final_time", g->final_time},
+            {"phase_end", g->phase_end},
+            {"junction_multipliers", g->junction_multipliers}};
   }
   void carry(int index, const nlohmann::json& state) override {
     if (state.is_null()) return;
     found_.at(static_cast<std::size_t>(index)) =
         IndirectGuess{state.at("costate").get<std::vector<double>>(),
                       state.at("multipliers").get<std::vector<double>>(),
-                      state.at("final_time").get<double>(), std::nullopt};
+                      state.at("final_time").get<double>(), std::nullopt,
+                      // absent from a checkpoint of a one-phase field
+                      state.value("phase_end", std::vector<double>{}),
+                      state.value("junction_multipliers", std::vector<double>{})};
   }
   void retry(Extremal& e, const std::vector<Extremal>&) override {
     std::optional<IndirectGuess> found;
@@ -204,7 +209,7 @@ class ShootingExtremals final : public ExtremalSolver {
     // Arc-length sites are picked from a trajectory sampled 8 times as densely.
     if (by_arc_) o.output_points = 8 * sites_;
     const IndirectSolution r = solve_indirect(problem_, guess, o);
-    e.detail = std::string("shooting ") + to_string(r.root.status);
+    e.detail = r.ok() ? std::string("shooting converged") : "shooting: " + r.failure();
     e.start = name;
     if (!r.ok()) {
       e.status = ExtremalStatus::ShootingFailed;

@@ -43,7 +43,7 @@ OpenLoopReference::OpenLoopReference(const Problem& problem, CollocationOptions 
       nominal_ = s.as_guess();
     } else if (problem.info().is_game()) {
       throw Error("open-loop reference: the nominal saddle point of '" + problem.id() +
-                  "' did not converge (" + s.root.message + ")");
+                  "' was not found by shooting (" + s.failure() + ")");
     } else {
       method_ = ExtremalMethod::Collocation;
     }
@@ -98,7 +98,7 @@ OpenLoopOptimum OpenLoopReference::solve(std::span<const double> x0,
     IndirectOptions o;
     o.initial_state.assign(x0.begin(), x0.end());
     const IndirectSolution s = solve_indirect(problem_, *nominal_, o);
-    r.detail = std::string("indirect ") + to_string(s.root.status);
+    r.detail = s.ok() ? std::string("indirect converged") : "indirect: " + s.failure();
     if (s.ok() || problem_.info().is_game()) {
       r.status = s.ok() ? OpenLoopStatus::Accurate : OpenLoopStatus::Failed;
       r.objective = s.objective;

@@ -280,7 +280,7 @@ GameSwarmSolution solve_game_by_swarm(const Problem& game, const GameSwarmOption
   out.shooting = solve_indirect(game, guess, shooting);
   if (!out.shooting.ok())
     return finish(GameSwarmStatus::ShootingFailed,
-                  "shooting from the swarm's answer: " + out.shooting.root.message);
+                  "shooting from the swarm's answer: " + out.shooting.failure());
   out.value = out.shooting.objective;
   out.check = check_saddle_point(game, out.shooting.trajectory, out.value, o.check);
   return out.check.passed ? finish(GameSwarmStatus::Saddle, "")

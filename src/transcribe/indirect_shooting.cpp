@@ -7,9 +7,33 @@
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/numerics/derivatives.hpp"
-#include "fieldguide/transcribe/game_swarm.hpp"
 
 namespace fieldguide {
+
+namespace {
+
+// What shooting cannot enforce along an arc: each would make the extremal
+// the unconstrained one, breaking the constraint.
+void refuse_constrained_arcs(const Problem& problem) {
+  const auto& sz = problem.sizes();
+  const auto& info = problem.info();
+  // Constrained arcs need their multipliers in the costate equations and
+  // junction conditions at their entry and exit, which this shooting does not add.
+  if (sz.path > 0)
+    throw Error(
+        "indirect: problem '" + info.id + "' has " + std::to_string(sz.path) +
+            " path constraint(s), which indirect shooting does not enforce",
+        "solve it by collocation (solve_gauss_collocation), which enforces them at every node");
+  for (const PhaseInfo& phase : info.phases)
+    for (const Interval& b : phase.state_bounds)
+      if (b.lower > -kInf || b.upper < kInf)
+        throw Error("indirect: problem '" + info.id +
+                        "' bounds its states, which indirect shooting does not enforce",
+                    "solve it by collocation (solve_gauss_collocation), which enforces the bounds "
+                    "at every node");
+}
+
+}  // namespace
 
 void IndirectOptions::validate(const Problem& problem) const {
   const auto& sz = problem.sizes();
@@ -19,29 +43,20 @@ void IndirectOptions::validate(const Problem& problem) const {
         "indirect: problem '" + info.id + "' does not define optimal_control(t, x, λ)",
         "add the minimum principle's control law to the problem, or solve it by collocation "
         "(solve_gauss_collocation)");
-  if (info.phases.size() != 1)
-    throw Error("indirect: problem '" + info.id + "' has " + std::to_string(info.phases.size()) +
-                    " phases; indirect shooting here handles one phase",
-                "solve multi-phase problems by collocation (solve_gauss_collocation)");
   if (sz.parameters > 0 || sz.terminal_inequality > 0)
     throw Error("indirect: problem '" + info.id +
                     "' has static parameters or terminal inequalities, which indirect shooting "
                     "does not treat",
                 "solve it by collocation (solve_gauss_collocation)");
-  // Constrained arcs need their multipliers in the costate equations and
-  // junction conditions, which this shooting does not add: the extremal would
-  // be the unconstrained one, breaking the constraint.
-  if (sz.path > 0)
-    throw Error(
-        "indirect: problem '" + info.id + "' has " + std::to_string(sz.path) +
-            " path constraint(s), which indirect shooting does not enforce",
-        "solve it by collocation (solve_gauss_collocation), which enforces them at every node");
-  for (const Interval& b : info.phases[0].state_bounds)
-    if (b.lower > -kInf || b.upper < kInf)
-      throw Error("indirect: problem '" + info.id +
-                      "' bounds its states, which indirect shooting does not enforce",
-                  "solve it by collocation (solve_gauss_collocation), which enforces the bounds at "
-                  "every node");
+  // An inequality at a junction is either active (an equality with a
+  // multiplier of fixed sign) or not there at all: shooting would need that
+  // active set guessed, and a wrong guess answers a different problem.
+  if (sz.junction_inequality > 0)
+    throw Error("indirect: problem '" + info.id +
+                    "' has junction inequalities, which indirect shooting does not treat",
+                "solve it by collocation (solve_gauss_collocation), or state the active ones as "
+                "junction equalities");
+  refuse_constrained_arcs(problem);
   if (!initial_state.empty() && static_cast<int>(initial_state.size()) != sz.states)
     throw Error("indirect: initial_state has " + std::to_string(initial_state.size()) +
                 " entries, '" + info.id + "' has " + std::to_string(sz.states) + " states");
@@ -67,16 +82,17 @@ class AugmentedSystem {
 
   int states() const { return nx_; }
 
-  void control(double t, std::span<const double> x, std::span<const double> lam,
+  void control(int phase, double t, std::span<const double> x, std::span<const double> lam,
                std::span<double> u) const {
-    pb_.optimal_control<double>(0, t, x, lam, {}, u);
+    pb_.optimal_control<double>(phase, t, x, lam, {}, u);
   }
 
-  void rhs(double t, std::span<const double> y, std::span<double> dy) {
+  void rhs(int phase, double t, std::span<const double> y, std::span<double> dy) {
     const auto x = y.first(nx_), lam = y.subspan(nx_, nx_);
-    control(t, x, lam, u_);
-    pb_.dynamics<double>(0, t, x, u_, {}, dy.first(nx_));
-    if (static_cast<int>(y.size()) > 2 * nx_) dy[2 * nx_] = pb_.lagrange<double>(0, t, x, u_, {});
+    control(phase, t, x, lam, u_);
+    pb_.dynamics<double>(phase, t, x, u_, {}, dy.first(nx_));
+    if (static_cast<int>(y.size()) > 2 * nx_)
+      dy[2 * nx_] = pb_.lagrange<double>(phase, t, x, u_, {});
     // λ' = −∂H/∂x at fixed u (the minimizing u makes ∂H/∂u·∂u/∂x vanish).
     for (int i = 0; i < nu_; ++i) ud_[i] = Dual1(u_[i]);
     const Dual1 td(t);
@@ -84,18 +100,18 @@ class AugmentedSystem {
       const int c1 = std::min(nx_, c0 + kDualChunk);
       for (int i = 0; i < nx_; ++i)
         xd_[i] = (i >= c0 && i < c1) ? Dual1::variable(x[i], i - c0) : Dual1(x[i]);
-      pb_.dynamics<Dual1>(0, td, xd_, ud_, {}, fd_);
-      Dual1 h = pb_.lagrange<Dual1>(0, td, xd_, ud_, {});
+      pb_.dynamics<Dual1>(phase, td, xd_, ud_, {}, fd_);
+      Dual1 h = pb_.lagrange<Dual1>(phase, td, xd_, ud_, {});
       for (int i = 0; i < nx_; ++i) h += lam[i] * fd_[i];
       for (int j = c0; j < c1; ++j) dy[nx_ + j] = -h.d[j - c0];
     }
   }
 
-  double hamiltonian(double t, std::span<const double> x, std::span<const double> lam) {
-    control(t, x, lam, u_);
+  double hamiltonian(int phase, double t, std::span<const double> x, std::span<const double> lam) {
+    control(phase, t, x, lam, u_);
     std::vector<double> f(nx_);
-    pb_.dynamics<double>(0, t, x, u_, {}, f);
-    double h = pb_.lagrange<double>(0, t, x, u_, {});
+    pb_.dynamics<double>(phase, t, x, u_, {}, f);
+    double h = pb_.lagrange<double>(phase, t, x, u_, {});
     for (int i = 0; i < nx_; ++i) h += lam[i] * f[i];
     return h;
   }
@@ -107,39 +123,54 @@ class AugmentedSystem {
   std::vector<Dual1> xd_, ud_, fd_;
 };
 
-/// Layout of the unknowns z = [λ0 | ν | t_f (if free) | y_1 .. y_{K−1}].
+/// Layout of the unknowns z = [λ(t0) | ν | ν_1 .. ν_{P−1} | free phase ends |
+/// y = [x, λ] at nodes 1 .. G−1], with G = phases × segments shooting
+/// segments; node g starts segment g, and a node at a phase start holds the
+/// values just after the junction.
 struct Layout {
-  int nx = 0, nq = 0, segments = 1;
-  bool free_tf = false;
-  int tf_index() const { return nx + nq; }
-  int node_index(int k) const { return nx + nq + (free_tf ? 1 : 0) + 2 * nx * (k - 1); }
-  int size() const { return node_index(segments); }
+  int nx = 0, nq = 0, ne = 0, phases = 1, segments = 1;
+  std::vector<int> end_slot;  ///< per phase: its place among the free ends, or −1 (fixed)
+  int free_ends = 0;
+
+  Layout(const Problem& problem, int segments_per_phase)
+      : nx(problem.sizes().states),
+        nq(problem.sizes().terminal),
+        ne(problem.sizes().junction),
+        phases(static_cast<int>(problem.info().phases.size())),
+        segments(segments_per_phase) {
+    for (const PhaseInfo& ph : problem.info().phases)
+      end_slot.push_back(ph.duration.is_fixed() ? -1 : free_ends++);
+  }
+  int junction_index(int j) const { return nx + nq + ne * j; }
+  int end_index(int k) const { return junction_index(phases - 1) + end_slot[k]; }
+  int node_index(int g) const { return junction_index(phases - 1) + free_ends + 2 * nx * (g - 1); }
+  int shooting_segments() const { return phases * segments; }
+  int size() const { return node_index(shooting_segments()); }
 };
 
 }  // namespace
 
 double hamiltonian(const Problem& problem, double t, std::span<const double> x,
-                   std::span<const double> lambda) {
+                   std::span<const double> lambda, int phase) {
   AugmentedSystem e(problem);
-  return e.hamiltonian(t, x, lambda);
+  return e.hamiltonian(phase, t, x, lambda);
 }
 
 std::vector<double> costate_derivative(const Problem& problem, double t, std::span<const double> x,
-                                       std::span<const double> lambda) {
+                                       std::span<const double> lambda, int phase) {
   const int nx = problem.sizes().states;
   if (static_cast<int>(x.size()) != nx || static_cast<int>(lambda.size()) != nx)
     throw Error("costate_derivative: x and lambda need " + std::to_string(nx) + " entries");
   AugmentedSystem e(problem);
   std::vector<double> y(x.begin(), x.end()), dy(2 * nx);
   y.insert(y.end(), lambda.begin(), lambda.end());
-  e.rhs(t, y, dy);
+  e.rhs(phase, t, y, dy);
   return {dy.begin() + nx, dy.end()};
 }
 
 namespace {
 
-// One shooting problem: the unknowns z = [λ(t0), ν, t_f (free), then the
-// state and costate at each interior node], the residual the root finder
+// One shooting problem: the unknowns (Layout), the residual the root finder
 // zeroes, and the extremal flown from a solution.
 class Shooting {
  public:
@@ -147,86 +178,70 @@ class Shooting {
       : problem_(problem),
         options_(options),
         ex_(problem),
-        layout_{problem.sizes().states, problem.sizes().terminal, options.segments,
-                !problem.info().phases[0].duration.is_fixed()},
+        layout_(problem, options.segments),
         t0_(problem.info().initial_time),
-        x0_(options.initial_state.empty() ? problem.info().initial_state : options.initial_state),
-        duration_(problem.info().phases[0].duration) {}
+        x0_(options.initial_state.empty() ? problem.info().initial_state : options.initial_state) {}
 
   const Layout& layout() const { return layout_; }
-  double final_time(std::span<const double> z) const {
-    return layout_.free_tf ? z[layout_.tf_index()] : t0_ + duration_.lower;
-  }
-  // The residual: continuity at the interior nodes, Ψ, transversality, H(t_f).
-  bool residual(std::span<const double> z, std::span<double> r) {
-    const int nx = layout_.nx, K = layout_.segments;
-    const double tf = final_time(z);
-    if (!std::isfinite(tf) || tf <= t0_) return false;
-    std::vector<double> yf;
-    int row = 0;
-    for (int k = 0; k < K; ++k) {
-      const auto y0 = start_of(z, k);
-      auto res = integrate_dopri5<double>(rhs(), node_time(tf, k), node_time(tf, k + 1),
-                                          std::span<const double>(y0), options_.ode);
-      if (!res.ok()) return false;
-      if (k + 1 < K) {
-        const auto next = z.subspan(layout_.node_index(k + 1), 2 * nx);
-        for (int i = 0; i < 2 * nx; ++i) r[row++] = res.x[i] - next[i];
-      } else {
-        yf = std::move(res.x);
-      }
+  // Every phase's end time: a free one is an unknown, a fixed one follows
+  // the end before it.
+  std::vector<double> phase_ends(std::span<const double> z) const {
+    std::vector<double> ends(layout_.phases);
+    double t = t0_;
+    for (int k = 0; k < layout_.phases; ++k) {
+      t = layout_.end_slot[k] >= 0 ? z[layout_.end_index(k)]
+                                   : t + problem_.info().phases[k].duration.lower;
+      ends[k] = t;
     }
-    boundary_conditions(z, tf, yf, r.subspan(row));
-    return true;
+    return ends;
   }
+  bool residual(std::span<const double> z, std::span<double> r);
   std::vector<double> starting_point(const IndirectGuess& guess);
   void fly_extremal(std::span<const double> z, IndirectSolution& sol);
+  double duration_violation(const std::vector<double>& ends) const;
 
  private:
-  // The augmented right-hand side (states, costates, running cost) for the integrator.
+  // The augmented right-hand side (states, costates, running cost) of one phase.
   struct Rhs {
     AugmentedSystem* ex;
+    int phase;
     void operator()(double t, std::span<const double> y, std::span<double> dy) const {
-      ex->rhs(t, y, dy);
+      ex->rhs(phase, t, y, dy);
     }
   };
-  Rhs rhs() { return {&ex_}; }
-  double node_time(double tf, int k) const { return t0_ + (tf - t0_) * k / layout_.segments; }
-  std::vector<double> start_of(std::span<const double> z, int k) const {
-    const int nx = layout_.nx;
-    std::vector<double> y(2 * nx);
-    if (k == 0) {
-      std::copy(x0_.begin(), x0_.end(), y.begin());
-      std::copy(z.begin(), z.begin() + nx, y.begin() + nx);
-    } else {
-      const auto s = z.subspan(layout_.node_index(k), 2 * nx);
-      std::copy(s.begin(), s.end(), y.begin());
-    }
-    return y;
+  Rhs rhs(int phase) { return {&ex_, phase}; }
+  int phase_of(int g) const { return g / layout_.segments; }
+  double phase_start(const std::vector<double>& ends, int k) const {
+    return k == 0 ? t0_ : ends[k - 1];
   }
-  // Ψ, λ(t_f) = ∂Φ/∂x + νᵀ∂Ψ/∂x and (free t_f) H(t_f) = −∂Φ/∂t_f − νᵀ∂Ψ/∂t_f, into r.
-  void boundary_conditions(std::span<const double> z, double tf, const std::vector<double>& yf,
-                           std::span<double> r) {
-    const int nx = layout_.nx, nq = layout_.nq;
-    const auto xf = std::span<const double>(yf).first(nx);
-    const auto lf = std::span<const double>(yf).subspan(nx, nx);
-    std::vector<double> ze(1 + nx);
-    ze[0] = tf;
-    std::copy(xf.begin(), xf.end(), ze.begin() + 1);
-    std::vector<double> psi(nq);
-    problem_.terminal<double>(tf, xf, {}, psi);
-    int row = 0;
-    for (int i = 0; i < nq; ++i) r[row++] = psi[i];
-    const Eigen::MatrixXd dphi = endpoint_jacobian(problem_, EndpointFunction::Mayer, ze);
-    Eigen::MatrixXd dpsi = nq ? endpoint_jacobian(problem_, EndpointFunction::Terminal, ze)
-                              : Eigen::MatrixXd::Zero(0, 1 + nx);
-    const Eigen::Map<const Eigen::VectorXd> nu(z.data() + nx, nq);
-    const Eigen::VectorXd target = dphi.row(0).transpose() + dpsi.transpose() * nu;
-    for (int i = 0; i < nx; ++i) r[row++] = lf[i] - target[1 + i];
-    if (layout_.free_tf) r[row++] = ex_.hamiltonian(tf, xf, lf) + target[0];
+  // The ends of shooting segment g.
+  std::pair<double, double> segment_times(const std::vector<double>& ends, int g) const {
+    const int k = phase_of(g), s = g % layout_.segments, S = layout_.segments;
+    const double a = phase_start(ends, k), d = ends[k] - a;
+    // A phase's own ends exactly: a rounded a + d·S/S past ends[k] would put
+    // the next phase's first sample before this one's last.
+    return {s == 0 ? a : a + d * s / S, s + 1 == S ? ends[k] : a + d * (s + 1) / S};
   }
-  void fly_segment(std::span<const double> z, int k, double tf, int npts, int& next_sample,
-                   double& lagrange, std::vector<double>& xfinal, IndirectSolution& sol, bool& ok);
+  bool durations_positive(const std::vector<double>& ends) const {
+    for (int k = 0; k < layout_.phases; ++k)
+      if (!std::isfinite(ends[k]) || !(ends[k] > phase_start(ends, k))) return false;
+    return true;
+  }
+  std::vector<double> start_of(std::span<const double> z, int g) const;
+  Eigen::VectorXd costate_jump(int k, double t, std::span<const double> x,
+                               std::span<const double> nu, double& time_share,
+                               std::span<double> value) const;
+  double junction_conditions(std::span<const double> z, int k, double t,
+                             std::span<const double> before, std::span<double> r);
+  std::vector<double> guessed_ends(const IndirectGuess& guess) const;
+  double boundary_conditions(std::span<const double> z, double tf, const std::vector<double>& yf,
+                             std::span<double> r);
+  void time_conditions(const std::vector<double>& gradient, std::span<double> r) const;
+  std::vector<double> node_from(const IndirectGuess& guess, int g,
+                                const std::vector<double>& ends) const;
+  void fly_segment(std::span<const double> z, int g, const std::vector<double>& ends, int npts,
+                   int& next_sample, double& lagrange, std::vector<double>& xfinal,
+                   IndirectSolution& sol, bool& ok);
 
   Problem problem_;
   const IndirectOptions& options_;
@@ -234,129 +249,333 @@ class Shooting {
   Layout layout_;
   double t0_;
   std::vector<double> x0_;
-  Interval duration_;
   double h0_ = 0.0;
-  bool first_sample_ = true;
 };
 
-std::vector<double> Shooting::starting_point(const IndirectGuess& guess) {
-  const int nx = layout_.nx, K = layout_.segments;
-  std::vector<double> z(layout_.size(), 0.0);
-  if (!guess.costate.empty()) std::copy(guess.costate.begin(), guess.costate.end(), z.begin());
-  if (!guess.multipliers.empty())
-    std::copy(guess.multipliers.begin(), guess.multipliers.end(), z.begin() + nx);
-  const Interval& dur = duration_;
-  if (layout_.free_tf)
-    z[layout_.tf_index()] =
-        guess.final_time > t0_
-            ? guess.final_time
-            : t0_ + 0.5 * (dur.lower + (std::isfinite(dur.upper) ? dur.upper : dur.lower + 1));
-  if (K == 1) return z;
-  const double tf = final_time(z);
+std::vector<double> Shooting::start_of(std::span<const double> z, int g) const {
+  const int nx = layout_.nx;
+  std::vector<double> y(2 * nx);
+  if (g == 0) {
+    std::copy(x0_.begin(), x0_.end(), y.begin());
+    std::copy(z.begin(), z.begin() + nx, y.begin() + nx);
+  } else {
+    const auto s = z.subspan(layout_.node_index(g), 2 * nx);
+    std::copy(s.begin(), s.end(), y.begin());
+  }
+  return y;
+}
+
+// The residual: continuity at the nodes (with the costates' jump at the
+// junctions), each junction's c_j, Ψ, transversality, the free ends' ∂J/∂t.
+bool Shooting::residual(std::span<const double> z, std::span<double> r) {
+  const int nx = layout_.nx, G = layout_.shooting_segments();
+  const std::vector<double> ends = phase_ends(z);
+  if (!durations_positive(ends)) return false;
+  std::vector<double> gradient(layout_.phases, 0.0);  // ∂J/∂t_k with every other end held
+  std::vector<double> yf;
+  int row = 0;
+  for (int g = 0; g < G; ++g) {
+    const auto [ta, tb] = segment_times(ends, g);
+    const std::vector<double> y0 = start_of(z, g);
+    auto res = integrate_dopri5<double>(rhs(phase_of(g)), ta, tb, std::span<const double>(y0),
+                                        options_.ode);
+    if (!res.ok()) return false;
+    if (g + 1 == G) {
+      yf = std::move(res.x);
+    } else if ((g + 1) % layout_.segments == 0) {
+      const int k = phase_of(g);
+      gradient[k] = junction_conditions(z, k, tb, res.x, r.subspan(row));
+      row += 2 * nx + layout_.ne;
+    } else {
+      const auto next = z.subspan(layout_.node_index(g + 1), 2 * nx);
+      for (int i = 0; i < 2 * nx; ++i) r[row++] = res.x[i] - next[i];
+    }
+  }
+  gradient.back() = boundary_conditions(z, ends.back(), yf, r.subspan(row));
+  row += layout_.nq + nx;
+  time_conditions(gradient, r.subspan(row));
+  return true;
+}
+
+// Junction k's equalities at (t, x): ∂c/∂xᵀ ν (what λ drops by), ν ᵀ∂c/∂t
+// into time_share and c itself into value (when not empty).
+Eigen::VectorXd Shooting::costate_jump(int k, double t, std::span<const double> x,
+                                       std::span<const double> nu, double& time_share,
+                                       std::span<double> value) const {
+  const int nx = layout_.nx, ne = layout_.ne;
+  time_share = 0.0;
+  if (ne == 0) return Eigen::VectorXd::Zero(nx);
+  std::vector<double> ze(1 + nx);
+  ze[0] = t;
+  std::copy(x.begin(), x.end(), ze.begin() + 1);
+  auto c = [&]<typename S>(std::span<const S> zz, std::span<S> out) {
+    problem_.junction<S>(k, zz[0], zz.subspan(1, nx), {}, out);
+  };
+  const Eigen::MatrixXd C = jacobian(c, std::span<const double>(ze), ne);
+  if (!value.empty()) c(std::span<const double>(ze), value);
+  const Eigen::Map<const Eigen::VectorXd> n(nu.data(), ne);
+  time_share = C.col(0).dot(n);
+  return C.rightCols(nx).transpose() * n;
+}
+
+// At the end t of phase k: the next phase's node against the states carried
+// over and the costates' jump λ⁺ = λ⁻ − ∂c/∂xᵀ ν_k, then c(t, x) = 0, into r;
+// returns this end's share of ∂J/∂t_k, H⁻ − H⁺ + ν_kᵀ ∂c/∂t.
+double Shooting::junction_conditions(std::span<const double> z, int k, double t,
+                                     std::span<const double> before, std::span<double> r) {
+  const int nx = layout_.nx, ne = layout_.ne;
+  const auto after = z.subspan(layout_.node_index((k + 1) * layout_.segments), 2 * nx);
+  const auto xm = before.first(nx), lm = before.subspan(nx, nx);
+  double time_share = 0.0;
+  const Eigen::VectorXd jump = costate_jump(k, t, xm, z.subspan(layout_.junction_index(k), ne),
+                                            time_share, r.subspan(2 * nx, ne));
+  for (int i = 0; i < nx; ++i) r[i] = after[i] - xm[i];
+  for (int i = 0; i < nx; ++i) r[nx + i] = after[nx + i] - (lm[i] - jump[i]);
+  return ex_.hamiltonian(k, t, xm, lm) -
+         ex_.hamiltonian(k + 1, t, after.first(nx), after.subspan(nx, nx)) + time_share;
+}
+
+// Ψ and λ(t_f) = ∂Φ/∂x + νᵀ∂Ψ/∂x into r; returns the final end's share of
+// ∂J/∂t_f, H(t_f) + ∂Φ/∂t_f + νᵀ∂Ψ/∂t_f.
+double Shooting::boundary_conditions(std::span<const double> z, double tf,
+                                     const std::vector<double>& yf, std::span<double> r) {
+  const int nx = layout_.nx, nq = layout_.nq;
+  const auto xf = std::span<const double>(yf).first(nx);
+  const auto lf = std::span<const double>(yf).subspan(nx, nx);
+  std::vector<double> ze(1 + nx);
+  ze[0] = tf;
+  std::copy(xf.begin(), xf.end(), ze.begin() + 1);
+  std::vector<double> psi(nq);
+  problem_.terminal<double>(tf, xf, {}, psi);
+  int row = 0;
+  for (int i = 0; i < nq; ++i) r[row++] = psi[i];
+  const Eigen::MatrixXd dphi = endpoint_jacobian(problem_, EndpointFunction::Mayer, ze);
+  Eigen::MatrixXd dpsi = nq ? endpoint_jacobian(problem_, EndpointFunction::Terminal, ze)
+                            : Eigen::MatrixXd::Zero(0, 1 + nx);
+  const Eigen::Map<const Eigen::VectorXd> nu(z.data() + nx, nq);
+  const Eigen::VectorXd target = dphi.row(0).transpose() + dpsi.transpose() * nu;
+  for (int i = 0; i < nx; ++i) r[row++] = lf[i] - target[1 + i];
+  return ex_.hamiltonian(layout_.phases - 1, tf, xf, lf) + target[0];
+}
+
+// One row per free end t_k: moving it moves every later end up to the next
+// free one, so ∂J/∂t_k sums their shares.
+void Shooting::time_conditions(const std::vector<double>& gradient, std::span<double> r) const {
+  int row = 0;
+  for (int k = 0; k < layout_.phases; ++k) {
+    if (layout_.end_slot[k] < 0) continue;
+    double sum = gradient[k];
+    for (int i = k + 1; i < layout_.phases && layout_.end_slot[i] < 0; ++i) sum += gradient[i];
+    r[row++] = sum;
+  }
+}
+
+double Shooting::duration_violation(const std::vector<double>& ends) const {
+  double worst = 0.0;
+  for (int k = 0; k < layout_.phases; ++k) {
+    const Interval& b = problem_.info().phases[k].duration;
+    if (b.is_fixed()) continue;
+    const double d = ends[k] - phase_start(ends, k);
+    if (!std::isfinite(d)) return kInf;
+    // Rounding of the ends themselves is not a violation.
+    const double slack = 1e-12 * (1.0 + std::abs(ends[k]));
+    worst = std::max({worst, b.lower - d - slack, d - b.upper - slack});
+  }
+  return std::max(worst, 0.0);
+}
+
+// Every phase's end from the guess. A free end is taken as given
+// (phase_end; with one phase final_time, else phase_end), or else from its
+// duration at the middle of its bounds, stretched so that the last end is
+// the guessed t_f; a fixed end follows the end before it.
+std::vector<double> Shooting::guessed_ends(const IndirectGuess& guess) const {
+  const int P = layout_.phases;
+  const bool stated = static_cast<int>(guess.phase_end.size()) == P;
+  if (P == 1 && (guess.final_time > t0_ || stated) && layout_.end_slot[0] >= 0)
+    return {guess.final_time > t0_ ? guess.final_time : guess.phase_end[0]};
+  std::vector<double> d(P);
+  double fixed = 0.0, free = 0.0;
+  for (int k = 0; k < P; ++k) {
+    const Interval& b = problem_.info().phases[k].duration;
+    d[k] =
+        b.is_fixed() ? b.lower : 0.5 * (b.lower + (std::isfinite(b.upper) ? b.upper : b.lower + 1));
+    (b.is_fixed() ? fixed : free) += d[k];
+  }
+  const double wanted = guess.final_time - t0_ - fixed;
+  if (!stated && guess.final_time > t0_ && free > 0.0 && wanted > 0.0)
+    for (int k = 0; k < P; ++k)
+      if (layout_.end_slot[k] >= 0) d[k] *= wanted / free;
+  std::vector<double> ends(P);
+  double t = t0_;
+  for (int k = 0; k < P; ++k)
+    ends[k] = t = stated && layout_.end_slot[k] >= 0 ? guess.phase_end[k] : t + d[k];
+  return ends;
+}
+
+// Node g's start read from the guess's trajectory (the state interpolated
+// in the node's phase, the costate of its nearest sample there) when it has
+// costates and samples in that phase; empty otherwise (then it is flown).
+std::vector<double> Shooting::node_from(const IndirectGuess& guess, int g,
+                                        const std::vector<double>& ends) const {
+  const int nx = layout_.nx, k = phase_of(g);
   const bool from_trajectory =
       guess.trajectory && guess.trajectory->has_costates() && guess.trajectory->num_states() == nx;
+  if (!from_trajectory) return {};
+  const Trajectory& tr = *guess.trajectory;
+  const double tk = segment_times(ends, g).first;
+  std::size_t best = tr.size();
+  for (std::size_t i = 0; i < tr.size(); ++i)
+    if (tr.phase(i) == k &&
+        (best == tr.size() || std::abs(tr.time(i) - tk) < std::abs(tr.time(best) - tk)))
+      best = i;
+  if (best == tr.size()) return {};
+  std::vector<double> y = tr.state_at(tk);
+  const auto l = tr.costate(best);
+  y.insert(y.end(), l.begin(), l.end());
+  return y;
+}
+
+std::vector<double> Shooting::starting_point(const IndirectGuess& guess) {
+  const int nx = layout_.nx, G = layout_.shooting_segments();
+  std::vector<double> z(layout_.size(), 0.0);
+  std::copy(guess.costate.begin(), guess.costate.end(), z.begin());
+  std::copy(guess.multipliers.begin(), guess.multipliers.end(), z.begin() + nx);
+  std::copy(guess.junction_multipliers.begin(), guess.junction_multipliers.end(),
+            z.begin() + layout_.junction_index(0));
+  const std::vector<double> ends = guessed_ends(guess);
+  for (int k = 0; k < layout_.phases; ++k)
+    if (layout_.end_slot[k] >= 0) z[layout_.end_index(k)] = ends[k];
   std::vector<double> y = start_of(z, 0);
-  for (int k = 1; k < K; ++k) {
-    const double tk = node_time(tf, k);
-    if (from_trajectory) {
-      const Trajectory& tr = *guess.trajectory;
-      // nearest sample's costate, the interpolated state
-      std::size_t best = 0;
-      for (std::size_t i = 0; i < tr.size(); ++i)
-        if (std::abs(tr.time(i) - tk) < std::abs(tr.time(best) - tk)) best = i;
-      const auto xs = tr.state_at(tk);
-      const auto ls = tr.costate(best);
-      std::copy(xs.begin(), xs.end(), z.begin() + layout_.node_index(k));
-      std::copy(ls.begin(), ls.end(), z.begin() + layout_.node_index(k) + nx);
-    } else {
-      auto res = integrate_dopri5<double>(rhs(), node_time(tf, k - 1), tk,
-                                          std::span<const double>(y), options_.ode);
-      y = res.x;
-      std::copy(y.begin(), y.end(), z.begin() + layout_.node_index(k));
+  for (int g = 1; g < G; ++g) {
+    if (std::vector<double> read = node_from(guess, g, ends); !read.empty()) {
+      y = std::move(read);
+      std::copy(y.begin(), y.end(), z.begin() + layout_.node_index(g));
+      continue;
     }
+    const auto [ta, tb] = segment_times(ends, g - 1);
+    auto res = integrate_dopri5<double>(rhs(phase_of(g - 1)), ta, tb, std::span<const double>(y),
+                                        options_.ode);
+    if (g % layout_.segments == 0 && res.ok()) {
+      // Across a junction the costates jump by the guessed ν.
+      const int k = phase_of(g - 1);
+      double unused = 0.0;
+      const Eigen::VectorXd jump = costate_jump(
+          k, tb, std::span<const double>(res.x).first(nx),
+          std::span<const double>(z).subspan(layout_.junction_index(k), layout_.ne), unused, {});
+      for (int i = 0; i < nx; ++i) res.x[nx + i] -= jump[i];
+    }
+    y = std::move(res.x);
+    std::copy(y.begin(), y.end(), z.begin() + layout_.node_index(g));
   }
   return z;
 }
 
-// Segment k flown from its node, sampled evenly, with the running cost
-// integrated alongside; ok turns false when the integration fails.
-void Shooting::fly_segment(std::span<const double> z, int k, double tf, int npts, int& next_sample,
-                           double& lagrange, std::vector<double>& xfinal, IndirectSolution& sol,
-                           bool& ok) {
-  const int nx = layout_.nx, K = layout_.segments;
-  const ProblemInfo& info = problem_.info();
+// Segment g flown from its node, sampled on the even grid of npts over
+// [t0, t_f], with the running cost integrated alongside. A phase gets a
+// sample at each of its ends (so a junction has two at the same t), the
+// grid's samples inside. ok turns false when the integration fails.
+void Shooting::fly_segment(std::span<const double> z, int g, const std::vector<double>& ends,
+                           int npts, int& next_sample, double& lagrange,
+                           std::vector<double>& xfinal, IndirectSolution& sol, bool& ok) {
+  const int nx = layout_.nx, k = phase_of(g), s = g % layout_.segments;
+  // Sample times are rounded relative to |t| as well as to the duration.
+  const double tf = ends.back(),
+               eps = 1e-12 * (tf - t0_) + 1e-15 * std::max(std::abs(t0_), std::abs(tf));
   std::vector<double> u(problem_.sizes().controls);
   auto sample_time = [&](int i) { return t0_ + (tf - t0_) * i / (npts - 1); };
-  std::vector<double> y = start_of(z, k);
+  std::vector<double> y = start_of(z, g);
   y.push_back(0.0);
-  const double ta = node_time(tf, k), tb = node_time(tf, k + 1);
+  const auto [ta, tb] = segment_times(ends, g);
   std::vector<double> buf(2 * nx + 1), left(2 * nx + 1);
-  // `yu`: where u* is evaluated (yy itself, except at t_f: see below).
-  auto record = [&](double t, std::span<const double> yy, std::span<const double> yu = {}) {
+  // `yu`: where u* is evaluated (yy itself, except at a phase end: see below).
+  auto record = [&](double t, std::span<const double> yy, std::span<const double> yu) {
     const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
-    if (yu.empty())
-      ex_.control(t, x, lam, u);
-    else
-      ex_.control(t, yu.first(nx), yu.subspan(nx, nx), u);
-    sol.trajectory.append(0, t, x, u, lam);
-    const double h = ex_.hamiltonian(t, x, lam);
-    if (first_sample_) h0_ = h, first_sample_ = false;
-    if (info.autonomous) sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0_));
+    ex_.control(k, t, yu.first(nx), yu.subspan(nx, nx), u);
+    sol.trajectory.append(k, t, x, u, lam);
+    const double h = ex_.hamiltonian(k, t, x, lam);
+    if (problem_.info().autonomous)
+      sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0_));
   };
+  if (s == 0) {
+    h0_ = ex_.hamiltonian(k, ta, std::span<const double>(y).first(nx),
+                          std::span<const double>(y).subspan(nx, nx));
+    record(ta, y, y);
+    while (next_sample < npts && sample_time(next_sample) <= ta + eps) ++next_sample;
+  }
+  // At a phase end the transversality conditions often zero the costates
+  // u* depends on (the games' velocity costates), leaving u* =
+  // atan2(~1e-13, ~1e-13): noise that differed between builds and polluted
+  // the feedback law's terminal sites. Take u there as its limit from
+  // inside: u* at t − 1e-7 (t_f − t_0).
+  const double tl = std::max(ta, tb - 1e-7 * (tf - t0_));
+  bool have_left = false;
   auto observer = [&](const DenseStep<double>& st) {
-    while (next_sample < npts && sample_time(next_sample) <= st.t1() + 1e-14 * (1 + tf)) {
-      const double ts = std::min(sample_time(next_sample), st.t1());
-      if (ts >= st.t0) {
-        st.evaluate(ts, buf);
-        if (next_sample + 1 == npts) {
-          // At t_f the transversality conditions often zero the costates
-          // u* depends on (the games' velocity costates), leaving u* =
-          // atan2(~1e-13, ~1e-13): noise that differed between builds and
-          // polluted the feedback law's terminal sites. Take u(t_f) as
-          // its limit from inside: u* at t_f − 1e-7 (t_f − t_0).
-          const double tl = std::max(st.t0, ts - 1e-7 * (tf - t0_));
-          st.evaluate(tl, left);
-          record(ts, buf, left);
-        } else {
-          record(ts, buf);
-        }
-      }
+    while (next_sample < npts && sample_time(next_sample) < tb - eps &&
+           sample_time(next_sample) <= st.t1() + eps) {
+      const double ts = std::clamp(sample_time(next_sample), st.t0, st.t1());
+      st.evaluate(ts, buf);
+      record(ts, buf, buf);
       ++next_sample;
     }
+    // The step holding tl, or (tl lost to rounding) the last step.
+    if ((st.t1() >= tl && st.t0 <= tl) || (!have_left && st.t1() >= tb))
+      st.evaluate(std::clamp(tl, st.t0, st.t1()), left), have_left = true;
   };
-  if (k == 0) {
-    record(ta, y);
-    next_sample = 1;
-  }
   auto res =
-      integrate_dopri5<double>(rhs(), ta, tb, std::span<const double>(y), options_.ode, observer);
+      integrate_dopri5<double>(rhs(k), ta, tb, std::span<const double>(y), options_.ode, observer);
   if (!res.ok()) {
     ok = false;
     return;
   }
   lagrange += res.x[2 * nx];
-  if (k + 1 < K) return;
-  xfinal.assign(res.x.begin(), res.x.begin() + nx);
-  for (; next_sample < npts; ++next_sample) record(tb, res.x);  // a last sample lost to rounding
+  if (s + 1 < layout_.segments) return;
+  record(tb, res.x, have_left ? std::span<const double>(left) : std::span<const double>(res.x));
+  while (next_sample < npts && sample_time(next_sample) <= tb + eps) ++next_sample;
+  if (g + 1 == layout_.shooting_segments()) xfinal.assign(res.x.begin(), res.x.begin() + nx);
 }
 
 // The extremal of solution z: trajectory, terminal residual and cost.
 void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
   const ProblemInfo& info = problem_.info();
   sol.trajectory = Trajectory(info.state_names, info.control_names, true);
-  const double tf = sol.final_time;
+  const std::vector<double> ends = phase_ends(z);
+  const double tf = ends.back();
   double lagrange = 0.0;
   std::vector<double> xfinal(x0_);
-  if (std::isfinite(tf) && tf > t0_) {
+  sol.flown = durations_positive(ends);
+  if (sol.flown) {
     int next_sample = 0;
     const int npts = options_.output_points > 0 ? options_.output_points : 201;
-    bool ok = true;
-    for (int k = 0; k < layout_.segments && ok; ++k)
-      fly_segment(z, k, tf, npts, next_sample, lagrange, xfinal, sol, ok);
+    for (int g = 0; g < layout_.shooting_segments() && sol.flown; ++g)
+      fly_segment(z, g, ends, npts, next_sample, lagrange, xfinal, sol, sol.flown);
   }
   sol.terminal_residual.assign(layout_.nq, 0.0);
   problem_.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
   sol.objective = problem_.mayer<double>(tf, xfinal, {}) + lagrange;
+}
+
+void check_guess_sizes(const Problem& problem, const IndirectGuess& guess) {
+  const auto& sz = problem.sizes();
+  const int phases = static_cast<int>(problem.info().phases.size());
+  const auto check = [&](std::size_t given, int wanted, const char* what, const char* of) {
+    if (given != 0 && static_cast<int>(given) != wanted)
+      throw Error("indirect: guess has " + std::to_string(given) + " " + what +
+                      ", the problem has " + std::to_string(wanted) + " " + of,
+                  "give " + std::to_string(wanted) + " " + what + ", or none (zeros)");
+  };
+  check(guess.costate.size(), sz.states, "costates", "states");
+  check(guess.multipliers.size(), sz.terminal, "multipliers", "terminal constraints");
+  check(guess.phase_end.size(), phases, "phase ends", "phases");
+  check(guess.junction_multipliers.size(), sz.junction * (phases - 1), "junction multipliers",
+        "junction equalities over its junctions");
+  double last = problem.info().initial_time;
+  for (double t : guess.phase_end) {
+    if (!std::isfinite(t) || !(t > last))
+      throw Error("indirect: the guessed phase ends must be finite and increase from t0 = " +
+                      std::to_string(problem.info().initial_time),
+                  "give every phase's end time, in order (the last is t_f)");
+    last = t;
+  }
 }
 
 }  // namespace
@@ -364,17 +583,13 @@ void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
 IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
                                 const IndirectOptions& options) {
   options.validate(problem);
+  check_guess_sizes(problem, guess);
   const auto start = std::chrono::steady_clock::now();
   const int nx = problem.sizes().states, nq = problem.sizes().terminal;
-  if (!guess.costate.empty() && static_cast<int>(guess.costate.size()) != nx)
-    throw Error("indirect: guess has " + std::to_string(guess.costate.size()) +
-                " costates, the problem has " + std::to_string(nx) + " states");
-  if (!guess.multipliers.empty() && static_cast<int>(guess.multipliers.size()) != nq)
-    throw Error("indirect: guess has " + std::to_string(guess.multipliers.size()) +
-                " multipliers, the problem has " + std::to_string(nq) + " terminal constraints");
   Shooting shooting(problem, options);
+  const Layout& layout = shooting.layout();
   IndirectSolution sol;
-  sol.unknowns = shooting.layout().size();
+  sol.unknowns = layout.size();
   sol.tolerance = options.root.tolerance;
   sol.segments = options.segments;
   sol.root = solve_nonlinear([&shooting](std::span<const double> z,
@@ -383,89 +598,28 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
   const std::span<const double> zs(sol.root.z);
   sol.costate.assign(zs.begin(), zs.begin() + nx);
   sol.multipliers.assign(zs.begin() + nx, zs.begin() + nx + nq);
-  sol.final_time = shooting.final_time(zs);
+  sol.junction_multipliers.assign(zs.begin() + layout.junction_index(0),
+                                  zs.begin() + layout.junction_index(layout.phases - 1));
+  sol.phase_end = shooting.phase_ends(zs);
+  sol.final_time = sol.phase_end.back();
+  sol.duration_violation = shooting.duration_violation(sol.phase_end);
   shooting.fly_extremal(zs, sol);
   sol.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sol;
 }
 
+std::string IndirectSolution::failure() const {
+  if (!root.ok()) return root.message;
+  if (!flown) return "the extremal could not be flown to t_f after the root was found";
+  if (duration_violation > 0.0)
+    return "converged, but a phase duration lies " + std::to_string(duration_violation) +
+           " outside its bounds, which shooting does not hold";
+  return {};
+}
+
 IndirectGuess IndirectSolution::as_guess() const {
-  return {costate, multipliers, final_time, std::nullopt};
-}
-
-namespace {
-
-// A game's start without a stated guess: the max–min swarm's checked saddle
-// point, or a refusal saying why there is none. The swarm keeps its own
-// defaults (its responses need mesh refinement, which a caller's fixed mesh
-// would turn off) and takes only the caller's stop request.
-IndirectGuess swarm_guess(const Problem& game, const CollocationOptions& caller) {
-  const auto refuse = [&game](const std::string& why) {
-    return Error("indirect: '" + game.id() + "' is a game, no shooting guess was given, and " + why,
-                 "give an IndirectGuess (λ(t0), ν, t_f) near the saddle point");
-  };
-  GameSwarmOptions o;
-  o.collocation.nlp.stop_requested = caller.nlp.stop_requested;
-  o.check.collocation.nlp.stop_requested = caller.nlp.stop_requested;
-  GameSwarmSolution s;
-  try {
-    s = solve_game_by_swarm(game, o);
-  } catch (const Error& e) {
-    throw refuse(std::string("the max-min swarm cannot take it: ") + e.what());
-  }
-  if (!s.ok())
-    throw refuse(std::string("the max-min swarm found no checked saddle point: ") +
-                 to_string(s.status) + (s.detail.empty() ? "" : " (" + s.detail + ")"));
-  IndirectGuess g = s.shooting.as_guess();
-  g.trajectory = s.shooting.trajectory;
-  return g;
-}
-
-}  // namespace
-
-IndirectGuess starting_guess(const Problem& problem, const std::optional<IndirectGuess>& stated,
-                             const CollocationOptions& collocation,
-                             const std::optional<Trajectory>& collocation_guess) {
-  if (stated) return *stated;
-  // Collocation minimizes one cost over every control, so it has no costates
-  // of a saddle point to offer; the max–min swarm finds a checked one.
-  if (problem.info().is_game()) return swarm_guess(problem, collocation);
-  const CollocationSolution c = solve_gauss_collocation(problem, collocation_guess, collocation);
-  IndirectGuess g = indirect_guess_from(problem, c.trajectory);
-  g.trajectory = c.trajectory;
-  return g;
-}
-
-IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution) {
-  if (!solution.has_costates() || solution.empty())
-    throw Error("indirect guess: the trajectory has no costates",
-                "use a collocation solution (it estimates costates from the multipliers)");
-  const int nx = problem.sizes().states, nq = problem.sizes().terminal;
-  if (solution.num_states() != nx)
-    throw Error("indirect guess: trajectory has " + std::to_string(solution.num_states()) +
-                " states, problem '" + problem.id() + "' has " + std::to_string(nx));
-  IndirectGuess g;
-  const auto l0 = solution.costate(0);
-  g.costate.assign(l0.begin(), l0.end());
-  g.final_time = solution.final_time();
-  const std::size_t last = solution.size() - 1;
-  const auto xf = solution.state(last), lf = solution.costate(last);
-  std::vector<double> ze(1 + nx);
-  ze[0] = g.final_time;
-  std::copy(xf.begin(), xf.end(), ze.begin() + 1);
-  g.multipliers.assign(nq, 0.0);
-  if (nq > 0) {
-    const Eigen::MatrixXd dphi = endpoint_jacobian(problem, EndpointFunction::Mayer, ze);
-    const Eigen::MatrixXd dpsi = endpoint_jacobian(problem, EndpointFunction::Terminal, ze);
-    // λ(t_f) − ∂Φ/∂x = (∂Ψ/∂x)ᵀ ν in the least-squares sense.
-    Eigen::VectorXd rhs(nx);
-    for (int i = 0; i < nx; ++i) rhs[i] = lf[i] - dphi(0, 1 + i);
-    const Eigen::MatrixXd A = dpsi.rightCols(nx).transpose();
-    const Eigen::VectorXd nu = A.completeOrthogonalDecomposition().solve(rhs);
-    for (int i = 0; i < nq; ++i) g.multipliers[i] = nu[i];
-  }
-  return g;
+  return {costate, multipliers, final_time, std::nullopt, phase_end, junction_multipliers};
 }
 
 }  // namespace fieldguide

@@ -224,6 +224,8 @@ std::string one_line(const IndirectSolution& s) {
   o << to_string(s.root.status) << ": J = " << s.objective << ", t_f = " << s.final_time;
   o.precision(3);
   o << ", |residual| " << s.root.residual_norm;
+  if (s.duration_violation > 0.0)
+    o << ", a phase duration " << s.duration_violation << " outside its bounds";
   return o.str();
 }
 
@@ -236,6 +238,11 @@ std::string indirect_head(const IndirectSolution& s) {
   o << "Indirect shooting: " << to_string(s.root.status) << "\n"
     << "  objective   " << s.objective << "\n"
     << "  final time  " << s.final_time << "\n";
+  if (s.phase_end.size() > 1) {
+    o << "  phase ends ";
+    for (double t : s.phase_end) o << " " << t;
+    o << "\n";
+  }
   o.precision(3);
   o << "  residual    max |F| " << s.root.residual_norm << " against " << s.tolerance << " after "
     << s.root.iterations << " iterations (" << s.unknowns << " unknowns)\n";
@@ -244,7 +251,14 @@ std::string indirect_head(const IndirectSolution& s) {
 }
 
 std::string indirect_warning(const IndirectSolution& s) {
-  return s.ok() ? std::string() : "warning: " + s.root.message + "\n";
+  if (s.ok()) return {};
+  if (!s.root.ok() || !s.flown) return "warning: " + s.failure() + "\n";
+  std::ostringstream o;
+  o.precision(3);
+  o << "warning: a phase duration lies " << s.duration_violation
+    << " outside its bounds: shooting treats a free duration as unconstrained, so this "
+       "extremal is not the problem's answer (solve it by collocation, which holds the bounds)\n";
+  return o.str();
 }
 
 }  // namespace

@@ -19,6 +19,14 @@ struct IndirectGuess {
   /// from this trajectory when it has costates; otherwise they are integrated
   /// from the guess.
   std::optional<Trajectory> trajectory;
+  /// Several phases: each phase's end time (the last is t_f; with one
+  /// phase, final_time is read instead). Empty: the
+  /// free durations start at the middle of their bounds, stretched so that
+  /// the last end is `final_time` when that is given.
+  std::vector<double> phase_end;
+  /// Several phases: ν_j of each junction's equalities, junction after
+  /// junction (empty: zeros).
+  std::vector<double> junction_multipliers;
 };
 
 }  // namespace fieldguide

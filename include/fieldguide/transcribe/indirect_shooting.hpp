@@ -2,6 +2,14 @@
 // principle, solved by shooting on the unknown initial costates, terminal
 // multipliers ν and (when free) the final time.
 //
+// Several phases are shot phase after phase, with the states continuous and
+// a new shooting node at every junction. A junction's equalities
+// c_j(t_j, x(t_j)) = 0 (Problem::junction) make the costates jump,
+// λ(t_j⁺) = λ(t_j⁻) − ∂c_j/∂xᵀ ν_j, and every free phase end t_j gives the
+// condition ∂J/∂t_j = 0, where moving t_j moves every later end up to the
+// next free one, and each end contributes H(t_j⁻) − H(t_j⁺) + ν_jᵀ∂c_j/∂t
+// (at t_f: H(t_f) + ∂Φ/∂t_f + νᵀ∂Ψ/∂t_f) — Bryson & Ho §3.5.
+//
 // The user writes only what a direct method needs plus u*(t, x, λ)
 // (Problem::optimal_control). The costate equations λ' = −∂H/∂x with
 // H = L + λᵀf, the transversality conditions λ(t_f) = ∂Φ/∂x + νᵀ∂Ψ/∂x and,
@@ -15,6 +23,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "fieldguide/core/problem.hpp"
@@ -34,9 +43,9 @@ struct IndirectOptions {
   /// and must not be swamped by integration error.
   OdeOptions ode{1e-12, 1e-12};
   RootOptions root;
-  /// Shooting segments over [t0, t_f] (1 = simple shooting). More segments
-  /// tame sensitive problems: the unknowns then include states and costates
-  /// at the interior nodes, with continuity conditions.
+  /// Shooting segments per phase (1 = simple shooting of each phase). More
+  /// segments tame sensitive problems: the unknowns then include states and
+  /// costates at the interior nodes, with continuity conditions.
   int segments = 1;
   int output_points = 0;  ///< equally spaced samples in the solution trajectory (0: 201)
   void validate(const Problem& problem) const;  ///< throws Error naming the option
@@ -50,31 +59,46 @@ struct IndirectSolution {
   std::vector<double> costate;      ///< λ(t0)
   std::vector<double> multipliers;  ///< ν
   double final_time = 0.0;
+  std::vector<double> phase_end;             ///< each phase's end time (the last is t_f)
+  std::vector<double> junction_multipliers;  ///< ν_j of each junction's equalities, in order
+  /// How far the phase durations fall outside their bounds (0: within).
+  /// Shooting treats a free duration as unconstrained, so an extremal that
+  /// needs one at its bound is not the problem's answer.
+  double duration_violation = 0.0;
   double objective = 0.0;                 ///< Mayer + Lagrange cost of the extremal
   std::vector<double> terminal_residual;  ///< Ψ at t_f
-  /// max |H(t) − H(t0)| along the extremal for an autonomous problem (H is
-  /// constant there: a check independent of the boundary conditions); −1 otherwise.
+  /// max |H(t) − H(start of its phase)| along the extremal for an autonomous
+  /// problem (H is constant along each phase there: a check independent of
+  /// the boundary conditions); −1 otherwise.
   double hamiltonian_drift = -1.0;
   Trajectory trajectory;  ///< states, controls u*, costates
   double wall_seconds = 0.0;
   /// What the status was judged against: max |F| ≤ tolerance (the root
-  /// finder's), over `segments` shooting segments.
+  /// finder's), over `segments` shooting segments per phase.
   double tolerance = 0.0;
   int segments = 1;
-  bool ok() const { return root.ok(); }
+  /// The extremal was flown to t_f from the root (false: its integration
+  /// failed there, and the trajectory, Ψ and objective are not the answer's).
+  bool flown = true;
+  /// Converged, flown, and every phase duration within its bounds.
+  bool ok() const { return root.ok() && flown && duration_violation <= 0.0; }
+  /// Why ok() is false, in words with what to try (empty when ok).
+  std::string failure() const;
   /// The converged unknowns as a start for a neighbouring problem (continuation).
   IndirectGuess as_guess() const;
 };
 
 /// Solves the TPBVP of `problem` from `guess`. Throws Error when the problem
-/// cannot be treated (no optimal_control, several phases, static parameters)
-/// or the options are bad; a numerical failure is reported in root.status.
+/// cannot be treated (no optimal_control, static parameters, path
+/// constraints, bounded states, terminal or junction inequalities) or the
+/// options are bad; a numerical failure is reported in root.status.
 IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
                                 const IndirectOptions& options = {});
 
 /// Shooting unknowns from a trajectory with costates (a collocation
 /// solution): λ(t0), t_f and ν from the least-squares fit of the
-/// transversality condition to λ(t_f).
+/// transversality condition to λ(t_f); with several phases also the phase
+/// ends and each junction's ν_j, fitted to the costates' jump there.
 IndirectGuess indirect_guess_from(const Problem& problem, const Trajectory& solution);
 
 /// The usual start: `stated` when the caller has one, otherwise the
@@ -88,11 +112,12 @@ IndirectGuess starting_guess(const Problem& problem, const std::optional<Indirec
                              const CollocationOptions& collocation = {},
                              const std::optional<Trajectory>& collocation_guess = std::nullopt);
 
-/// The Hamiltonian H = L + λᵀf at one point, with u = u*(t, x, λ).
+/// The Hamiltonian H = L + λᵀf of `phase` at one point, with u = u*(t, x, λ).
 double hamiltonian(const Problem& problem, double t, std::span<const double> x,
-                   std::span<const double> lambda);
-/// λ' = −∂H/∂x at one point, with u = u*(t, x, λ) (what the shooting integrates).
+                   std::span<const double> lambda, int phase = 0);
+/// λ' = −∂H/∂x of `phase` at one point, with u = u*(t, x, λ) (what the
+/// shooting integrates).
 std::vector<double> costate_derivative(const Problem& problem, double t, std::span<const double> x,
-                                       std::span<const double> lambda);
+                                       std::span<const double> lambda, int phase = 0);
 
 }  // namespace fieldguide
