@@ -364,7 +364,7 @@ TEST(Indirect, OrbitTransferFieldEdgeAgreesWithCollocation) {
 
 namespace {
 // MinimumEnergy with a path constraint u ≤ 2 (inactive at u* = 1) or a
-// bound on x: shooting would not enforce either, so it refuses both.
+// bound on x (inactive too): shooting does not enforce either, it checks them.
 struct MinimumEnergyWithPathConstraint : MinimumEnergy {
   static constexpr int kPath = 1;
   template <typename T>
@@ -381,23 +381,47 @@ struct MinimumEnergyWithStateBound : MinimumEnergy {
   }
 };
 
-std::string refusal_hint(const Problem& p) {
-  try {
-    solve_indirect(p, {});
-  } catch (const Error& e) {
-    return std::string(e.what()) + " | " + e.hint();
+// The same with u ≤ 0.5, which u* = 1 breaks, and with x ≤ 0.75, which
+// x(t_f) = 1 breaks.
+struct TightPath : MinimumEnergyWithPathConstraint {
+  template <typename T>
+  void path(int, const T&, std::span<const T>, std::span<const T> u, std::span<const T>,
+            std::span<T> c) const {
+    c[0] = u[0] - 0.5;
   }
-  return "not refused";
-}
+};
+struct TightBound : MinimumEnergy {
+  ProblemInfo info() const {
+    ProblemInfo i = MinimumEnergy::info();
+    i.state_names = {"x"};
+    i.phases[0].state_bounds = {{-1.0, 0.75}};
+    return i;
+  }
+};
 }  // namespace
 
-TEST(Indirect, PathConstraintsAndStateBoundsAreRefusedNamingCollocation) {
-  const std::string path = refusal_hint(Problem{MinimumEnergyWithPathConstraint{}});
-  EXPECT_NE(path.find("1 path constraint(s)"), std::string::npos) << path;
-  EXPECT_NE(path.find("solve_gauss_collocation"), std::string::npos) << path;
-  const std::string bound = refusal_hint(Problem{MinimumEnergyWithStateBound{}});
-  EXPECT_NE(bound.find("bounds its states"), std::string::npos) << bound;
-  EXPECT_NE(bound.find("solve_gauss_collocation"), std::string::npos) << bound;
+TEST(Indirect, InactiveBoundsAndPathConstraintsAreKeptActiveOnesReported) {
+  // u* = 1 and x from 0 to 1: u ≤ 2 and x ∈ [−1, 2] are never reached, so
+  // the extremal is the answer (J = 1/2).
+  for (const Problem& p :
+       {Problem{MinimumEnergyWithPathConstraint{}}, Problem{MinimumEnergyWithStateBound{}}}) {
+    const IndirectSolution s = solve_indirect(p, {});
+    ASSERT_TRUE(s.ok()) << s.failure();
+    EXPECT_NEAR(s.objective, 0.5, 1e-10);
+    EXPECT_EQ(s.constraint_violation, 0.0);
+  }
+  // The tight ones are reported with the constraint's name, not accepted.
+  const IndirectSolution path = solve_indirect(Problem{TightPath{}}, {});
+  EXPECT_TRUE(path.root.ok());
+  EXPECT_FALSE(path.ok());
+  EXPECT_NEAR(path.constraint_violation, 0.5, 1e-7);
+  EXPECT_NE(path.failure().find("path constraint"), std::string::npos) << path.failure();
+  EXPECT_NE(path.failure().find("collocation"), std::string::npos) << path.failure();
+  const IndirectSolution bound = solve_indirect(Problem{TightBound{}}, {});
+  EXPECT_FALSE(bound.ok());
+  EXPECT_NEAR(bound.constraint_violation, 0.25, 1e-7);
+  EXPECT_NE(bound.failure().find("state 'x' above its bound"), std::string::npos)
+      << bound.failure();
 }
 
 namespace {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "fieldguide/problems/classic_problems.hpp"
 #include "fieldguide/problems/seed_problems.hpp"
 #include "fieldguide/transcribe/gauss_collocation.hpp"
 #include "fieldguide/transcribe/indirect_shooting.hpp"
@@ -224,4 +225,18 @@ TEST(IndirectPhases, ThreeBurnTransferIsShotThroughItsFourSwitches) {
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(s.phase_end[k], c.phase_end[k], 1e-5) << "phase " << k;
   EXPECT_GT(s.phase_end[2] - s.phase_end[1], 0.5);  // the middle burn is flown
   EXPECT_LT(s.hamiltonian_drift, 1e-9);
+}
+
+TEST(IndirectPhases, MoonLanderSwitchesWhereTheHamiltonianIsContinuous) {
+  // A coast then a full-thrust burn, each a phase with free duration, its
+  // state bounds inactive: the burn starts at speed −√17, after a coast of
+  // (√17 − 2)/1.5, lasts √17/1.5, and J = 2√17.
+  const Problem p = classic::make_moon_lander();
+  const IndirectSolution s = solve_indirect(p, starting_guess(p, std::nullopt));
+  ASSERT_TRUE(s.ok()) << s.failure();
+  const double r17 = std::sqrt(17.0);
+  EXPECT_NEAR(s.objective, 2.0 * r17, 1e-9);
+  EXPECT_NEAR(s.phase_end[0], (r17 - 2.0) / 1.5, 1e-9);
+  EXPECT_NEAR(s.final_time, (2.0 * r17 - 2.0) / 1.5, 1e-9);
+  EXPECT_EQ(s.constraint_violation, 0.0);
 }

@@ -56,6 +56,13 @@ struct MoonLander {
     psi[0] = xf[0];
     psi[1] = xf[1];
   }
+  /// Each phase's thrust is fixed by its bounds; shooting then finds the
+  /// switch from the Hamiltonian's continuity there (λ_v = −1).
+  template <typename T>
+  void optimal_control(int phase, const T&, std::span<const T>, std::span<const T>,
+                       std::span<const T>, std::span<T> u) const {
+    u[0] = phase == 0 ? T(0.0) : T(kThrustMax);
+  }
 };
 
 }  // namespace

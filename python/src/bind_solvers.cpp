@@ -179,6 +179,10 @@ void bind_indirect_solution(py::module_& m) {
                     "each junction's equality multipliers, in order")
       .def_readonly("duration_violation", &S::duration_violation,
                     "how far the phase durations fall outside their bounds (ok needs 0)")
+      .def_readonly("constraint_violation", &S::constraint_violation,
+                    "how far the extremal breaks a state bound or path constraint (ok needs 0)")
+      .def_readonly("violated_constraint", &S::violated_constraint)
+      .def("failure", &S::failure, "why ok is false, in words (empty when ok)")
       .def_readonly("objective", &S::objective)
       .def_readonly("terminal_residual", &S::terminal_residual)
       .def_readonly("hamiltonian_drift", &S::hamiltonian_drift)

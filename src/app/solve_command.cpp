@@ -495,6 +495,8 @@ nlohmann::json indirect_json(const SolveArgs& a, const Problem& problem, const S
                       {"phase_end", sol.phase_end},
                       {"junction_multipliers", sol.junction_multipliers},
                       {"duration_violation", sol.duration_violation},
+                      {"constraint_violation", sol.constraint_violation},
+                      {"violated_constraint", sol.violated_constraint},
                       {"hamiltonian_drift", sol.hamiltonian_drift},
                       {"start", from.start},
                       {"status", to_string(sol.root.status)},
@@ -542,8 +544,9 @@ int run_indirect(const SolveArgs& a, const ProblemRegistry& problems, std::ostre
   if (!a.json.empty()) write_json(a.json, indirect_json(a, problem, from, sol));
   if (sol.ok()) return 0;
   err << "fieldguide: shooting gave no answer: " << sol.failure() << "\n";
-  if (sol.root.ok() && sol.duration_violation > 0.0)
-    err << "  hint: solve it by --method gpm, which holds the duration bounds\n";
+  if (sol.root.ok() && sol.flown)
+    err << "  hint: solve it by --method gpm, which holds the duration and state bounds and\n"
+        << "  the path constraints\n";
   else
     err << "  hint: try --shooting-segments 4, a guess (--costate, --multipliers,\n"
         << "  --final-time-guess; several phases: --phase-end-guess, --junction-multipliers),\n"

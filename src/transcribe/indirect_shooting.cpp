@@ -12,26 +12,43 @@ namespace fieldguide {
 
 namespace {
 
-// What shooting cannot enforce along an arc: each would make the extremal
-// the unconstrained one, breaking the constraint.
-void refuse_constrained_arcs(const Problem& problem) {
-  const auto& sz = problem.sizes();
-  const auto& info = problem.info();
-  // Constrained arcs need their multipliers in the costate equations and
-  // junction conditions at their entry and exit, which this shooting does not add.
-  if (sz.path > 0)
-    throw Error(
-        "indirect: problem '" + info.id + "' has " + std::to_string(sz.path) +
-            " path constraint(s), which indirect shooting does not enforce",
-        "solve it by collocation (solve_gauss_collocation), which enforces them at every node");
-  for (const PhaseInfo& phase : info.phases)
-    for (const Interval& b : phase.state_bounds)
-      if (b.lower > -kInf || b.upper < kInf)
-        throw Error("indirect: problem '" + info.id +
-                        "' bounds its states, which indirect shooting does not enforce",
-                    "solve it by collocation (solve_gauss_collocation), which enforces the bounds "
-                    "at every node");
-}
+// How far one sample of the extremal breaks its phase's state bounds and
+// the path constraints, beyond rounding (0: within), and which one.
+struct ArcViolation {
+  double amount = 0.0;
+  std::string what;
+  void track(const Problem& problem, int phase, double t, std::span<const double> x,
+             std::span<const double> u) {
+    const ProblemInfo& info = problem.info();
+    const std::vector<Interval>& bounds = info.phases[phase].state_bounds;
+    for (std::size_t i = 0; i < bounds.size() && i < x.size(); ++i) {
+      const Interval& b = bounds[i];
+      if (exceeds(b.lower - x[i] - 1e-8 * (1.0 + std::abs(b.lower))))
+        what = "state " + name(info.state_names, i) + " below its bound";
+      if (exceeds(x[i] - b.upper - 1e-8 * (1.0 + std::abs(b.upper))))
+        what = "state " + name(info.state_names, i) + " above its bound";
+    }
+    const int np = problem.sizes().path;
+    if (np == 0) return;
+    std::vector<double> c(np);
+    problem.path<double>(phase, t, x, u, {}, c);
+    for (int i = 0; i < np; ++i)
+      if (exceeds(c[i] - 1e-8)) what = "path constraint " + name(info.path_names, i);
+  }
+
+ private:
+  static std::string name(const std::vector<std::string>& names, std::size_t i) {
+    return i < names.size() && !names[i].empty() ? "'" + names[i] + "'" : std::to_string(i);
+  }
+  // True (and the amount raised) when `by` is a new worst.
+  bool exceeds(double by) {
+    // NaN is a violation, not a pass.
+    if (std::isnan(by)) by = kInf;
+    if (!(by > amount)) return false;
+    amount = by;
+    return true;
+  }
+};
 
 }  // namespace
 
@@ -56,7 +73,6 @@ void IndirectOptions::validate(const Problem& problem) const {
                     "' has junction inequalities, which indirect shooting does not treat",
                 "solve it by collocation (solve_gauss_collocation), or state the active ones as "
                 "junction equalities");
-  refuse_constrained_arcs(problem);
   if (!initial_state.empty() && static_cast<int>(initial_state.size()) != sz.states)
     throw Error("indirect: initial_state has " + std::to_string(initial_state.size()) +
                 " entries, '" + info.id + "' has " + std::to_string(sz.states) + " states");
@@ -250,6 +266,7 @@ class Shooting {
   double t0_;
   std::vector<double> x0_;
   double h0_ = 0.0;
+  ArcViolation arc_;
 };
 
 std::vector<double> Shooting::start_of(std::span<const double> z, int g) const {
@@ -486,12 +503,13 @@ void Shooting::fly_segment(std::span<const double> z, int g, const std::vector<d
   std::vector<double> y = start_of(z, g);
   y.push_back(0.0);
   const auto [ta, tb] = segment_times(ends, g);
-  std::vector<double> buf(2 * nx + 1), left(2 * nx + 1);
+  std::vector<double> buf(2 * nx + 1), left(2 * nx + 1), step_end(2 * nx + 1);
   // `yu`: where u* is evaluated (yy itself, except at a phase end: see below).
   auto record = [&](double t, std::span<const double> yy, std::span<const double> yu) {
     const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
     ex_.control(k, t, yu.first(nx), yu.subspan(nx, nx), u);
     sol.trajectory.append(k, t, x, u, lam);
+    arc_.track(problem_, k, t, x, u);
     const double h = ex_.hamiltonian(k, t, x, lam);
     if (problem_.info().autonomous)
       sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0_));
@@ -517,6 +535,11 @@ void Shooting::fly_segment(std::span<const double> z, int g, const std::vector<d
       record(ts, buf, buf);
       ++next_sample;
     }
+    // Bounds and path constraints at every step's end too, not only at the samples.
+    st.evaluate(st.t1(), step_end);
+    ex_.control(k, st.t1(), std::span<const double>(step_end).first(nx),
+                std::span<const double>(step_end).subspan(nx, nx), u);
+    arc_.track(problem_, k, st.t1(), std::span<const double>(step_end).first(nx), u);
     // The step holding tl, or (tl lost to rounding) the last step.
     if ((st.t1() >= tl && st.t0 <= tl) || (!have_left && st.t1() >= tb))
       st.evaluate(std::clamp(tl, st.t0, st.t1()), left), have_left = true;
@@ -542,6 +565,7 @@ void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
   const double tf = ends.back();
   double lagrange = 0.0;
   std::vector<double> xfinal(x0_);
+  arc_ = {};
   sol.flown = durations_positive(ends);
   if (sol.flown) {
     int next_sample = 0;
@@ -549,6 +573,8 @@ void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
     for (int g = 0; g < layout_.shooting_segments() && sol.flown; ++g)
       fly_segment(z, g, ends, npts, next_sample, lagrange, xfinal, sol, sol.flown);
   }
+  sol.constraint_violation = arc_.amount;
+  sol.violated_constraint = arc_.what;
   sol.terminal_residual.assign(layout_.nq, 0.0);
   problem_.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
   sol.objective = problem_.mayer<double>(tf, xfinal, {}) + lagrange;
@@ -614,7 +640,12 @@ std::string IndirectSolution::failure() const {
   if (!flown) return "the extremal could not be flown to t_f after the root was found";
   if (duration_violation > 0.0)
     return "converged, but a phase duration lies " + std::to_string(duration_violation) +
-           " outside its bounds, which shooting does not hold";
+           " outside its bounds: shooting treats a free duration as unconstrained, so this "
+           "extremal is not the problem's answer (collocation holds the bounds)";
+  if (constraint_violation > 0.0)
+    return "converged, but the extremal breaks its " + violated_constraint + " by " +
+           std::to_string(constraint_violation) +
+           ": shooting does not enforce state bounds or path constraints (collocation does)";
   return {};
 }
 

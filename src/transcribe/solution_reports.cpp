@@ -218,14 +218,27 @@ std::string brief_report(const GuessFreeSolution& s) {
   return o.str();
 }
 
+namespace {
+
+// The root finder's status, unless it converged to something that is not
+// the problem's answer (a duration or constraint broken, a failed flight).
+std::string indirect_status(const IndirectSolution& s) {
+  if (!s.root.ok() || s.ok()) return to_string(s.root.status);
+  return std::string(to_string(s.root.status)) + ", not the problem's answer";
+}
+
+}  // namespace
+
 std::string one_line(const IndirectSolution& s) {
   std::ostringstream o;
   o.precision(10);
-  o << to_string(s.root.status) << ": J = " << s.objective << ", t_f = " << s.final_time;
+  o << indirect_status(s) << ": J = " << s.objective << ", t_f = " << s.final_time;
   o.precision(3);
   o << ", |residual| " << s.root.residual_norm;
   if (s.duration_violation > 0.0)
     o << ", a phase duration " << s.duration_violation << " outside its bounds";
+  if (s.constraint_violation > 0.0)
+    o << ", breaks its " << s.violated_constraint << " by " << s.constraint_violation;
   return o.str();
 }
 
@@ -235,7 +248,7 @@ namespace {
 std::string indirect_head(const IndirectSolution& s) {
   std::ostringstream o;
   o.precision(10);
-  o << "Indirect shooting: " << to_string(s.root.status) << "\n"
+  o << "Indirect shooting: " << indirect_status(s) << "\n"
     << "  objective   " << s.objective << "\n"
     << "  final time  " << s.final_time << "\n";
   if (s.phase_end.size() > 1) {
@@ -251,14 +264,7 @@ std::string indirect_head(const IndirectSolution& s) {
 }
 
 std::string indirect_warning(const IndirectSolution& s) {
-  if (s.ok()) return {};
-  if (!s.root.ok() || !s.flown) return "warning: " + s.failure() + "\n";
-  std::ostringstream o;
-  o.precision(3);
-  o << "warning: a phase duration lies " << s.duration_violation
-    << " outside its bounds: shooting treats a free duration as unconstrained, so this "
-       "extremal is not the problem's answer (solve it by collocation, which holds the bounds)\n";
-  return o.str();
+  return s.ok() ? std::string() : "warning: " + s.failure() + "\n";
 }
 
 }  // namespace

@@ -80,8 +80,18 @@ struct IndirectSolution {
   /// The extremal was flown to t_f from the root (false: its integration
   /// failed there, and the trajectory, Ψ and objective are not the answer's).
   bool flown = true;
-  /// Converged, flown, and every phase duration within its bounds.
-  bool ok() const { return root.ok() && flown && duration_violation <= 0.0; }
+  /// How far the extremal breaks a state bound or a path constraint beyond
+  /// 1e-8 (0: it keeps them all), checked at every sample and integrator
+  /// step, and which one. Shooting does not enforce them: an extremal that
+  /// keeps them (inactive constraints) is the problem's answer, one that
+  /// breaks them is not.
+  double constraint_violation = 0.0;
+  std::string violated_constraint;
+  /// Converged, flown, every phase duration within its bounds, and every
+  /// state bound and path constraint kept.
+  bool ok() const {
+    return root.ok() && flown && duration_violation <= 0.0 && constraint_violation <= 0.0;
+  }
   /// Why ok() is false, in words with what to try (empty when ok).
   std::string failure() const;
   /// The converged unknowns as a start for a neighbouring problem (continuation).
@@ -89,9 +99,10 @@ struct IndirectSolution {
 };
 
 /// Solves the TPBVP of `problem` from `guess`. Throws Error when the problem
-/// cannot be treated (no optimal_control, static parameters, path
-/// constraints, bounded states, terminal or junction inequalities) or the
-/// options are bad; a numerical failure is reported in root.status.
+/// cannot be treated (no optimal_control, static parameters, terminal or
+/// junction inequalities) or the options are bad; a numerical failure is
+/// reported in root.status, an extremal that breaks a state bound or path
+/// constraint (which shooting does not enforce) in constraint_violation.
 IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& guess,
                                 const IndirectOptions& options = {});
 
