@@ -572,6 +572,17 @@ TEST(Cli, APhasedProblemIsShotThroughItsJunctionFromCollocationsCostates) {
     return fieldguide::Problem{w};
   };
   registry.add(entry);
+  // The same with legs of at most 2: the stationary √6 lies outside.
+  fieldguide::app::RegisteredProblem short_legs = entry;
+  short_legs.id = "waypoint";
+  fieldguide::app::ProblemRegistry short_registry;
+  short_legs.make = [](const fieldguide::app::ProblemVariants&) {
+    fieldguide::testing::Waypoint w;
+    w.time_cost = true;
+    w.leg = {0.5, 2.0};
+    return fieldguide::Problem{w};
+  };
+  short_registry.add(short_legs);
   const TempDir d("indirect-phases");
   auto solve = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = {"solve", "waypoint", "--quiet"};
@@ -603,4 +614,15 @@ TEST(Cli, APhasedProblemIsShotThroughItsJunctionFromCollocationsCostates) {
       {"--method", "indirect", "--phase-end-guess", "2,4", "--guess", (d / "c.csv").string()});
   EXPECT_EQ(both.code, 2) << both.err;
   EXPECT_NE(both.err.find("give one or the other"), std::string::npos) << both.err;
+  // Legs that need more than their bound: exit 1, the JSON says why.
+  const CliRun out_of_bounds =
+      run({"solve", "waypoint", "--quiet", "--method", "indirect", "--phase-end-guess", "2,4",
+           "--shooting-segments", "3", "--json", (d / "o.json").string()},
+          &short_registry);
+  EXPECT_EQ(out_of_bounds.code, 1) << out_of_bounds.err;
+  EXPECT_NE(out_of_bounds.err.find("--method gpm"), std::string::npos) << out_of_bounds.err;
+  const nlohmann::json o = read_json(d / "o.json");
+  EXPECT_FALSE(o["ok"].get<bool>());
+  EXPECT_NEAR(o["duration_violation"].get<double>(), leg - 2.0, 1e-8);
+  EXPECT_NE(o["message"].get<std::string>().find("outside its bounds"), std::string::npos);
 }

@@ -400,6 +400,66 @@ struct TightBound : MinimumEnergy {
 };
 }  // namespace
 
+namespace {
+// Betts' Rayleigh problem with its mixed constraint u + x1/6 ≤ 0 (Betts
+// 2010, §4.14: J* = 44.8044433), and the same without it (`kPath` 0).
+// optimal_control is the unconstrained u* = −2 λ_2, which breaks the
+// constraint: the case issue #24 reported as a silent success.
+template <int Paths>
+struct Rayleigh {
+  static constexpr int kStates = 2, kControls = 1, kPath = Paths;
+  ProblemInfo info() const {
+    ProblemInfo i;
+    i.id = "rayleigh";
+    i.state_names = {"x1", "x2"};
+    i.control_names = {"u"};
+    if (Paths) i.path_names = {"u + x1/6"};
+    i.phases = {{"only", Interval::fixed(4.5), {}, {}}};
+    i.initial_state = {-5.0, -5.0};
+    return i;
+  }
+  template <typename T>
+  void dynamics(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+                std::span<T> dx) const {
+    dx[0] = x[1];
+    dx[1] = -x[0] + x[1] * (1.4 - 0.14 * x[1] * x[1]) + 4.0 * u[0];
+  }
+  template <typename T>
+  T lagrange(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>) const {
+    return u[0] * u[0] + x[0] * x[0];
+  }
+  template <typename T>
+  void path(int, const T&, std::span<const T> x, std::span<const T> u, std::span<const T>,
+            std::span<T> c) const {
+    c[0] = u[0] + x[0] / 6.0;
+  }
+  template <typename T>
+  void optimal_control(int, const T&, std::span<const T>, std::span<const T> lam,
+                       std::span<const T>, std::span<T> u) const {
+    u[0] = -2.0 * lam[1];
+  }
+};
+}  // namespace
+
+TEST(Indirect, TheRayleighProblemsUnconstrainedExtremalIsNotItsAnswer) {
+  const Problem free{Rayleigh<0>{}}, constrained{Rayleigh<1>{}};
+  const IndirectGuess start = starting_guess(free, std::nullopt);
+  const IndirectSolution unconstrained = solve_indirect(free, start);
+  ASSERT_TRUE(unconstrained.ok()) << unconstrained.failure();
+  // Shooting the constrained problem from the same start converges to the
+  // same extremal (29.7489), which breaks u + x1/6 ≤ 0 by 5.3: not an answer.
+  const IndirectSolution s = solve_indirect(constrained, start);
+  EXPECT_TRUE(s.root.ok());
+  EXPECT_NEAR(s.objective, unconstrained.objective, 1e-8);
+  EXPECT_FALSE(s.ok());
+  EXPECT_GT(s.constraint_violation, 5.0);
+  EXPECT_NE(s.failure().find("'u + x1/6'"), std::string::npos) << s.failure();
+  // Collocation, which enforces it, reaches Betts' 44.8044433.
+  const CollocationSolution c = solve_gauss_collocation(constrained, std::nullopt, {});
+  ASSERT_TRUE(c.ok() && c.accurate()) << c.nlp.message;
+  EXPECT_NEAR(c.objective, 44.8044433, 1e-5);
+}
+
 TEST(Indirect, InactiveBoundsAndPathConstraintsAreKeptActiveOnesReported) {
   // u* = 1 and x from 0 to 1: u ≤ 2 and x ∈ [−1, 2] are never reached, so
   // the extremal is the answer (J = 1/2).
@@ -417,6 +477,20 @@ TEST(Indirect, InactiveBoundsAndPathConstraintsAreKeptActiveOnesReported) {
   EXPECT_NEAR(path.constraint_violation, 0.5, 1e-7);
   EXPECT_NE(path.failure().find("path constraint"), std::string::npos) << path.failure();
   EXPECT_NE(path.failure().find("collocation"), std::string::npos) << path.failure();
+  // A u* that does not saturate itself breaks a control bound: u ∈ [−10, 0.5].
+  struct TightControl : MinimumEnergy {
+    ProblemInfo info() const {
+      ProblemInfo i = MinimumEnergy::info();
+      i.control_names = {"u"};
+      i.phases[0].control_bounds = {{-10.0, 0.5}};
+      return i;
+    }
+  };
+  const IndirectSolution control = solve_indirect(Problem{TightControl{}}, {});
+  EXPECT_FALSE(control.ok());
+  EXPECT_NEAR(control.constraint_violation, 0.5, 1e-7);
+  EXPECT_NE(control.failure().find("control 'u' above its bound in phase 'one'"), std::string::npos)
+      << control.failure();
   const IndirectSolution bound = solve_indirect(Problem{TightBound{}}, {});
   EXPECT_FALSE(bound.ok());
   EXPECT_NEAR(bound.constraint_violation, 0.25, 1e-7);

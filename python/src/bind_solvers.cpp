@@ -170,7 +170,9 @@ void bind_indirect_solution(py::module_& m) {
       .def_property_readonly("status", [](const S& s) { return s.root.status; })
       .def_property_readonly("residual_norm", [](const S& s) { return s.root.residual_norm; })
       .def_property_readonly("iterations", [](const S& s) { return s.root.iterations; })
-      .def_property_readonly("message", [](const S& s) { return s.root.message; })
+      .def_property_readonly(
+          "message", [](const S& s) { return s.ok() ? s.root.message : s.failure(); },
+          "the root finder's message, or why the extremal is not an answer")
       .def_readonly("costate", &S::costate, "λ(t0)")
       .def_readonly("multipliers", &S::multipliers)
       .def_readonly("final_time", &S::final_time)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "fieldguide/core/error.hpp"
 #include "fieldguide/numerics/derivatives.hpp"
@@ -12,42 +13,62 @@ namespace fieldguide {
 
 namespace {
 
-// How far one sample of the extremal breaks its phase's state bounds and
-// the path constraints, beyond rounding (0: within), and which one.
-struct ArcViolation {
-  double amount = 0.0;
-  std::string what;
-  void track(const Problem& problem, int phase, double t, std::span<const double> x,
-             std::span<const double> u) {
-    const ProblemInfo& info = problem.info();
-    const std::vector<Interval>& bounds = info.phases[phase].state_bounds;
-    for (std::size_t i = 0; i < bounds.size() && i < x.size(); ++i) {
-      const Interval& b = bounds[i];
-      if (exceeds(b.lower - x[i] - 1e-8 * (1.0 + std::abs(b.lower))))
-        what = "state " + name(info.state_names, i) + " below its bound";
-      if (exceeds(x[i] - b.upper - 1e-8 * (1.0 + std::abs(b.upper))))
-        what = "state " + name(info.state_names, i) + " above its bound";
-    }
-    const int np = problem.sizes().path;
+// How far the extremal breaks its phases' state and control bounds and the
+// path constraints, beyond rounding and the root finder's tolerance (which
+// a state held to a bound by Ψ may miss it by), and which, where.
+class ArcViolation {
+ public:
+  ArcViolation(const Problem& problem, double tolerance)
+      : problem_(&problem), slack_(std::max(1e-8, tolerance)) {}
+  double amount() const { return amount_; }
+  const std::string& what() const { return what_; }
+
+  void track(int phase, double t, std::span<const double> x, std::span<const double> u) {
+    const ProblemInfo& info = problem_->info();
+    const PhaseInfo& ph = info.phases[phase];
+    bounds(ph.state_bounds, x, "state", info.state_names, phase, t);
+    bounds(ph.control_bounds, u, "control", info.control_names, phase, t);
+    const int np = problem_->sizes().path;
     if (np == 0) return;
     std::vector<double> c(np);
-    problem.path<double>(phase, t, x, u, {}, c);
+    problem_->path<double>(phase, t, x, u, {}, c);
     for (int i = 0; i < np; ++i)
-      if (exceeds(c[i] - 1e-8)) what = "path constraint " + name(info.path_names, i);
+      if (exceeds(c[i] - slack_)) where("path constraint " + name(info.path_names, i), phase, t);
   }
 
  private:
+  void bounds(const std::vector<Interval>& box, std::span<const double> v, const char* kind,
+              const std::vector<std::string>& names, int phase, double t) {
+    for (std::size_t i = 0; i < box.size() && i < v.size(); ++i) {
+      const Interval& b = box[i];
+      if (exceeds(b.lower - v[i] - slack_ * (1.0 + std::abs(b.lower))))
+        where(std::string(kind) + " " + name(names, i) + " below its bound", phase, t);
+      if (exceeds(v[i] - b.upper - slack_ * (1.0 + std::abs(b.upper))))
+        where(std::string(kind) + " " + name(names, i) + " above its bound", phase, t);
+    }
+  }
   static std::string name(const std::vector<std::string>& names, std::size_t i) {
     return i < names.size() && !names[i].empty() ? "'" + names[i] + "'" : std::to_string(i);
+  }
+  void where(const std::string& which, int phase, double t) {
+    std::ostringstream o;
+    o.precision(6);
+    o << which << " in phase '" << problem_->info().phases[phase].name << "' at t = " << t;
+    what_ = o.str();
   }
   // True (and the amount raised) when `by` is a new worst.
   bool exceeds(double by) {
     // NaN is a violation, not a pass.
     if (std::isnan(by)) by = kInf;
-    if (!(by > amount)) return false;
-    amount = by;
+    if (!(by > amount_)) return false;
+    amount_ = by;
     return true;
   }
+
+  const Problem* problem_;
+  double slack_;
+  double amount_ = 0.0;
+  std::string what_;
 };
 
 }  // namespace
@@ -266,7 +287,7 @@ class Shooting {
   double t0_;
   std::vector<double> x0_;
   double h0_ = 0.0;
-  ArcViolation arc_;
+  std::optional<ArcViolation> arc_;
 };
 
 std::vector<double> Shooting::start_of(std::span<const double> z, int g) const {
@@ -502,14 +523,16 @@ void Shooting::fly_segment(std::span<const double> z, int g, const std::vector<d
   auto sample_time = [&](int i) { return t0_ + (tf - t0_) * i / (npts - 1); };
   std::vector<double> y = start_of(z, g);
   y.push_back(0.0);
-  const auto [ta, tb] = segment_times(ends, g);
+  // Plain variables, not a structured binding: the lambdas below capture them.
+  const std::pair<double, double> times = segment_times(ends, g);
+  const double ta = times.first, tb = times.second;
   std::vector<double> buf(2 * nx + 1), left(2 * nx + 1), step_end(2 * nx + 1);
   // `yu`: where u* is evaluated (yy itself, except at a phase end: see below).
   auto record = [&](double t, std::span<const double> yy, std::span<const double> yu) {
     const auto x = yy.first(nx), lam = yy.subspan(nx, nx);
     ex_.control(k, t, yu.first(nx), yu.subspan(nx, nx), u);
     sol.trajectory.append(k, t, x, u, lam);
-    arc_.track(problem_, k, t, x, u);
+    arc_->track(k, t, x, u);
     const double h = ex_.hamiltonian(k, t, x, lam);
     if (problem_.info().autonomous)
       sol.hamiltonian_drift = std::max(sol.hamiltonian_drift, std::abs(h - h0_));
@@ -535,11 +558,16 @@ void Shooting::fly_segment(std::span<const double> z, int g, const std::vector<d
       record(ts, buf, buf);
       ++next_sample;
     }
-    // Bounds and path constraints at every step's end too, not only at the samples.
-    st.evaluate(st.t1(), step_end);
-    ex_.control(k, st.t1(), std::span<const double>(step_end).first(nx),
-                std::span<const double>(step_end).subspan(nx, nx), u);
-    arc_.track(problem_, k, st.t1(), std::span<const double>(step_end).first(nx), u);
+    // Bounds and path constraints at every step's middle and end too, not
+    // only at the samples; a phase's end is its sample's, with the control's
+    // limit from inside.
+    for (const double te : {st.t0 + 0.5 * st.h, st.t1()}) {
+      if (s + 1 == layout_.segments && te >= tb - eps) continue;
+      st.evaluate(te, step_end);
+      ex_.control(k, te, std::span<const double>(step_end).first(nx),
+                  std::span<const double>(step_end).subspan(nx, nx), u);
+      arc_->track(k, te, std::span<const double>(step_end).first(nx), u);
+    }
     // The step holding tl, or (tl lost to rounding) the last step.
     if ((st.t1() >= tl && st.t0 <= tl) || (!have_left && st.t1() >= tb))
       st.evaluate(std::clamp(tl, st.t0, st.t1()), left), have_left = true;
@@ -565,7 +593,7 @@ void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
   const double tf = ends.back();
   double lagrange = 0.0;
   std::vector<double> xfinal(x0_);
-  arc_ = {};
+  arc_.emplace(problem_, options_.root.tolerance);
   sol.flown = durations_positive(ends);
   if (sol.flown) {
     int next_sample = 0;
@@ -573,8 +601,8 @@ void Shooting::fly_extremal(std::span<const double> z, IndirectSolution& sol) {
     for (int g = 0; g < layout_.shooting_segments() && sol.flown; ++g)
       fly_segment(z, g, ends, npts, next_sample, lagrange, xfinal, sol, sol.flown);
   }
-  sol.constraint_violation = arc_.amount;
-  sol.violated_constraint = arc_.what;
+  sol.constraint_violation = arc_->amount();
+  sol.violated_constraint = arc_->what();
   sol.terminal_residual.assign(layout_.nq, 0.0);
   problem_.terminal<double>(tf, xfinal, {}, sol.terminal_residual);
   sol.objective = problem_.mayer<double>(tf, xfinal, {}) + lagrange;
@@ -638,15 +666,17 @@ IndirectSolution solve_indirect(const Problem& problem, const IndirectGuess& gue
 std::string IndirectSolution::failure() const {
   if (!root.ok()) return root.message;
   if (!flown) return "the extremal could not be flown to t_f after the root was found";
+  std::ostringstream o;
+  o.precision(3);
   if (duration_violation > 0.0)
-    return "converged, but a phase duration lies " + std::to_string(duration_violation) +
-           " outside its bounds: shooting treats a free duration as unconstrained, so this "
-           "extremal is not the problem's answer (collocation holds the bounds)";
-  if (constraint_violation > 0.0)
-    return "converged, but the extremal breaks its " + violated_constraint + " by " +
-           std::to_string(constraint_violation) +
-           ": shooting does not enforce state bounds or path constraints (collocation does)";
-  return {};
+    o << "converged, but a phase duration lies " << duration_violation
+      << " outside its bounds: shooting treats a free duration as unconstrained, so this "
+         "extremal is not the problem's answer (collocation holds the bounds)";
+  else if (constraint_violation > 0.0)
+    o << "converged, but the extremal breaks its " << violated_constraint << " by "
+      << constraint_violation
+      << ": shooting does not enforce bounds or path constraints (collocation does)";
+  return o.str();
 }
 
 IndirectGuess IndirectSolution::as_guess() const {

@@ -80,15 +80,16 @@ struct IndirectSolution {
   /// The extremal was flown to t_f from the root (false: its integration
   /// failed there, and the trajectory, Ψ and objective are not the answer's).
   bool flown = true;
-  /// How far the extremal breaks a state bound or a path constraint beyond
-  /// 1e-8 (0: it keeps them all), checked at every sample and integrator
-  /// step, and which one. Shooting does not enforce them: an extremal that
-  /// keeps them (inactive constraints) is the problem's answer, one that
-  /// breaks them is not.
+  /// How far the extremal breaks a state or control bound or a path
+  /// constraint beyond max(1e-8, the root tolerance) (0: it keeps them all),
+  /// checked at every output sample and at the middle and end of every
+  /// integrator step, and which one, in which phase, when. Shooting does not
+  /// enforce them: an extremal that keeps them (inactive constraints, a u*
+  /// that saturates itself) is the problem's answer, one that breaks them is not.
   double constraint_violation = 0.0;
   std::string violated_constraint;
   /// Converged, flown, every phase duration within its bounds, and every
-  /// state bound and path constraint kept.
+  /// state and control bound and path constraint kept.
   bool ok() const {
     return root.ok() && flown && duration_violation <= 0.0 && constraint_violation <= 0.0;
   }

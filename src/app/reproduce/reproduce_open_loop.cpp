@@ -299,8 +299,9 @@ Experiment run_open_loop(const OpenLoopSpec& s, const ReproduceContext& c) {
       const IndirectSolution ind = solve_indirect(problem, guess, {});
       t.rows.push_back(library_only(
           number_row("J, indirect shooting", seed_value(problem, s.j_truth), scale * ind.objective,
-                     std::string(to_string(ind.root.status)) + ", max |F| " +
-                         fmt("%.2g", ind.root.residual_norm) + "; independent of collocation"),
+                     (ind.ok() ? std::string(to_string(ind.root.status)) : ind.failure()) +
+                         ", max |F| " + fmt("%.2g", ind.root.residual_norm) +
+                         "; independent of collocation"),
           "solve_indirect from the collocation answer's costates"));
     }
   } else if (!s.truth_variants.empty()) {
